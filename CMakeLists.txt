@@ -1,0 +1,43 @@
+# csm — cross-scale FEM×DEM solver for cemented granular materials.
+# Libraries per layer (one-way dependencies):
+#   csm_config  scene files (yaml-cpp)
+#   csm_micro   DEM volume element (Eigen, Boost.Serialization only)
+#   csm_macro   plane-strain Q8 FEM (Eigen, PETSc)
+#   csm_comm    MPI farm, HDF5 checkpoint, the csm executable (everything)
+cmake_minimum_required(VERSION 3.25)
+project(csm VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CSM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CSM_BUILD_TESTS "Build the unit and MPI tests" ON)
+option(CSM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CSM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(CsmDependencies)
+include(CsmVersion)
+
+add_subdirectory(config)
+add_subdirectory(micro)
+add_subdirectory(macro)
+add_subdirectory(comm)
+
+if(CSM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CSM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

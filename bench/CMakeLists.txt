@@ -1,0 +1,1 @@
+# Google Benchmark programs; figures are recorded in docs/PERFORMANCE.md.

@@ -1,0 +1,66 @@
+#pragma once
+/// The material-point contract: how the FEM sees the constitutive law at its Gauss points.
+///
+/// The macro side owns nothing of the material's history. Implementations own, per Gauss point
+/// (gp), a committed state; `evaluate` computes trial responses that always start from the
+/// committed state (Newton iterations never accumulate history), `commit` adopts the last trial
+/// of every gp, `rollback` discards the trials. Implementations: analytical materials in macro/
+/// (for testing the FEM alone), the local and MPI farms of DEM volume elements in comm/.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace csm::macro {
+
+/// Deformation gradient and stresses in 2D, row-major components (11, 12, 21, 22).
+using Tensor2 = Eigen::Matrix2d;
+/// A = ∂P/∂F with A(2*i+j, 2*k+l) = ∂P_ij/∂F_kl (indices 0-based).
+using Tangent4 = Eigen::Matrix4d;
+
+/// Micro statistics of one gp's trial (zeros for analytical materials).
+struct MicroStatistics {
+  double void_ratio = 0.0;
+  double coordination = 0.0;            ///< contacts per grain, Z
+  double cohesive_coordination = 0.0;   ///< bonded contacts per grain, Zc
+  std::int64_t broken_bonds = 0;        ///< bonds broken since preparation
+  double unbalanced_force_ratio = 0.0;  ///< at the end of the trial
+  std::int64_t dem_steps = 0;           ///< DEM steps spent on this trial (tangent included)
+  bool converged = true;                ///< equilibrium reached within the step budget
+  double wall_s = 0.0;                  ///< wall time of this trial
+};
+
+/// The response of one gp to a trial deformation gradient.
+struct PointResponse {
+  Tensor2 cauchy = Tensor2::Zero();  ///< σ, tension positive (Pa)
+  Tensor2 piola = Tensor2::Zero();   ///< P = J σ F⁻ᵀ (Pa)
+  Tangent4 tangent = Tangent4::Zero();  ///< A = ∂P/∂F, valid when has_tangent
+  bool has_tangent = false;
+  MicroStatistics stats;
+  /// False when the point could not produce a physical answer (a VE out of budget, a NaN):
+  /// the FEM treats it as a failed trial and cuts the load step. `failure` says why.
+  bool ok = true;
+  std::string failure;
+};
+
+/// The set of material points of a mesh, evaluated as a batch (one call per Newton iteration).
+class MaterialPoints {
+ public:
+  virtual ~MaterialPoints() = default;
+
+  /// Number of gps; gp ids are 0..size()-1 (element-major, 4 gps per Q8 element).
+  [[nodiscard]] virtual std::size_t size() const = 0;
+
+  /// Trial evaluation of every gp at F_trial[gp], from its committed state. `out` is resized.
+  virtual void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                        std::vector<PointResponse>& out) = 0;
+
+  /// Adopt the last trial of every gp as its committed state (after a converged load step).
+  virtual void commit() = 0;
+
+  /// Discard every trial (after a failed load step); committed states are untouched.
+  virtual void rollback() = 0;
+};
+
+}  // namespace csm::macro
