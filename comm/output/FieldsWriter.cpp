@@ -1,0 +1,108 @@
+#include "comm/output/FieldsWriter.hpp"
+
+#include "comm/output/GpDerivedFields.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+namespace csm::output {
+namespace {
+
+std::string step_group_name(std::int64_t step) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%06lld", static_cast<long long>(step));
+  return name;
+}
+
+hsize_t rows(Eigen::Index n) { return static_cast<hsize_t>(n); }
+
+void write_mesh(hid_t file, const MeshView& mesh) {
+  h5::H5Id group(H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creation of /mesh");
+  h5::write_doubles(group.get(), "nodes", mesh.nodes.data(), {rows(mesh.node_count()), 2});
+  h5::write_int64s(group.get(), "elements", mesh.elements.data(), {rows(mesh.element_count()), 8});
+  h5::write_doubles(group.get(), "gauss_points", mesh.gauss_points.data(),
+                    {rows(mesh.gp_count()), 2});
+  h5::write_attribute(group.get(), "nx", std::int64_t{mesh.nx});
+  h5::write_attribute(group.get(), "ny", std::int64_t{mesh.ny});
+}
+
+void write_scalars(hid_t group, const std::string& name, const GpScalars& values) {
+  h5::write_doubles(group, name, values.data(), {rows(values.size())});
+}
+
+void write_step(hid_t group, const FieldSnapshot& s) {
+  h5::write_attribute(group, "step", s.step);
+  h5::write_attribute(group, "axial_strain", s.axial_strain);
+  h5::write_attribute(group, "q", s.q);
+  h5::write_attribute(group, "p", s.p);
+  const hsize_t n_gp = rows(s.gp.current.rows());
+  const GpDerivedFields derived = derive_gp_fields(s.gp);
+  h5::write_doubles(group, "displacement", s.displacement.data(), {rows(s.displacement.rows()), 2});
+  h5::write_doubles(group, "gp_coordinates", s.gp.current.data(), {n_gp, 2});
+  h5::write_doubles(group, "F", derived.F.data(), {n_gp, 4});
+  h5::write_doubles(group, "green_lagrange", derived.green_lagrange.data(), {n_gp, 3});
+  write_scalars(group, "von_mises_strain", derived.von_mises_strain);
+  h5::write_doubles(group, "cauchy", derived.cauchy.data(), {n_gp, 4});
+  write_scalars(group, "void_ratio", s.gp.void_ratio);
+  write_scalars(group, "coordination", s.gp.coordination);
+  write_scalars(group, "cohesive_coordination", s.gp.cohesive_coordination);
+  h5::write_int64s(group, "broken_bonds", s.gp.broken_bonds.data(), {n_gp});
+  write_scalars(group, "ve_cost", s.gp.cost_s);
+}
+
+}  // namespace
+
+FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode)
+    : path_(std::move(path)), mesh_(std::move(mesh)) {
+  check_consistent(mesh_);
+  const bool exists = std::filesystem::exists(path_);
+  if (exists && mode == FieldsFileMode::create)
+    throw std::runtime_error("fields file " + path_.string() +
+                             " exists already; refusing to overwrite it (restart to append)");
+  if (exists)
+    open_existing();
+  else
+    create_file();
+}
+
+void FieldsWriter::create_file() {
+  file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+                   "creation of " + path_.string());
+  h5::write_attribute(file_.get(), "format", std::string(format_name));
+  h5::write_attribute(file_.get(), "version", format_version);
+  write_mesh(file_.get(), mesh_);
+  h5::H5Id steps(H5Gcreate2(file_.get(), "steps", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creation of /steps");
+  h5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush of " + path_.string());
+}
+
+void FieldsWriter::open_existing() {
+  file_ = h5::H5Id(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open of " + path_.string());
+  const std::string where = "fields file " + path_.string();
+  if (!h5::has_link(file_.get(), "mesh") || !h5::has_link(file_.get(), "steps") ||
+      h5::read_string_attribute(file_.get(), "format") != format_name)
+    throw std::runtime_error(where + " is not a csm-fields file");
+  if (h5::read_int_attribute(file_.get(), "version") != format_version)
+    throw std::runtime_error(where + " has another format version");
+  h5::H5Id group(H5Gopen2(file_.get(), "mesh", H5P_DEFAULT), "open of /mesh");
+  if (h5::read_int_attribute(group.get(), "nx") != mesh_.nx ||
+      h5::read_int_attribute(group.get(), "ny") != mesh_.ny)
+    throw std::runtime_error(where + " holds another mesh (nx, ny differ); cannot append");
+}
+
+void FieldsWriter::write(const FieldSnapshot& snapshot) {
+  check_consistent(mesh_, snapshot);
+  h5::H5Id steps(H5Gopen2(file_.get(), "steps", H5P_DEFAULT), "open of /steps");
+  const std::string name = step_group_name(snapshot.step);
+  if (h5::has_link(steps.get(), name))
+    throw std::runtime_error("fields file " + path_.string() + " already holds step " + name +
+                             "; refusing to overwrite it");
+  h5::H5Id group(H5Gcreate2(steps.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creation of /steps/" + name);
+  write_step(group.get(), snapshot);
+  h5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush of " + path_.string());
+}
+
+}  // namespace csm::output
