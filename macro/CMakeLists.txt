@@ -1,4 +1,19 @@
-# csm_macro: plane-strain Q8 FEM, PETSc SNES, load stepping. Never includes micro/.
-add_library(csm_macro INTERFACE)
-target_include_directories(csm_macro INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(csm_macro INTERFACE Eigen3::Eigen PkgConfig::PETSC)
+# csm_macro: plane-strain Q8 FEM, PETSc SNES, load stepping. Never includes micro/, comm/, config/.
+add_library(csm_macro
+  AnalyticalPoints.cpp
+  BiaxialSettings.cpp
+  BiaxialTest.cpp
+  CurveCsvWriter.cpp
+  EquilibriumProblem.cpp
+  FailingPointWrapper.cpp
+  FollowerPressure.cpp
+  LinearElasticPoints.cpp
+  NeoHookeanPoints.cpp
+  ProgressLine.cpp
+  Q8Element.cpp
+  SnesNewton.cpp
+  SpecimenMeasures.cpp
+  StructuredMesh.cpp
+)
+target_include_directories(csm_macro PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(csm_macro PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_C)

@@ -1,0 +1,48 @@
+#include "macro/BiaxialSettings.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace csm::macro {
+
+namespace {
+void require(bool ok, const std::string& owner, const std::string& field, const std::string& rule,
+             double value) {
+  if (!ok) {
+    throw std::invalid_argument(owner + "." + field + " must be " + rule + " (got " +
+                                std::to_string(value) + ")");
+  }
+}
+}  // namespace
+
+void BiaxialSettings::validate() const {
+  const std::string s = "BiaxialSettings";
+  require(width > 0.0 && std::isfinite(width), s, "width", "> 0", width);
+  require(height > 0.0 && std::isfinite(height), s, "height", "> 0", height);
+  require(nx >= 1, s, "nx", ">= 1", nx);
+  require(ny >= 1, s, "ny", ">= 1", ny);
+  require(confining_pressure >= 0.0 && std::isfinite(confining_pressure), s, "confining_pressure",
+          ">= 0", confining_pressure);
+  require(final_axial_strain > 0.0 && final_axial_strain < 1.0, s, "final_axial_strain",
+          "in (0, 1)", final_axial_strain);
+}
+
+void LoadStepping::validate() const {
+  const std::string s = "LoadStepping";
+  require(min_increment > 0.0, s, "min_increment", "> 0", min_increment);
+  require(max_increment >= min_increment, s, "max_increment", ">= min_increment", max_increment);
+  require(initial_increment >= min_increment && initial_increment <= max_increment, s,
+          "initial_increment", "within [min_increment, max_increment]", initial_increment);
+  require(growth_factor >= 1.0, s, "growth_factor", ">= 1", growth_factor);
+  require(cut_factor > 0.0 && cut_factor < 1.0, s, "cut_factor", "in (0, 1)", cut_factor);
+  require(easy_iterations >= 0, s, "easy_iterations", ">= 0", easy_iterations);
+  require(max_iterations >= 1, s, "max_iterations", ">= 1", max_iterations);
+  require(residual_rtol >= 0.0, s, "residual_rtol", ">= 0", residual_rtol);
+  require(residual_atol >= 0.0, s, "residual_atol", ">= 0", residual_atol);
+  require(correction_rtol >= 0.0, s, "correction_rtol", ">= 0", correction_rtol);
+  require(residual_rtol > 0.0 || residual_atol > 0.0 || correction_rtol > 0.0, s,
+          "residual_rtol, residual_atol or correction_rtol", "> 0 for one of them at least", 0.0);
+}
+
+}  // namespace csm::macro

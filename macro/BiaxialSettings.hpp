@@ -1,0 +1,52 @@
+#pragma once
+/// Parameters of the plane-strain biaxial test and of its adaptive load stepping.
+///
+/// Plain structs filled by the scene loader (config/ converts the scene into them); macro/
+/// validates them itself and names the offending field in the error.
+#include "macro/SnesNewton.hpp"
+
+namespace csm::macro {
+
+enum class BiaxialLoading { compression, extension };
+enum class PlatenFriction { smooth, rough };
+
+/// The specimen, its mesh and the loading programme.
+struct BiaxialSettings {
+  double width = 0.011;   ///< m
+  double height = 0.022;  ///< m, the axial (y) direction
+  int nx = 5;
+  int ny = 10;
+  BiaxialLoading loading = BiaxialLoading::compression;
+  /// sigma3 in Pa on the lateral faces; > 0, or exactly 0 for an unconfined (uniaxial) test.
+  double confining_pressure = 7e6;
+  /// Magnitude of the axial strain to reach (> 0 in compression and in extension).
+  double final_axial_strain = 0.08;
+  PlatenFriction platen = PlatenFriction::smooth;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+/// Adaptive load stepping and the Newton tolerances of every step. Increments are in axial
+/// strain (magnitude).
+struct LoadStepping {
+  double initial_increment = 1e-3;
+  double min_increment = 1e-6;  ///< below this the run stops (checkpointable state)
+  double max_increment = 5e-3;
+  double growth_factor = 1.5;   ///< after a step with <= easy_iterations Newton iterations
+  double cut_factor = 0.5;      ///< after a failed step
+  int easy_iterations = 4;
+  int max_iterations = 12;
+  double residual_rtol = 1e-8;
+  double residual_atol = 1e-6;  ///< N/m
+  double correction_rtol = 1e-10;
+  LineSearch line_search = LineSearch::bt;
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+  [[nodiscard]] NewtonSettings newton() const {
+    return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search};
+  }
+};
+
+}  // namespace csm::macro

@@ -1,0 +1,167 @@
+#include "macro/BiaxialTest.hpp"
+
+#include "macro/SpecimenMeasures.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace csm::macro {
+
+namespace {
+const BiaxialSettings& validated(const BiaxialSettings& s) {
+  s.validate();
+  return s;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void impose(const DirichletConditions& bc, Eigen::VectorXd& u) {
+  for (std::size_t d = 0; d < bc.dofs.size(); ++d) u(bc.dofs[d]) = bc.values[d];
+}
+}  // namespace
+
+BiaxialTest::BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping)
+    : settings_(validated(settings)),
+      stepping_(stepping),
+      mesh_(settings.width, settings.height, settings.nx, settings.ny),
+      problem_(mesh_),
+      reference_area_(enclosed_area(mesh_, mesh_.boundary_loop(),
+                                    Eigen::VectorXd::Zero(mesh_.dof_count()))) {
+  stepping_.validate();
+  problem_.add_pressure({mesh_.left_edges(), settings.confining_pressure});
+  problem_.add_pressure({mesh_.right_edges(), settings.confining_pressure});
+}
+
+MacroState BiaxialTest::initial_state() const {
+  MacroState state;
+  state.displacements.assign(static_cast<std::size_t>(mesh_.dof_count()), 0.0);
+  state.increment = stepping_.initial_increment;
+  return state;
+}
+
+DirichletConditions BiaxialTest::boundary_conditions(double level) const {
+  DirichletConditions bc;
+  auto fix = [&bc](int node, int component, double value) {
+    bc.dofs.push_back(2 * node + component);
+    bc.values.push_back(value);
+  };
+  const double top_uy = -sign() * level * settings_.height;
+  const bool rough = settings_.platen == PlatenFriction::rough;
+  const auto& bottom = mesh_.bottom_nodes();
+  for (int n : bottom) fix(n, 1, 0.0);
+  for (int n : mesh_.top_nodes()) fix(n, 1, top_uy);
+  if (rough) {
+    for (int n : bottom) fix(n, 0, 0.0);
+    for (int n : mesh_.top_nodes()) fix(n, 0, 0.0);
+  } else {
+    fix(bottom[bottom.size() / 2], 0, 0.0);  // the bottom-centre node keeps the test symmetric
+  }
+  return bc;
+}
+
+// The platen force is the residual summed over the top nodes' y dofs: the force the platen
+// exerts on the specimen (negative in compression).
+CurveRow BiaxialTest::measure(const SnesNewton& newton, const Eigen::VectorXd& u,
+                              double level) const {
+  const auto& top = mesh_.top_nodes();
+  const double platen_force = sum_component(newton.full_residual(), top, 1);
+  const double top_width = (mesh_.node(top.back()) + u.segment<2>(2 * top.back()))(0) -
+                           (mesh_.node(top.front()) + u.segment<2>(2 * top.front()))(0);
+  const double area = enclosed_area(mesh_, mesh_.boundary_loop(), u);
+  CurveRow row;
+  row.axial_strain = sign() * level;
+  row.sigma3 = settings_.confining_pressure;
+  row.sigma1 = -platen_force / top_width;
+  row.q = row.sigma1 - row.sigma3;
+  row.p = 0.5 * (row.sigma1 + row.sigma3);
+  row.volumetric_strain = -(area - reference_area_) / reference_area_;
+  return row;
+}
+
+void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& state) const {
+  if (points.size() != static_cast<std::size_t>(mesh_.gauss_point_count())) {
+    throw std::invalid_argument("BiaxialTest: " + std::to_string(points.size()) +
+                                " material points for a mesh of " +
+                                std::to_string(mesh_.gauss_point_count()) + " Gauss points");
+  }
+  if (state.displacements.size() != static_cast<std::size_t>(mesh_.dof_count())) {
+    throw std::invalid_argument("BiaxialTest: start state has " +
+                                std::to_string(state.displacements.size()) +
+                                " displacements for a mesh of " +
+                                std::to_string(mesh_.dof_count()) + " dofs");
+  }
+  if (!(state.increment > 0.0)) {
+    throw std::invalid_argument("BiaxialTest: start state has a non-positive increment");
+  }
+}
+
+RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
+                           const std::optional<MacroState>& start) {
+  RunStatus status;
+  status.state = start ? *start : initial_state();
+  MacroState& state = status.state;
+  check_start(points, state);
+  SnesNewton newton(problem_, points, stepping_.newton());
+  Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(state.displacements.data(),
+                                                        mesh_.dof_count());
+  const double final_level = settings_.final_axial_strain;
+  double level = sign() * state.axial_strain;
+  while (level < final_level) {
+    const auto t0 = std::chrono::steady_clock::now();
+    double target = 0.0;
+    Eigen::VectorXd trial;
+    NewtonReport report;
+    for (;;) {
+      // The last step is trimmed to land on final_axial_strain exactly.
+      target = state.increment >= final_level - level ? final_level : level + state.increment;
+      const DirichletConditions bc = boundary_conditions(target);
+      trial = u;
+      impose(bc, trial);
+      report = newton.solve(bc, trial);
+      if (report.converged) break;
+      points.rollback();
+      observer.on_failed_attempt({state.step + 1, target - level,
+                                  report.reason + (report.failure.empty() ? "" : ", " + report.failure)});
+      state.increment *= stepping_.cut_factor;
+      if (state.increment < stepping_.min_increment) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "load step %d failed (%s%s%s); the increment %.3g fell below min_increment "
+                      "%.3g: stopped at axial strain %.6g",
+                      state.step + 1, report.reason.c_str(), report.failure.empty() ? "" : ", ",
+                      report.failure.c_str(), state.increment, stepping_.min_increment,
+                      state.axial_strain);
+        status.outcome = RunOutcome::step_too_small;
+        status.message = text;
+        observer.on_stop(status);
+        return status;
+      }
+    }
+    points.commit();
+    u = trial;
+    level = target;
+    CurveRow row = measure(newton, u, level);
+    row.step = ++state.step;
+    row.newton_iterations = report.iterations;
+    row.wall_s = seconds_since(t0);
+    state.axial_strain = row.axial_strain;
+    state.displacements.assign(u.data(), u.data() + u.size());
+    state.curve.push_back(row);
+    if (report.iterations <= stepping_.easy_iterations) {
+      state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
+    }
+    observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses()});
+  }
+  status.outcome = RunOutcome::completed;
+  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +
+                   " in " + std::to_string(state.step) + " steps";
+  observer.on_stop(status);
+  return status;
+}
+
+}  // namespace csm::macro

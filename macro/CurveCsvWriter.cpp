@@ -1,0 +1,36 @@
+#include "macro/CurveCsvWriter.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace csm::macro {
+
+CurveCsvWriter::CurveCsvWriter(const std::string& path, const std::vector<CurveRow>& previous)
+    : path_(path) {
+  if (std::filesystem::exists(path)) {
+    throw std::runtime_error("curve file " + path + " exists already: refusing to overwrite it");
+  }
+  file_ = std::fopen(path.c_str(), "wx");
+  if (file_ == nullptr) throw std::runtime_error("cannot create the curve file " + path);
+  std::fprintf(file_, "%s\n", header);
+  for (const CurveRow& row : previous) write(row);
+  std::fflush(file_);
+}
+
+CurveCsvWriter::~CurveCsvWriter() { std::fclose(file_); }
+
+std::string CurveCsvWriter::format(const CurveRow& r) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g", r.step,
+                r.axial_strain, r.q, r.p, r.sigma1, r.sigma3, r.volumetric_strain,
+                r.newton_iterations, r.wall_s);
+  return line;
+}
+
+void CurveCsvWriter::write(const CurveRow& row) {
+  if (std::fprintf(file_, "%s\n", format(row).c_str()) < 0 || std::fflush(file_) != 0) {
+    throw std::runtime_error("cannot write to the curve file " + path_);
+  }
+}
+
+}  // namespace csm::macro

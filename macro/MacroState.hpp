@@ -1,0 +1,32 @@
+#pragma once
+/// The restartable state of the macro solve and the curve it has produced so far.
+///
+/// Plain data the driver exports after every converged step and can start from; comm/ writes
+/// it into the checkpoint. Together with the committed material-point states it determines the
+/// rest of the run bit for bit.
+#include <vector>
+
+namespace csm::macro {
+
+/// One converged load step of the biaxial test, geomechanics signs (compression positive).
+struct CurveRow {
+  int step = 0;
+  double axial_strain = 0.0;  ///< -u_y(top)/height: > 0 in compression, < 0 in extension
+  double q = 0.0;             ///< sigma1 - sigma3 (< 0 in extension)
+  double p = 0.0;             ///< (sigma1 + sigma3)/2, the 2D mean stress of the plane
+  double sigma1 = 0.0;        ///< axial stress: -(platen reaction)/(current top width), Pa
+  double sigma3 = 0.0;        ///< the confining pressure, Pa
+  double volumetric_strain = 0.0;  ///< -(A - A0)/A0 from the deformed boundary
+  int newton_iterations = 0;       ///< of the converged attempt
+  double wall_s = 0.0;             ///< wall time of the step, failed attempts included
+};
+
+struct MacroState {
+  std::vector<double> displacements;  ///< nodal (u_x, u_y), dof 2n + i, last converged step
+  double axial_strain = 0.0;          ///< signed, as in CurveRow
+  double increment = 0.0;             ///< next increment to try (axial strain magnitude)
+  int step = 0;                       ///< converged steps so far
+  std::vector<CurveRow> curve;        ///< one row per converged step
+};
+
+}  // namespace csm::macro

@@ -1,0 +1,23 @@
+#include "macro/ProgressLine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace csm::macro {
+
+std::string progress_line(const CurveRow& row, const MacroState& state,
+                          double final_axial_strain) {
+  double elapsed = 0.0;
+  for (const CurveRow& r : state.curve) elapsed += r.wall_s;
+  const double done = std::abs(row.axial_strain);
+  const double left = done > 0.0 ? elapsed * (final_axial_strain - done) / done : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "step %d  axial %.4e  q %.4e Pa  Newton %d  wall %.3g s  elapsed %.4g s  left ~%.3g s",
+                row.step, row.axial_strain, row.q, row.newton_iterations, row.wall_s, elapsed,
+                std::max(left, 0.0));
+  return line;
+}
+
+}  // namespace csm::macro

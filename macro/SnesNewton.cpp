@@ -1,0 +1,202 @@
+#include "macro/SnesNewton.hpp"
+
+#include "macro/PetscCheck.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace csm::macro {
+
+namespace {
+const char* line_search_type(LineSearch type) {
+  switch (type) {
+    case LineSearch::basic: return SNESLINESEARCHBASIC;
+    case LineSearch::l2: return SNESLINESEARCHL2;
+    case LineSearch::bt: break;
+  }
+  return SNESLINESEARCHBT;
+}
+
+Eigen::VectorXd to_eigen(Vec v) {
+  PetscInt n = 0;
+  petsc_check(VecGetLocalSize(v, &n), "VecGetLocalSize");
+  const PetscScalar* a = nullptr;
+  petsc_check(VecGetArrayRead(v, &a), "VecGetArrayRead");
+  Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(a, n);
+  petsc_check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
+  return out;
+}
+
+bool finite_response(const PointResponse& r) {
+  return r.piola.allFinite() && r.cauchy.allFinite() && (!r.has_tangent || r.tangent.allFinite());
+}
+
+// Bitwise comparison: the cache is valid only for exactly the vector it was computed at.
+bool same_bits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::equal(a.data(), a.data() + a.size(), b.data(),
+                    [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; });
+}
+}  // namespace
+
+SnesNewton::SnesNewton(const EquilibriumProblem& problem, MaterialPoints& points,
+                       const NewtonSettings& settings)
+    : problem_(problem), points_(points) {
+  petsc_check(configure(settings), "SnesNewton setup");
+}
+
+PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
+  PetscFunctionBeginUser;
+  const PetscInt n = problem_.mesh().dof_count();
+  const std::vector<PetscInt> nnz = problem_.nonzeros_per_row();
+  PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, nnz.data(), &J_));
+  PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(VecCreateSeq(PETSC_COMM_SELF, n, &x_));
+  PetscCall(VecDuplicate(x_, &r_));
+  PetscCall(SNESCreate(PETSC_COMM_SELF, &snes_));
+  PetscCall(SNESSetOptionsPrefix(snes_, "macro_"));
+  PetscCall(SNESSetType(snes_, SNESNEWTONLS));
+  PetscCall(SNESSetFunction(snes_, r_, &SnesNewton::form_function, this));
+  PetscCall(SNESSetJacobian(snes_, J_, J_, &SnesNewton::form_jacobian, this));
+  PetscCall(SNESSetTolerances(snes_, settings.residual_atol, settings.residual_rtol,
+                              settings.correction_rtol, settings.max_iterations, 1000000));
+  SNESLineSearch ls = nullptr;
+  PetscCall(SNESGetLineSearch(snes_, &ls));
+  PetscCall(SNESLineSearchSetType(ls, line_search_type(settings.line_search)));
+  KSP ksp = nullptr;
+  PetscCall(SNESGetKSP(snes_, &ksp));
+  PetscCall(KSPSetType(ksp, KSPPREONLY));
+  PC pc = nullptr;
+  PetscCall(KSPGetPC(ksp, &pc));
+  PetscCall(PCSetType(pc, PCLU));
+  history_.assign(static_cast<std::size_t>(settings.max_iterations) + 1, 0.0);
+  history_its_.assign(history_.size(), 0);
+  PetscCall(SNESSetConvergenceHistory(snes_, history_.data(), history_its_.data(),
+                                      static_cast<PetscInt>(history_.size()), PETSC_TRUE));
+  PetscCall(SNESSetFromOptions(snes_));
+  PetscFunctionReturn(0);
+}
+
+SnesNewton::~SnesNewton() {
+  SNESDestroy(&snes_);
+  MatDestroy(&J_);
+  VecDestroy(&x_);
+  VecDestroy(&r_);
+}
+
+bool SnesNewton::evaluate_at(const Eigen::VectorXd& u) {
+  if (cache_valid_ && same_bits(u, cached_u_)) return cache_ok_;
+  cache_valid_ = false;
+  F_ = problem_.deformation_gradients(u);
+  points_.evaluate(F_, true, responses_);
+  cached_u_ = u;
+  cache_valid_ = true;
+  cache_ok_ = true;
+  for (std::size_t gp = 0; gp < responses_.size() && cache_ok_; ++gp) {
+    if (!responses_[gp].ok || !finite_response(responses_[gp])) {
+      cache_ok_ = false;
+      failure_ = "gp " + std::to_string(gp) + ": " +
+                 (responses_[gp].ok ? std::string("non-finite response") : responses_[gp].failure);
+    }
+  }
+  if (cache_ok_) {
+    residual_ = problem_.residual(u, responses_);
+    cache_ok_ = residual_.allFinite();
+    if (!cache_ok_) failure_ = "non-finite residual";
+  }
+  return cache_ok_;
+}
+
+PetscErrorCode SnesNewton::form_function(SNES snes, Vec x, Vec f, void* ctx) {
+  return static_cast<SnesNewton*>(ctx)->function(snes, x, f);
+}
+
+PetscErrorCode SnesNewton::form_jacobian(SNES snes, Vec x, Mat J, Mat /*P*/, void* ctx) {
+  return static_cast<SnesNewton*>(ctx)->jacobian(snes, x, J);
+}
+
+// Exceptions of the material points (a worker error in comm/) must not cross PETSc's C frames:
+// they are parked and rethrown by solve().
+PetscErrorCode SnesNewton::function(SNES snes, Vec x, Vec f) {
+  PetscFunctionBeginUser;
+  bool ok = false;
+  Eigen::VectorXd u;
+  try {
+    u = to_eigen(x);
+    ok = evaluate_at(u);
+  } catch (...) {
+    pending_ = std::current_exception();
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "material point evaluation threw");
+  }
+  if (!ok) {
+    PetscCall(SNESSetFunctionDomainError(snes));
+    PetscFunctionReturn(0);
+  }
+  Eigen::VectorXd r = residual_;
+  for (std::size_t d = 0; d < bc_->dofs.size(); ++d) {
+    const auto dof = static_cast<Eigen::Index>(bc_->dofs[d]);
+    r(dof) = u(dof) - bc_->values[d];
+  }
+  PetscScalar* a = nullptr;
+  PetscCall(VecGetArray(f, &a));
+  Eigen::Map<Eigen::VectorXd>(a, r.size()) = r;
+  PetscCall(VecRestoreArray(f, &a));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
+  PetscFunctionBeginUser;
+  bool ok = false;
+  try {
+    const Eigen::VectorXd u = to_eigen(x);
+    if (!cache_valid_ || !same_bits(u, cached_u_)) ++stale_jacobians_;
+    ok = evaluate_at(u);
+  } catch (...) {
+    pending_ = std::current_exception();
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "material point evaluation threw");
+  }
+  if (!ok) {
+    PetscCall(SNESSetJacobianDomainError(snes));
+    PetscFunctionReturn(0);
+  }
+  PetscCall(problem_.assemble_tangent(responses_, J));
+  PetscCall(MatZeroRowsColumns(J, static_cast<PetscInt>(bc_->dofs.size()), bc_->dofs.data(), 1.0,
+                               nullptr, nullptr));
+  PetscFunctionReturn(0);
+}
+
+NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u) {
+  bc_ = &bc;
+  failure_.clear();
+  pending_ = nullptr;
+  PetscScalar* a = nullptr;
+  petsc_check(VecGetArray(x_, &a), "VecGetArray");
+  Eigen::Map<Eigen::VectorXd>(a, u.size()) = u;
+  petsc_check(VecRestoreArray(x_, &a), "VecRestoreArray");
+  const PetscErrorCode ierr = SNESSolve(snes_, nullptr, x_);
+  if (pending_) std::rethrow_exception(pending_);
+  petsc_check(ierr, "SNESSolve");
+
+  NewtonReport report;
+  SNESConvergedReason reason = SNES_CONVERGED_ITERATING;
+  PetscInt its = 0;
+  petsc_check(SNESGetConvergedReason(snes_, &reason), "SNESGetConvergedReason");
+  petsc_check(SNESGetIterationNumber(snes_, &its), "SNESGetIterationNumber");
+  PetscReal* hist = nullptr;
+  PetscInt nhist = 0;
+  petsc_check(SNESGetConvergenceHistory(snes_, &hist, nullptr, &nhist),
+              "SNESGetConvergenceHistory");
+  report.residual_norms.assign(hist, hist + nhist);
+  report.iterations = static_cast<int>(its);
+  report.converged = reason > 0;
+  report.reason = SNESConvergedReasons[reason];
+  report.failure = failure_;
+  u = to_eigen(x_);
+  if (report.converged && !evaluate_at(u)) {
+    report.converged = false;
+    report.failure = "re-evaluation at the converged point failed: " + failure_;
+  }
+  return report;
+}
+
+}  // namespace csm::macro

@@ -1,0 +1,99 @@
+#pragma once
+/// Newton's method for the equilibrium problem with PETSc SNES on PETSC_COMM_SELF.
+///
+/// Owns the SNES (newtonls, direct sparse LU via KSPPREONLY + PCLU), the exactly preallocated
+/// SeqAIJ tangent and the cache of the last material-point evaluation; borrows the problem and
+/// the material points. The residual callback evaluates every gp WITH its tangent and caches
+/// the responses; the Jacobian callback assembles from that cache (it re-evaluates only if SNES
+/// asks for a Jacobian at another point than the last residual, and counts it). A failed gp or
+/// a non-finite number is reported to SNES as a domain error, so the solve diverges.
+/// Dirichlet dofs: residual rows u_d - value_d, rows and columns of the tangent eliminated
+/// symmetrically (MatZeroRowsColumns, unit diagonal). Options prefix "macro_".
+#include "macro/EquilibriumProblem.hpp"
+#include "macro/MaterialPoints.hpp"
+
+#include <petscsnes.h>
+
+#include <exception>
+#include <string>
+#include <vector>
+
+namespace csm::macro {
+
+enum class LineSearch { bt, basic, l2 };
+
+/// Convergence and line search of one Newton solve.
+struct NewtonSettings {
+  double residual_rtol = 1e-8;    ///< |R| < rtol |R_0|
+  double residual_atol = 1e-6;    ///< |R| < atol (N/m)
+  double correction_rtol = 1e-10; ///< |du| < rtol |u|
+  int max_iterations = 12;
+  LineSearch line_search = LineSearch::bt;
+};
+
+/// Prescribed displacement values on a set of dofs.
+struct DirichletConditions {
+  std::vector<PetscInt> dofs;
+  std::vector<double> values;
+};
+
+/// What one solve did.
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  std::vector<double> residual_norms;  ///< |R| at iterations 0..iterations
+  std::string reason;                  ///< PETSc's converged/diverged reason
+  std::string failure;                 ///< the first failed gp's message, if any
+};
+
+class SnesNewton {
+ public:
+  SnesNewton(const EquilibriumProblem& problem, MaterialPoints& points,
+             const NewtonSettings& settings);
+  ~SnesNewton();
+  SnesNewton(const SnesNewton&) = delete;
+  SnesNewton& operator=(const SnesNewton&) = delete;
+
+  /// Solves R(u) = 0 from the initial guess u, which must already carry the Dirichlet values.
+  /// On return u holds the last iterate. Exceptions of the material points are rethrown.
+  NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u);
+
+  /// F, responses and full residual (the reactions on Dirichlet dofs) of the last evaluation;
+  /// after a converged solve, at the solution.
+  [[nodiscard]] const std::vector<Tensor2>& deformation_gradients() const { return F_; }
+  [[nodiscard]] const std::vector<PointResponse>& responses() const { return responses_; }
+  [[nodiscard]] const Eigen::VectorXd& full_residual() const { return residual_; }
+  /// Evaluates the material points at u unless the cache already holds u; false on failure.
+  bool evaluate_at(const Eigen::VectorXd& u);
+  /// Jacobians requested at a point the cache did not hold (0 with bt and basic line search).
+  [[nodiscard]] int stale_jacobians() const { return stale_jacobians_; }
+
+ private:
+  static PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* ctx);
+  static PetscErrorCode form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* ctx);
+  PetscErrorCode function(SNES snes, Vec x, Vec f);
+  PetscErrorCode jacobian(SNES snes, Vec x, Mat J);
+  PetscErrorCode configure(const NewtonSettings& settings);
+
+  const EquilibriumProblem& problem_;
+  MaterialPoints& points_;
+  const DirichletConditions* bc_ = nullptr;
+  SNES snes_ = nullptr;
+  Mat J_ = nullptr;
+  Vec x_ = nullptr;
+  Vec r_ = nullptr;
+  std::vector<PetscReal> history_;
+  std::vector<PetscInt> history_its_;
+
+  bool cache_valid_ = false;
+  bool cache_ok_ = false;
+  Eigen::VectorXd cached_u_;
+  std::vector<Tensor2> F_;
+  std::vector<PointResponse> responses_;
+  Eigen::VectorXd residual_;
+  std::string failure_;
+  std::exception_ptr pending_;
+  int stale_jacobians_ = 0;
+};
+
+}  // namespace csm::macro
