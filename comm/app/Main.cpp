@@ -1,6 +1,52 @@
-// Placeholder entry point; the command line is being built (issue 2).
-#include <cstdio>
-int main() {
-  std::puts("csm: the command line is not built yet");
-  return 3;
+// csm: initialise MPI, parse the command line, run the subcommand, and make every rank exit with
+// the same status.
+#include "comm/app/CommandLine.hpp"
+#include "comm/app/Console.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+namespace {
+
+using csm::app::kBadInput;
+
+/// `csm frobnicate` gets a message naming the subcommands rather than CLI11's generic one.
+bool names_unknown_subcommand(int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return false;
+  constexpr std::array<std::string_view, 4> known{"run", "check", "prepare", "ve"};
+  return std::find(known.begin(), known.end(), argv[1]) == known.end();
+}
+
+int parse_and_run(int argc, char** argv) {
+  if (names_unknown_subcommand(argc, argv)) {
+    csm::app::report_error("", std::string("unknown subcommand '") + argv[1] +
+                                   "'; the subcommands are " + csm::app::kSubcommands +
+                                   " (see csm --help)");
+    return kBadInput;
+  }
+  CLI::App app;
+  csm::app::Invocation invocation;
+  csm::app::describe_command_line(app, invocation);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version arrive here too, with exit code 0; every other parse error is bad input.
+    if (csm::app::is_root()) app.exit(e);
+    return e.get_exit_code() == 0 ? csm::app::kSuccess : kBadInput;
+  }
+  return csm::app::dispatch(app, invocation);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  const int local = parse_and_run(argc, argv);
+  int status = local;
+  MPI_Allreduce(&local, &status, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return status;
 }

@@ -1,0 +1,207 @@
+#pragma once
+/// The scene: every setting of a csm run, as typed parameter structs per concern (owned by value).
+///
+/// A Scene comes from a YAML scene file through `load_scene_file` (config/SceneFile.hpp), which
+/// validates every key and fills the defaults, so a loaded Scene is always complete and in range.
+/// Units are SI; forces are per unit thickness (N/m) because the model is plane strain. The keys,
+/// ranges and defaults are declared once, in config/SceneSchema.hpp; docs/scene-reference.md
+/// explains them to users. The values below are the defaults of the optional keys; REQUIRED keys
+/// have no default and carry a placeholder here.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace csm::config {
+
+/// Which way the top platen moves.
+enum class LoadingTest { compression, extension };
+/// Contact between the top platen and the specimen: free sliding or no slip.
+enum class Platen { smooth, rough };
+/// How the homogeneous biaxial test is nudged into localising.
+enum class LocalisationTrigger { none, weak_element, distinct_seeds };
+/// DEM time integration: Gear predictor-corrector dynamics, or FIRE minimisation.
+enum class Integrator { gear, fire };
+/// Tangent operator of a VE: finite differences of the VE response, or the contact stiffness sum.
+enum class TangentKind { numerical, contact };
+/// Finite-difference scheme of the numerical tangent.
+enum class DifferenceScheme { forward, central };
+/// PETSc SNES line search type (SNESLineSearchType names).
+enum class LineSearch { bt, basic, l2 };
+
+/// The names of the choices of each enum, in enumerator order; they are the scene-file spellings.
+constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "extension"};
+constexpr std::array<std::string_view, 2> kPlatenNames{"smooth", "rough"};
+constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", "distinct_seeds"};
+constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
+constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contact"};
+constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
+constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
+
+constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
+constexpr std::span<const std::string_view> choices(Platen) { return kPlatenNames; }
+constexpr std::span<const std::string_view> choices(LocalisationTrigger) { return kTriggerNames; }
+constexpr std::span<const std::string_view> choices(Integrator) { return kIntegratorNames; }
+constexpr std::span<const std::string_view> choices(TangentKind) { return kTangentKindNames; }
+constexpr std::span<const std::string_view> choices(DifferenceScheme) { return kSchemeNames; }
+constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSearchNames; }
+
+/// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
+template <class Enum>
+constexpr std::string_view name_of(Enum value) {
+  return choices(value)[static_cast<std::size_t>(value)];
+}
+
+/// The rectangular specimen and its structured nx × ny Q8 mesh.
+struct SpecimenParams {
+  double width = 0.0;   ///< m, REQUIRED
+  double height = 0.0;  ///< m, REQUIRED
+  int nx = 0;           ///< elements across, REQUIRED
+  int ny = 0;           ///< elements up, REQUIRED
+  bool operator==(const SpecimenParams&) const = default;
+};
+
+/// The biaxial test: direction, confinement and how far it goes.
+struct LoadingParams {
+  LoadingTest test = LoadingTest::compression;  ///< REQUIRED
+  double confining_pressure = 0.0;  ///< σ3 on the lateral faces, Pa, compression positive, REQUIRED
+  double final_axial_strain = 0.0;  ///< magnitude of the platen strain at the end, REQUIRED
+  Platen platen = Platen::smooth;
+  bool operator==(const LoadingParams&) const = default;
+};
+
+/// The imperfection that lets a shear band choose its place.
+struct LocalisationParams {
+  LocalisationTrigger trigger = LocalisationTrigger::none;
+  /// [ix, iy] of the weakened element (weak_element), 0-based, ix across and iy up.
+  std::array<int, 2> element{0, 0};
+  /// The weakened element's VEs have their bond strengths fnc, ftc and Mc scaled by this factor.
+  double bond_strength_factor = 0.8;
+  bool operator==(const LocalisationParams&) const = default;
+};
+
+/// The grains of each VE: disks with radii uniform in [(1-s)⟨a⟩, (1+s)⟨a⟩].
+struct GrainsParams {
+  int count = 400;
+  double mean_radius = 1.3e-4;  ///< ⟨a⟩, m
+  double radius_spread = 0.2;   ///< s
+  double density = 2650.0;      ///< ρ, kg/m³; a grain's mass is ρπa² per unit thickness
+  std::int64_t seed = 1;        ///< random generator seed of the packing
+  bool operator==(const GrainsParams&) const = default;
+};
+
+/// Isotropic compaction of a VE to σ0, bonding, and the reuse of a prepared VE.
+struct PreparationParams {
+  /// σ0, Pa. Defaults to loading.confining_pressure, so the specimen starts in equilibrium.
+  double pressure = 0.0;
+  double target_coordination = 3.05;     ///< Z aimed at by the compaction
+  double coordination_tolerance = 0.1;   ///< |Z - target| accepted
+  double compaction_friction = 0.35;     ///< friction during compaction (first guess when adjusted)
+  bool adjust_friction = true;           ///< search the compaction friction to reach the target Z
+  double initial_solid_fraction = 0.3;   ///< of the random gas the compaction starts from
+  std::string cache;                     ///< prepared VE file (csm prepare) to reuse; "" = none
+  bool operator==(const PreparationParams&) const = default;
+};
+
+/// The bonded contact law in the dimensionless form of DESIGN.md (Table 1 of the paper in 2D).
+///
+/// The dimensional parameters follow from σ0 = preparation.pressure and ⟨a⟩ = grains.mean_radius:
+///   kn  = stiffness_level · σ0          (Pa: force per unit thickness per unit overlap)
+///   kt  = kn / stiffness_ratio          (Pa)
+///   fnc = normal_strength · σ0 · ⟨a⟩    (N/m, bond strength in tension)
+///   ftc = shear_strength · σ0 · ⟨a⟩     (N/m, bond strength in shear)
+///   ℓr  = rolling_lever · μ · ⟨a⟩       (m, rolling lever arm; an unbonded contact has |M| ≤ ℓr·fn)
+///   Mc  = fnc · ℓr                      (N, bond strength in rolling)
+///   kr  = kn · ℓr²                      (N·m/m per rad, rolling stiffness)
+/// A bond breaks when fn_t/fnc + (|ft|/ftc)^nf + (|M|/Mc)^nf > 1, nf = rupture_exponent.
+struct ContactParams {
+  double stiffness_level = 750.0;  ///< κ = kn/σ0
+  double stiffness_ratio = 1.0;    ///< kn/kt
+  double friction = 0.5;           ///< μ
+  double normal_strength = 6.0;    ///< fnc/(σ0⟨a⟩)
+  double shear_strength = 6.0;     ///< ftc/(σ0⟨a⟩)
+  double rolling_lever = 0.1;      ///< ℓr/(μ⟨a⟩)
+  double rupture_exponent = 2.0;   ///< nf
+  bool operator==(const ContactParams&) const = default;
+};
+
+/// DEM dynamics of a VE and the equilibrium it must reach after each imposed increment.
+struct DemParams {
+  Integrator integrator = Integrator::gear;
+  double time_step_factor = 0.1;   ///< α in dt = α·√(m_min/kn)
+  double local_damping = 0.7;      ///< Cundall's non-viscous damping coefficient
+  double viscous_damping = 0.0;    ///< contact viscous damping, fraction of critical
+  double inertial_number = 1.0e-3; ///< I = ε̇·⟨a⟩·√(ρ/σ0) of the imposed increments
+  int min_steps_per_increment = 10;
+  int hold_window = 10;            ///< steps over which the stress must be steady
+  double stress_tolerance = 1.0e-4;  ///< relative stress change allowed over the window
+  double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed at equilibrium
+  int max_steps = 20000;           ///< DEM step budget of one evaluation
+  bool operator==(const DemParams&) const = default;
+};
+
+/// The VE tangent operator A = ∂P/∂F.
+struct TangentParams {
+  TangentKind kind = TangentKind::numerical;
+  DifferenceScheme scheme = DifferenceScheme::forward;
+  double perturbation = 1.0e-5;  ///< size of the perturbation of each component of F
+  bool operator==(const TangentParams&) const = default;
+};
+
+/// Newton (PETSc SNES) and adaptive load stepping of the macro problem.
+struct SolverParams {
+  double initial_increment = 1.0e-3;  ///< axial strain per load step at the start
+  double min_increment = 1.0e-6;      ///< below this the run stops with a checkpoint
+  double max_increment = 5.0e-3;
+  double growth_factor = 1.5;         ///< step growth after an easy step
+  double cut_factor = 0.5;            ///< step cut after a failed step
+  int easy_iterations = 4;            ///< Newton iterations at most for a step to count as easy
+  int max_iterations = 15;
+  double residual_rtol = 1.0e-6;
+  double residual_atol = 1.0e-3;      ///< N/m
+  double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖
+  LineSearch line_search = LineSearch::bt;
+  bool operator==(const SolverParams&) const = default;
+};
+
+/// Load balancing of the VE farm and the guard against hung runs.
+struct ParallelParams {
+  double rebalance_threshold = 1.2;  ///< max/mean measured worker load that triggers rebalancing
+  double watchdog_s = 3600.0;        ///< seconds without progress before a run aborts
+  bool operator==(const ParallelParams&) const = default;
+};
+
+/// Field output of a run.
+struct OutputParams {
+  int fields_every = 1;  ///< load steps between field outputs, 0 = none
+  bool vtk = true;       ///< also write ParaView files
+  bool operator==(const OutputParams&) const = default;
+};
+
+/// Checkpoints of a run.
+struct CheckpointParams {
+  int every = 10;  ///< load steps between checkpoints, 0 = only when the run stops
+  bool operator==(const CheckpointParams&) const = default;
+};
+
+/// A complete, validated scene.
+struct Scene {
+  std::string name;  ///< defaults to the scene file's stem
+  SpecimenParams specimen;
+  LoadingParams loading;
+  LocalisationParams localisation;
+  GrainsParams grains;
+  PreparationParams preparation;
+  ContactParams contact;
+  DemParams dem;
+  TangentParams tangent;
+  SolverParams solver;
+  ParallelParams parallel;
+  OutputParams output;
+  CheckpointParams checkpoint;
+  bool operator==(const Scene&) const = default;
+};
+
+}  // namespace csm::config

@@ -1,0 +1,68 @@
+# The paper's biaxial extension of Fontainebleau sandstone (plane strain, sigma3 = 7 MPa): the
+# same specimen, VEs and parameters as fbs02-compression.yaml, with the top platen pulled up.
+# An 11 mm x 22 mm specimen meshed with 5 x 10 Q8 elements, a 400-grain bonded VE at each of the
+# 200 Gauss points, Table 1 of the paper in the normalisation of DESIGN.md. Every key is listed in
+# docs/scene-reference.md; keys left out here take their defaults.
+name: fbs02-extension
+
+specimen:
+  width: 0.011          # m, the tested cores are 11 mm wide ...
+  height: 0.022         # m, ... and 22 mm high
+  nx: 5
+  ny: 10
+
+loading:
+  test: extension
+  confining_pressure: 7.0e6   # Pa, sigma3
+  final_axial_strain: 0.02    # the extension curve reaches its plateau well before 2 %
+  platen: smooth
+
+localisation:
+  # One weaker element at the left edge near mid-height lets the band choose its place
+  # without imposing its direction.
+  trigger: weak_element
+  element: [0, 4]
+  bond_strength_factor: 0.8
+
+grains:
+  count: 400
+  mean_radius: 1.3e-4   # m: d50 ~ 0.26 mm for Fontainebleau sandstone
+  radius_spread: 0.2    # well sorted
+  density: 2650         # quartz
+  seed: 1
+
+preparation:
+  pressure: 7.0e6             # sigma0 = sigma3: the specimen starts in equilibrium
+  target_coordination: 3.05   # the paper's dense packing
+  coordination_tolerance: 0.1
+  compaction_friction: 0.35   # gives Z ~ 3.04 at 7 MPa in the pre-study (reference/notes.md)
+  adjust_friction: true
+
+contact:                # Table 1, dimensionless (docs/scene-reference.md gives the conversion)
+  stiffness_level: 750  # kn / sigma0
+  stiffness_ratio: 1.0  # kn / kt
+  friction: 0.5         # mu
+  normal_strength: 6.0  # fnc / (sigma0 <a>)
+  shear_strength: 6.0   # ftc / (sigma0 <a>)
+  rolling_lever: 0.1    # lr / (mu <a>): Mc = fnc lr, kr = kn lr^2
+  rupture_exponent: 2.0 # nf
+
+dem:
+  integrator: gear
+  time_step_factor: 0.1
+  local_damping: 0.7
+  inertial_number: 1.0e-3
+  max_steps: 20000
+
+tangent:
+  kind: numerical
+  scheme: forward
+  perturbation: 1.0e-5
+
+solver:
+  initial_increment: 1.0e-3
+  min_increment: 1.0e-6
+  max_increment: 5.0e-3
+
+checkpoint:
+  every: 10
