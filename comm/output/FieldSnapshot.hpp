@@ -51,7 +51,7 @@ struct GaussPointFields {
 /// One output step: the load level, the nodal displacements and the gp fields.
 struct FieldSnapshot {
   std::int64_t step = 0;
-  double axial_strain = 0.0;  ///< fraction, negative in compression of the specimen's height
+  double axial_strain = 0.0;  ///< fraction, compression positive (as in curve.csv)
   double q = 0.0;             ///< sigma1 - sigma3 (Pa), compression positive
   double p = 0.0;             ///< mean stress (Pa), compression positive
   Points displacement;        ///< nodal displacements (m)

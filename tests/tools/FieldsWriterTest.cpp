@@ -73,7 +73,7 @@ TEST_F(FieldsWriterTest, MeshAndStepReadBackWithShapesAndValues) {
 
   h5::H5Id step(H5Gopen2(file.get(), "steps/000007", H5P_DEFAULT), "open of the step");
   EXPECT_EQ(h5::read_int_attribute(step.get(), "step"), 7);
-  EXPECT_DOUBLE_EQ(read_double_attribute(step.get(), "axial_strain"), -0.02);
+  EXPECT_DOUBLE_EQ(read_double_attribute(step.get(), "axial_strain"), 0.02);
   EXPECT_DOUBLE_EQ(read_double_attribute(step.get(), "q"), 7e7);
 
   const ReadBack F = read_dataset(file.get(), "/steps/000007/F");

@@ -73,7 +73,7 @@ output::FieldSnapshot synthetic_snapshot(const SyntheticBand& band, const output
   const BandFrame f = band_frame(band);
   output::FieldSnapshot s;
   s.step = step;
-  s.axial_strain = -compression;
+  s.axial_strain = compression;
   s.q = 1e7 * step;
   s.p = 7e6 + s.q / 2.0;
   s.displacement.resize(mesh.node_count(), 2);

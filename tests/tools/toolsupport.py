@@ -1,0 +1,79 @@
+"""Shared by the tools' tests: import path, the C++-written synthetic run, small file makers."""
+import csv
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+TOOLS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
+sys.path.insert(0, TOOLS)
+
+import h5py  # noqa: E402
+
+
+def synthetic_run(name):
+    """Folder of a run written by csm_synthetic_run (ctest fixture): 'fine' or 'paper'."""
+    root = os.environ.get("CSM_SYNTHETIC_DIR")
+    if not root:
+        raise RuntimeError("CSM_SYNTHETIC_DIR is not set: run these tests through ctest")
+    return os.path.join(root, name)
+
+
+def run_tool(name, *args):
+    """Runs tools/<name> as a user would; returns the CompletedProcess."""
+    return subprocess.run([os.path.join(TOOLS, name), *map(str, args)], capture_output=True,
+                          text=True, timeout=120, check=False)
+
+
+def write_curve(path, eps, q, sigma3=7e6):
+    """A curve.csv with the header of DESIGN.md from axial strain and q arrays."""
+    with open(path, "w", newline="", encoding="utf-8") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(["step", "axial_strain", "q", "p", "sigma1", "sigma3",
+                         "volumetric_strain", "newton_iterations", "wall_s"])
+        for step, (e, v) in enumerate(zip(eps, q)):
+            writer.writerow([step, e, v, sigma3 + v / 2, sigma3 + v, sigma3, -0.3 * e, 3, 1.0])
+
+
+def peak_plateau_curve(modulus=38e6 / 0.022, peak=0.022, plateau=20e6, softening_end=0.04):
+    """Linear to the peak, linear softening to the plateau, then flat, on a 0.1 % grid to 8 %."""
+    eps = np.round(np.arange(0.0, 0.0801, 0.001), 6)
+    top = modulus * peak
+    soft = top - (top - plateau) * (eps - peak) / (softening_end - peak)
+    q = np.where(eps <= peak, modulus * eps, np.maximum(plateau, soft))
+    return eps, q
+
+
+def write_ve_file(path, spacing=1e-3, rows=4, columns=4):
+    """A one-VE file in the layout of csmtools/ve.py: a square lattice of touching disks in a
+    periodic cell (reduced coordinates), right and upper neighbours in contact; the horizontal
+    contacts bonded, the vertical ones broken; fn grows with the contact index."""
+    n = rows * columns
+    ij = [(r, c) for r in range(rows) for c in range(columns)]
+    s = np.array([[(c + 0.5) / columns, (r + 0.5) / rows] for r, c in ij])
+    pairs, bonded, broken = [], [], []
+    for k, (r, c) in enumerate(ij):
+        pairs.append((k, r * columns + (c + 1) % columns))
+        bonded.append(1)
+        broken.append(0)
+        pairs.append((k, ((r + 1) % rows) * columns + c))
+        bonded.append(0)
+        broken.append(1)
+    pairs = np.array(pairs)
+    with h5py.File(path, "w") as h5:
+        group = h5.create_group("ve_states")
+        for name, value in (("H11", columns * spacing), ("H12", 0.0), ("H21", 0.0),
+                            ("H22", rows * spacing)):
+            group.create_dataset(f"ve/{name}", data=[value])
+        group.create_dataset("grain/s1", data=s[:, 0])
+        group.create_dataset("grain/s2", data=s[:, 1])
+        group.create_dataset("grain/radius", data=np.full(n, spacing / 2))
+        group.create_dataset("contact/i", data=pairs[:, 0])
+        group.create_dataset("contact/j", data=pairs[:, 1])
+        group.create_dataset("contact/fn", data=np.arange(1.0, len(pairs) + 1))
+        group.create_dataset("contact/bonded", data=bonded)
+        group.create_dataset("contact/broken", data=broken)
+        group.create_dataset("grain_offset", data=[0, n])
+        group.create_dataset("contact_offset", data=[0, len(pairs)])
+    return path

@@ -1,0 +1,76 @@
+"""curve.csv of a run: reading, the summary of a stress-strain curve, the paper's reference.
+
+Columns (DESIGN.md): step, axial_strain, q, p, sigma1, sigma3, volumetric_strain,
+newton_iterations, wall_s. Stresses in Pa, compression positive; q = sigma1 - sigma3 < 0 and
+axial_strain < 0 in extension; strains as fractions.
+"""
+import csv
+
+import numpy as np
+
+COLUMNS = ("step", "axial_strain", "q", "p", "sigma1", "sigma3", "volumetric_strain",
+           "newton_iterations", "wall_s")
+
+# The paper's biaxial compression at sigma3 = 7 MPa (Fig. 5a): peak and residual plateau.
+PAPER = {
+    "compression": {"peak_q_pa": 38e6, "axial_strain_at_peak": 0.022, "plateau_q_pa": 20e6,
+                    "sigma3_pa": 7e6},
+}
+
+
+class CurveError(ValueError):
+    """A curve.csv that cannot be read as one."""
+
+
+def read_curve(path):
+    """Returns a dict of numpy arrays, one per column of curve.csv, in row order."""
+    with open(path, newline="", encoding="utf-8") as stream:
+        reader = csv.DictReader(stream)
+        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise CurveError(f"{path}: not a csm curve.csv, missing column(s) {', '.join(missing)}")
+        rows = list(reader)
+    if not rows:
+        raise CurveError(f"{path}: curve.csv has no data row")
+    try:
+        return {c: np.array([float(r[c]) for r in rows]) for c in COLUMNS}
+    except ValueError as error:
+        raise CurveError(f"{path}: non-numeric value in curve.csv ({error})") from None
+
+
+def summarize_curve(curve, residual_fraction=0.2, modulus_fraction=0.3):
+    """Peak, residual and initial modulus of a q-axial strain curve.
+
+    peak: the row of largest |q| (q < 0 in extension keeps its sign);
+    residual: the mean q over the rows whose |axial strain| lies in the last
+      `residual_fraction` of the strain range reached;
+    initial modulus: least-squares slope dq/d(axial strain) through the rows before the peak
+      with |q| <= modulus_fraction * |q_peak| (at least the first two rows).
+    """
+    eps, q = curve["axial_strain"], curve["q"]
+    peak = int(np.argmax(np.abs(q)))
+    reach = np.max(np.abs(eps))
+    last = np.abs(eps) >= (1.0 - residual_fraction) * reach
+    early = np.flatnonzero(np.abs(q[: peak + 1]) <= modulus_fraction * abs(q[peak]))
+    if early.size < 2:
+        early = np.arange(min(2, eps.size))
+    modulus = float(np.polyfit(eps[early], q[early], 1)[0]) if early.size >= 2 and \
+        np.ptp(eps[early]) > 0 else float("nan")
+    return {
+        "rows": int(eps.size),
+        "peak_q_pa": float(q[peak]),
+        "peak_q_mpa": float(q[peak]) / 1e6,
+        "axial_strain_at_peak": float(eps[peak]),
+        "sigma3_at_peak_pa": float(curve["sigma3"][peak]),
+        "sigma1_at_peak_pa": float(curve["sigma1"][peak]),
+        "residual_q_pa": float(np.mean(q[last])),
+        "residual_q_mpa": float(np.mean(q[last])) / 1e6,
+        "initial_modulus_pa": modulus,
+        "final_axial_strain": float(eps[-1]),
+        "definitions": {
+            "peak": "row of largest |q|",
+            "residual": f"mean q over the last {residual_fraction:.0%} of the axial strain range",
+            "initial_modulus": f"least-squares dq/d(eps11) before the peak, |q| <= "
+                               f"{modulus_fraction:.0%} of the peak",
+        },
+    }
