@@ -7,6 +7,7 @@
 /// MacroState with the committed VE states.
 #include "macro/MacroState.hpp"
 #include "macro/MaterialPoints.hpp"
+#include "macro/SnesNewton.hpp"
 #include "macro/StructuredMesh.hpp"
 
 #include <Eigen/Core>
@@ -34,6 +35,7 @@ struct StepSnapshot {
   const Eigen::VectorXd& displacements;
   const std::vector<Tensor2>& deformation_gradients;  ///< per gp, gp id = 4 e + k
   const std::vector<PointResponse>& responses;        ///< per gp, the committed trial
+  const NewtonReport& newton;                         ///< the converged solve of the step
 };
 
 /// A load-step attempt that did not converge (it is rolled back and retried smaller).

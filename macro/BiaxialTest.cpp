@@ -155,7 +155,8 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     if (report.iterations <= stepping_.easy_iterations) {
       state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
     }
-    observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses()});
+    observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses(),
+                     report});
   }
   status.outcome = RunOutcome::completed;
   status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +

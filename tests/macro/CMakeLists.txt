@@ -1,0 +1,14 @@
+# Unit tests of macro/: one GoogleTest program whose main initialises PETSc (serial).
+add_executable(csm_macro_tests
+  petsc_test_main.cpp
+  test_q8_element.cpp
+  test_follower_pressure.cpp
+  test_materials.cpp
+  test_assembly.cpp
+  test_biaxial_closed_form.cpp
+  test_newton.cpp
+  test_load_stepping.cpp
+  test_outputs.cpp
+)
+target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)
+gtest_discover_tests(csm_macro_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS macro)

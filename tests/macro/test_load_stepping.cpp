@@ -1,0 +1,147 @@
+// Adaptive load stepping: cutback on a failed point, stop below the minimum step, restart.
+#include "macro/BiaxialTest.hpp"
+#include "macro/FailingPointWrapper.hpp"
+#include "macro/NeoHookeanPoints.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+namespace csm::macro {
+namespace {
+
+const IsotropicElasticity kElastic = IsotropicElasticity::from_young_poisson(1e9, 0.3);
+
+struct Attempts : BiaxialObserver {
+  std::vector<double> increments;  ///< every attempt, failed ones negative
+  std::vector<CurveRow> rows;
+  std::vector<MacroState> states;
+  Eigen::VectorXd u;
+  bool stopped = false;
+  double last_level = 0.0;
+  void on_step(const StepSnapshot& s) override {
+    increments.push_back(std::abs(s.row.axial_strain) - last_level);
+    last_level = std::abs(s.row.axial_strain);
+    rows.push_back(s.row);
+    states.push_back(s.state);
+    u = s.displacements;
+  }
+  void on_failed_attempt(const FailedAttempt& a) override { increments.push_back(-a.increment); }
+  void on_stop(const RunStatus&) override { stopped = true; }
+};
+
+BiaxialSettings small_specimen() {
+  BiaxialSettings s;
+  s.width = 0.01;
+  s.height = 0.02;
+  s.nx = 1;
+  s.ny = 2;
+  s.confining_pressure = 7e6;
+  s.final_axial_strain = 0.008;
+  return s;
+}
+
+// gp 0 fails whenever its F moves by more than 0.003 in one step: with nu = 0.3 a step of 0.004
+// moves it by ~0.0046 (fails), a step of 0.002 by ~0.0023 (passes). Growth 2 after every step.
+TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
+  LoadStepping stepping;
+  stepping.initial_increment = 0.004;
+  stepping.max_increment = 0.004;
+  stepping.growth_factor = 2.0;
+  stepping.cut_factor = 0.5;
+  stepping.easy_iterations = 100;
+  BiaxialTest test(small_specimen(), stepping);
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  FailingPointWrapper points(inner, 0, 0.003);
+  Attempts attempts;
+  const RunStatus status = test.run(points, attempts);
+  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
+  const std::vector<double> expected = {-0.004, 0.002, -0.004, 0.002, -0.004, 0.002, 0.002};
+  ASSERT_EQ(attempts.increments.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15) << k;
+  EXPECT_EQ(status.state.axial_strain, 0.008);  // the trimmed last step lands exactly
+  EXPECT_EQ(status.state.step, 4);
+  EXPECT_TRUE(attempts.stopped);
+}
+
+TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
+  LoadStepping stepping;
+  stepping.initial_increment = 0.004;
+  stepping.max_increment = 0.004;
+  stepping.min_increment = 1e-3;
+  BiaxialTest test(small_specimen(), stepping);
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  FailingPointWrapper points(inner, 3, 1e-5);
+  Attempts attempts;
+  const RunStatus status = test.run(points, attempts);
+  EXPECT_EQ(status.outcome, RunOutcome::step_too_small);
+  EXPECT_NE(status.message.find("min_increment"), std::string::npos) << status.message;
+  EXPECT_NE(status.message.find("gp 3"), std::string::npos) << status.message;
+  const std::vector<double> expected = {-0.004, -0.002, -0.001};
+  ASSERT_EQ(attempts.increments.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15);
+  EXPECT_EQ(status.state.step, 0);
+  EXPECT_EQ(status.state.increment, 0.0005);
+  // The stopped state is a valid start: with a healthy material and a larger step it completes.
+  MacroState resume = status.state;
+  resume.increment = 0.004;
+  Attempts again;
+  EXPECT_EQ(test.run(inner, again, resume).outcome, RunOutcome::completed);
+  EXPECT_EQ(again.rows.size(), 2u);
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Rough platens (an inhomogeneous field); a run restarted from the state exported after step 2
+// reproduces every later row (wall time aside) and the displacements bit for bit.
+TEST(LoadStepping, RestartFromMacroStateIsBitForBit) {
+  BiaxialSettings settings = small_specimen();
+  settings.nx = 2;
+  settings.ny = 3;
+  settings.platen = PlatenFriction::rough;
+  LoadStepping stepping;
+  stepping.initial_increment = 0.001;
+  stepping.growth_factor = 1.3;
+  stepping.residual_rtol = 1e-10;
+  auto make_points = [](const BiaxialTest& t) {
+    return NeoHookeanPoints(static_cast<std::size_t>(t.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  };
+  BiaxialTest full(settings, stepping);
+  NeoHookeanPoints full_points = make_points(full);
+  Attempts whole;
+  ASSERT_EQ(full.run(full_points, whole).outcome, RunOutcome::completed);
+  ASSERT_GE(whole.rows.size(), 5u);
+
+  BiaxialTest restarted(settings, stepping);
+  NeoHookeanPoints restarted_points = make_points(restarted);
+  Attempts rest;
+  ASSERT_EQ(restarted.run(restarted_points, rest, whole.states[1]).outcome, RunOutcome::completed);
+  ASSERT_EQ(rest.rows.size(), whole.rows.size() - 2);
+  for (std::size_t k = 0; k < rest.rows.size(); ++k) {
+    const CurveRow& a = whole.rows[k + 2];
+    const CurveRow& b = rest.rows[k];
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(a.newton_iterations, b.newton_iterations);
+    for (auto member : {&CurveRow::axial_strain, &CurveRow::q, &CurveRow::p, &CurveRow::sigma1,
+                        &CurveRow::sigma3, &CurveRow::volumetric_strain}) {
+      EXPECT_TRUE(same_bits(a.*member, b.*member)) << "step " << a.step;
+    }
+  }
+  ASSERT_EQ(rest.u.size(), whole.u.size());
+  for (Eigen::Index i = 0; i < whole.u.size(); ++i) EXPECT_TRUE(same_bits(rest.u(i), whole.u(i))) << i;
+  EXPECT_EQ(rest.states.back().curve.size(), whole.rows.size());
+}
+
+TEST(BiaxialTest, RejectsMismatchedPointsAndStates) {
+  BiaxialTest test(small_specimen(), LoadStepping{});
+  NeoHookeanPoints wrong(3, kElastic);
+  Attempts attempts;
+  EXPECT_THROW(test.run(wrong, attempts), std::invalid_argument);
+  NeoHookeanPoints right(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+  MacroState bad = test.initial_state();
+  bad.displacements.pop_back();
+  EXPECT_THROW(test.run(right, attempts, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace csm::macro

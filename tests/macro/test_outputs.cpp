@@ -1,0 +1,85 @@
+// curve.csv, the progress line, and the validation of the settings.
+#include "macro/BiaxialSettings.hpp"
+#include "macro/CurveCsvWriter.hpp"
+#include "macro/ProgressLine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <unistd.h>
+
+namespace csm::macro {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
+  const auto dir = std::filesystem::temp_directory_path() / ("csm_macro_csv_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "curve.csv").string();
+  const CurveRow previous{1, 0.1, 2.0, 3.0, 4.0, 5.0, 6.0, 3, 0.5};
+  {
+    CurveCsvWriter writer(path, {previous});
+    const CurveRow row{2, 1.0 / 3.0, -1e7, 2e6, 7e6 + 0.125, 7e6, -2e-3, 4, 1.25};
+    MacroState state;
+    const StructuredMesh mesh(1.0, 1.0, 1, 1);
+    const Eigen::VectorXd u;
+    const NewtonReport report;
+    writer.on_step({row, state, mesh, u, {}, {}, report});
+  }
+  std::ifstream in(path);
+  std::string header, first, second;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(header, "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s");
+  EXPECT_EQ(first, "1,0.10000000000000001,2,3,4,5,6,3,0.5");
+  EXPECT_EQ(second, "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25");
+  const std::string message = error_of([&] { CurveCsvWriter again(path); });
+  EXPECT_NE(message.find("refusing to overwrite"), std::string::npos) << message;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ProgressLine, ExtrapolatesTheTimeLeft) {
+  MacroState state;
+  state.curve = {CurveRow{1, 0.01, 1e6, 0, 0, 0, 0, 3, 2.0}, CurveRow{2, 0.02, 2e6, 0, 0, 0, 0, 4, 2.0}};
+  const std::string line = progress_line(state.curve.back(), state, 0.08);
+  EXPECT_NE(line.find("step 2"), std::string::npos) << line;
+  EXPECT_NE(line.find("Newton 4"), std::string::npos) << line;
+  EXPECT_NE(line.find("elapsed 4 s"), std::string::npos) << line;
+  EXPECT_NE(line.find("left ~12 s"), std::string::npos) << line;  // 4 s for 0.02, 0.06 to go
+}
+
+TEST(Settings, ValidationNamesTheField) {
+  BiaxialSettings s;
+  s.confining_pressure = -1.0;
+  EXPECT_NE(error_of([&] { s.validate(); }).find("confining_pressure"), std::string::npos);
+  s = BiaxialSettings{};
+  s.final_axial_strain = 0.0;
+  EXPECT_NE(error_of([&] { s.validate(); }).find("final_axial_strain"), std::string::npos);
+  s = BiaxialSettings{};
+  s.nx = 0;
+  EXPECT_NE(error_of([&] { s.validate(); }).find("nx"), std::string::npos);
+  EXPECT_EQ(error_of([] { BiaxialSettings{}.validate(); }), "");
+  LoadStepping l;
+  l.cut_factor = 1.5;
+  EXPECT_NE(error_of([&] { l.validate(); }).find("cut_factor"), std::string::npos);
+  l = LoadStepping{};
+  l.initial_increment = 1.0;
+  EXPECT_NE(error_of([&] { l.validate(); }).find("initial_increment"), std::string::npos);
+  EXPECT_EQ(error_of([] { LoadStepping{}.validate(); }), "");
+}
+
+}  // namespace
+}  // namespace csm::macro
