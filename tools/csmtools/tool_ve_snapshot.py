@@ -3,7 +3,8 @@
 Reads a VE from an HDF5 file of VE states (a checkpoint or `csm prepare` output; the expected
 datasets are listed in csmtools/ve.py and any missing one is named). Grey disks in their
 periodic cell; force chains as red lines between contacting centres (nearest periodic image)
-with width proportional to the compressive normal force; intact bonds as short green ticks at
+with width proportional to the compressive normal force (or to the overlap, fn/kn, when
+the file stores no force); intact bonds as short green ticks at
 the contact points, broken bonds as black crosses. Writes ve_snapshot.png and ve_snapshot.json.
 """
 import argparse
@@ -73,7 +74,9 @@ def run(args):
         "broken_bonds": int(np.sum(state.broken)),
         "coordination": 2.0 * len(state.fn) / n if n else 0.0,
         "cohesive_coordination": 2.0 * float(np.sum(state.bonded)) / n if n else 0.0,
-        "max_normal_force_n_per_m": float(state.fn.max()) if len(state.fn) else 0.0,
+        "force_source": state.force_source,
+        "max_normal_force": float(state.fn.max()) if len(state.fn) else 0.0,
+        "max_normal_force_unit": "N/m" if state.force_source == "fn" else "m of overlap (fn/kn)",
         "cell_m": state.cell,
     }
     title = (f"VE {args.ve}: {n} grains, Z = {summary['coordination']:.2f}, "
