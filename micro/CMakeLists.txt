@@ -1,4 +1,15 @@
 # csm_micro: the DEM volume element. Eigen and Boost.Serialization only: no MPI, PETSc or HDF5.
-add_library(csm_micro INTERFACE)
-target_include_directories(csm_micro INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(csm_micro INTERFACE Eigen3::Eigen Boost::serialization)
+add_library(csm_micro
+  ContactForces.cpp
+  ContactParameters.cpp
+  ContactTangent.cpp
+  FireRelaxation.cpp
+  GearPredictorCorrector.cpp
+  NeighbourList.cpp
+  QuasiStaticDriver.cpp
+  Settings.cpp
+  VolumeElement.cpp
+  VolumeElementFlat.cpp
+  VolumePoint.cpp)
+target_include_directories(csm_micro PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(csm_micro PUBLIC Eigen3::Eigen Boost::serialization)

@@ -1,0 +1,72 @@
+#pragma once
+/// Contact forces, torques and Love–Weber stress of a VE it borrows (owns the Verlet list and the
+/// working copy of the contact states, kept inline with the candidate pairs during a DEM run).
+///
+/// The relative motion of a pair is the affine part L·l of the cell's velocity gradient plus the
+/// grains' fluctuations u = H·ṡ. The tangential displacement increment is objective: grain spins
+/// (fluctuation plus the affine spin w = ½(L₂₁ − L₁₂)) are taken relative to the rotation rate
+/// of the contact normal ω_n = (v_rel·t)/d, so a rigid rotation of the cell loads no spring:
+///   Δu_t = [ω_n (r_i + r_j) − ω_i r_i − ω_j r_j]·dt,   Δθ_r = (ω_j − ω_i)·dt.
+/// Contributions are summed in the sorted (i, j) order of the contacts, whatever the list, so
+/// results are bit-for-bit reproducible across list rebuilds and restarts.
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+#include "micro/BondedContact.hpp"
+#include "micro/ContactParameters.hpp"
+#include "micro/NeighbourList.hpp"
+#include "micro/VolumeElement.hpp"
+
+namespace csm::micro {
+
+class ContactForces {
+ public:
+  /// `viscous_damping`: normal dashpot as a fraction of the critical 2·√(m_eff·kn).
+  ContactForces(VolumeElement& ve, const ContactParameters& parameters, double viscous_damping);
+
+  /// Forces at the VE's current cell, positions and reduced velocities; `L` is the cell's
+  /// velocity gradient and `dt` the step over which the springs are incremented.
+  void compute(const Eigen::Matrix2d& L, double dt);
+
+  /// Writes the working contact states back into the VE (sorted by (i, j)).
+  void store_contacts() const;
+
+  /// Replaces the friction coefficient (preparation compacts with its own friction).
+  void set_friction(double mu) { law_.mu = mu; }
+  /// Bonds every contact and every pair whose gap is below `gap_tolerance` (m): the end of
+  /// preparation (tolerance 0), or a packing file's touching pairs.
+  void bond_touching(double gap_tolerance);
+
+  // Results of the last compute(), real-space per grain (N/m and N).
+  [[nodiscard]] const std::vector<double>& fx() const { return fx_; }
+  [[nodiscard]] const std::vector<double>& fy() const { return fy_; }
+  [[nodiscard]] const std::vector<double>& torque() const { return torque_; }
+  /// Love–Weber Cauchy stress (1/A) Σ_c f^c ⊗ l^c, tension positive (Pa).
+  [[nodiscard]] const Eigen::Matrix2d& stress() const { return stress_; }
+  /// mean_g |Σ contact forces on g| / mean_c |f^c|; 0 without contacts.
+  [[nodiscard]] double unbalanced_force_ratio() const;
+  [[nodiscard]] std::int64_t contact_count() const { return active_; }
+  [[nodiscard]] std::int64_t list_builds() const { return list_.builds(); }
+
+ private:
+  void refresh_list();
+  void pair_force(std::size_t p, const Eigen::Matrix2d& L, double w, double dt);
+
+  VolumeElement& ve_;
+  BondedContactLaw law_;
+  double damping_coefficient_;  ///< fraction of critical × 2√kn, times √m_eff per pair
+  NeighbourList list_;
+  // Candidate pairs with the contact state inline: active = touching or bonded.
+  std::vector<std::int32_t> pi_, pj_;
+  std::vector<std::uint8_t> active_flag_, bonded_;
+  std::vector<double> ft_, moment_;
+  // Per-grain work arrays.
+  std::vector<double> ux_, uy_, fx_, fy_, torque_;
+  Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
+  double contact_force_sum_ = 0.0;
+  std::int64_t active_ = 0;
+};
+
+}  // namespace csm::micro

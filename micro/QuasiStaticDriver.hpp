@@ -1,0 +1,47 @@
+#pragma once
+/// Quasi-static driving of a VE to a target deformation gradient: constant-rate ramp, then hold
+/// to equilibrium (stateless functions; the caller owns the VE, which is advanced in place).
+///
+/// The cell goes from its current H_c to H_t = F·H0 along H(τ) = R(τφ)·(I + τ(U − I))·H_c,
+/// with ΔF = H_t H_c⁻¹ = R(φ)U its polar decomposition, so an imposed rotation is rigid all
+/// along. Gear ramps over n = max(min_steps, |ΔF − I|/(ε̇ dt)) steps with ε̇ = I·√(σ/ρ)/⟨a⟩ (σ the
+/// current mean stress magnitude); FIRE ramps over min_steps (its time is fictitious). Then the
+/// cell is held until, over each hold window, the stress changes by less than stress_tolerance
+/// (relative) and the unbalanced force ratio is below force_tolerance, or max_steps are spent.
+#include <Eigen/Core>
+
+#include <array>
+
+#include "micro/ContactParameters.hpp"
+#include "micro/Settings.hpp"
+#include "micro/VeResponse.hpp"
+#include "micro/VolumeElement.hpp"
+
+namespace csm::micro {
+
+/// Mixed control: components k = 2i+j of F that a proportional servo adjusts, each step, so
+/// that the Cauchy component σ_ij reaches its target: ΔF_k = gain·(target − σ_ij)·compliance_k.
+/// Held to within 10·stress_tolerance of max(|target|, ‖σ‖) at equilibrium.
+struct StressControl {
+  std::array<bool, 4> controlled{false, false, false, false};
+  Eigen::Matrix2d target = Eigen::Matrix2d::Zero();   ///< Pa, tension positive
+  Eigen::Vector4d compliance = Eigen::Vector4d::Zero();  ///< estimate of ∂F_k/∂σ_k (1/Pa)
+  double gain = 0.1;                                  ///< fraction of the error corrected per step
+};
+
+/// Largest time_step_factor α accepted for Gear: ω_max·dt < √2 with a Gershgorin bound of the
+/// stiffest mode of a packing with at most 6 contacts per grain (docs/micro.md).
+double max_time_step_factor(const ContactParameters& contact);
+
+/// dt = α·√(m_min/kn) of this VE.
+double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);
+
+/// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
+/// servo instead of F. Never throws on physics: a failure comes back in the response.
+VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
+                    const DynamicsSettings& dynamics, const StressControl* control = nullptr);
+
+/// Response of the VE as it stands (forces recomputed without moving anything).
+VeResponse measure(VolumeElement& ve, const ContactParameters& contact);
+
+}  // namespace csm::micro

@@ -1,0 +1,27 @@
+#pragma once
+/// The answer of one VE evaluation: stresses, tangent and micro statistics (plain value type).
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace csm::micro {
+
+struct VeResponse {
+  Eigen::Matrix2d cauchy = Eigen::Matrix2d::Zero();   ///< σ, tension positive (Pa)
+  Eigen::Matrix2d piola = Eigen::Matrix2d::Zero();    ///< P = J σ F⁻ᵀ (Pa)
+  Eigen::Matrix4d tangent = Eigen::Matrix4d::Zero();  ///< A(2i+j, 2k+l) = ∂P_ij/∂F_kl
+  Eigen::Matrix2d deformation_gradient = Eigen::Matrix2d::Identity();  ///< F reached
+  bool has_tangent = false;
+  double void_ratio = 0.0;
+  double coordination = 0.0;           ///< Z = 2·contacts/N
+  double cohesive_coordination = 0.0;  ///< Zc = 2·bonded/N
+  std::int64_t broken_bonds = 0;       ///< since bonding
+  double unbalanced_force_ratio = 0.0;
+  std::int64_t dem_steps = 0;          ///< DEM steps of this evaluation (tangent included)
+  bool converged = false;
+  double wall_s = 0.0;
+  std::string failure;                 ///< why converged is false; empty otherwise
+};
+
+}  // namespace csm::micro

@@ -1,0 +1,71 @@
+#include "micro/VolumePoint.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "micro/ContactTangent.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
+namespace csm::micro {
+
+VolumePoint::VolumePoint(VolumeElement committed, const ContactParameters& contact,
+                         const DynamicsSettings& dynamics, const TangentSettings& tangent)
+    : committed_(std::move(committed)), contact_(contact), dynamics_(dynamics),
+      tangent_(tangent) {
+  contact_.validate();
+  dynamics_.validate();
+  tangent_.validate();
+  committed_.check_consistency();
+}
+
+VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
+  const auto start = std::chrono::steady_clock::now();
+  VolumeElement trial = committed_;
+  VeResponse r = drive_to(trial, F, contact_, dynamics_);
+  if (r.converged && want_tangent) {
+    if (tangent_.kind == TangentKind::contact) {
+      r.tangent = contact_tangent(trial, contact_);
+      r.has_tangent = true;
+    } else {
+      r.has_tangent = numerical_tangent(trial, F, r.piola, r);
+    }
+  }
+  trial_ = std::move(trial);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
+                                    const Eigen::Matrix2d& P, VeResponse& r) const {
+  const double h = tangent_.perturbation;
+  const bool central = tangent_.scheme == DifferenceScheme::central;
+  const auto perturbed_piola = [&](int k, double sign, Eigen::Matrix2d& out) {
+    VolumeElement copy = trial;
+    Eigen::Matrix2d Fp = F;
+    Fp(k / 2, k % 2) += sign * h;
+    const VeResponse rp = drive_to(copy, Fp, contact_, dynamics_);
+    r.dem_steps += rp.dem_steps;
+    if (!rp.converged) {
+      r.converged = false;
+      r.failure = "numerical tangent: " + rp.failure;
+    }
+    out = rp.piola;
+    return rp.converged;
+  };
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Matrix2d plus, minus = P;
+    if (!perturbed_piola(k, 1.0, plus)) return false;
+    if (central && !perturbed_piola(k, -1.0, minus)) return false;
+    const Eigen::Matrix2d column = (plus - minus) / (central ? 2.0 * h : h);
+    for (int m = 0; m < 4; ++m) r.tangent(m, k) = column(m / 2, m % 2);
+  }
+  return true;
+}
+
+void VolumePoint::commit() {
+  if (!trial_) throw std::logic_error("VolumePoint::commit: no trial to commit");
+  committed_ = std::move(*trial_);
+  trial_.reset();
+}
+
+}  // namespace csm::micro

@@ -1,0 +1,54 @@
+#pragma once
+/// What a Gauss point owns: a committed VE, the last trial, and the settings that drive them.
+///
+/// `evaluate` drives a copy of the committed VE to F·H0 and keeps it as the trial; `commit`
+/// adopts the trial, `rollback` drops it. Evaluation is deterministic: the same committed
+/// state and F give the same bits. Serialization carries the committed state and the settings.
+#include <Eigen/Core>
+
+#include <optional>
+
+#include "micro/ContactParameters.hpp"
+#include "micro/Settings.hpp"
+#include "micro/VeResponse.hpp"
+#include "micro/VolumeElement.hpp"
+
+namespace csm::micro {
+
+class VolumePoint {
+ public:
+  VolumePoint() = default;
+  VolumePoint(VolumeElement committed, const ContactParameters& contact,
+              const DynamicsSettings& dynamics, const TangentSettings& tangent);
+
+  /// Trial response at the total deformation gradient F (relative to H0).
+  VeResponse evaluate(const Eigen::Matrix2d& F, bool want_tangent);
+  /// Adopts the last trial; throws std::logic_error when there is none.
+  void commit();
+  void rollback() { trial_.reset(); }
+
+  [[nodiscard]] const VolumeElement& committed() const { return committed_; }
+  [[nodiscard]] const VolumeElement* trial() const { return trial_ ? &*trial_ : nullptr; }
+  [[nodiscard]] const ContactParameters& contact() const { return contact_; }
+  [[nodiscard]] const DynamicsSettings& dynamics() const { return dynamics_; }
+  [[nodiscard]] const TangentSettings& tangent_settings() const { return tangent_; }
+
+  template <class Archive>
+  void serialize(Archive& ar, unsigned /*version*/) {
+    ar & committed_ & contact_ & dynamics_ & tangent_;
+    if (Archive::is_loading::value) trial_.reset();
+  }
+
+ private:
+  /// A = ∂P/∂F by perturbing each component of F from the converged trial state.
+  bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
+                         const Eigen::Matrix2d& P, VeResponse& r) const;
+
+  VolumeElement committed_;
+  std::optional<VolumeElement> trial_;
+  ContactParameters contact_;
+  DynamicsSettings dynamics_;
+  TangentSettings tangent_;
+};
+
+}  // namespace csm::micro
