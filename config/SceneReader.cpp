@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -106,8 +107,12 @@ template <class Int>
   requires std::is_integral_v<Int>
 void read_value(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
                 const Range& range, Int& field) {
-  field = convert<Int>(ctx, path, node, "an integer");
-  check_range(ctx, path, node, static_cast<double>(field), range);
+  // Read wide first, so that a huge integer is reported as out of range, not as a non-integer.
+  const auto wide = convert<long long>(ctx, path, node, "an integer");
+  check_range(ctx, path, node, static_cast<double>(wide), range);
+  if (wide < std::numeric_limits<Int>::min() || wide > std::numeric_limits<Int>::max())
+    ctx.fail(path, node, "is too large, got " + node.Scalar());
+  field = static_cast<Int>(wide);
 }
 
 void read_value(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
@@ -190,7 +195,8 @@ class SectionReader {
       return;
     }
     ctx_.note_given(path, node);
-    if (node.IsNull()) ctx_.fail(path, node, "has no value");
+    // An empty value's mark points past its line; the key's mark is where the user looks.
+    if (node.IsNull()) ctx_.fail(path, key_node(name), "has no value");
     read_value(ctx_, path, node, range, field);
   }
 
@@ -206,10 +212,33 @@ class SectionReader {
   }
 
  private:
+  [[nodiscard]] YAML::Node key_node(std::string_view name) const {
+    for (const auto& entry : map_)
+      if (entry.first.Scalar() == name) return entry.first;
+    return map_;
+  }
+
   YAML::Node map_;
   std::string prefix_;
   ReadContext& ctx_;
 };
+
+/// min_increment <= initial_increment <= max_increment. The message blames the key the file gave,
+/// so a user who only set initial_increment is pointed at it.
+void order_increments(const SolverParams& solver, const ReadContext& ctx) {
+  const auto blame = [&](const std::string& bound) {
+    return ctx.given(bound) ? bound : std::string("solver.initial_increment");
+  };
+  const std::string values = " (min " + shortest_text(solver.min_increment) + ", initial " +
+                             shortest_text(solver.initial_increment) + ", max " +
+                             shortest_text(solver.max_increment) + ")";
+  if (solver.min_increment > solver.initial_increment)
+    ctx.fail_given(blame("solver.min_increment"),
+                   "solver.min_increment must not exceed solver.initial_increment" + values);
+  if (solver.max_increment < solver.initial_increment)
+    ctx.fail_given(blame("solver.max_increment"),
+                   "solver.max_increment must not be below solver.initial_increment" + values);
+}
 
 /// The defaults that depend on other keys, then the constraints that involve several keys.
 void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
@@ -217,18 +246,7 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
   if (s.name.empty()) ctx.fail_given("name", "must not be empty");
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
-  const SolverParams& solver = s.solver;
-  const std::string initial = "solver.initial_increment (" + shortest_text(solver.initial_increment) + ")";
-  if (solver.min_increment > solver.initial_increment)
-    ctx.fail_given(ctx.given("solver.min_increment") ? "solver.min_increment"
-                                                     : "solver.initial_increment",
-                   "solver.min_increment (" + shortest_text(solver.min_increment) +
-                       ") must not exceed " + initial);
-  if (solver.max_increment < solver.initial_increment)
-    ctx.fail_given(ctx.given("solver.max_increment") ? "solver.max_increment"
-                                                     : "solver.initial_increment",
-                   "solver.max_increment (" + shortest_text(solver.max_increment) +
-                       ") must not be below " + initial);
+  order_increments(s.solver, ctx);
 
   const auto& [ix, iy] = s.localisation.element;
   if (ix >= s.specimen.nx || iy >= s.specimen.ny)

@@ -1,0 +1,64 @@
+// The scenes shipped in config/scenes/ load, and hold the paper's values.
+#include "SceneFixtures.hpp"
+#include "config/SceneFile.hpp"
+
+#include <gtest/gtest.h>
+
+namespace csm::config {
+namespace {
+
+using testing::repo_path;
+
+TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
+  const Scene s = load_scene_file(repo_path("config/scenes/fbs02-compression.yaml"));
+  EXPECT_EQ(s.name, "fbs02-compression");
+  EXPECT_EQ(s.specimen.nx, 5);
+  EXPECT_EQ(s.specimen.ny, 10);
+  EXPECT_DOUBLE_EQ(s.specimen.width, 0.011);
+  EXPECT_DOUBLE_EQ(s.specimen.height, 0.022);
+  EXPECT_EQ(s.loading.test, LoadingTest::compression);
+  EXPECT_DOUBLE_EQ(s.loading.confining_pressure, 7.0e6);
+  EXPECT_DOUBLE_EQ(s.loading.final_axial_strain, 0.07);
+  EXPECT_EQ(s.grains.count, 400);
+  EXPECT_DOUBLE_EQ(s.preparation.pressure, 7.0e6);
+  EXPECT_DOUBLE_EQ(s.preparation.target_coordination, 3.05);
+  // Table 1 in the normalisation of DESIGN.md.
+  EXPECT_DOUBLE_EQ(s.contact.stiffness_level, 750.0);
+  EXPECT_DOUBLE_EQ(s.contact.stiffness_ratio, 1.0);
+  EXPECT_DOUBLE_EQ(s.contact.friction, 0.5);
+  EXPECT_DOUBLE_EQ(s.contact.normal_strength, 6.0);
+  EXPECT_DOUBLE_EQ(s.contact.shear_strength, 6.0);
+  EXPECT_DOUBLE_EQ(s.contact.rolling_lever, 0.1);
+  EXPECT_DOUBLE_EQ(s.contact.rupture_exponent, 2.0);
+  EXPECT_EQ(s.localisation.trigger, LocalisationTrigger::weak_element);
+  EXPECT_EQ(s.localisation.element, (std::array<int, 2>{0, 4}));
+}
+
+TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
+  Scene extension = load_scene_file(repo_path("config/scenes/fbs02-extension.yaml"));
+  const Scene compression = load_scene_file(repo_path("config/scenes/fbs02-compression.yaml"));
+  EXPECT_EQ(extension.loading.test, LoadingTest::extension);
+  EXPECT_DOUBLE_EQ(extension.loading.final_axial_strain, 0.02);
+  extension.name = compression.name;
+  extension.loading.test = compression.loading.test;
+  extension.loading.final_axial_strain = compression.loading.final_axial_strain;
+  EXPECT_EQ(extension, compression);
+}
+
+TEST(SceneAcceptance, SmokeSceneIsTiny) {
+  const Scene s = load_scene_file(repo_path("config/scenes/smoke.yaml"));
+  EXPECT_EQ(s.name, "smoke");
+  EXPECT_EQ(s.specimen.nx, 1);
+  EXPECT_EQ(s.specimen.ny, 2);
+  EXPECT_EQ(s.grains.count, 60);
+  EXPECT_DOUBLE_EQ(s.loading.final_axial_strain, 0.004);
+  EXPECT_DOUBLE_EQ(s.solver.initial_increment, 1.0e-3);
+  EXPECT_EQ(s.tangent.kind, TangentKind::contact);
+  EXPECT_EQ(s.dem.max_steps, 5000);
+  EXPECT_EQ(s.checkpoint.every, 2);
+  // Four load steps of 1e-3 reach the final strain.
+  EXPECT_NEAR(s.loading.final_axial_strain / s.solver.initial_increment, 4.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace csm::config
