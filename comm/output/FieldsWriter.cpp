@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace csm::output {
 namespace {
@@ -54,17 +55,20 @@ void write_step(hid_t group, const FieldSnapshot& s) {
 
 }  // namespace
 
-FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode)
+FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode,
+                           std::int64_t resume_after)
     : path_(std::move(path)), mesh_(std::move(mesh)) {
   check_consistent(mesh_);
   const bool exists = std::filesystem::exists(path_);
   if (exists && mode == FieldsFileMode::create)
     throw std::runtime_error("fields file " + path_.string() +
                              " exists already; refusing to overwrite it (restart to append)");
-  if (exists)
-    open_existing();
-  else
+  if (!exists) {
     create_file();
+    return;
+  }
+  open_existing();
+  if (resume_after >= 0) supersede_steps_after(resume_after);
 }
 
 void FieldsWriter::create_file() {
@@ -90,6 +94,26 @@ void FieldsWriter::open_existing() {
   if (h5::read_int_attribute(group.get(), "nx") != mesh_.nx ||
       h5::read_int_attribute(group.get(), "ny") != mesh_.ny)
     throw std::runtime_error(where + " holds another mesh (nx, ny differ); cannot append");
+}
+
+void FieldsWriter::supersede_steps_after(std::int64_t step) {
+  h5::H5Id steps(H5Gopen2(file_.get(), "steps", H5P_DEFAULT), "open of /steps");
+  std::vector<std::string> later;
+  for (const std::string& name : h5::link_names(steps.get()))
+    if (std::stoll(name) > step) later.push_back(name);
+  if (later.empty()) return;
+  if (!h5::has_link(file_.get(), "superseded"))
+    h5::H5Id(H5Gcreate2(file_.get(), "superseded", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+             "creation of /superseded");
+  std::string target = "superseded/after_" + step_group_name(step);
+  for (int k = 1; h5::has_link(file_.get(), target); ++k)
+    target = "superseded/after_" + step_group_name(step) + "_" + std::to_string(k);
+  h5::H5Id group(H5Gcreate2(file_.get(), target.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creation of /" + target);
+  for (const std::string& name : later)
+    h5::check(H5Lmove(steps.get(), name.c_str(), group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+              "move of /steps/" + name + " to /" + target);
+  h5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush of " + path_.string());
 }
 
 void FieldsWriter::write(const FieldSnapshot& snapshot) {

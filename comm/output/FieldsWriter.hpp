@@ -26,7 +26,12 @@ class FieldsWriter {
   inline static const char* const format_name = "csm-fields";
   static constexpr std::int64_t format_version = 1;
 
-  FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode);
+  /// In append mode, `resume_after` is the step of the checkpoint the run restarts from: the
+  /// steps stored after it (written before the interruption, about to be written again) are
+  /// moved under `/superseded/after_NNNNNN[_k]/`, kept but out of `/steps`. A negative value
+  /// moves nothing, and a repeated step is then refused.
+  FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode,
+               std::int64_t resume_after = -1);
 
   /// Writes `/steps/NNNNNN` and flushes the file, so a crash later keeps this step.
   /// A step already in the file is refused (std::runtime_error), never overwritten.
@@ -37,6 +42,7 @@ class FieldsWriter {
  private:
   void create_file();
   void open_existing();
+  void supersede_steps_after(std::int64_t step);
 
   std::filesystem::path path_;
   MeshView mesh_;

@@ -68,6 +68,24 @@ bool has_link(hid_t location, const std::string& name) {
   return exists > 0;
 }
 
+std::vector<std::string> link_names(hid_t group) {
+  H5G_info_t info;
+  check(H5Gget_info(group, &info), "group information");
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0,
+                                              H5P_DEFAULT);
+    check(herr_t(length < 0 ? -1 : 0), "link name length");
+    std::string name(std::size_t(length) + 1, '\0');
+    check(herr_t(H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(),
+                                    name.size(), H5P_DEFAULT) < 0 ? -1 : 0),
+          "link name");
+    name.resize(std::size_t(length));
+    names.push_back(name);
+  }
+  return names;
+}
+
 void write_doubles(hid_t location, const std::string& name, const double* data,
                    const std::vector<hsize_t>& dims) {
   write_array(location, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, dims);

@@ -34,6 +34,9 @@ void check(herr_t status, const std::string& what);
 
 [[nodiscard]] bool has_link(hid_t location, const std::string& name);
 
+/// Names of the links in a group, in name order.
+[[nodiscard]] std::vector<std::string> link_names(hid_t group);
+
 void write_doubles(hid_t location, const std::string& name, const double* data,
                    const std::vector<hsize_t>& dims);
 void write_int64s(hid_t location, const std::string& name, const std::int64_t* data,

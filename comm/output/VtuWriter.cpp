@@ -105,6 +105,27 @@ std::vector<std::string> listed_entries(const std::filesystem::path& pvd) {
   return entries;
 }
 
+/// The timestep and file of a <DataSet .../> line that this writer wrote.
+std::pair<std::int64_t, std::string> parse_entry(const std::string& entry) {
+  auto attribute = [&entry](const std::string& name) {
+    const std::size_t start = entry.find(name + "=\"");
+    if (start == std::string::npos)
+      throw std::runtime_error("ParaView series entry without " + name + ": " + entry);
+    const std::size_t from = start + name.size() + 2;
+    return entry.substr(from, entry.find('"', from) - from);
+  };
+  return {std::stoll(attribute("timestep")), attribute("file")};
+}
+
+std::string superseded_folder(const std::filesystem::path& directory, std::int64_t step) {
+  char name[48];
+  std::snprintf(name, sizeof name, "vtu/superseded_after_%06lld", static_cast<long long>(step));
+  std::string folder = name;
+  for (int k = 1; std::filesystem::exists(directory / folder); ++k)
+    folder = std::string(name) + "_" + std::to_string(k);
+  return folder;
+}
+
 std::string step_file(const std::string& series, std::int64_t step) {
   char name[64];
   std::snprintf(name, sizeof name, "vtu/%s_%06lld.vtu", series.c_str(),
@@ -114,7 +135,8 @@ std::string step_file(const std::string& series, std::int64_t step) {
 
 }  // namespace
 
-VtuWriter::VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileMode mode)
+VtuWriter::VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileMode mode,
+                     std::int64_t resume_after)
     : directory_(std::move(directory)), mesh_(std::move(mesh)) {
   check_consistent(mesh_);
   for (Series* series : {&mesh_series_, &gp_series_}) {
@@ -126,6 +148,31 @@ VtuWriter::VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileM
     series->entries = listed_entries(pvd);
   }
   std::filesystem::create_directories(directory_ / "vtu");
+  if (resume_after >= 0) supersede_entries_after(resume_after);
+}
+
+void VtuWriter::supersede_entries_after(std::int64_t step) {
+  std::string folder;
+  for (Series* series : {&mesh_series_, &gp_series_}) {
+    std::vector<std::string> kept;
+    for (const std::string& entry : series->entries) {
+      const auto [timestep, file] = parse_entry(entry);
+      if (timestep <= step) {
+        kept.push_back(entry);
+        continue;
+      }
+      if (folder.empty()) {
+        folder = superseded_folder(directory_, step);
+        std::filesystem::create_directories(directory_ / folder);
+      }
+      const std::filesystem::path source = directory_ / file;
+      if (std::filesystem::exists(source))
+        std::filesystem::rename(source, directory_ / folder / source.filename());
+    }
+    if (kept.size() == series->entries.size()) continue;
+    series->entries = std::move(kept);
+    write_pvd(*series);
+  }
 }
 
 std::filesystem::path VtuWriter::pvd_path(const Series& series) const {
@@ -150,6 +197,10 @@ void VtuWriter::write(const FieldSnapshot& snapshot) {
 void VtuWriter::add_entry(Series& series, std::int64_t step, const std::string& file) {
   series.entries.push_back("<DataSet timestep=\"" + std::to_string(step) +
                            "\" group=\"\" part=\"0\" file=\"" + file + "\"/>");
+  write_pvd(series);
+}
+
+void VtuWriter::write_pvd(const Series& series) const {
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n";
   for (const std::string& entry : series.entries) pvd << entry << '\n';

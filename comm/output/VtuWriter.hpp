@@ -20,8 +20,10 @@ namespace csm::output {
 class VtuWriter {
  public:
   /// `create` refuses a directory that already holds the `.pvd` series; `append` (restart) keeps
-  /// the steps listed there.
-  VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileMode mode);
+  /// the steps listed there up to `resume_after` (the checkpoint's step) and moves the files of
+  /// later steps into `vtu/superseded_after_NNNNNN[_k]/`, out of the series (negative: keep all).
+  VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileMode mode,
+            std::int64_t resume_after = -1);
 
   /// Writes the two `.vtu` files of this step and rewrites both `.pvd` lists.
   void write(const FieldSnapshot& snapshot);
@@ -33,6 +35,8 @@ class VtuWriter {
   };
 
   void add_entry(Series& series, std::int64_t step, const std::string& file);
+  void supersede_entries_after(std::int64_t step);
+  void write_pvd(const Series& series) const;
   [[nodiscard]] std::filesystem::path pvd_path(const Series& series) const;
 
   std::filesystem::path directory_;

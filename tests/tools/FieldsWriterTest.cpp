@@ -122,6 +122,23 @@ TEST_F(FieldsWriterTest, AppendKeepsEarlierStepsAndRefusesARepeatedStep) {
   EXPECT_TRUE(h5::has_link(file.get(), "/steps/000002"));
 }
 
+TEST_F(FieldsWriterTest, RestartMovesLaterStepsAsideInsteadOfOverwriting) {
+  {
+    FieldsWriter first(path, mesh, FieldsFileMode::create);
+    for (int step = 1; step <= 3; ++step)
+      first.write(test::synthetic_snapshot(band, mesh, step, 0.01 * step, 0));
+  }
+  // Restart from the checkpoint of step 1: steps 2 and 3 are written again.
+  FieldsWriter restarted(path, mesh, FieldsFileMode::append, 1);
+  restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
+  h5::H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+  h5::H5Id steps(H5Gopen2(file.get(), "steps", H5P_DEFAULT), "open of /steps");
+  EXPECT_EQ(h5::link_names(steps.get()), (std::vector<std::string>{"000001", "000002"}));
+  h5::H5Id aside(H5Gopen2(file.get(), "superseded/after_000001", H5P_DEFAULT), "open");
+  EXPECT_EQ(h5::link_names(aside.get()), (std::vector<std::string>{"000002", "000003"}));
+  EXPECT_DOUBLE_EQ(read_dataset(file.get(), "/superseded/after_000001/000003/F").values[0], 1.0);
+}
+
 TEST_F(FieldsWriterTest, AppendRefusesAnotherMesh) {
   FieldsWriter(path, mesh, FieldsFileMode::create);
   SyntheticBand other = band;

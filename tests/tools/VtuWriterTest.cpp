@@ -59,5 +59,19 @@ TEST_F(VtuWriterTest, RestartKeepsTheListedStepsAndNewRunRefusesThem) {
   EXPECT_NE(pvd.find("vtu/mesh_000001.vtu"), std::string::npos);
 }
 
+TEST_F(VtuWriterTest, RestartMovesLaterStepFilesAside) {
+  {
+    VtuWriter first(directory.path(), mesh, FieldsFileMode::create);
+    for (int step = 1; step <= 3; ++step)
+      first.write(test::synthetic_snapshot(band, mesh, step, 0.01 * step, 0));
+  }
+  VtuWriter restarted(directory.path(), mesh, FieldsFileMode::append, 1);
+  EXPECT_EQ(count(read_text(directory.path() / "mesh.pvd"), "<DataSet"), 1u);
+  EXPECT_TRUE(std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/mesh_000003.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/gauss_points_000002.vtu"));
+  restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
+  EXPECT_EQ(count(read_text(directory.path() / "gauss_points.pvd"), "<DataSet"), 2u);
+}
+
 }  // namespace
 }  // namespace csm::output
