@@ -23,6 +23,18 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void impose(const DirichletConditions& bc, Eigen::VectorXd& u) {
   for (std::size_t d = 0; d < bc.dofs.size(); ++d) u(bc.dofs[d]) = bc.values[d];
 }
+
+// The first Newton iterate of a step: the last converged field plus a uniform axial strain
+// increment. Moving the top nodes alone would load the top row of gps with the whole platen
+// displacement at the first trial, far beyond the step, which a DEM VE may fail to follow.
+Eigen::VectorXd axial_predictor(const StructuredMesh& mesh, const Eigen::VectorXd& u,
+                                double top_uy_change) {
+  Eigen::VectorXd trial = u;
+  for (int n = 0; n < mesh.node_count(); ++n) {
+    trial(2 * n + 1) += top_uy_change * mesh.node(n)(1) / mesh.height();
+  }
+  return trial;
+}
 }  // namespace
 
 BiaxialTest::BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping)
@@ -120,7 +132,7 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
       // The last step is trimmed to land on final_axial_strain exactly.
       target = state.increment >= final_level - level ? final_level : level + state.increment;
       const DirichletConditions bc = boundary_conditions(target);
-      trial = u;
+      trial = axial_predictor(mesh_, u, -sign() * (target - level) * settings_.height);
       impose(bc, trial);
       report = newton.solve(bc, trial);
       if (report.converged) break;

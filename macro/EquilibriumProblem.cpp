@@ -1,6 +1,7 @@
 #include "macro/EquilibriumProblem.hpp"
 
 #include "macro/FollowerPressure.hpp"
+#include "macro/SpecimenMeasures.hpp"
 
 #include <set>
 
@@ -9,16 +10,6 @@ namespace csm::macro {
 namespace {
 using RowMajor16 = Eigen::Matrix<double, 16, 16, Eigen::RowMajor>;
 using RowMajor6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
-
-EdgeCoordinates current_edge(const StructuredMesh& mesh, const QuadraticEdge& edge,
-                             const Eigen::VectorXd& u) {
-  EdgeCoordinates x;
-  for (int n = 0; n < 3; ++n) {
-    const int id = edge[static_cast<std::size_t>(n)];
-    x.row(n) = (mesh.node(id) + u.segment<2>(2 * id)).transpose();
-  }
-  return x;
-}
 }  // namespace
 
 EquilibriumProblem::EquilibriumProblem(const StructuredMesh& mesh) : mesh_(mesh) {

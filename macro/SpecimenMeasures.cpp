@@ -1,8 +1,16 @@
 #include "macro/SpecimenMeasures.hpp"
 
-#include "macro/EdgeQuadrature.hpp"
-
 namespace csm::macro {
+
+EdgeCoordinates current_edge(const StructuredMesh& mesh, const QuadraticEdge& edge,
+                             const Eigen::VectorXd& u) {
+  EdgeCoordinates x;
+  for (int n = 0; n < 3; ++n) {
+    const int id = edge[static_cast<std::size_t>(n)];
+    x.row(n) = (mesh.node(id) + u.segment<2>(2 * id)).transpose();
+  }
+  return x;
+}
 
 double enclosed_area(const StructuredMesh& mesh, const std::vector<QuadraticEdge>& loop,
                      const Eigen::VectorXd& u) {
@@ -10,11 +18,7 @@ double enclosed_area(const StructuredMesh& mesh, const std::vector<QuadraticEdge
   const auto w = EdgeQuadrature::weights();
   double area = 0.0;
   for (const QuadraticEdge& edge : loop) {
-    EdgeCoordinates x;
-    for (int n = 0; n < 3; ++n) {
-      const int id = edge[static_cast<std::size_t>(n)];
-      x.row(n) = (mesh.node(id) + u.segment<2>(2 * id)).transpose();
-    }
+    const EdgeCoordinates x = current_edge(mesh, edge, u);
     for (std::size_t g = 0; g < 3; ++g) {
       const Eigen::Vector2d p = x.transpose() * EdgeQuadrature::shape(s[g]);
       const Eigen::Vector2d t = x.transpose() * EdgeQuadrature::shape_derivative(s[g]);

@@ -1,5 +1,6 @@
 #pragma once
 /// Global measures of the deformed specimen: enclosed area and platen force.
+#include "macro/EdgeQuadrature.hpp"
 #include "macro/StructuredMesh.hpp"
 
 #include <Eigen/Core>
@@ -7,6 +8,10 @@
 #include <vector>
 
 namespace csm::macro {
+
+/// Current node positions x = X + u of one boundary edge.
+EdgeCoordinates current_edge(const StructuredMesh& mesh, const QuadraticEdge& edge,
+                             const Eigen::VectorXd& u);
 
 /// Area enclosed by a counterclockwise loop of quadratic edges at x = X + u, from
 /// A = 1/2 closed-integral (x dy - y dx), exact with the 3-point rule on quadratic edges.

@@ -1,5 +1,6 @@
 #include "macro/StructuredMesh.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -85,6 +86,16 @@ void StructuredMesh::build_boundary() {
 Vector2 StructuredMesh::element_centroid(int e) const {
   const ElementNodes& n = element(e);
   return 0.25 * (node(n[0]) + node(n[1]) + node(n[2]) + node(n[3]));
+}
+
+std::vector<int> StructuredMesh::boundary_nodes() const {
+  std::vector<int> nodes(bottom_nodes_);
+  for (const auto* face : {&top_nodes_, &left_nodes_, &right_nodes_}) {
+    nodes.insert(nodes.end(), face->begin(), face->end());
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
 }
 
 std::vector<QuadraticEdge> StructuredMesh::boundary_loop() const {

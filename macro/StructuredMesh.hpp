@@ -49,6 +49,9 @@ class StructuredMesh {
   [[nodiscard]] const std::vector<int>& left_nodes() const { return left_nodes_; }
   [[nodiscard]] const std::vector<int>& right_nodes() const { return right_nodes_; }
 
+  /// Every node on the boundary, sorted by id.
+  [[nodiscard]] std::vector<int> boundary_nodes() const;
+
   /// Boundary edges of each face, counterclockwise orientation.
   [[nodiscard]] const std::vector<QuadraticEdge>& bottom_edges() const { return bottom_edges_; }
   [[nodiscard]] const std::vector<QuadraticEdge>& right_edges() const { return right_edges_; }

@@ -17,10 +17,8 @@ const IsotropicElasticity kElastic = IsotropicElasticity::from_young_poisson(1e9
 
 /// Moves every node not on the boundary by up to `fraction` of the element size.
 void distort_interior(StructuredMesh& mesh, double fraction, unsigned seed) {
-  std::set<int> boundary;
-  for (const auto* face : {&mesh.bottom_nodes(), &mesh.top_nodes(), &mesh.left_nodes(), &mesh.right_nodes()}) {
-    boundary.insert(face->begin(), face->end());
-  }
+  const std::vector<int> on_boundary = mesh.boundary_nodes();
+  const std::set<int> boundary(on_boundary.begin(), on_boundary.end());
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> d(-fraction, fraction);
   const Vector2 size(mesh.width() / mesh.nx(), mesh.height() / mesh.ny());
@@ -114,13 +112,9 @@ TEST(PatchTest, ConstantStrainReproducedOnDistortedMesh) {
   Tensor2 H;
   H << 1e-3, 4e-4, -2e-4, -6e-4;
   const Eigen::Vector2d c(1e-4, -3e-4);
-  std::set<int> boundary;
-  for (const auto* face : {&mesh.bottom_nodes(), &mesh.top_nodes(), &mesh.left_nodes(), &mesh.right_nodes()}) {
-    boundary.insert(face->begin(), face->end());
-  }
   DirichletConditions bc;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(mesh.dof_count());
-  for (int n : boundary) {
+  for (int n : mesh.boundary_nodes()) {
     const Eigen::Vector2d un = H * mesh.node(n) + c;
     for (int i = 0; i < 2; ++i) {
       bc.dofs.push_back(2 * n + i);

@@ -14,7 +14,7 @@ struct NewtonRecorder : BiaxialObserver {
   void on_step(const StepSnapshot& s) override { reports.push_back(s.newton); }
 };
 
-// One 4 % step with rough platens (an inhomogeneous field) and full Newton steps: once in the
+// One 6 % step with rough platens (an inhomogeneous field) and full Newton steps: once in the
 // asymptotic range, the normalised residual must square at each iteration.
 TEST(SnesNewton, QuadraticConvergenceWithNeoHookean) {
   BiaxialSettings settings;
@@ -24,17 +24,18 @@ TEST(SnesNewton, QuadraticConvergenceWithNeoHookean) {
   settings.ny = 4;
   settings.platen = PlatenFriction::rough;
   settings.confining_pressure = 5e7;
-  settings.final_axial_strain = 0.04;
+  settings.final_axial_strain = 0.06;
   LoadStepping stepping;
-  stepping.initial_increment = stepping.max_increment = 0.04;
+  stepping.initial_increment = stepping.max_increment = 0.06;
   stepping.residual_rtol = 1e-14;
-  stepping.residual_atol = 1e-9;
+  stepping.residual_atol = 1e-7;  // above the round-off floor of ~3e-9 N/m here
   stepping.correction_rtol = 0.0;
   stepping.line_search = LineSearch::basic;
   BiaxialTest test(settings, stepping);
   NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -5e7 * Tensor2::Identity());
   NewtonRecorder recorder;
-  ASSERT_EQ(test.run(points, recorder).outcome, RunOutcome::completed);
+  const RunStatus status = test.run(points, recorder);
+  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
   ASSERT_EQ(recorder.reports.size(), 1u);
   const std::vector<double>& r = recorder.reports[0].residual_norms;
   ASSERT_GE(r.size(), 4u);  // at least 3 iterations
@@ -45,8 +46,8 @@ TEST(SnesNewton, QuadraticConvergenceWithNeoHookean) {
   int quadratic_checks = 0;
   for (std::size_t k = 1; k + 1 < r.size(); ++k) {
     const double rk = r[k] / r[0], rk1 = r[k + 1] / r[0];
-    if (rk < 1e-2 && rk1 > 1e-13) {
-      EXPECT_LT(rk1 / (rk * rk), 10.0) << "iteration " << k + 1;
+    if (rk < 1e-1 && rk1 > 1e-12) {
+      EXPECT_LT(rk1 / (rk * rk), 1.0) << "iteration " << k + 1;
       ++quadratic_checks;
     }
   }

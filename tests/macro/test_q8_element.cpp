@@ -86,6 +86,7 @@ TEST(StructuredMesh, CountsNumberingAndFaces) {
   const auto loop = mesh.boundary_loop();
   ASSERT_EQ(loop.size(), 10u);
   for (std::size_t k = 0; k < loop.size(); ++k) EXPECT_EQ(loop[k][2], loop[(k + 1) % loop.size()][0]);
+  EXPECT_EQ(mesh.boundary_nodes().size(), 2u * (5 + 7) - 4);
   EXPECT_THROW(StructuredMesh(1.0, 1.0, 0, 2), std::invalid_argument);
   EXPECT_THROW(StructuredMesh(-1.0, 1.0, 1, 2), std::invalid_argument);
 }
