@@ -1,6 +1,20 @@
 # csm_comm: MPI farm, HDF5 checkpoint/restart, and the csm executable's role dispatch.
-add_library(csm_comm INTERFACE)
-target_include_directories(csm_comm INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(csm_comm INTERFACE csm_config csm_micro csm_macro MPI::MPI_CXX PkgConfig::HDF5
-                      csm::metis Boost::serialization yaml-cpp)
+find_package(Threads REQUIRED)
+add_library(csm_comm
+  ArchiveBytes.cpp
+  CheckpointLayout.cpp
+  CheckpointReader.cpp
+  CheckpointWriter.cpp
+  FarmTransport.cpp
+  GentleWait.cpp
+  GpPartition.cpp
+  MpiCheck.cpp
+  ResponseRecord.cpp
+  Watchdog.cpp)
+target_include_directories(csm_comm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(csm_comm PUBLIC csm_config csm_micro csm_macro MPI::MPI_CXX PkgConfig::HDF5
+                      csm::metis Boost::serialization yaml-cpp Threads::Threads)
 add_subdirectory(app)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
+  add_subdirectory(output)
+endif()

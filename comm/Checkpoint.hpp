@@ -1,0 +1,121 @@
+#pragma once
+/// The checkpoint file: every committed point state and the macro state in one HDF5 file.
+///
+/// Layout (format version kCheckpointFormat):
+///   attributes of /       format_version, git_hash, rank_count (of the writer), gp_count
+///   /scene                the resolved scene text (uint8)
+///   /points/<table>/<col> one dataset per FlatState column (float64 or int64), rows of all gps
+///                         concatenated in gp order; attribute "columns" of /points lists the
+///                         columns in order as "real|int table name" lines
+///   /points/<table>/row_offset, row_count   int64[gp_count]: where each gp's rows are
+///   /macro/real/<name>, /macro/int/<name>   the caller's named arrays (the MacroState)
+/// The layout depends only on gp order, never on the rank count, so a file written on N ranks
+/// is read on any other number. The point type's internals stay in its FlatState.
+#include "micro/FlatState.hpp"
+
+#include <mpi.h>
+
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace csm::comm {
+
+/// The layout version written and the only one read.
+inline constexpr std::int64_t kCheckpointFormat = 1;
+
+/// A checkpoint that cannot be written, or a file refused as damaged or mismatched.
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Named arrays the macro side stores (displacements, load level, curve rows, ...).
+struct MacroSection {
+  std::map<std::string, std::vector<double>> reals;
+  std::map<std::string, std::vector<std::int64_t>> ints;
+
+  template <class Archive>
+  void serialize(Archive& ar, unsigned /*version*/) {
+    ar & reals & ints;
+  }
+};
+
+/// What identifies a checkpoint besides its states.
+struct CheckpointHeader {
+  std::string scene;     ///< the resolved scene text
+  std::string git_hash;  ///< of the writing build
+
+  template <class Archive>
+  void serialize(Archive& ar, unsigned /*version*/) {
+    ar & scene & git_hash;
+  }
+};
+
+/// The states one rank contributes: (gp, state) in ascending gp order.
+using LocalStates = std::vector<std::pair<std::size_t, const micro::FlatState*>>;
+
+/// Writes `path` collectively on every rank of `comm`: each rank gives the states of the gps it
+/// owns (every gp of 0..n_gp-1 owned by exactly one rank); header and macro must be the same
+/// on all ranks (rank 0's are written). Written to `path`.tmp and renamed after a collective
+/// close, so a crash leaves no half-written checkpoint. Refuses to overwrite an existing file.
+void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header,
+                     const MacroSection& macro, std::size_t n_gp, const LocalStates& states);
+
+/// Opens and validates a checkpoint collectively on every rank of `comm` (any rank count).
+/// Every rank then reads the states it needs with `state(gp)` (independent reads).
+class CheckpointReader {
+ public:
+  /// Throws CheckpointError if the file is unreadable, truncated, of another format version,
+  /// has missing datasets or inconsistent offsets, or holds other than `expected_gp` gps.
+  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::size_t expected_gp);
+  ~CheckpointReader();
+  CheckpointReader(const CheckpointReader&) = delete;
+  CheckpointReader& operator=(const CheckpointReader&) = delete;
+
+  [[nodiscard]] const CheckpointHeader& header() const { return header_; }
+  [[nodiscard]] const MacroSection& macro() const { return macro_; }
+  [[nodiscard]] std::size_t gpCount() const { return n_gp_; }
+  [[nodiscard]] int writerRanks() const { return writer_ranks_; }
+
+  /// The committed state of `gp`, bit-exact as written.
+  [[nodiscard]] micro::FlatState state(std::size_t gp) const;
+
+ private:
+  /// One FlatState column on disk; `dataset` is an open hid_t.
+  struct Column {
+    bool real = true;
+    micro::StateTable table = micro::StateTable::ve;
+    std::string name;
+    std::int64_t dataset = -1;
+  };
+  /// Where each gp's rows of one table are.
+  struct Table {
+    std::vector<std::int64_t> offset, count;
+    std::int64_t rows = 0;
+  };
+
+  void readHeader(std::size_t expected_gp);
+  void readColumns();
+  void readMacro();
+
+  std::filesystem::path path_;
+  std::int64_t file_ = -1;  // hid_t (an int64_t), so that this header needs no HDF5
+  std::size_t n_gp_ = 0;
+  int writer_ranks_ = 0;
+  CheckpointHeader header_;
+  MacroSection macro_;
+  std::vector<Column> columns_;
+  Table tables_[3];
+};
+
+}  // namespace csm::comm

@@ -1,0 +1,76 @@
+#include "comm/CheckpointLayout.hpp"
+
+namespace csm::comm {
+
+std::string schemaOf(const micro::FlatState& state) {
+  std::string schema;
+  for (const auto& column : state.reals) schema += schemaLine(true, column.table, column.name);
+  for (const auto& column : state.ints) schema += schemaLine(false, column.table, column.name);
+  return schema;
+}
+
+void writeStringAttribute(hid_t object, const char* name, const std::string& value) {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
+  h5Check(H5Tset_size(type.get(), value.size() + 1), "H5Tset_size");
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
+  H5Handle attribute(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                     std::string("cannot create attribute ") + name);
+  h5Check(H5Awrite(attribute.get(), type.get(), value.c_str()), std::string("cannot write attribute ") + name);
+}
+
+void writeIntAttribute(hid_t object, const char* name, std::int64_t value) {
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
+  H5Handle attribute(H5Acreate2(object, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                     std::string("cannot create attribute ") + name);
+  h5Check(H5Awrite(attribute.get(), H5T_NATIVE_INT64, &value), std::string("cannot write attribute ") + name);
+}
+
+namespace {
+H5Handle openAttribute(hid_t object, const char* name, const std::string& where) {
+  if (H5Aexists(object, name) <= 0) throw CheckpointError(where + ": missing attribute '" + name + "'");
+  return H5Handle(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, where + ": cannot open attribute " + name);
+}
+}  // namespace
+
+std::string readStringAttribute(hid_t object, const char* name, const std::string& where) {
+  H5Handle attribute = openAttribute(object, name, where);
+  H5Handle file_type(H5Aget_type(attribute.get()), H5Tclose, where + ": attribute type");
+  if (H5Tget_class(file_type.get()) != H5T_STRING)
+    throw CheckpointError(where + ": attribute '" + std::string(name) + "' is not a string");
+  const std::size_t size = H5Tget_size(file_type.get());
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
+  h5Check(H5Tset_size(type.get(), size), "H5Tset_size");
+  std::string value(size, '\0');
+  h5Check(H5Aread(attribute.get(), type.get(), value.data()), where + ": cannot read attribute " + name);
+  value.resize(value.find('\0') == std::string::npos ? size : value.find('\0'));
+  return value;
+}
+
+std::int64_t readIntAttribute(hid_t object, const char* name, const std::string& where) {
+  H5Handle attribute = openAttribute(object, name, where);
+  std::int64_t value = 0;
+  h5Check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), where + ": cannot read attribute " + name);
+  return value;
+}
+
+H5Handle openGroup(hid_t parent, const std::string& path, const std::string& where) {
+  if (H5Lexists(parent, path.c_str(), H5P_DEFAULT) <= 0)
+    throw CheckpointError(where + ": missing group '" + path + "'");
+  return H5Handle(H5Gopen2(parent, path.c_str(), H5P_DEFAULT), H5Gclose, where + ": cannot open group " + path);
+}
+
+H5Handle openDataset(hid_t parent, const std::string& path, const std::string& where) {
+  if (H5Lexists(parent, path.c_str(), H5P_DEFAULT) <= 0)
+    throw CheckpointError(where + ": missing dataset '" + path + "'");
+  return H5Handle(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose, where + ": cannot open dataset " + path);
+}
+
+std::int64_t extentOf(hid_t dataset, const std::string& what) {
+  H5Handle space(H5Dget_space(dataset), H5Sclose, what + ": no dataspace");
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) throw CheckpointError(what + " is not one-dimensional");
+  hsize_t extent = 0;
+  h5Check(H5Sget_simple_extent_dims(space.get(), &extent, nullptr), what + ": no extent");
+  return static_cast<std::int64_t>(extent);
+}
+
+}  // namespace csm::comm

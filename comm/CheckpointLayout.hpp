@@ -1,0 +1,43 @@
+#pragma once
+/// Names and small HDF5 helpers shared by the checkpoint writer and reader.
+#include "comm/H5Handle.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace csm::comm {
+
+inline constexpr micro::StateTable kTables[] = {micro::StateTable::ve, micro::StateTable::grain,
+                                                micro::StateTable::contact};
+
+/// The "columns" attribute line of one column.
+inline std::string schemaLine(bool real, micro::StateTable table, const std::string& name) {
+  return std::string(real ? "real " : "int ") + tableName(table) + ' ' + name + '\n';
+}
+
+/// The ordered column list of a state, as the "columns" attribute stores it.
+std::string schemaOf(const micro::FlatState& state);
+
+void writeStringAttribute(hid_t object, const char* name, const std::string& value);
+void writeIntAttribute(hid_t object, const char* name, std::int64_t value);
+[[nodiscard]] std::string readStringAttribute(hid_t object, const char* name, const std::string& where);
+[[nodiscard]] std::int64_t readIntAttribute(hid_t object, const char* name, const std::string& where);
+
+/// Opens `path` within `parent` or throws naming what is missing.
+[[nodiscard]] H5Handle openGroup(hid_t parent, const std::string& path, const std::string& where);
+[[nodiscard]] H5Handle openDataset(hid_t parent, const std::string& path, const std::string& where);
+
+/// Number of elements of a 1D dataset.
+[[nodiscard]] std::int64_t extentOf(hid_t dataset, const std::string& what);
+
+/// Reads all of a 1D dataset (independent transfer).
+template <class T>
+std::vector<T> readWhole(hid_t dataset, hid_t memory_type, const std::string& what) {
+  std::vector<T> values(static_cast<std::size_t>(extentOf(dataset, what)));
+  if (!values.empty())
+    h5Check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read " + what);
+  return values;
+}
+
+}  // namespace csm::comm

@@ -1,0 +1,175 @@
+// Opening, validation and per-gp reading of the checkpoint layout described in Checkpoint.hpp.
+#include "comm/CheckpointLayout.hpp"
+
+#include <sstream>
+
+namespace csm::comm {
+
+namespace {
+/// Splits the "columns" attribute into (kind, table, name) triples.
+struct SchemaEntry {
+  bool real;
+  micro::StateTable table;
+  std::string name;
+};
+
+std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where) {
+  std::vector<SchemaEntry> entries;
+  std::istringstream lines(schema);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string kind, table, name;
+    fields >> kind >> table >> name;
+    SchemaEntry entry{kind == "real", micro::StateTable::ve, name};
+    bool known = false;
+    for (auto candidate : kTables)
+      if (table == tableName(candidate)) {
+        entry.table = candidate;
+        known = true;
+      }
+    if ((kind != "real" && kind != "int") || !known || name.empty())
+      throw CheckpointError(where + ": malformed column entry '" + line + "'");
+    entries.push_back(entry);
+  }
+  return entries;
+}
+
+/// The names of the datasets in a group, in HDF5's name order.
+std::vector<std::string> memberNames(hid_t group, const std::string& where) {
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  h5Check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), where + ": cannot list members");
+  return names;
+}
+}  // namespace
+
+CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::size_t expected_gp)
+    : path_(path) {
+  silenceHdf5();
+  const std::string where = "checkpoint " + path.string();
+  if (!std::filesystem::exists(path)) throw CheckpointError(where + " does not exist");
+  H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+  h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get());
+  if (file_ < 0) throw CheckpointError(where + " cannot be opened: not an HDF5 file, or truncated");
+  try {
+    readHeader(expected_gp);
+    readColumns();
+    readMacro();
+  } catch (...) {
+    for (auto& column : columns_)
+      if (column.dataset >= 0) H5Dclose(column.dataset);
+    H5Fclose(file_);
+    throw;
+  }
+}
+
+CheckpointReader::~CheckpointReader() {
+  for (auto& column : columns_)
+    if (column.dataset >= 0) H5Dclose(column.dataset);
+  H5Fclose(file_);
+}
+
+void CheckpointReader::readHeader(std::size_t expected_gp) {
+  const std::string where = "checkpoint " + path_.string();
+  const std::int64_t version = readIntAttribute(file_, "format_version", where);
+  if (version != kCheckpointFormat)
+    throw CheckpointError(where + " has format version " + std::to_string(version) + "; this csm reads version " +
+                          std::to_string(kCheckpointFormat));
+  const std::int64_t gp_count = readIntAttribute(file_, "gp_count", where);
+  if (gp_count < 0 || static_cast<std::size_t>(gp_count) != expected_gp)
+    throw CheckpointError(where + " holds " + std::to_string(gp_count) + " gps but the scene has " +
+                          std::to_string(expected_gp));
+  n_gp_ = expected_gp;
+  writer_ranks_ = static_cast<int>(readIntAttribute(file_, "rank_count", where));
+  header_.git_hash = readStringAttribute(file_, "git_hash", where);
+  H5Handle scene = openDataset(file_, "scene", where);
+  const auto bytes = readWhole<unsigned char>(scene.get(), H5T_NATIVE_UCHAR, where + ": scene");
+  header_.scene.assign(bytes.begin(), bytes.end());
+}
+
+void CheckpointReader::readColumns() {
+  const std::string where = "checkpoint " + path_.string();
+  H5Handle points = openGroup(file_, "points", where);
+  for (auto table : kTables) {
+    const std::string name = std::string("points/") + tableName(table);
+    Table& t = tables_[static_cast<std::size_t>(table)];
+    H5Handle offset = openDataset(file_, name + "/row_offset", where);
+    H5Handle count = openDataset(file_, name + "/row_count", where);
+    t.offset = readWhole<std::int64_t>(offset.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_offset");
+    t.count = readWhole<std::int64_t>(count.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_count");
+    if (t.offset.size() != n_gp_ || t.count.size() != n_gp_)
+      throw CheckpointError(where + ": " + name + " index does not have one entry per gp");
+    std::int64_t next = 0;
+    for (std::size_t gp = 0; gp < n_gp_; ++gp) {
+      if (t.offset[gp] != next || t.count[gp] < 0)
+        throw CheckpointError(where + ": inconsistent row offsets in " + name + " at gp " + std::to_string(gp));
+      next += t.count[gp];
+    }
+    t.rows = next;
+  }
+  for (const SchemaEntry& entry : parseSchema(readStringAttribute(points.get(), "columns", where), where)) {
+    const std::string name = std::string("points/") + tableName(entry.table) + "/" + entry.name;
+    H5Handle dataset = openDataset(file_, name, where);
+    const std::int64_t rows = extentOf(dataset.get(), name);
+    if (rows != tables_[static_cast<std::size_t>(entry.table)].rows)
+      throw CheckpointError(where + ": " + name + " has " + std::to_string(rows) + " rows, its index says " +
+                            std::to_string(tables_[static_cast<std::size_t>(entry.table)].rows));
+    columns_.push_back({entry.real, entry.table, entry.name, dataset.release()});
+  }
+}
+
+void CheckpointReader::readMacro() {
+  const std::string where = "checkpoint " + path_.string();
+  H5Handle reals = openGroup(file_, "macro/real", where);
+  for (const std::string& name : memberNames(reals.get(), where)) {
+    H5Handle dataset = openDataset(reals.get(), name, where);
+    macro_.reals[name] = readWhole<double>(dataset.get(), H5T_NATIVE_DOUBLE, where + ": macro/real/" + name);
+  }
+  H5Handle ints = openGroup(file_, "macro/int", where);
+  for (const std::string& name : memberNames(ints.get(), where)) {
+    H5Handle dataset = openDataset(ints.get(), name, where);
+    macro_.ints[name] = readWhole<std::int64_t>(dataset.get(), H5T_NATIVE_INT64, where + ": macro/int/" + name);
+  }
+}
+
+namespace {
+/// Reads rows [offset, offset + count) of a 1D dataset.
+template <class T>
+std::vector<T> readRows(hid_t dataset, hid_t memory_type, std::int64_t offset, std::int64_t count,
+                        const std::string& what) {
+  std::vector<T> values(static_cast<std::size_t>(count));
+  if (count == 0) return values;
+  H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
+  const hsize_t start = static_cast<hsize_t>(offset), length = static_cast<hsize_t>(count);
+  h5Check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &start, nullptr, &length, nullptr), what);
+  H5Handle memory_space(H5Screate_simple(1, &length, nullptr), H5Sclose, what);
+  h5Check(H5Dread(dataset, memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
+          "cannot read " + what);
+  return values;
+}
+}  // namespace
+
+micro::FlatState CheckpointReader::state(std::size_t gp) const {
+  if (gp >= n_gp_)
+    throw CheckpointError("checkpoint " + path_.string() + ": gp " + std::to_string(gp) + " out of range");
+  micro::FlatState state;
+  for (const Column& column : columns_) {
+    const Table& t = tables_[static_cast<std::size_t>(column.table)];
+    const std::string what = "checkpoint " + path_.string() + ": " + tableName(column.table) + "/" + column.name +
+                             " of gp " + std::to_string(gp);
+    if (column.real)
+      state.reals.push_back(
+          {column.table, column.name, readRows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});
+    else
+      state.ints.push_back({column.table, column.name,
+                            readRows<std::int64_t>(column.dataset, H5T_NATIVE_INT64, t.offset[gp], t.count[gp], what)});
+  }
+  return state;
+}
+
+}  // namespace csm::comm

@@ -1,0 +1,290 @@
+// Collective writing of the checkpoint layout described in Checkpoint.hpp.
+#include "comm/ArchiveBytes.hpp"
+#include "comm/CheckpointLayout.hpp"
+#include "comm/MpiCheck.hpp"
+
+#include <algorithm>
+#include <array>
+#include <system_error>
+
+namespace csm::comm {
+
+namespace {
+
+/// Throws the same CheckpointError on every rank if any rank has an error (the first rank's
+/// message), so that no rank is left alone in a collective call.
+void agree(MPI_Comm comm, const std::string& local_error) {
+  const int rank = rankOf(comm);
+  int first = local_error.empty() ? sizeOf(comm) : rank;
+  int first_bad = 0;
+  checkMpi(MPI_Allreduce(&first, &first_bad, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (error)");
+  if (first_bad == sizeOf(comm)) return;
+  std::string message = local_error;
+  broadcastBytes(comm, message, first_bad);
+  throw CheckpointError(message);
+}
+
+/// Rows of each table in one state; the columns of a table must agree on it.
+std::array<std::int64_t, 3> rowCounts(const micro::FlatState& state, std::size_t gp) {
+  std::array<std::int64_t, 3> rows{-1, -1, -1};
+  auto see = [&](micro::StateTable table, std::size_t length, const std::string& name) {
+    auto& r = rows[static_cast<std::size_t>(table)];
+    if (r >= 0 && r != static_cast<std::int64_t>(length))
+      throw CheckpointError("gp " + std::to_string(gp) + ": column " + tableName(table) + "/" + name + " has " +
+                            std::to_string(length) + " rows, its table " + std::to_string(r));
+    r = static_cast<std::int64_t>(length);
+  };
+  for (const auto& c : state.reals) see(c.table, c.values.size(), c.name);
+  for (const auto& c : state.ints) see(c.table, c.values.size(), c.name);
+  for (auto& r : rows) r = std::max<std::int64_t>(r, 0);
+  return rows;
+}
+
+/// The column list every state must have: that of the lowest rank holding a state.
+std::string sharedSchema(MPI_Comm comm, const LocalStates& states) {
+  const int size = sizeOf(comm);
+  int mine = states.empty() ? size : rankOf(comm);
+  int source = 0;
+  checkMpi(MPI_Allreduce(&mine, &source, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (schema)");
+  std::string schema = states.empty() ? std::string() : schemaOf(*states.front().second);
+  if (source < size) broadcastBytes(comm, schema, source);
+  return schema;
+}
+
+/// Per table and gp, the row count (summed over ranks: each gp has one owner) and owner count.
+struct GlobalIndex {
+  std::array<std::vector<std::int64_t>, 3> count, offset;
+};
+
+GlobalIndex globalIndex(MPI_Comm comm, std::size_t n_gp, const LocalStates& states, const std::string& schema) {
+  std::vector<std::int64_t> local(4 * n_gp, 0);  // 3 tables of counts, then owners
+  std::string error;
+  try {
+    for (const auto& [gp, state] : states) {
+      if (gp >= n_gp) throw CheckpointError("gp " + std::to_string(gp) + " out of range (" + std::to_string(n_gp) + " gps)");
+      if (schemaOf(*state) != schema)
+        throw CheckpointError("gp " + std::to_string(gp) + " has another column set than the others");
+      const auto rows = rowCounts(*state, gp);
+      for (std::size_t t = 0; t < 3; ++t) local[t * n_gp + gp] = rows[t];
+      local[3 * n_gp + gp] += 1;
+    }
+  } catch (const CheckpointError& e) {
+    error = e.what();
+  }
+  agree(comm, error);
+  std::vector<std::int64_t> global(local.size(), 0);
+  checkMpi(MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_INT64_T, MPI_SUM, comm),
+           "MPI_Allreduce (index)");
+  for (std::size_t gp = 0; gp < n_gp; ++gp)
+    if (global[3 * n_gp + gp] != 1)
+      throw CheckpointError("gp " + std::to_string(gp) + " is owned by " + std::to_string(global[3 * n_gp + gp]) +
+                            " ranks, not one");
+  GlobalIndex index;
+  for (std::size_t t = 0; t < 3; ++t) {
+    index.count[t].assign(global.begin() + static_cast<std::ptrdiff_t>(t * n_gp),
+                          global.begin() + static_cast<std::ptrdiff_t>((t + 1) * n_gp));
+    index.offset[t].assign(n_gp, 0);
+    for (std::size_t gp = 1; gp < n_gp; ++gp) index.offset[t][gp] = index.offset[t][gp - 1] + index.count[t][gp - 1];
+  }
+  return index;
+}
+
+/// Contiguous file ranges (offset, count) of this rank's rows of one table, merged.
+std::vector<std::array<hsize_t, 2>> runsOf(const LocalStates& states, const GlobalIndex& index, std::size_t table) {
+  std::vector<std::array<hsize_t, 2>> runs;
+  for (const auto& entry : states) {
+    const auto offset = static_cast<hsize_t>(index.offset[table][entry.first]);
+    const auto count = static_cast<hsize_t>(index.count[table][entry.first]);
+    if (count == 0) continue;
+    if (!runs.empty() && runs.back()[0] + runs.back()[1] == offset)
+      runs.back()[1] += count;
+    else
+      runs.push_back({offset, count});
+  }
+  return runs;
+}
+
+/// A collective write of `values` into the `runs` of a 1D dataset (no runs: this rank writes
+/// nothing but still takes part).
+template <class T>
+void writeRuns(hid_t dataset, hid_t memory_type, const std::vector<T>& values,
+               const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
+  H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
+  if (runs.empty())
+    h5Check(H5Sselect_none(file_space.get()), what);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    h5Check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR, &runs[i][0], nullptr,
+                                &runs[i][1], nullptr),
+            what);
+  // An empty selection still needs a valid extent: a one-element space with nothing selected.
+  const hsize_t length = std::max<std::size_t>(values.size(), 1);
+  H5Handle memory_space(H5Screate_simple(1, &length, nullptr), H5Sclose, what);
+  if (values.empty()) h5Check(H5Sselect_none(memory_space.get()), what);
+  H5Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, what);
+  h5Check(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), what);
+  static const T dummy{};
+  h5Check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
+                   values.empty() ? &dummy : values.data()),
+          "cannot write " + what);
+}
+
+H5Handle createDataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
+  const auto extent = static_cast<hsize_t>(length);
+  H5Handle space(H5Screate_simple(1, &extent, nullptr), H5Sclose, name);
+  return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  H5Dclose, "cannot create dataset " + name);
+}
+
+/// An array known on every rank, written by rank 0 alone.
+template <class T>
+void writeByRoot(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
+                 const std::vector<T>& values, bool root) {
+  H5Handle dataset = createDataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
+  if (values.empty()) return;  // every rank knows the size: nobody writes
+  std::vector<std::array<hsize_t, 2>> runs;
+  if (root && !values.empty()) runs.push_back({0, values.size()});
+  writeRuns(dataset.get(), memory_type, root ? values : std::vector<T>{}, runs, name);
+}
+
+H5Handle createGroup(hid_t parent, const std::string& name) {
+  return H5Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                  "cannot create group " + name);
+}
+
+void checkArrayName(const std::string& name) {
+  if (name.empty() || name == "." || name.find('/') != std::string::npos)
+    throw CheckpointError("macro array name '" + name + "' is not a valid dataset name");
+}
+
+void writeMacro(hid_t file, const MacroSection& macro, bool root) {
+  H5Handle group = createGroup(file, "macro");
+  H5Handle reals = createGroup(group.get(), "real");
+  H5Handle ints = createGroup(group.get(), "int");
+  for (const auto& [name, values] : macro.reals) {
+    checkArrayName(name);
+    writeByRoot(reals.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values, root);
+  }
+  for (const auto& [name, values] : macro.ints) {
+    checkArrayName(name);
+    writeByRoot(ints.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, values, root);
+  }
+}
+
+/// Concatenates one column of this rank's states, in ascending gp order.
+template <class T>
+std::vector<T> gatherColumn(const LocalStates& states, std::size_t column,
+                            std::vector<micro::StateColumn<T>> micro::FlatState::*columns) {
+  std::vector<T> values;
+  for (const auto& entry : states) {
+    const auto& source = ((*entry.second).*columns)[column].values;
+    values.insert(values.end(), source.begin(), source.end());
+  }
+  return values;
+}
+
+template <class T>
+void writeColumns(hid_t points, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
+                  std::vector<micro::StateColumn<T>> micro::FlatState::*columns, hid_t file_type, hid_t memory_type) {
+  const auto& list = model.*columns;
+  for (std::size_t c = 0; c < list.size(); ++c) {
+    const auto table = static_cast<std::size_t>(list[c].table);
+    const std::int64_t rows =
+        index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
+    const std::string name = std::string(tableName(list[c].table)) + "/" + list[c].name;
+    H5Handle dataset = createDataset(points, name, file_type, rows);
+    if (rows == 0) continue;  // no gp has rows in this table
+    writeRuns(dataset.get(), memory_type, gatherColumn(states, c, columns), runsOf(states, index, table), name);
+  }
+}
+
+void writePoints(hid_t file, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
+                 const std::string& schema, bool root) {
+  H5Handle points = createGroup(file, "points");
+  writeStringAttribute(points.get(), "columns", schema);
+  for (auto table : kTables) {
+    H5Handle group = createGroup(points.get(), tableName(table));
+    const auto t = static_cast<std::size_t>(table);
+    writeByRoot(group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t], root);
+    writeByRoot(group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t], root);
+  }
+  writeColumns(points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+  writeColumns(points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
+}
+
+/// Rank 0 checks that the final name is free; every rank gets the verdict.
+void refuseExisting(MPI_Comm comm, const std::filesystem::path& path) {
+  std::string error;
+  if (rankOf(comm) == 0 && std::filesystem::exists(path))
+    error = "checkpoint " + path.string() + " already exists; refusing to overwrite it";
+  agree(comm, error);
+}
+
+/// A model state with the shared column set, for column names and types (states may be empty
+/// on this rank).
+micro::FlatState modelOf(const std::string& schema) {
+  micro::FlatState model;
+  std::size_t pos = 0;
+  while (pos < schema.size()) {
+    const std::size_t end = schema.find('\n', pos);
+    const std::string line = schema.substr(pos, end - pos);
+    pos = end + 1;
+    const std::size_t a = line.find(' ');
+    const std::size_t b = line.find(' ', a + 1);
+    const std::string kind = line.substr(0, a), table = line.substr(a + 1, b - a - 1), name = line.substr(b + 1);
+    micro::StateTable t = micro::StateTable::ve;
+    for (auto candidate : kTables)
+      if (table == tableName(candidate)) t = candidate;
+    if (kind == "real")
+      model.reals.push_back({t, name, {}});
+    else
+      model.ints.push_back({t, name, {}});
+  }
+  return model;
+}
+
+}  // namespace
+
+void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header_in,
+                     const MacroSection& macro_in, std::size_t n_gp, const LocalStates& states) {
+  silenceHdf5();
+  const int rank = rankOf(comm);
+  const bool root = rank == 0;
+  CheckpointHeader header = header_in;
+  MacroSection macro = macro_in;
+  broadcastValue(comm, header, 0, rank);
+  broadcastValue(comm, macro, 0, rank);
+  refuseExisting(comm, path);
+  const std::string schema = sharedSchema(comm, states);
+  const GlobalIndex index = globalIndex(comm, n_gp, states, schema);
+  const micro::FlatState model = modelOf(schema);
+
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  std::string error;
+  try {
+    H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+    h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+    H5Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
+                  "cannot create checkpoint " + tmp.string());
+    writeIntAttribute(file.get(), "format_version", kCheckpointFormat);
+    writeStringAttribute(file.get(), "git_hash", header.git_hash);
+    writeIntAttribute(file.get(), "rank_count", sizeOf(comm));
+    writeIntAttribute(file.get(), "gp_count", static_cast<std::int64_t>(n_gp));
+    writeByRoot(file.get(), "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
+                std::vector<unsigned char>(header.scene.begin(), header.scene.end()), root);
+    writeMacro(file.get(), macro, root);
+    writePoints(file.get(), states, index, model, schema, root);
+    if (H5Fclose(file.release()) < 0) throw CheckpointError("cannot close checkpoint " + tmp.string());
+  } catch (const CheckpointError& e) {
+    error = e.what();
+  }
+  agree(comm, error);
+  checkMpi(MPI_Barrier(comm), "MPI_Barrier (checkpoint)");
+  if (root) {
+    std::error_code failure;
+    std::filesystem::rename(tmp, path, failure);
+    if (failure) error = "cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message();
+  }
+  agree(comm, error);
+}
+
+}  // namespace csm::comm

@@ -1,0 +1,31 @@
+#pragma once
+/// The concept a material-point type must satisfy to live in a farm (local or MPI).
+#include "macro/MaterialPoints.hpp"
+#include "micro/FlatState.hpp"
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <concepts>
+
+namespace csm::comm {
+
+/// A history-dependent point: trial evaluation from its committed state, commit, rollback,
+/// Boost.Serialization of its committed state (for migration between ranks) and a flat typed
+/// form (for checkpoints). Default-constructible so that an archive can be loaded into it.
+template <class P>
+concept FarmPoint =
+    std::default_initializable<P> && std::movable<P> &&
+    requires(P p, const P& cp, const macro::Tensor2& F, bool want_tangent,
+             const micro::FlatState& flat, boost::archive::binary_oarchive& oa,
+             boost::archive::binary_iarchive& ia) {
+      { p.evaluate(F, want_tangent) } -> std::same_as<macro::PointResponse>;
+      p.commit();
+      p.rollback();
+      { cp.flatten() } -> std::same_as<micro::FlatState>;
+      { P::unflatten(flat) } -> std::same_as<P>;
+      oa << cp;
+      ia >> p;
+    };
+
+}  // namespace csm::comm

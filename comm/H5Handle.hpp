@@ -1,0 +1,61 @@
+#pragma once
+/// Checked HDF5 calls and an owning handle, for the checkpoint's implementation files only.
+#include "comm/Checkpoint.hpp"
+
+#include <hdf5.h>
+
+#include <string>
+#include <utility>
+
+namespace csm::comm {
+
+/// Throws CheckpointError with `what` when an HDF5 call returned a negative id or status.
+inline hid_t h5Check(hid_t rc, const std::string& what) {
+  if (rc < 0) throw CheckpointError(what);
+  return rc;
+}
+
+/// Owns one HDF5 identifier and closes it with the matching H5?close.
+class H5Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Handle() = default;
+  H5Handle(hid_t id, Closer close, const std::string& what) : id_(h5Check(id, what)), close_(close) {}
+  ~H5Handle() { reset(); }
+  H5Handle(H5Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), close_(other.close_) {}
+  H5Handle& operator=(H5Handle&& other) noexcept {
+    reset();
+    id_ = std::exchange(other.id_, -1);
+    close_ = other.close_;
+    return *this;
+  }
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+
+  [[nodiscard]] hid_t get() const { return id_; }
+  /// Gives up ownership (the caller closes).
+  hid_t release() { return std::exchange(id_, -1); }
+  void reset() {
+    if (id_ >= 0) close_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer close_ = nullptr;
+};
+
+/// The table names used as group names.
+inline const char* tableName(micro::StateTable table) {
+  switch (table) {
+    case micro::StateTable::ve: return "ve";
+    case micro::StateTable::grain: return "grain";
+    case micro::StateTable::contact: return "contact";
+  }
+  return "?";
+}
+
+/// Silences HDF5's own error printing: every failure becomes one CheckpointError message.
+inline void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+}  // namespace csm::comm

@@ -1,0 +1,27 @@
+#include "comm/MpiCheck.hpp"
+
+namespace csm::comm {
+
+void checkMpi(int rc, const char* what) {
+  if (rc == MPI_SUCCESS) return;
+  char text[MPI_MAX_ERROR_STRING];
+  int length = 0;
+  // Communicators use MPI_ERRORS_RETURN only if the caller set it; the default aborts before
+  // we get here, so this path reports errors from communicators configured to return them.
+  if (MPI_Error_string(rc, text, &length) != MPI_SUCCESS) length = 0;
+  throw MpiError(std::string(what) + " failed: " + std::string(text, static_cast<std::size_t>(length)));
+}
+
+int rankOf(MPI_Comm comm) {
+  int rank = 0;
+  checkMpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
+  return rank;
+}
+
+int sizeOf(MPI_Comm comm) {
+  int size = 0;
+  checkMpi(MPI_Comm_size(comm, &size), "MPI_Comm_size");
+  return size;
+}
+
+}  // namespace csm::comm

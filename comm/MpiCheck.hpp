@@ -1,0 +1,25 @@
+#pragma once
+/// Checked MPI calls: every MPI return code goes through `checkMpi`, which throws on failure.
+#include <mpi.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace csm::comm {
+
+/// An MPI call that returned an error code; the message names the call and MPI's reason.
+class MpiError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Throws MpiError naming `what` when `rc` is not MPI_SUCCESS.
+void checkMpi(int rc, const char* what);
+
+/// Rank of this process in `comm`.
+[[nodiscard]] int rankOf(MPI_Comm comm);
+
+/// Number of ranks in `comm`.
+[[nodiscard]] int sizeOf(MPI_Comm comm);
+
+}  // namespace csm::comm

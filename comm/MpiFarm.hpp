@@ -1,0 +1,359 @@
+#pragma once
+/// The MPI farm: rank 0 is the master and the macro side's MaterialPoints; ranks >= 1 are
+/// workers that own resident point states and serve the master's commands.
+///
+/// Use (every rank of `comm` constructs the farm collectively):
+///   MpiFarm<P> farm(comm, n_gp, make_point, settings);   // make_point(gp) for owned gps only
+///   if (farm.isMaster()) { ... macro solve with farm as MaterialPoints ...; farm.stop(); }
+///   else farm.serve();                                     // returns when the master stops
+/// Restart: open a CheckpointReader on every rank and make points from it:
+///   CheckpointReader ckpt(comm, path, n_gp);
+///   MpiFarm<P> farm(comm, n_gp, [&](std::size_t gp) { return P::unflatten(ckpt.state(gp)); });
+/// Checkpoint: the master calls farm.writeCheckpoint(path, header, macro); the workers take
+/// part from inside serve().
+#include "comm/ArchiveBytes.hpp"
+#include "comm/Checkpoint.hpp"
+#include "comm/FarmError.hpp"
+#include "comm/FarmTransport.hpp"
+#include "comm/GentleWait.hpp"
+#include "comm/GpPartition.hpp"
+#include "comm/GuardedEvaluation.hpp"
+#include "comm/MpiCheck.hpp"
+#include "comm/Watchdog.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace csm::comm {
+
+/// Settings of the farm's load balancing and failure handling.
+struct FarmSettings {
+  /// Rebalance after a commit when max/mean of the measured rank loads exceeds this.
+  double rebalance_threshold = 1.25;
+  /// A wait for workers that makes no progress for this long aborts the job (<= 0: never).
+  double watchdog_s = 600.0;
+  /// Where rebalances are logged (none if null).
+  std::ostream* log = nullptr;
+};
+
+/// Message volume of the evaluations so far (master side, worker gps only).
+struct FarmTraffic {
+  std::int64_t bytes_sent = 0;
+  std::int64_t bytes_received = 0;
+  std::int64_t remote_gp_evaluations = 0;
+  [[nodiscard]] double bytesPerGp() const {
+    return remote_gp_evaluations ? double(bytes_sent + bytes_received) / double(remote_gp_evaluations) : 0.0;
+  }
+};
+
+/// See the file comment. Results land in gp order whatever the distribution, so they are
+/// bitwise independent of the rank count and of migrations.
+template <FarmPoint P>
+class MpiFarm final : public macro::MaterialPoints {
+ public:
+  using Factory = std::function<P(std::size_t gp)>;
+
+  /// Collective. The initial partition balances gp counts over the graph (fallbackGraph if empty).
+  MpiFarm(MPI_Comm comm, std::size_t n_gp, const Factory& make, FarmSettings settings = {}, GpGraph graph = {})
+      : comm_(comm), rank_(rankOf(comm)), ranks_(sizeOf(comm)), n_gp_(n_gp), settings_(settings),
+        graph_(graph.empty() ? fallbackGraph(n_gp) : std::move(graph)), costs_(n_gp, 0.0),
+        watchdog_(settings.watchdog_s) {
+    if (graph_.size() != n_gp_) throw std::invalid_argument("MpiFarm: the gp graph does not have one entry per gp");
+    if (rank_ == 0) owner_ = partitionGps(graph_, std::vector<double>(n_gp_, 1.0), ranks_);
+    owner_.resize(n_gp_);
+    checkMpi(MPI_Bcast(owner_.data(), static_cast<int>(n_gp_), MPI_INT, 0, comm_), "MPI_Bcast (owners)");
+    createPoints(make);
+  }
+
+  ~MpiFarm() override {
+    if (rank_ == 0 && !stopped_) {
+      try {
+        stop();
+      } catch (...) {  // a destructor must not throw; the job ends anyway
+      }
+    }
+  }
+  MpiFarm(const MpiFarm&) = delete;
+  MpiFarm& operator=(const MpiFarm&) = delete;
+
+  [[nodiscard]] bool isMaster() const { return rank_ == 0; }
+  [[nodiscard]] std::size_t size() const override { return n_gp_; }
+  [[nodiscard]] const std::vector<int>& owners() const { return owner_; }
+  [[nodiscard]] const FarmTraffic& traffic() const { return traffic_; }
+  [[nodiscard]] int rebalanceCount() const { return rebalances_; }
+  /// The load step reported in FarmError messages.
+  void setLoadStep(std::int64_t step) { step_ = step; }
+
+  /// Master: sends each worker its F_trial (one message), evaluates its own gps meanwhile,
+  /// then gathers the workers' records. Throws FarmError (after stopping the workers) if a
+  /// point raised; ok == false responses are returned as they are.
+  void evaluate(const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
+                std::vector<macro::PointResponse>& out) override {
+    requireMaster("evaluate");
+    if (F_trial.size() != n_gp_)
+      throw std::invalid_argument("MpiFarm::evaluate: " + std::to_string(F_trial.size()) + " F for " +
+                                  std::to_string(n_gp_) + " gps");
+    out.resize(n_gp_);
+    const std::size_t record = recordLength(want_tangent);
+    std::vector<std::vector<std::size_t>> gps = gpsByRank();
+    std::vector<std::vector<double>> trials(static_cast<std::size_t>(ranks_)), results(trials.size());
+    std::vector<MPI_Request> requests;
+    for (int w = 1; w < ranks_; ++w) {
+      const auto& mine = gps[static_cast<std::size_t>(w)];
+      std::vector<double> payload;
+      payload.reserve(4 * mine.size());
+      for (std::size_t gp : mine) payload.insert(payload.end(), {F_trial[gp](0, 0), F_trial[gp](0, 1), F_trial[gp](1, 0), F_trial[gp](1, 1)});
+      trials[static_cast<std::size_t>(w)] = commandMessage(FarmCommand::evaluate, want_tangent ? 1.0 : 0.0, std::move(payload));
+      results[static_cast<std::size_t>(w)].resize(record * mine.size());
+      requests.push_back(postSend(comm_, w, kCommandTag, trials[static_cast<std::size_t>(w)]));
+      requests.emplace_back();
+      checkMpi(MPI_Irecv(results[static_cast<std::size_t>(w)].data(), static_cast<int>(results[static_cast<std::size_t>(w)].size()),
+                         MPI_DOUBLE, w, kResultTag, comm_, &requests.back()),
+               "MPI_Irecv (results)");
+      traffic_.bytes_sent += static_cast<std::int64_t>(8 * trials[static_cast<std::size_t>(w)].size());
+      traffic_.bytes_received += static_cast<std::int64_t>(8 * results[static_cast<std::size_t>(w)].size());
+      traffic_.remote_gp_evaluations += static_cast<std::int64_t>(mine.size());
+    }
+    std::map<std::size_t, std::string> raised;
+    for (std::size_t gp : gps[0])
+      if (evaluateGuarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
+        raised[gp] = out[gp].failure;
+    {
+      WatchdogScope guard(watchdog_, "waiting for the workers' responses at load step " + std::to_string(step_));
+      waitAllGently(static_cast<int>(requests.size()), requests.data());
+      for (int w = 1; w < ranks_; ++w) unpackWorker(w, gps[static_cast<std::size_t>(w)], results[static_cast<std::size_t>(w)], want_tangent, out, raised);
+    }
+    for (std::size_t gp = 0; gp < n_gp_; ++gp) costs_[gp] += out[gp].stats.wall_s;
+    if (!raised.empty()) {
+      stop();
+      throw FarmError(raised.begin()->first, step_, raised.begin()->second);
+    }
+  }
+
+  /// Master: every point commits, then the load is rebalanced if measured imbalance calls for it.
+  void commit() override {
+    broadcastCommand(FarmCommand::commit);
+    for (auto& [gp, point] : points_) point.commit();
+    const double ratio = imbalance(owner_, costs_, ranks_);
+    if (ranks_ > 1 && ratio > settings_.rebalance_threshold) {
+      const std::vector<int> target = partitionGps(graph_, costs_, ranks_);
+      logRebalance(ratio, migrate(target));
+    }
+    std::fill(costs_.begin(), costs_.end(), 0.0);
+  }
+
+  /// Master: every point discards its trial.
+  void rollback() override {
+    broadcastCommand(FarmCommand::rollback);
+    for (auto& [gp, point] : points_) point.rollback();
+  }
+
+  /// Master, between load steps: moves committed states so that gp is owned by target[gp];
+  /// returns the number of gps moved.
+  std::size_t migrate(const std::vector<int>& target) {
+    requireMaster("migrate");
+    if (target.size() != n_gp_) throw std::invalid_argument("MpiFarm::migrate: one owner per gp expected");
+    for (int r : target)
+      if (r < 0 || r >= ranks_) throw std::invalid_argument("MpiFarm::migrate: owner rank " + std::to_string(r) + " out of range");
+    broadcastCommand(FarmCommand::migrate, std::vector<double>(target.begin(), target.end()));
+    return exchangeStates(target);
+  }
+
+  /// Master: writes a checkpoint collectively with the workers (see writeCheckpoint).
+  void writeCheckpoint(const std::filesystem::path& path, const CheckpointHeader& header, const MacroSection& macro) {
+    broadcastCommand(FarmCommand::checkpoint);
+    WatchdogScope guard(watchdog_, "writing checkpoint " + path.string());
+    collectiveCheckpoint(path, header, macro);
+  }
+
+  /// Master: tells every worker to leave serve(). Further commands are refused.
+  void stop() {
+    if (stopped_) return;
+    broadcastCommand(FarmCommand::stop);
+    stopped_ = true;
+  }
+
+  /// Worker: serves commands until the master says stop. An error outside a point's
+  /// evaluation (which would leave the master waiting) aborts the job with a message.
+  void serve() {
+    if (rank_ == 0) throw std::logic_error("MpiFarm::serve is for worker ranks");
+    try {
+      while (serveOne(receiveCommand(comm_))) {
+      }
+    } catch (const std::exception& e) {
+      std::cerr << "csm worker rank " << rank_ << ": " << e.what() << "; aborting the MPI job" << std::endl;
+      MPI_Abort(comm_, 4);
+    }
+  }
+
+ private:
+  void requireMaster(const char* what) const {
+    if (rank_ != 0) throw std::logic_error(std::string("MpiFarm::") + what + " is for the master rank");
+    if (stopped_) throw std::logic_error(std::string("MpiFarm::") + what + ": the farm has been stopped");
+  }
+
+  void createPoints(const Factory& make) {
+    std::string error;
+    for (std::size_t gp = 0; gp < n_gp_ && error.empty(); ++gp) {
+      if (owner_[gp] != rank_) continue;
+      try {
+        points_.emplace(gp, make(gp));
+      } catch (const std::exception& e) {
+        error = "rank " + std::to_string(rank_) + " cannot create the point of gp " + std::to_string(gp) + ": " + e.what();
+      }
+    }
+    // Every rank learns of any rank's failure, so that none waits for a farm that is not there.
+    int mine = error.empty() ? ranks_ : rank_, first = 0;
+    checkMpi(MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm_), "MPI_Allreduce (creation)");
+    if (first == ranks_) return;
+    broadcastBytes(comm_, error, first);
+    throw std::runtime_error(error);
+  }
+
+  [[nodiscard]] std::vector<std::vector<std::size_t>> gpsByRank() const {
+    std::vector<std::vector<std::size_t>> gps(static_cast<std::size_t>(ranks_));
+    for (std::size_t gp = 0; gp < n_gp_; ++gp) gps[static_cast<std::size_t>(owner_[gp])].push_back(gp);
+    return gps;
+  }
+
+  void broadcastCommand(FarmCommand command, std::vector<double> payload = {}) {
+    requireMaster("command");
+    const std::vector<double> message = commandMessage(command, 0.0, std::move(payload));
+    for (int w = 1; w < ranks_; ++w) sendGently(comm_, w, kCommandTag, message);
+  }
+
+  void unpackWorker(int w, const std::vector<std::size_t>& gps, const std::vector<double>& records, bool want_tangent,
+                    std::vector<macro::PointResponse>& out, std::map<std::size_t, std::string>& raised) {
+    const std::size_t record = recordLength(want_tangent);
+    std::vector<PointStatus> status(gps.size());
+    for (std::size_t i = 0; i < gps.size(); ++i)
+      status[i] = unpackResponse(records.data() + i * record, want_tangent, out[gps[i]]);
+    if (std::all_of(status.begin(), status.end(), [](PointStatus s) { return s == PointStatus::ok; })) return;
+    for (auto& [gp, reason] : receiveReasons(comm_, w)) out.at(gp).failure = reason;
+    for (std::size_t i = 0; i < gps.size(); ++i)
+      if (status[i] == PointStatus::raised) raised[gps[i]] = out[gps[i]].failure;
+  }
+
+  /// Worker: runs one command; false once told to stop.
+  bool serveOne(const std::vector<double>& message) {
+    const auto command = static_cast<FarmCommand>(static_cast<int>(message.at(0)));
+    switch (command) {
+      case FarmCommand::evaluate: workerEvaluate(message[1] != 0.0, message.data() + 2); return true;
+      case FarmCommand::commit:
+        for (auto& [gp, point] : points_) point.commit();
+        return true;
+      case FarmCommand::rollback:
+        for (auto& [gp, point] : points_) point.rollback();
+        return true;
+      case FarmCommand::migrate: exchangeStates(std::vector<int>(message.begin() + 2, message.end())); return true;
+      case FarmCommand::checkpoint:
+        try {
+          collectiveCheckpoint({}, {}, {});
+        } catch (const CheckpointError&) {  // the master reports it; the workers carry on
+        }
+        return true;
+      case FarmCommand::stop: return false;
+    }
+    throw std::runtime_error("unknown farm command " + std::to_string(message[0]));
+  }
+
+  void workerEvaluate(bool want_tangent, const double* trials) {
+    const std::size_t record = recordLength(want_tangent);
+    std::vector<double> records(record * points_.size());
+    ReasonList reasons;
+    std::size_t i = 0;
+    for (auto& [gp, point] : points_) {
+      macro::Tensor2 F;
+      F << trials[4 * i], trials[4 * i + 1], trials[4 * i + 2], trials[4 * i + 3];
+      macro::PointResponse response;
+      const PointStatus status = evaluateGuarded(point, F, want_tangent, response);
+      packResponse(response, status, want_tangent, records.data() + i * record);
+      if (status != PointStatus::ok) reasons.emplace_back(gp, response.failure);
+      ++i;
+    }
+    sendGently(comm_, 0, kResultTag, records);
+    if (!reasons.empty()) sendReasons(comm_, reasons);
+  }
+
+  /// Collective: each rank sends the points it gives away (gp, Boost archive) and adopts those
+  /// it receives; returns the number of gps that moved.
+  std::size_t exchangeStates(const std::vector<int>& target) {
+    std::vector<std::vector<std::size_t>> leaving(static_cast<std::size_t>(ranks_));
+    for (const auto& [gp, point] : points_)
+      if (target[gp] != rank_) leaving[static_cast<std::size_t>(target[gp])].push_back(gp);
+    std::vector<std::string> outgoing(static_cast<std::size_t>(ranks_));
+    for (std::size_t r = 0; r < leaving.size(); ++r) {
+      std::ostringstream stream;
+      {
+        boost::archive::binary_oarchive archive(stream);
+        const std::size_t count = leaving[r].size();
+        archive << count;
+        for (std::size_t gp : leaving[r]) archive << gp << points_.at(gp);
+      }
+      if (!leaving[r].empty()) outgoing[r] = std::move(stream).str();
+      for (std::size_t gp : leaving[r]) points_.erase(gp);
+    }
+    for (const std::string& bytes : exchangeBytes(comm_, outgoing)) {
+      if (bytes.empty()) continue;
+      std::istringstream stream(bytes);
+      boost::archive::binary_iarchive archive(stream);
+      std::size_t count = 0;
+      archive >> count;
+      for (std::size_t k = 0; k < count; ++k) {
+        std::size_t gp = 0;
+        P point;
+        archive >> gp >> point;
+        points_.emplace(gp, std::move(point));
+      }
+    }
+    std::size_t moved = 0;
+    for (std::size_t gp = 0; gp < n_gp_; ++gp) moved += target[gp] != owner_[gp];
+    owner_ = target;
+    return moved;
+  }
+
+  void collectiveCheckpoint(std::filesystem::path path, const CheckpointHeader& header, const MacroSection& macro) {
+    std::string name = path.string();
+    broadcastBytes(comm_, name, 0);
+    std::vector<micro::FlatState> flat;
+    flat.reserve(points_.size());
+    LocalStates states;
+    for (const auto& [gp, point] : points_) {
+      flat.push_back(point.flatten());
+      states.emplace_back(gp, &flat.back());
+    }
+    comm::writeCheckpoint(comm_, name, header, macro, n_gp_, states);
+  }
+
+  void logRebalance(double ratio, std::size_t moved) {
+    ++rebalances_;
+    if (!settings_.log) return;
+    *settings_.log << "rebalance after load step " << step_ << ": measured imbalance " << std::setprecision(3) << ratio
+                   << " > " << settings_.rebalance_threshold << ", moved " << moved << " of " << n_gp_ << " gps\n";
+  }
+
+  MPI_Comm comm_;
+  int rank_;
+  int ranks_;
+  std::size_t n_gp_;
+  FarmSettings settings_;
+  GpGraph graph_;
+  std::vector<int> owner_;
+  std::map<std::size_t, P> points_;  ///< the resident points of this rank, by gp
+  std::vector<double> costs_;        ///< master: measured wall time per gp since the last commit
+  Watchdog watchdog_;
+  FarmTraffic traffic_;
+  std::int64_t step_ = 0;
+  int rebalances_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace csm::comm

@@ -1,0 +1,63 @@
+// The response record and the failure-reason message round-trip bit for bit.
+#include "comm/ResponseRecord.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <limits>
+
+namespace csm::comm {
+namespace {
+
+macro::PointResponse sampleResponse() {
+  macro::PointResponse r;
+  r.cauchy << 1.0 / 3.0, -2.5e6, 7.0e-310, -0.0;
+  r.piola << 0.1, 0.2, 0.3, std::numeric_limits<double>::max();
+  for (int i = 0; i < 16; ++i) r.tangent(i / 4, i % 4) = 1e9 / (i + 1);
+  r.has_tangent = true;
+  r.stats = {0.242, 3.05, 2.9, 123456789012LL, 1e-5, 4321, false, 0.125};
+  return r;
+}
+
+bool sameBits(const double* a, const double* b, int n) { return std::memcmp(a, b, sizeof(double) * n) == 0; }
+
+TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
+  const macro::PointResponse in = sampleResponse();
+  std::vector<double> record(recordLength(true));
+  EXPECT_EQ(record.size(), 34u);
+  packResponse(in, PointStatus::not_converged, true, record.data());
+  macro::PointResponse out;
+  EXPECT_EQ(unpackResponse(record.data(), true, out), PointStatus::not_converged);
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(out.has_tangent);
+  EXPECT_TRUE(sameBits(in.cauchy.data(), out.cauchy.data(), 4));
+  EXPECT_TRUE(sameBits(in.piola.data(), out.piola.data(), 4));
+  EXPECT_TRUE(sameBits(in.tangent.data(), out.tangent.data(), 16));
+  EXPECT_EQ(out.stats.broken_bonds, 123456789012LL);
+  EXPECT_EQ(out.stats.dem_steps, 4321);
+  EXPECT_FALSE(out.stats.converged);
+  EXPECT_EQ(out.stats.void_ratio, 0.242);
+  EXPECT_EQ(out.stats.wall_s, 0.125);
+}
+
+TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
+  std::vector<double> record(recordLength(false));
+  EXPECT_EQ(record.size(), 18u);
+  packResponse(sampleResponse(), PointStatus::ok, false, record.data());
+  macro::PointResponse out;
+  EXPECT_EQ(unpackResponse(record.data(), false, out), PointStatus::ok);
+  EXPECT_TRUE(out.ok);
+  EXPECT_FALSE(out.has_tangent);
+  EXPECT_EQ(out.tangent.norm(), 0.0);
+  EXPECT_EQ(out.cauchy(0, 1), -2.5e6);
+}
+
+TEST(ResponseRecord, ReasonsRoundTripWithSpacesAndEmptyTexts) {
+  const ReasonList in{{3, "VE out of budget after 2000 steps"}, {17, ""}, {4000000000ULL, "a 12 b\nc"}};
+  EXPECT_EQ(unpackReasons(packReasons(in)), in);
+  EXPECT_TRUE(unpackReasons("").empty());
+  EXPECT_THROW((void)unpackReasons("3 50 short"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace csm::comm
