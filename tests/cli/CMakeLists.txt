@@ -1,0 +1,93 @@
+# Tests of the csm executable: exit statuses, messages, check round trips, and MPI runs.
+set(csm_bin $<TARGET_FILE:csm>)
+set(scenes ${PROJECT_SOURCE_DIR}/config/scenes)
+set(here ${CMAKE_CURRENT_SOURCE_DIR})
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+
+# csm_cli_test(NAME STATUS n COMMAND arg... [STDOUT re] [STDERR re] [STDOUT_FORBID re]
+#              [STDERR_FORBID re]): runs COMMAND through RunCsm.cmake.
+function(csm_cli_test name)
+  cmake_parse_arguments(T "" "STATUS;STDOUT;STDERR;STDOUT_FORBID;STDERR_FORBID" "COMMAND" ${ARGN})
+  string(REPLACE ";" "|" command "${T_COMMAND}")
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" -DEXPECT_STATUS=${T_STATUS}
+                   "-DSTDOUT_MATCH=${T_STDOUT}" "-DSTDERR_MATCH=${T_STDERR}"
+                   "-DSTDOUT_FORBID=${T_STDOUT_FORBID}" "-DSTDERR_FORBID=${T_STDERR_FORBID}"
+                   -P ${here}/RunCsm.cmake)
+endfunction()
+
+foreach(scene fbs02-compression fbs02-extension smoke)
+  add_test(NAME cli.check_round_trip.${scene}
+           COMMAND ${CMAKE_COMMAND} -DCSM=${csm_bin} -DSCENE=${scenes}/${scene}.yaml
+                   -DWORK=${work} -P ${here}/CheckRoundTrip.cmake)
+endforeach()
+
+# Malformed scenes: exit 2 with one line naming the file, the line and the key.
+csm_cli_test(check_unknown_key STATUS 2 COMMAND ${csm_bin} check ${here}/malformed/unknown-key.yaml
+             STDERR "^csm check: [^\n]*unknown-key.yaml:5: contact.fricton: unknown key[^\n]*\n$")
+csm_cli_test(check_out_of_range STATUS 2 COMMAND ${csm_bin} check ${here}/malformed/out-of-range.yaml
+             STDERR "out-of-range.yaml:5: contact.friction: must be in \\[0, 10\\], got 12")
+csm_cli_test(check_wrong_type STATUS 2 COMMAND ${csm_bin} check ${here}/malformed/wrong-type.yaml
+             STDERR "wrong-type.yaml:5: grains.count: expected an integer")
+csm_cli_test(check_missing_required STATUS 2
+             COMMAND ${csm_bin} check ${here}/malformed/missing-required.yaml
+             STDERR "missing-required.yaml:[0-9]+: loading.confining_pressure: is required")
+csm_cli_test(check_unreadable_scene STATUS 2 COMMAND ${csm_bin} check ${here}/no-such-scene.yaml
+             STDERR "no-such-scene.yaml: cannot read the scene file")
+
+# --set overrides, valid and not.
+csm_cli_test(check_set_valid STATUS 0
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set contact.friction=0.25
+                     --set localisation.element=[0,1]
+             STDOUT "friction: 0.25\n.*" STDERR "^$")
+csm_cli_test(check_set_out_of_range STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set contact.friction=12
+             STDERR "--set contact.friction=12: contact.friction: must be in")
+csm_cli_test(check_set_unknown_key STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set contact.frction=0.3
+             STDERR "contact.frction: unknown key; did you mean contact.friction")
+
+# The command line itself.
+csm_cli_test(unknown_subcommand STATUS 2 COMMAND ${csm_bin} frobnicate
+             STDERR "unknown subcommand 'frobnicate'; the subcommands are run, check, prepare, ve")
+csm_cli_test(unknown_option STATUS 2 COMMAND ${csm_bin} check ${scenes}/smoke.yaml --frobnicate
+             STDERR "frobnicate")
+csm_cli_test(no_subcommand STATUS 2 COMMAND ${csm_bin} STDERR "subcommand")
+csm_cli_test(help STATUS 0 COMMAND ${csm_bin} --help
+             STDOUT "cross-scale FEM x DEM.*run.*check.*prepare.*ve.*Example:.*csm check")
+csm_cli_test(version STATUS 0 COMMAND ${csm_bin} --version
+             STDOUT "^csm ${PROJECT_VERSION} \\(git [^)]+\\)\nPETSc [0-9]+\\.[0-9]+\\.[0-9]+\nHDF5 [0-9]+\\.[0-9]+\\.[0-9]+[^\n]*\nMPI [^\n]+")
+
+# run, prepare and ve: inputs validated (exit 2), then plainly not built (exit 3).
+csm_cli_test(run_not_built STATUS 3 COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${work}/run
+             STDERR "^csm run: the solver is not built yet\n$")
+csm_cli_test(run_bad_scene STATUS 2 COMMAND ${csm_bin} run ${here}/malformed/out-of-range.yaml
+             STDERR "contact.friction")
+csm_cli_test(run_refuses_to_overwrite STATUS 2
+             COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${here}/data/finished-run
+             STDERR "curve.csv exists already and would be overwritten")
+csm_cli_test(run_unreadable_restart STATUS 2
+             COMMAND ${csm_bin} run ${scenes}/smoke.yaml --restart ${work}/none.h5
+             STDERR "cannot read checkpoint")
+csm_cli_test(prepare_needs_out STATUS 2 COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml
+             STDERR "--out")
+csm_cli_test(prepare_not_built STATUS 3
+             COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml --out ${work}/ve.h5
+             STDERR "csm prepare: the VE preparation is not built yet")
+csm_cli_test(ve_needs_path STATUS 2 COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --out ${work}/ve
+             STDERR "--path")
+csm_cli_test(ve_one_source STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
+                     --out ${work}/ve --ve ${here}/data/path.csv --packing ${here}/data/path.csv
+             STDERR "excludes")
+csm_cli_test(ve_not_built STATUS 3
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv --out ${work}/ve
+             STDERR "csm ve: the VE driver is not built yet")
+
+# Under MPI: every rank parses and validates, only rank 0 prints, all ranks agree on the status.
+csm_cli_test(mpi2_check_smoke STATUS 0
+             COMMAND ${CSM_MPIEXEC} -np 2 ${csm_bin} check ${scenes}/smoke.yaml
+             STDOUT "^name: \"smoke\"\n" STDOUT_FORBID "specimen:.*specimen:")
+csm_cli_test(mpi2_check_malformed STATUS 2
+             COMMAND ${CSM_MPIEXEC} -np 2 ${csm_bin} check ${here}/malformed/unknown-key.yaml
+             STDERR "contact.fricton" STDERR_FORBID "fricton.*fricton")
