@@ -3,9 +3,11 @@ add_library(csm_micro
   ContactForces.cpp
   ContactParameters.cpp
   ContactTangent.cpp
+  DemStepper.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp
   NeighbourList.cpp
+  Preparation.cpp
   QuasiStaticDriver.cpp
   Settings.cpp
   VolumeElement.cpp

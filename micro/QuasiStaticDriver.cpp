@@ -5,19 +5,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <string>
 
 #include "micro/ContactForces.hpp"
-#include "micro/FireRelaxation.hpp"
+#include "micro/DemStepper.hpp"
 #include "micro/GearPredictorCorrector.hpp"
 
 namespace csm::micro {
 namespace {
-
-/// FIRE's largest fictitious step, in units of √(m_min/kn): below the semi-implicit Euler limit
-/// ω·dt < 2 of the stiffest mode bounded as for Gear.
-constexpr double kFireMaxStepFactor = 0.25;
 
 /// Rotation angle of a 2×2 rotation-plus-stretch ΔF = R(φ)U (polar decomposition).
 double polar_angle(const Eigen::Matrix2d& dF) {
@@ -49,41 +44,6 @@ class CellRamp {
  private:
   Eigen::Matrix2d H_start_, stretch_;
   double phi_ = 0.0, size_ = 0.0;
-};
-
-/// One DEM step with Gear dynamics or FIRE relaxation: moves the cell to H_new and the grains.
-class DemStepper {
- public:
-  DemStepper(const VolumeElement& ve, const DynamicsSettings& s, double dt, double dt_unit)
-      : kind_(s.integrator) {
-    if (kind_ == Integrator::gear)
-      gear_.emplace(ve, dt, s.local_damping);
-    else
-      fire_.emplace(ve, dt, kFireMaxStepFactor * dt_unit);
-  }
-
-  void step(VolumeElement& ve, ContactForces& forces, const Eigen::Matrix2d& H_new) {
-    const double dt = gear_ ? gear_->dt() : fire_->dt();
-    const Eigen::Matrix2d L = (H_new - ve.cell) * (0.5 * (H_new + ve.cell)).inverse() / dt;
-    if (gear_) {
-      gear_->predict(ve.grains);
-      ve.cell = H_new;
-      forces.compute(L, dt);
-      gear_->correct(ve.grains, ve.cell, forces.fx(), forces.fy(), forces.torque());
-    } else {
-      fire_->move(ve.grains);
-      ve.cell = H_new;
-      forces.compute(L, dt);
-      fire_->accelerate(ve.grains, ve.cell, forces.fx(), forces.fy(), forces.torque());
-    }
-    ve.time += dt;
-    ++ve.steps;
-  }
-
- private:
-  Integrator kind_;
-  std::optional<GearPredictorCorrector> gear_;
-  std::optional<FireRelaxation> fire_;
 };
 
 /// Applies the stress servo to the components of F it controls.
