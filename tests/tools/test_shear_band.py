@@ -60,7 +60,16 @@ class BandGeometryTest(unittest.TestCase):
 
 
 class ShearBandToolTest(unittest.TestCase):
+    summaries = {}
+
     def run_tool(self, run, *options):
+        """The summary of shear_band on a synthetic run, run once per set of arguments."""
+        key = (run, *options)
+        if key not in self.summaries:
+            self.summaries[key] = self._run_tool(run, *options)
+        return self.summaries[key]
+
+    def _run_tool(self, run, *options):
         with tempfile.TemporaryDirectory() as out:
             done = toolsupport.run_tool("shear_band", toolsupport.synthetic_run(run), "--out", out,
                                         *options)
@@ -85,7 +94,7 @@ class ShearBandToolTest(unittest.TestCase):
         self.assertAlmostEqual(summary["inclination_deg"], expected, delta=2.0)
 
     def test_sections_see_the_damaged_core(self):
-        summary = self.run_tool("fine", "--step", "3")
+        summary = self.run_tool("fine")  # the last step, 3
         self.assertEqual(len(summary["sections"]), 3)
         for section in summary["sections"]:
             zone = np.array(section["zone"])

@@ -1,0 +1,40 @@
+# Shared by the job scripts (sourced, not run): where csm and the tools are, how to launch MPI,
+# and how to find the latest checkpoint of a run folder.
+#   CSM_BUILD_DIR  build folder holding comm/app/csm (default: <repo>/build)
+#   NP             MPI ranks (default 2)
+set -euo pipefail
+
+CSM_TOP=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+CSM_BIN=${CSM_BUILD_DIR:-$CSM_TOP/build}/comm/app/csm
+CSM_TOOLS=$CSM_TOP/tools
+CSM_SCENES=$CSM_TOP/config/scenes
+
+require_csm() {
+  if [ ! -x "$CSM_BIN" ]; then
+    echo "job: no csm executable at $CSM_BIN; build it first (tools/setup.sh build) or set CSM_BUILD_DIR" >&2
+    exit 2
+  fi
+}
+
+# mpirun as a user would type it here: root needs --allow-run-as-root, two cores --oversubscribe.
+mpi_launch() {
+  local launcher=(mpirun --oversubscribe -np "${NP:-2}")
+  [ "$(id -u)" -ne 0 ] || launcher=(mpirun --allow-run-as-root --oversubscribe -np "${NP:-2}")
+  "${launcher[@]}" "$@"
+}
+
+# The newest checkpoint_NNNN.h5 of a folder (by its step number), or nothing.
+latest_checkpoint() {
+  local found
+  found=$(find "$1" -maxdepth 1 -name 'checkpoint_*.h5' 2>/dev/null | sort -V | tail -n 1)
+  [ -n "$found" ] && echo "$found"
+  return 0
+}
+
+# A fresh run refuses a folder that already holds results; say so before csm does.
+require_fresh() {
+  if [ -e "$1/curve.csv" ]; then
+    echo "job: $1 already holds a run (curve.csv); choose another folder or move it away" >&2
+    exit 2
+  fi
+}

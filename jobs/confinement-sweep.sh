@@ -1,0 +1,21 @@
+#!/bin/bash
+# Biaxial compression at sigma3 = 2, 7 and 12 MPa (each VE prepared at its own confinement),
+# then the Mohr-Coulomb fit of the three peaks and a study report of the three runs.
+#   usage: jobs/confinement-sweep.sh [OUT_DIR] [--set key=value ...]   (NP ranks, default 2)
+#   SIGMA3_MPA="2 7 12" chooses the confinements.
+source "$(dirname "$0")/common.sh"
+out=${1:-$CSM_TOP/out/confinement-sweep}
+shift $(( $# > 0 ? 1 : 0 ))
+require_csm
+runs=()
+for mpa in ${SIGMA3_MPA:-2 7 12}; do
+  run="$out/sigma3-${mpa}MPa"
+  require_fresh "$run"
+  pa="${mpa}e6"
+  mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
+    --set "loading.confining_pressure=$pa" --set "preparation.pressure=$pa" "$@"
+  runs+=("$run")
+done
+"$CSM_TOOLS/mohr_coulomb" "${runs[@]}" --out "$out/post"
+"$CSM_TOOLS/report" "${runs[@]}" --out "$out/post"
+echo "job: c and phi in $out/post/mohr_coulomb.json, report at $out/post/report.html"
