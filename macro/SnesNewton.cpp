@@ -115,6 +115,15 @@ PetscErrorCode SnesNewton::form_jacobian(SNES snes, Vec x, Mat J, Mat /*P*/, voi
   return static_cast<SnesNewton*>(ctx)->jacobian(snes, x, J);
 }
 
+// PETSc's traceback, except while an exception of the material points unwinds the solve: that
+// exception is the message, rethrown by solve(), and the traceback would only add noise.
+PetscErrorCode SnesNewton::error_handler(MPI_Comm comm, int line, const char* function,
+                                         const char* file, PetscErrorCode n, PetscErrorType p,
+                                         const char* message, void* ctx) {
+  if (static_cast<SnesNewton*>(ctx)->pending_) return n;
+  return PetscTraceBackErrorHandler(comm, line, function, file, n, p, message, nullptr);
+}
+
 // Exceptions of the material points (a worker error in comm/) must not cross PETSc's C frames:
 // they are parked and rethrown by solve().
 PetscErrorCode SnesNewton::function(SNES snes, Vec x, Vec f) {
@@ -173,7 +182,9 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
   petsc_check(VecGetArray(x_, &a), "VecGetArray");
   Eigen::Map<Eigen::VectorXd>(a, u.size()) = u;
   petsc_check(VecRestoreArray(x_, &a), "VecRestoreArray");
+  petsc_check(PetscPushErrorHandler(&SnesNewton::error_handler, this), "PetscPushErrorHandler");
   const PetscErrorCode ierr = SNESSolve(snes_, nullptr, x_);
+  petsc_check(PetscPopErrorHandler(), "PetscPopErrorHandler");
   if (pending_) std::rethrow_exception(pending_);
   petsc_check(ierr, "SNESSolve");
 

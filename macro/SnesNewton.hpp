@@ -71,6 +71,9 @@ class SnesNewton {
  private:
   static PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* ctx);
+  static PetscErrorCode error_handler(MPI_Comm comm, int line, const char* function,
+                                      const char* file, PetscErrorCode n, PetscErrorType p,
+                                      const char* message, void* ctx);
   PetscErrorCode function(SNES snes, Vec x, Vec f);
   PetscErrorCode jacobian(SNES snes, Vec x, Mat J);
   PetscErrorCode configure(const NewtonSettings& settings);

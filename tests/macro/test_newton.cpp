@@ -2,6 +2,9 @@
 #include "macro/BiaxialTest.hpp"
 #include "macro/NeoHookeanPoints.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 namespace csm::macro {
@@ -52,6 +55,90 @@ TEST(SnesNewton, QuadraticConvergenceWithNeoHookean) {
     }
   }
   EXPECT_GE(quadratic_checks, 1);
+}
+
+/// One compressed-specimen solve, set up by hand around SnesNewton.
+struct SingleSolve {
+  BiaxialSettings settings = [] {
+    BiaxialSettings s;
+    s.width = 0.01;
+    s.height = 0.02;
+    s.nx = 2;
+    s.ny = 2;
+    s.confining_pressure = 2e7;
+    return s;
+  }();
+  BiaxialTest test{settings, LoadStepping{}};
+  EquilibriumProblem problem{test.mesh()};
+  DirichletConditions bc = test.boundary_conditions(0.05);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(test.mesh().dof_count());
+  SingleSolve() {
+    problem.add_pressure({test.mesh().left_edges(), settings.confining_pressure});
+    problem.add_pressure({test.mesh().right_edges(), settings.confining_pressure});
+    for (std::size_t d = 0; d < bc.dofs.size(); ++d) u(bc.dofs[d]) = bc.values[d];
+  }
+  [[nodiscard]] std::size_t points() const { return static_cast<std::size_t>(test.mesh().gauss_point_count()); }
+};
+
+TEST(SnesNewton, EveryLineSearchConvergesWithoutStaleJacobians) {
+  for (LineSearch ls : {LineSearch::bt, LineSearch::basic, LineSearch::l2}) {
+    SingleSolve s;
+    NeoHookeanPoints points(s.points(), kElastic, -2e7 * Tensor2::Identity());
+    SnesNewton newton(s.problem, points, NewtonSettings{1e-10, 1e-6, 0.0, 20, ls});
+    const NewtonReport report = newton.solve(s.bc, s.u);
+    EXPECT_TRUE(report.converged) << report.reason;
+    EXPECT_GE(report.iterations, 3);
+    EXPECT_LT(report.residual_norms.back(), 1e-10 * report.residual_norms.front());
+    if (ls != LineSearch::l2) {
+      EXPECT_EQ(newton.stale_jacobians(), 0);
+    }
+    // The cache holds the solution: its residual vanishes on the free dofs.
+    Eigen::VectorXd free = newton.full_residual();
+    for (PetscInt d : s.bc.dofs) free(d) = 0.0;
+    EXPECT_LT(free.norm(), 1e-6 + 1e-10 * report.residual_norms.front());
+  }
+}
+
+/// Material points that poison one gp's stress with a NaN, or throw.
+class BrokenPoints : public MaterialPoints {
+ public:
+  BrokenPoints(MaterialPoints& inner, bool throws) : inner_(inner), throws_(throws) {}
+  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
+  void evaluate(const std::vector<Tensor2>& F, bool tangent, std::vector<PointResponse>& out) override {
+    if (throws_) throw std::runtime_error("worker 3 lost gp 5");
+    inner_.evaluate(F, tangent, out);
+    out[5].piola(1, 1) = std::nan("");
+  }
+  void commit() override {}
+  void rollback() override {}
+
+ private:
+  MaterialPoints& inner_;
+  bool throws_;
+};
+
+TEST(SnesNewton, NonFiniteStressMakesTheSolveDiverge) {
+  SingleSolve s;
+  NeoHookeanPoints inner(s.points(), kElastic);
+  BrokenPoints points(inner, false);
+  SnesNewton newton(s.problem, points, NewtonSettings{});
+  const NewtonReport report = newton.solve(s.bc, s.u);
+  EXPECT_FALSE(report.converged);
+  EXPECT_EQ(report.reason, "DIVERGED_FUNCTION_DOMAIN");
+  EXPECT_EQ(report.failure, "gp 5: non-finite response");
+}
+
+TEST(SnesNewton, MaterialExceptionReachesTheCaller) {
+  SingleSolve s;
+  NeoHookeanPoints inner(s.points(), kElastic);
+  BrokenPoints points(inner, true);
+  SnesNewton newton(s.problem, points, NewtonSettings{});
+  try {
+    newton.solve(s.bc, s.u);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "worker 3 lost gp 5");
+  }
 }
 
 }  // namespace
