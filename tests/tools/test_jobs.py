@@ -1,0 +1,95 @@
+"""The job scripts and SLURM templates against a stand-in csm (fake_csm.py): the command lines
+they issue (DESIGN.md: csm run SCENE --out DIR --set k=v --restart CKPT), resumption from the
+latest checkpoint when a SLURM job is requeued, and the reports they end with."""
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+import toolsupport
+
+TOP = os.path.dirname(toolsupport.TOOLS)
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class JobScriptsTest(unittest.TestCase):
+    def setUp(self):
+        self.folder = tempfile.TemporaryDirectory()
+        root = self.folder.name
+        build = os.path.join(root, "build", "comm", "app")
+        os.makedirs(build)
+        os.symlink(os.path.join(HERE, "fake_csm.py"), os.path.join(build, "csm"))
+        self.bin = os.path.join(root, "bin")
+        os.makedirs(self.bin)
+        for name, body in (("srun", 'exec "$@"'), ("scontrol", "exit 0")):
+            path = os.path.join(self.bin, name)
+            with open(path, "w", encoding="utf-8") as stream:
+                stream.write(f"#!/bin/bash\n{body}\n")
+            os.chmod(path, 0o755)
+        self.log = os.path.join(root, "calls.log")
+        self.env = dict(os.environ, CSM_BUILD_DIR=os.path.join(root, "build"), NP="1",
+                        CSM_FAKE_LOG=self.log, PYTHONPATH=HERE,
+                        PATH=self.bin + os.pathsep + os.environ["PATH"])
+        self.out = os.path.join(root, "out")
+
+    def tearDown(self):
+        self.folder.cleanup()
+
+    def job(self, script, *args, **env):
+        done = subprocess.run(["bash", os.path.join(TOP, "jobs", script), *args],
+                              env=dict(self.env, **env), capture_output=True, text=True,
+                              timeout=300, check=False)
+        return done
+
+    def calls(self):
+        with open(self.log, encoding="utf-8") as stream:
+            return [line.split() for line in stream]
+
+    def test_compression_runs_the_scene_and_reports(self):
+        done = self.job("fbs02-compression.sh", self.out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        (call,) = self.calls()
+        self.assertEqual(call[:4], ["run", os.path.join(TOP, "config/scenes/fbs02-compression.yaml"),
+                                    "--out", self.out])
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "post", "report.html")))
+        again = self.job("fbs02-compression.sh", self.out)
+        self.assertEqual(again.returncode, 2)
+        self.assertIn("already holds a run", again.stderr)
+
+    def test_sweep_sets_both_pressures_and_fits_mohr_coulomb(self):
+        done = self.job("confinement-sweep.sh", self.out, SIGMA3_MPA="2 12")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        calls = self.calls()
+        self.assertEqual(len(calls), 2)
+        for call, pa in zip(calls, ("2e6", "12e6")):
+            self.assertIn(f"loading.confining_pressure={pa}", call)
+            self.assertIn(f"preparation.pressure={pa}", call)
+        with open(os.path.join(self.out, "post", "mohr_coulomb.json"), encoding="utf-8") as stream:
+            summary = json.load(stream)
+        self.assertAlmostEqual(summary["c_mpa"], 3.0, delta=1e-6)
+        self.assertAlmostEqual(summary["phi_deg"], 40.0, delta=1e-6)
+
+    def test_restart_after_band_restarts_from_the_first_run_with_changes(self):
+        done = self.job("restart-after-band.sh", self.out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        first, second = self.calls()
+        self.assertIn("loading.final_axial_strain=0.03", first)
+        restart = second[second.index("--restart") + 1]
+        self.assertEqual(restart, os.path.join(self.out, "to-3-percent", "checkpoint_0005.h5"))
+        self.assertIn("tangent.kind=contact", second)
+        self.assertEqual(second[second.index("--out") + 1], os.path.join(self.out, "restarted"))
+
+    def test_requeued_slurm_job_resumes_from_its_latest_checkpoint(self):
+        env = {"SLURM_SUBMIT_DIR": TOP, "SLURM_JOB_ID": "1"}
+        for attempt in range(2):
+            done = self.job("slurm/fbs02-compression.sbatch", self.out, **env)
+            self.assertEqual(done.returncode, 0, f"attempt {attempt}: {done.stderr}")
+        fresh, resumed = self.calls()
+        self.assertNotIn("--restart", fresh)
+        self.assertEqual(resumed[resumed.index("--restart") + 1],
+                         os.path.join(self.out, "checkpoint_0005.h5"))
+
+
+if __name__ == "__main__":
+    unittest.main()
