@@ -25,8 +25,8 @@ namespace {
 
 std::string describe(const Range& r) {
   if (r.hi == kInf) return std::string(r.lo_open ? "> " : ">= ") + shortest_text(r.lo);
-  return std::string("in ") + (r.lo_open ? "(" : "[") + shortest_text(r.lo) + ", " + shortest_text(r.hi) +
-         (r.hi_open ? ")" : "]");
+  return std::string("in ") + (r.lo_open ? "(" : "[") + shortest_text(r.lo) + ", " +
+         shortest_text(r.hi) + (r.hi_open ? ")" : "]");
 }
 
 /// What a node holds, for "expected X, got Y" messages.
@@ -178,9 +178,9 @@ class SectionReader {
                                                   describe(entry.first));
       const std::string name = entry.first.Scalar();
       if (std::find(lister.names.begin(), lister.names.end(), name) == lister.names.end()) {
-        const std::string hint = closest_key(name, lister.names);
+        const std::string hint = hint_for(name, lister.names);
         ctx_.fail(prefix_ + name, entry.first,
-                  "unknown key" + (hint.empty() ? "" : "; did you mean " + prefix_ + hint + "?"));
+                  "unknown key" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
       }
       if (!seen.insert(name).second) ctx_.fail(prefix_ + name, entry.first, "given twice");
     }
@@ -212,6 +212,16 @@ class SectionReader {
   }
 
  private:
+  /// A close sibling key, else the same key in another section (a key put in the wrong place).
+  [[nodiscard]] std::string hint_for(const std::string& name,
+                                     const std::vector<std::string>& siblings) const {
+    const std::string sibling = closest_key(name, siblings);
+    if (!sibling.empty()) return prefix_ + sibling;
+    for (const std::string& path : scene_key_paths())
+      if (path.size() > name.size() && path.ends_with("." + name)) return path;
+    return "";
+  }
+
   [[nodiscard]] YAML::Node key_node(std::string_view name) const {
     for (const auto& entry : map_)
       if (entry.first.Scalar() == name) return entry.first;

@@ -100,6 +100,33 @@ TEST_P(SceneRejection, NamesKeyAndLine) {
 INSTANTIATE_TEST_SUITE_P(Malformed, SceneRejection, ::testing::ValuesIn(kCases),
                          [](const auto& info) { return info.param.label; });
 
+/// The message of the error `text` raises.
+std::string message_of(const std::string& text) {
+  try {
+    load_scene_text(text);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+TEST(SceneRejectionHint, SuggestsTheClosestSibling) {
+  EXPECT_EQ(message_of(kMinimalScene + "contact:\n  fricton: 0.5\n"),
+            "<text>:11: contact.fricton: unknown key; did you mean contact.friction?");
+}
+
+TEST(SceneRejectionHint, SuggestsTheKeyOfAnotherSection) {
+  EXPECT_EQ(message_of(kMinimalScene + "dem:\n  friction: 0.5\n"),
+            "<text>:11: dem.friction: unknown key; did you mean contact.friction?");
+  EXPECT_EQ(message_of(kMinimalScene + "seed: 3\n"),
+            "<text>:10: seed: unknown key; did you mean grains.seed?");
+}
+
+TEST(SceneRejectionHint, NoHintForAStrangeKey) {
+  EXPECT_EQ(message_of(kMinimalScene + "contact:\n  zzzzzz: 0.5\n"),
+            "<text>:11: contact.zzzzzz: unknown key");
+}
+
 TEST(SceneRejectionFile, UnreadableFileIsNamed) {
   const std::string path = ::testing::TempDir() + "no-such-scene.yaml";
   try {
