@@ -7,6 +7,7 @@
 
 #include "micro/ContactForces.hpp"
 #include "micro/ContactParameters.hpp"
+#include "micro/Preparation.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VolumeElement.hpp"
 
@@ -76,6 +77,21 @@ inline DynamicsSettings quasi_static() {
   s.stress_tolerance = 1.0e-6;
   s.force_tolerance = 1.0e-6;
   return s;
+}
+
+/// A prepared, bonded 100-grain VE at σ0 (Z target 3.3), built once per test process.
+inline const VolumeElement& prepared_ve() {
+  static const VolumeElement ve = [] {
+    PackingSettings packing;
+    packing.count = 100;
+    packing.mean_radius = kRadius;
+    packing.seed = 7;
+    PreparationSettings prep;
+    prep.pressure = kSigma0;
+    prep.target_coordination = 3.3;
+    return prepare_volume_element(packing, prep, table1(), DynamicsSettings{});
+  }();
+  return ve;
 }
 
 }  // namespace csm::micro::testing

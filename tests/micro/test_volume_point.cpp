@@ -1,0 +1,131 @@
+// Trial/commit semantics, determinism, budget and objectivity of VolumePoint on a prepared VE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "MicroTestSupport.hpp"
+#include "micro/ContactTangent.hpp"
+#include "micro/VolumePoint.hpp"
+
+namespace csm::micro {
+namespace {
+
+/// Bitwise equality of two flattened states.
+bool same_bits(const FlatState& a, const FlatState& b) {
+  if (a.reals.size() != b.reals.size() || a.ints.size() != b.ints.size()) return false;
+  for (std::size_t c = 0; c < a.reals.size(); ++c) {
+    const auto& x = a.reals[c].values;
+    const auto& y = b.reals[c].values;
+    if (a.reals[c].name != b.reals[c].name || x.size() != y.size() ||
+        std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) != 0)
+      return false;
+  }
+  for (std::size_t c = 0; c < a.ints.size(); ++c)
+    if (a.ints[c].name != b.ints[c].name || a.ints[c].values != b.ints[c].values) return false;
+  return true;
+}
+
+Eigen::Matrix2d axial(double strain) {
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= strain;
+  return F;
+}
+
+Eigen::Matrix2d rotation(double phi) {
+  Eigen::Matrix2d R;
+  R << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
+  return R;
+}
+
+/// The prepared VE relaxed tightly once more (so later runs start from rest) as a gp.
+VolumePoint relaxed_point(const TangentSettings& tangent = TangentSettings{}) {
+  VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), tangent);
+  const VeResponse r = point.evaluate(Eigen::Matrix2d::Identity(), false);
+  EXPECT_TRUE(r.converged) << r.failure;
+  point.commit();
+  return point;
+}
+
+TEST(VolumePoint, EvaluateNeverChangesTheCommittedState) {
+  VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  const FlatState before = point.committed().flatten();
+  const VeResponse r = point.evaluate(axial(1e-3), true);
+  ASSERT_TRUE(r.converged) << r.failure;
+  EXPECT_TRUE(same_bits(before, point.committed().flatten()));
+  point.rollback();
+  EXPECT_EQ(point.trial(), nullptr);
+  EXPECT_TRUE(same_bits(before, point.committed().flatten()));
+}
+
+TEST(VolumePoint, SameCommittedStateAndFGiveTheSameBitsAndCommitAdoptsTheTrial) {
+  VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  const VeResponse a = point.evaluate(axial(5e-4), false);
+  const VeResponse b = point.evaluate(axial(5e-4), false);
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_EQ(std::memcmp(a.cauchy.data(), b.cauchy.data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(a.dem_steps, b.dem_steps);
+  const FlatState trial = point.trial()->flatten();
+  point.commit();
+  EXPECT_TRUE(same_bits(trial, point.committed().flatten()));
+  EXPECT_THROW(point.commit(), std::logic_error);
+  EXPECT_LT(a.cauchy(1, 1), -testing::kSigma0);  // axial compression adds to the pressure
+}
+
+TEST(VolumePoint, OutOfBudgetReportsNonConvergenceWithoutNaN) {
+  DynamicsSettings tight = testing::quasi_static();
+  tight.max_steps = 5;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), tight, {});
+  const VeResponse r = point.evaluate(axial(1e-3), true);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.has_tangent);
+  EXPECT_NE(r.failure.find("max_steps"), std::string::npos) << r.failure;
+  EXPECT_TRUE(r.cauchy.allFinite());
+  EXPECT_EQ(r.dem_steps, 5);
+}
+
+TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
+  VolumePoint point = relaxed_point();
+  const VeResponse rest = point.evaluate(Eigen::Matrix2d::Identity(), false);
+  const Eigen::Matrix2d R = rotation(0.3);
+  const VeResponse turned = point.evaluate(R, false);
+  ASSERT_TRUE(rest.converged && turned.converged) << turned.failure;
+  const Eigen::Matrix2d expected = R * rest.cauchy * R.transpose();
+  EXPECT_LT((turned.cauchy - expected).norm(), 1e-6 * rest.cauchy.norm())
+      << turned.cauchy << "\nexpected\n" << expected;
+  EXPECT_EQ(turned.broken_bonds, rest.broken_bonds);
+  EXPECT_EQ(turned.coordination, rest.coordination);
+  EXPECT_NEAR(turned.void_ratio, rest.void_ratio, 1e-12);
+  // P = J σ F⁻ᵀ = R σ_rest for a rotation.
+  EXPECT_LT((turned.piola - R * rest.cauchy).norm(), 1e-6 * rest.cauchy.norm());
+}
+
+TEST(VolumePoint, NumericalTangentMatchesFiniteDifferencesOfEvaluate) {
+  TangentSettings tangent;
+  tangent.kind = TangentKind::numerical;
+  tangent.scheme = DifferenceScheme::central;
+  tangent.perturbation = 1e-5;
+  VolumePoint point = relaxed_point(tangent);
+  const VeResponse base = point.evaluate(Eigen::Matrix2d::Identity(), true);
+  ASSERT_TRUE(base.converged && base.has_tangent) << base.failure;
+  Eigen::Matrix4d fd;
+  const double h = 1e-5;
+  for (int k = 0; k < 4; ++k) {
+    Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+    F(k / 2, k % 2) += h;
+    const VeResponse plus = point.evaluate(F, false);
+    F(k / 2, k % 2) -= 2 * h;
+    const VeResponse minus = point.evaluate(F, false);
+    ASSERT_TRUE(plus.converged && minus.converged);
+    const Eigen::Matrix2d column = (plus.piola - minus.piola) / (2 * h);
+    for (int m = 0; m < 4; ++m) fd(m, k) = column(m / 2, m % 2);
+  }
+  EXPECT_LT((base.tangent - fd).norm(), 2e-2 * fd.norm()) << base.tangent << "\n\n" << fd;
+  // The contact operator ignores the grains' non-affine relaxation: it is stiffer.
+  const Eigen::Matrix4d contact = contact_tangent(*point.trial(), point.contact());
+  for (int k : {0, 3}) EXPECT_GT(contact(k, k), base.tangent(k, k));
+  for (int k : {0, 3}) EXPECT_GT(base.tangent(k, k), 0.0);
+}
+
+}  // namespace
+}  // namespace csm::micro
