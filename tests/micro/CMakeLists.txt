@@ -4,6 +4,7 @@ add_executable(csm_micro_tests
   test_gear_oscillator.cpp
   test_lattice.cpp
   test_preparation.cpp
+  test_serialization.cpp
   test_volume_point.cpp)
 target_link_libraries(csm_micro_tests PRIVATE csm_micro GTest::gtest_main)
 target_include_directories(csm_micro_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
