@@ -253,7 +253,11 @@ void order_increments(const SolverParams& solver, const ReadContext& ctx) {
 /// The defaults that depend on other keys, then the constraints that involve several keys.
 void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
   if (!ctx.given("name")) s.name = default_name;
-  if (s.name.empty()) ctx.fail_given("name", "must not be empty");
+  // The name becomes a folder name (the default output folder out/<name>).
+  if (s.name.empty() || s.name == "." || s.name == ".." ||
+      s.name.find_first_of("/\\") != std::string::npos)
+    ctx.fail_given("name", "must be usable as a folder name (not empty, no '/'), got '" +
+                               s.name + "'");
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);

@@ -70,6 +70,7 @@ const Malformed kCases[] = {
              12),
     appended("EmptyName", "name: \"\"\n", "name", 10),
     appended("MapForName", "name: {a: 1}\n", "name", 10),
+    appended("NameWithSlash", "name: ../elsewhere\n", "name", 10),
     appended("ZeroTimeStepFactor", "dem:\n  time_step_factor: 0\n", "dem.time_step_factor", 11),
     appended("BondFactorAboveOne", "localisation:\n  bond_strength_factor: 1.5\n",
              "localisation.bond_strength_factor", 11),
