@@ -118,6 +118,7 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   status.state = start ? *start : initial_state();
   MacroState& state = status.state;
   check_start(points, state);
+  state.increment = std::clamp(state.increment, stepping_.min_increment, stepping_.max_increment);
   SnesNewton newton(problem_, points, stepping_.newton());
   Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(state.displacements.data(),
                                                         mesh_.dof_count());

@@ -34,8 +34,10 @@ class BiaxialTest {
   [[nodiscard]] MacroState initial_state() const;
 
   /// Loads to final_axial_strain from `start` (default: initial_state()). The material points'
-  /// committed states must match `start`. Throws std::invalid_argument on a mismatched number
-  /// of gps or of displacements.
+  /// committed states must match `start`. The start increment is clamped into this stepping's
+  /// [min_increment, max_increment], so a run stopped below the minimum step can be resumed
+  /// with other settings. Throws std::invalid_argument on a mismatched number of gps or of
+  /// displacements.
   RunStatus run(MaterialPoints& points, BiaxialObserver& observer,
                 const std::optional<MacroState>& start = std::nullopt);
 

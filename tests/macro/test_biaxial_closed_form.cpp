@@ -126,6 +126,28 @@ TEST(BiaxialClosedForm, LinearElasticUniaxialCompression) {
   check_against<LinearElasticPoints>(specimen(BiaxialLoading::compression, 0.0), linear_elastic);
 }
 
+// The paper's specimen and mesh (11 x 22 mm, 5 x 10 Q8) with the default stepping to 8 %:
+// the curve follows the closed form at every step, and the steps grow to max_increment.
+TEST(BiaxialClosedForm, PaperMeshToEightPercent) {
+  BiaxialSettings settings;
+  const LoadStepping stepping;
+  BiaxialTest test(settings, stepping);
+  NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                          -settings.confining_pressure * Tensor2::Identity());
+  Recorder recorder;
+  ASSERT_EQ(test.run(points, recorder).outcome, RunOutcome::completed);
+  for (const CurveRow& row : recorder.rows) {
+    const Expected e = neo_hookean(1.0 - row.axial_strain, settings.confining_pressure);
+    EXPECT_NEAR(row.sigma1, e.sigma1, 1e-9 * kElastic.mu) << "step " << row.step;
+    EXPECT_NEAR(row.volumetric_strain, e.volumetric, 1e-10) << "step " << row.step;  // rtol 1e-8
+    EXPECT_LE(row.newton_iterations, stepping.easy_iterations);
+  }
+  EXPECT_EQ(recorder.rows.back().axial_strain, 0.08);
+  // 1e-3 growing by 1.5 to 5e-3 (1, 1.5, 2.25, 3.375 then 5 mills: 8.125e-3 in 4 steps), then
+  // 14 steps of 5e-3 and a trimmed one: 19 steps.
+  EXPECT_EQ(recorder.rows.size(), 19u);
+}
+
 // Rough platens hold the ends: the response is stiffer than the smooth one, the top stays
 // fixed in x, and the specimen bulges symmetrically.
 TEST(BiaxialTest, RoughPlatensStiffenAndKeepSymmetry) {

@@ -82,12 +82,13 @@ TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
   for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15);
   EXPECT_EQ(status.state.step, 0);
   EXPECT_EQ(status.state.increment, 0.0005);
-  // The stopped state is a valid start: with a healthy material and a larger step it completes.
-  MacroState resume = status.state;
-  resume.increment = 0.004;
+  // The stopped state is a valid start: with a healthy material it completes, its increment
+  // clamped back to min_increment and then grown (1e-3, 1.5e-3, ... up to 0.008).
   Attempts again;
-  EXPECT_EQ(test.run(inner, again, resume).outcome, RunOutcome::completed);
-  EXPECT_EQ(again.rows.size(), 2u);
+  EXPECT_EQ(test.run(inner, again, status.state).outcome, RunOutcome::completed);
+  ASSERT_GE(again.increments.size(), 2u);
+  EXPECT_NEAR(again.increments[0], 1e-3, 1e-15);
+  EXPECT_NEAR(again.increments[1], 1.5e-3, 1e-15);
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
