@@ -6,6 +6,7 @@ add_library(csm_micro
   DemStepper.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp
+  MixedControl.cpp
   NeighbourList.cpp
   Preparation.cpp
   QuasiStaticDriver.cpp

@@ -1,0 +1,35 @@
+#include "micro/MixedControl.hpp"
+
+#include <cmath>
+
+#include "micro/ContactTangent.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
+namespace csm::micro {
+
+std::vector<VeResponse> drive_path(VolumeElement& ve, const std::vector<PathRow>& rows,
+                                   const ContactParameters& contact,
+                                   const DynamicsSettings& dynamics) {
+  std::vector<VeResponse> responses;
+  for (const PathRow& row : rows) {
+    Eigen::Matrix2d F = ve.deformation_gradient();
+    StressControl control;
+    const Eigen::Matrix4d A = contact_tangent(ve, contact);
+    for (int k = 0; k < 4; ++k) {
+      const int i = k / 2, j = k % 2;
+      if (!row.stress_controlled[k]) {
+        F(i, j) = row.value[k];
+        continue;
+      }
+      control.controlled[k] = true;
+      control.target(i, j) = row.value[k];
+      // Without contacts, fall back on the stiffness of one contact per unit area.
+      control.compliance[k] = 1.0 / (A(k, k) > 0.0 ? A(k, k) : contact.kn);
+    }
+    responses.push_back(drive_to(ve, F, contact, dynamics, &control));
+    if (!responses.back().cauchy.allFinite() || !ve.cell.allFinite()) break;
+  }
+  return responses;
+}
+
+}  // namespace csm::micro

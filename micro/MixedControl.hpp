@@ -1,0 +1,32 @@
+#pragma once
+/// The mixed-control material-point driver of `csm ve`: a path of rows, each giving per
+/// component of F either its total value or a Cauchy stress target (stateless function; the
+/// caller owns the VE, advanced and committed row after row).
+///
+/// A stress-controlled component F_k is adjusted by the proportional servo of StressControl,
+/// with the compliance 1/A_kk of the contact tangent at the start of the row (the contact
+/// operator is stiffer than the VE, so the servo under-corrects and stays stable). F22 imposed
+/// with s11 = −σ3 (and F12 = F21 = 0) is the drained biaxial test of one VE.
+#include <array>
+#include <vector>
+
+#include "micro/ContactParameters.hpp"
+#include "micro/Settings.hpp"
+#include "micro/VeResponse.hpp"
+#include "micro/VolumeElement.hpp"
+
+namespace csm::micro {
+
+/// One increment of a path; components k = 2i+j in the order 11, 12, 21, 22.
+struct PathRow {
+  std::array<bool, 4> stress_controlled{false, false, false, false};
+  std::array<double, 4> value{1.0, 0.0, 0.0, 1.0};  ///< F_k, or σ_ij in Pa (tension positive)
+};
+
+/// Drives `ve` through the rows; returns one response per row driven. Stops early only when a
+/// row produced a non-finite state (that row's response says so).
+std::vector<VeResponse> drive_path(VolumeElement& ve, const std::vector<PathRow>& rows,
+                                   const ContactParameters& contact,
+                                   const DynamicsSettings& dynamics);
+
+}  // namespace csm::micro
