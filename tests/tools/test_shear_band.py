@@ -52,6 +52,11 @@ class BandGeometryTest(unittest.TestCase):
         zones = band.classify_zones(profile, far=0.02, peak=0.42)
         self.assertEqual(zones.tolist(), [1, 1, 1, 2, 2, 2, 3, 3, 1, 2, 3])
 
+    def test_localisation_needs_a_band_above_the_far_field(self):
+        self.assertTrue(band.is_localised(far=0.01, peak=0.02))
+        self.assertFalse(band.is_localised(far=0.01, peak=0.012))
+        self.assertFalse(band.is_localised(far=0.0, peak=0.0))
+
     def test_uniform_field_has_no_band(self):
         with self.assertRaises(band.BandError):
             band.classify_zones(np.full(10, 0.01), far=0.01, peak=0.01)
@@ -83,6 +88,7 @@ class ShearBandToolTest(unittest.TestCase):
         summary = self.run_tool("fine", "--configuration", "reference")
         self.assertAlmostEqual(summary["inclination_deg"], ANGLE, delta=2.0)
         self.assertEqual(summary["rises_to_the"], "right")
+        self.assertTrue(summary["localised"])
         self.assertAlmostEqual(summary["thickness_m"] / CORE_WIDTH, 1.0, delta=0.15)
         self.assertIn("quantile", summary["detection_criterion"])
         self.assertIn("zone I", summary["zone_criterion"])

@@ -24,6 +24,8 @@ import numpy as np
 CORE_LEVEL = 0.5
 ADJACENT_LEVEL = 0.15
 PEAK_PERCENTILE = 95.0
+# Below this ratio of band to far-field strain the "band" is noise on a homogeneous field.
+LOCALISED_RATIO = 1.5
 
 DETECTION_CRITERION = (
     "gps with von Mises strain >= its {quantile:.2f} quantile, weighted by their excess over it; "
@@ -121,6 +123,11 @@ def strain_levels(strain):
     """(far, peak): the median and the 95th percentile of a von Mises strain field."""
     strain = np.asarray(strain, float)
     return float(np.median(strain)), float(np.percentile(strain, PEAK_PERCENTILE))
+
+
+def is_localised(far, peak):
+    """True when the band level stands out from the far field by LOCALISED_RATIO at least."""
+    return peak >= LOCALISED_RATIO * far and peak > far
 
 
 def classify_zones(strain, far, peak, core=CORE_LEVEL, adjacent=ADJACENT_LEVEL):

@@ -22,8 +22,8 @@ from .summary import output_folder
 
 RUN_KEYS = {
     "plot_curve": ("peak_q_mpa", "axial_strain_at_peak", "residual_q_mpa", "initial_modulus_pa"),
-    "shear_band": ("step", "axial_strain", "inclination_deg", "angle_deg", "thickness_m",
-                   "length_m", "detection_criterion", "zone_criterion"),
+    "shear_band": ("step", "axial_strain", "localised", "inclination_deg", "angle_deg",
+                   "thickness_m", "length_m", "detection_criterion", "zone_criterion"),
     "mohr_coulomb": ("c_mpa", "phi_deg", "A_pa", "B", "fit"),
     "ve_snapshot": ("file", "ve", "grains", "contacts", "intact_bonds", "broken_bonds",
                     "coordination", "cohesive_coordination"),

@@ -94,7 +94,8 @@ def _draw_map(fields, step, result, path):
         a, b = s["centre"] - half * band.normal, s["centre"] + half * band.normal
         axis.plot([a[0], b[0]], [a[1], b[1]], "k-", linewidth=1.2)
         axis.annotate(f"{number}-{number}", b, fontsize=8)
-    axis.set_title(f"band {band.inclination_deg:.1f}° to horizontal, step {step['step']}",
+    clear = "" if geometry.is_localised(result["far"], result["peak"]) else " (no clear band)"
+    axis.set_title(f"band {band.inclination_deg:.1f}° to horizontal, step {step['step']}{clear}",
                    fontsize=9)
     plotting.colorbar(figure, colours, axis, "von Mises strain")
     return plotting.save(figure, path)
@@ -138,6 +139,8 @@ def run(args):
         "centre_m": band.centre, "direction": band.direction, "length_m": band.length,
         "thickness_m": result["thickness"], "far_field_von_mises": result["far"],
         "band_von_mises": result["peak"],
+        "localised": geometry.is_localised(result["far"], result["peak"]),
+        "localised_criterion": f"band level >= {geometry.LOCALISED_RATIO} x far-field level",
         "detection_criterion": geometry.DETECTION_CRITERION.format(quantile=args.quantile),
         "zone_criterion": geometry.ZONE_CRITERION, "zone_means": result["zone_means"],
         "section_width_m": result["section_width"],
