@@ -85,6 +85,25 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
   return owner;
 }
 
+std::vector<int> keepOwners(const std::vector<int>& current, const std::vector<int>& proposed, int parts) {
+  const auto n = static_cast<std::size_t>(parts);
+  std::vector<std::size_t> overlap(n * n, 0);  // overlap[new part * n + old owner]
+  for (std::size_t gp = 0; gp < proposed.size(); ++gp)
+    ++overlap[static_cast<std::size_t>(proposed[gp]) * n + static_cast<std::size_t>(current[gp])];
+  std::vector<int> label(n, -1);
+  std::vector<bool> taken(n, false);
+  for (std::size_t round = 0; round < n; ++round) {
+    std::size_t best = n * n;
+    for (std::size_t k = 0; k < n * n; ++k)
+      if (label[k / n] < 0 && !taken[k % n] && (best == n * n || overlap[k] > overlap[best])) best = k;
+    label[best / n] = static_cast<int>(best % n);
+    taken[best % n] = true;
+  }
+  std::vector<int> owner(proposed.size());
+  for (std::size_t gp = 0; gp < proposed.size(); ++gp) owner[gp] = label[static_cast<std::size_t>(proposed[gp])];
+  return owner;
+}
+
 double imbalance(const std::vector<int>& owner, const std::vector<double>& costs, int parts) {
   std::vector<double> load(static_cast<std::size_t>(parts), 0.0);
   for (std::size_t gp = 0; gp < owner.size(); ++gp) load[static_cast<std::size_t>(owner[gp])] += costs[gp];

@@ -18,6 +18,12 @@ using GpGraph = std::vector<std::vector<std::size_t>>;
 [[nodiscard]] std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& costs,
                                             int parts);
 
+/// `proposed` with its part labels permuted so that as many gps as possible stay with their
+/// `current` owner (greedy on the largest overlaps): METIS numbers parts arbitrarily, and a
+/// rebalance should move only the gps it must.
+[[nodiscard]] std::vector<int> keepOwners(const std::vector<int>& current, const std::vector<int>& proposed,
+                                          int parts);
+
 /// Largest over mean of the per-rank sums of `costs` under `owner` (1 = perfect balance).
 [[nodiscard]] double imbalance(const std::vector<int>& owner, const std::vector<double>& costs,
                                int parts);

@@ -134,7 +134,8 @@ class MpiFarm final : public macro::MaterialPoints {
     for (std::size_t gp = 0; gp < n_gp_; ++gp) costs_[gp] += out[gp].stats.wall_s;
     if (!raised.empty()) {
       stop();
-      throw FarmError(raised.begin()->first, step_, raised.begin()->second);
+      const std::size_t gp = raised.begin()->first;
+      throw FarmError(gp, step_, raised.begin()->second, owner_[gp]);
     }
   }
 
@@ -144,8 +145,9 @@ class MpiFarm final : public macro::MaterialPoints {
     for (auto& [gp, point] : points_) point.commit();
     const double ratio = imbalance(owner_, costs_, ranks_);
     if (ranks_ > 1 && ratio > settings_.rebalance_threshold) {
-      const std::vector<int> target = partitionGps(graph_, costs_, ranks_);
-      logRebalance(ratio, migrate(target));
+      const std::vector<int> target = keepOwners(owner_, partitionGps(graph_, costs_, ranks_), ranks_);
+      const double balanced = imbalance(target, costs_, ranks_);
+      if (balanced < ratio) logRebalance(ratio, balanced, migrate(target));
     }
     std::fill(costs_.begin(), costs_.end(), 0.0);
   }
@@ -333,11 +335,12 @@ class MpiFarm final : public macro::MaterialPoints {
     comm::writeCheckpoint(comm_, name, header, macro, n_gp_, states);
   }
 
-  void logRebalance(double ratio, std::size_t moved) {
+  void logRebalance(double ratio, double balanced, std::size_t moved) {
     ++rebalances_;
     if (!settings_.log) return;
     *settings_.log << "rebalance after load step " << step_ << ": measured imbalance " << std::setprecision(3) << ratio
-                   << " > " << settings_.rebalance_threshold << ", moved " << moved << " of " << n_gp_ << " gps\n";
+                   << " > " << settings_.rebalance_threshold << ", moved " << moved << " of " << n_gp_
+                   << " gps, predicted imbalance " << balanced << "\n";
   }
 
   MPI_Comm comm_;

@@ -66,7 +66,7 @@ farm_same(np1 restart_np3)
 farm_same(np1 restart_np1)
 
 # Failures: a worker's exception, a hung worker (the watchdog), a truncated checkpoint.
-farm_failure(raise_np2 2 "gp 23 failed at load step [0-9]+: injected failure" --failure raise --failure-gp 23
+farm_failure(raise_np2 2 "gp 23 [(]rank 1[)] failed at load step [0-9]+: injected failure" --failure raise --failure-gp 23
              --failure-level 5e-3)
 farm_failure(hang_np2 2 "csm watchdog: no progress" --failure hang --failure-gp 23 --failure-level 5e-3 --watchdog 3)
 add_test(NAME comm_truncate_checkpoint

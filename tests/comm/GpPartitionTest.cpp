@@ -45,6 +45,13 @@ TEST(GpPartition, FewerGpsThanRanksGetOneEach) {
   EXPECT_EQ(partitionGps(fallbackGraph(2), {1.0, 5.0}, 3), (std::vector<int>{0, 1}));
 }
 
+TEST(GpPartition, RelabellingKeepsGpsWithTheirOwners) {
+  // The proposal is the current partition with parts 0 and 1 swapped and one gp moved.
+  const std::vector<int> current{0, 0, 0, 1, 1, 1, 2, 2};
+  const std::vector<int> proposed{1, 1, 1, 0, 0, 2, 2, 2};
+  EXPECT_EQ(keepOwners(current, proposed, 3), (std::vector<int>{0, 0, 0, 1, 1, 2, 2, 2}));
+}
+
 TEST(GpPartition, MalformedGraphIsRefused) {
   EXPECT_THROW((void)partitionGps({{1}, {}}, {1.0, 1.0}, 2), std::invalid_argument);
   EXPECT_THROW((void)partitionGps({{0}, {}}, {1.0, 1.0}, 2), std::invalid_argument);
