@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -34,6 +33,10 @@ Eigen::VectorXd axial_predictor(const StructuredMesh& mesh, const Eigen::VectorX
     trial(2 * n + 1) += top_uy_change * mesh.node(n)(1) / mesh.height();
   }
   return trial;
+}
+
+std::string failure_text(const NewtonReport& report) {
+  return report.failure.empty() ? report.reason : report.reason + ", " + report.failure;
 }
 }  // namespace
 
@@ -112,6 +115,42 @@ void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& st
   }
 }
 
+// Tries state.increment, cutting it after each failure, until a step converges or the
+// increment falls below min_increment. The last step is trimmed to land on the final strain.
+StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
+                                    BiaxialObserver& observer, MacroState& state,
+                                    const Eigen::VectorXd& u, double level) const {
+  const double final_level = settings_.final_axial_strain;
+  StepAttempt attempt;
+  while (state.increment >= stepping_.min_increment) {
+    attempt.level = state.increment >= final_level - level ? final_level : level + state.increment;
+    const DirichletConditions bc = boundary_conditions(attempt.level);
+    attempt.u = axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
+    impose(bc, attempt.u);
+    attempt.report = newton.solve(bc, attempt.u);
+    if (attempt.report.converged) return attempt;
+    points.rollback();
+    observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report)});
+    state.increment *= stepping_.cut_factor;
+  }
+  return attempt;
+}
+
+CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& newton,
+                                  double wall_s, MacroState& state) const {
+  CurveRow row = measure(newton, attempt.u, attempt.level);
+  row.step = ++state.step;
+  row.newton_iterations = attempt.report.iterations;
+  row.wall_s = wall_s;
+  state.axial_strain = row.axial_strain;
+  state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());
+  state.curve.push_back(row);
+  if (attempt.report.iterations <= stepping_.easy_iterations) {
+    state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
+  }
+  return row;
+}
+
 RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
                            const std::optional<MacroState>& start) {
   RunStatus status;
@@ -122,54 +161,27 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   SnesNewton newton(problem_, points, stepping_.newton());
   Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(state.displacements.data(),
                                                         mesh_.dof_count());
-  const double final_level = settings_.final_axial_strain;
   double level = sign() * state.axial_strain;
-  while (level < final_level) {
+  while (level < settings_.final_axial_strain) {
     const auto t0 = std::chrono::steady_clock::now();
-    double target = 0.0;
-    Eigen::VectorXd trial;
-    NewtonReport report;
-    for (;;) {
-      // The last step is trimmed to land on final_axial_strain exactly.
-      target = state.increment >= final_level - level ? final_level : level + state.increment;
-      const DirichletConditions bc = boundary_conditions(target);
-      trial = axial_predictor(mesh_, u, -sign() * (target - level) * settings_.height);
-      impose(bc, trial);
-      report = newton.solve(bc, trial);
-      if (report.converged) break;
-      points.rollback();
-      observer.on_failed_attempt({state.step + 1, target - level,
-                                  report.reason + (report.failure.empty() ? "" : ", " + report.failure)});
-      state.increment *= stepping_.cut_factor;
-      if (state.increment < stepping_.min_increment) {
-        char text[256];
-        std::snprintf(text, sizeof text,
-                      "load step %d failed (%s%s%s); the increment %.3g fell below min_increment "
-                      "%.3g: stopped at axial strain %.6g",
-                      state.step + 1, report.reason.c_str(), report.failure.empty() ? "" : ", ",
-                      report.failure.c_str(), state.increment, stepping_.min_increment,
-                      state.axial_strain);
-        status.outcome = RunOutcome::step_too_small;
-        status.message = text;
-        observer.on_stop(status);
-        return status;
-      }
+    const StepAttempt attempt = solve_step(newton, points, observer, state, u, level);
+    if (!attempt.report.converged) {
+      status.outcome = RunOutcome::step_too_small;
+      status.message = "load step " + std::to_string(state.step + 1) + " failed (" +
+                       failure_text(attempt.report) + "); the increment " +
+                       std::to_string(state.increment) + " fell below min_increment " +
+                       std::to_string(stepping_.min_increment) + ": stopped at axial strain " +
+                       std::to_string(state.axial_strain) + " after " +
+                       std::to_string(state.step) + " steps";
+      observer.on_stop(status);
+      return status;
     }
     points.commit();
-    u = trial;
-    level = target;
-    CurveRow row = measure(newton, u, level);
-    row.step = ++state.step;
-    row.newton_iterations = report.iterations;
-    row.wall_s = seconds_since(t0);
-    state.axial_strain = row.axial_strain;
-    state.displacements.assign(u.data(), u.data() + u.size());
-    state.curve.push_back(row);
-    if (report.iterations <= stepping_.easy_iterations) {
-      state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
-    }
+    u = attempt.u;
+    level = attempt.level;
+    const CurveRow row = record_step(attempt, newton, seconds_since(t0), state);
     observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses(),
-                     report});
+                      attempt.report});
   }
   status.outcome = RunOutcome::completed;
   status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +

@@ -21,6 +21,13 @@
 
 namespace csm::macro {
 
+/// One load step's solve: the load level tried, the last iterate and what Newton did.
+struct StepAttempt {
+  double level = 0.0;
+  Eigen::VectorXd u;
+  NewtonReport report;
+};
+
 class BiaxialTest {
  public:
   /// Validates both settings (std::invalid_argument naming the field).
@@ -51,6 +58,10 @@ class BiaxialTest {
   [[nodiscard]] CurveRow measure(const SnesNewton& newton, const Eigen::VectorXd& u,
                                  double level) const;
   void check_start(const MaterialPoints& points, const MacroState& state) const;
+  StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
+                         MacroState& state, const Eigen::VectorXd& u, double level) const;
+  CurveRow record_step(const StepAttempt& attempt, const SnesNewton& newton, double wall_s,
+                       MacroState& state) const;
 
   BiaxialSettings settings_;
   LoadStepping stepping_;

@@ -77,11 +77,12 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscFunctionReturn(0);
 }
 
+// A destructor cannot report errors; PETSc has printed any by then, so the codes are dropped.
 SnesNewton::~SnesNewton() {
-  SNESDestroy(&snes_);
-  MatDestroy(&J_);
-  VecDestroy(&x_);
-  VecDestroy(&r_);
+  (void)SNESDestroy(&snes_);
+  (void)MatDestroy(&J_);
+  (void)VecDestroy(&x_);
+  (void)VecDestroy(&r_);
 }
 
 bool SnesNewton::evaluate_at(const Eigen::VectorXd& u) {
