@@ -4,6 +4,7 @@ import os
 import unittest
 import xml.etree.ElementTree as ET
 
+import h5py
 import numpy as np
 
 import toolsupport
@@ -70,6 +71,21 @@ class VtuFilesTest(unittest.TestCase):
                 self.assertGreater(len(found), 0)
                 for name, (components, values) in found.items():
                     self.assertEqual(values.size, components * count, f"{series} {name}")
+
+    def test_fields_file_types_and_shapes(self):
+        with h5py.File(os.path.join(self.run_dir, "fields.h5"), "r") as h5:
+            self.assertEqual(h5.attrs["format"], "csm-fields")
+            self.assertEqual(h5["mesh/elements"].dtype, np.int64)
+            self.assertEqual(h5["mesh/elements"].shape, (ELEMENTS, 8))
+            self.assertEqual((h5["mesh"].attrs["nx"], h5["mesh"].attrs["ny"]), (NX, NY))
+            step = h5["steps/000003"]
+            self.assertEqual(step["broken_bonds"].dtype, np.int64)
+            self.assertEqual(step["green_lagrange"].shape, (4 * ELEMENTS, 3))
+            F = step["F"][()].reshape(-1, 2, 2)
+            E = 0.5 * (np.einsum("nki,nkj->nij", F, F) - np.eye(2))
+            np.testing.assert_allclose(step["green_lagrange"][()],
+                                       np.column_stack([E[:, 0, 0], E[:, 1, 1], E[:, 0, 1]]),
+                                       atol=1e-15)
 
     def test_cell_data_are_element_means_of_the_stored_gp_fields(self):
         piece = self.piece(self.series("mesh")[-1])
