@@ -1,8 +1,10 @@
 #include "macro/BiaxialSettings.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace csm::macro {
 
@@ -14,7 +16,34 @@ void require(bool ok, const std::string& owner, const std::string& field, const 
                                 std::to_string(value) + ")");
   }
 }
+
+template <class Choice>
+Choice choose(const std::string& what, const std::string& name,
+              std::initializer_list<std::pair<const char*, Choice>> choices) {
+  std::string accepted;
+  for (const auto& [key, value] : choices) {
+    if (name == key) return value;
+    accepted += accepted.empty() ? key : std::string(" | ") + key;
+  }
+  throw std::invalid_argument("unknown " + what + " '" + name + "' (expected " + accepted + ")");
+}
 }  // namespace
+
+BiaxialLoading loading_from_name(const std::string& name) {
+  return choose<BiaxialLoading>("loading", name, {{"compression", BiaxialLoading::compression},
+                                                  {"extension", BiaxialLoading::extension}});
+}
+
+PlatenFriction platen_from_name(const std::string& name) {
+  return choose<PlatenFriction>("platen", name,
+                                {{"smooth", PlatenFriction::smooth}, {"rough", PlatenFriction::rough}});
+}
+
+LineSearch line_search_from_name(const std::string& name) {
+  return choose<LineSearch>("line search", name, {{"bt", LineSearch::bt},
+                                                  {"basic", LineSearch::basic},
+                                                  {"l2", LineSearch::l2}});
+}
 
 void BiaxialSettings::validate() const {
   const std::string s = "BiaxialSettings";

@@ -5,10 +5,18 @@
 /// validates them itself and names the offending field in the error.
 #include "macro/SnesNewton.hpp"
 
+#include <string>
+
 namespace csm::macro {
 
 enum class BiaxialLoading { compression, extension };
 enum class PlatenFriction { smooth, rough };
+
+/// The scene's names of the choices ("compression" | "extension", "smooth" | "rough",
+/// "bt" | "basic" | "l2"); std::invalid_argument listing the accepted names otherwise.
+BiaxialLoading loading_from_name(const std::string& name);
+PlatenFriction platen_from_name(const std::string& name);
+LineSearch line_search_from_name(const std::string& name);
 
 /// The specimen, its mesh and the loading programme.
 struct BiaxialSettings {

@@ -102,6 +102,30 @@ TEST(EquilibriumProblem, TangentMatchesFiniteDifferencesOfResidual) {
   EXPECT_GT(K.norm(), kElastic.mu);
 }
 
+// The prestressed start: sigma = -sigma3 I balances the confining pressure at u = 0, and the
+// top nodes carry the platen force -sigma3 * width.
+TEST(EquilibriumProblem, PrestressedSpecimenIsInEquilibriumAtRest) {
+  const StructuredMesh mesh(0.011, 0.022, 5, 10);
+  EquilibriumProblem problem(mesh);
+  const double sigma3 = 7e6;
+  problem.add_pressure({mesh.left_edges(), sigma3});
+  problem.add_pressure({mesh.right_edges(), sigma3});
+  NeoHookeanPoints points(static_cast<std::size_t>(mesh.gauss_point_count()), kElastic,
+                          -sigma3 * Tensor2::Identity());
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(mesh.dof_count());
+  std::vector<PointResponse> responses;
+  points.evaluate(problem.deformation_gradients(u), false, responses);
+  Eigen::VectorXd r = problem.residual(u, responses);
+  double platen = 0.0, bottom = 0.0;
+  for (int n : mesh.top_nodes()) platen += r(2 * n + 1);
+  for (int n : mesh.bottom_nodes()) bottom += r(2 * n + 1);
+  EXPECT_NEAR(platen, -sigma3 * 0.011, 1e-9 * sigma3 * 0.011);
+  EXPECT_NEAR(bottom, sigma3 * 0.011, 1e-9 * sigma3 * 0.011);
+  for (int n : mesh.top_nodes()) r(2 * n + 1) = 0.0;
+  for (int n : mesh.bottom_nodes()) r(2 * n + 1) = 0.0;
+  EXPECT_LT(r.norm(), 1e-9 * sigma3 * 0.011);
+}
+
 // A linear displacement on the boundary of a distorted mesh is reproduced exactly inside,
 // with the same stress at every Gauss point.
 TEST(PatchTest, ConstantStrainReproducedOnDistortedMesh) {

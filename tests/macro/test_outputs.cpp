@@ -81,5 +81,14 @@ TEST(Settings, ValidationNamesTheField) {
   EXPECT_EQ(error_of([] { LoadStepping{}.validate(); }), "");
 }
 
+TEST(Settings, ChoicesFromTheirSceneNames) {
+  EXPECT_EQ(loading_from_name("extension"), BiaxialLoading::extension);
+  EXPECT_EQ(platen_from_name("rough"), PlatenFriction::rough);
+  EXPECT_EQ(line_search_from_name("l2"), LineSearch::l2);
+  EXPECT_EQ(error_of([] { line_search_from_name("cp"); }),
+            "unknown line search 'cp' (expected bt | basic | l2)");
+  EXPECT_NE(error_of([] { platen_from_name("Smooth"); }).find("smooth | rough"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace csm::macro
