@@ -1,1 +1,4 @@
 # Google Benchmark programs; figures are recorded in docs/PERFORMANCE.md.
+add_executable(csm_micro_bench micro_bench.cpp)
+target_link_libraries(csm_micro_bench PRIVATE csm_micro benchmark::benchmark)
+target_include_directories(csm_micro_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

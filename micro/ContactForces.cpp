@@ -9,8 +9,9 @@
 namespace csm::micro {
 namespace {
 
-/// Verlet skin as a fraction of the mean radius: rebuilds every few hundred quasi-static steps.
-constexpr double kSkinFraction = 0.3;
+/// Verlet skin as a fraction of the mean radius: under slow shear the list is rebuilt about
+/// every thousand steps, and fewer candidate pairs make each step cheaper (measured).
+constexpr double kSkinFraction = 0.1;
 
 }  // namespace
 
@@ -74,72 +75,81 @@ void ContactForces::refresh_list() {
 void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   refresh_list();
   const auto& g = ve_.grains;
-  const Eigen::Matrix2d& H = ve_.cell;
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    ux_[k] = H(0, 0) * g.vx[k] + H(0, 1) * g.vy[k];
-    uy_[k] = H(1, 0) * g.vx[k] + H(1, 1) * g.vy[k];
+  const std::size_t n = g.size();
+  const double H00 = ve_.cell(0, 0), H01 = ve_.cell(0, 1), H10 = ve_.cell(1, 0),
+               H11 = ve_.cell(1, 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    ux_[k] = H00 * g.vx[k] + H01 * g.vy[k];
+    uy_[k] = H10 * g.vx[k] + H11 * g.vy[k];
   }
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  stress_.setZero();
-  contact_force_sum_ = 0.0;
-  active_ = 0;
-  const double w = 0.5 * (L(1, 0) - L(0, 1));
-  for (std::size_t p = 0; p < pi_.size(); ++p) pair_force(p, L, w, dt);
-  stress_ /= ve_.area();
-}
-
-void ContactForces::pair_force(std::size_t p, const Eigen::Matrix2d& L, double w, double dt) {
-  const auto& g = ve_.grains;
-  const Eigen::Matrix2d& H = ve_.cell;
-  const int i = pi_[p], j = pj_[p];
-  double dsx = g.sx[j] - g.sx[i], dsy = g.sy[j] - g.sy[i];
-  nearest_image(dsx, dsy);
-  const double lx = H(0, 0) * dsx + H(0, 1) * dsy, ly = H(1, 0) * dsx + H(1, 1) * dsy;
-  const double ri = g.radius[i], rj = g.radius[j];
-  const double d2 = lx * lx + ly * ly;
-  if (!active_flag_[p] && d2 >= (ri + rj) * (ri + rj)) return;
-  const double d = std::sqrt(d2);
-  const double nx = lx / d, ny = ly / d, tx = -ny, ty = nx;
-  // Relative velocity of j's centre: affine L·l plus fluctuations.
-  const double vx = L(0, 0) * lx + L(0, 1) * ly + ux_[j] - ux_[i];
-  const double vy = L(1, 0) * lx + L(1, 1) * ly + uy_[j] - uy_[i];
-  const double omega_n = (vx * tx + vy * ty) / d;
-  const double wi = g.omega[i] + w, wj = g.omega[j] + w;
-  const double dut = (omega_n * (ri + rj) - wi * ri - wj * rj) * dt;
-  const double dtheta = (g.omega[j] - g.omega[i]) * dt;
-  double fn = 0.0;
-  bool broke = false;
-  const auto outcome =
-      law_.update(ri + rj - d, dut, dtheta, bonded_[p], ft_[p], moment_[p], fn, broke);
-  if (broke) ++ve_.broken_bonds;
-  if (outcome == ContactOutcome::lost) {
-    active_flag_[p] = 0;
-    return;
+  // Raw views: the pair loop is the hot spot of the whole code.
+  const double *sx = g.sx.data(), *sy = g.sy.data(), *radius = g.radius.data(),
+               *omega = g.omega.data(), *ux = ux_.data(), *uy = uy_.data();
+  double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
+  double *ft_state = ft_.data(), *moment_state = moment_.data();
+  std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
+  const double L00 = L(0, 0), L01 = L(0, 1), L10 = L(1, 0), L11 = L(1, 1);
+  const double w = 0.5 * (L10 - L01);
+  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0, force_sum = 0.0;
+  std::int64_t count = 0, broken = 0;
+  const std::size_t pairs = pi_.size();
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const int i = pi_[p], j = pj_[p];
+    double dsx = sx[j] - sx[i], dsy = sy[j] - sy[i];
+    nearest_image(dsx, dsy);
+    const double lx = H00 * dsx + H01 * dsy, ly = H10 * dsx + H11 * dsy;
+    const double ri = radius[i], rj = radius[j];
+    const double d2 = lx * lx + ly * ly;
+    if (!active[p] && d2 >= (ri + rj) * (ri + rj)) continue;
+    const double d = std::sqrt(d2);
+    const double nx = lx / d, ny = ly / d, tx = -ny, ty = nx;
+    // Relative velocity of j's centre: affine L·l plus fluctuations.
+    const double vx = L00 * lx + L01 * ly + ux[j] - ux[i];
+    const double vy = L10 * lx + L11 * ly + uy[j] - uy[i];
+    const double omega_n = (vx * tx + vy * ty) / d;
+    const double wi = omega[i] + w, wj = omega[j] + w;
+    const double dut = (omega_n * (ri + rj) - wi * ri - wj * rj) * dt;
+    const double dtheta = (omega[j] - omega[i]) * dt;
+    double fn = 0.0;
+    bool broke = false;
+    const auto outcome =
+        law_.update(ri + rj - d, dut, dtheta, bonded[p], ft_state[p], moment_state[p], fn, broke);
+    broken += broke ? 1 : 0;
+    if (outcome == ContactOutcome::lost) {
+      active[p] = 0;
+      continue;
+    }
+    active[p] = 1;
+    ++count;
+    if (damping_coefficient_ > 0.0) {
+      const double mi = ve_.mass(i), mj = ve_.mass(j);
+      const double dashpot =
+          -damping_coefficient_ * std::sqrt(mi * mj / (mi + mj)) * (vx * nx + vy * ny);
+      fn = bonded[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
+    }
+    const double ft = ft_state[p], M = moment_state[p];
+    const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
+    fx[j] += fjx;
+    fy[j] += fjy;
+    fx[i] -= fjx;
+    fy[i] -= fjy;
+    torque[i] -= ri * ft + M;
+    torque[j] += M - rj * ft;
+    // Love–Weber with the force on i (by j) and the branch from i to j: tension positive.
+    s00 -= fjx * lx;
+    s01 -= fjx * ly;
+    s10 -= fjy * lx;
+    s11 -= fjy * ly;
+    force_sum += std::sqrt(fjx * fjx + fjy * fjy);
   }
-  active_flag_[p] = 1;
-  ++active_;
-  if (damping_coefficient_ > 0.0) {
-    const double mi = ve_.mass(i), mj = ve_.mass(j);
-    const double dashpot = -damping_coefficient_ * std::sqrt(mi * mj / (mi + mj)) *
-                           (vx * nx + vy * ny);
-    fn = bonded_[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
-  }
-  const double ft = ft_[p], M = moment_[p];
-  const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
-  fx_[j] += fjx;
-  fy_[j] += fjy;
-  fx_[i] -= fjx;
-  fy_[i] -= fjy;
-  torque_[i] -= ri * ft + M;
-  torque_[j] += M - rj * ft;
-  // Love–Weber with the force on i (by j) and the branch from i to j: tension positive.
-  stress_(0, 0) -= fjx * lx;
-  stress_(0, 1) -= fjx * ly;
-  stress_(1, 0) -= fjy * lx;
-  stress_(1, 1) -= fjy * ly;
-  contact_force_sum_ += std::sqrt(fjx * fjx + fjy * fjy);
+  const double inv_area = 1.0 / ve_.area();
+  stress_ << s00 * inv_area, s01 * inv_area, s10 * inv_area, s11 * inv_area;
+  contact_force_sum_ = force_sum;
+  active_ = count;
+  ve_.broken_bonds += broken;
 }
 
 double ContactForces::unbalanced_force_ratio() const {

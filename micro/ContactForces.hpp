@@ -52,7 +52,6 @@ class ContactForces {
 
  private:
   void refresh_list();
-  void pair_force(std::size_t p, const Eigen::Matrix2d& L, double w, double dt);
 
   VolumeElement& ve_;
   BondedContactLaw law_;

@@ -6,10 +6,15 @@
 
 namespace csm::micro {
 
+/// Nearest integer of a moderate |x| (< 2⁶³) by truncation, inlined (no libm call).
+inline double nearest_integer(double x) {
+  return static_cast<double>(static_cast<long long>(x + (x >= 0.0 ? 0.5 : -0.5)));
+}
+
 /// Reduced difference s_j − s_i folded to its nearest periodic image, each component in [−½, ½].
 inline void nearest_image(double& dsx, double& dsy) {
-  dsx -= std::nearbyint(dsx);
-  dsy -= std::nearbyint(dsy);
+  dsx -= nearest_integer(dsx);
+  dsy -= nearest_integer(dsy);
 }
 
 /// Distance between the two faces of the cell parallel to column `other` of H: A/|h_other|.

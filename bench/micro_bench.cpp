@@ -1,0 +1,87 @@
+// Google Benchmark of the DEM volume element: DEM throughput under slow shear, cost of one
+// evaluation for axial increments with Gear and FIRE, size of a serialized VE.
+#include <benchmark/benchmark.h>
+
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <sstream>
+
+#include "PreparedVe.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/DemStepper.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+#include "micro/VolumePoint.hpp"
+
+namespace csm::bench {
+namespace {
+
+using micro::DynamicsSettings;
+using micro::Integrator;
+
+/// Particle-steps per second of Gear dynamics on the bonded VE under slow simple shear.
+void BM_DemStepsSlowShear(benchmark::State& state) {
+  micro::VolumeElement ve = paper_ve();
+  const auto contact = paper_contacts();
+  DynamicsSettings s;
+  micro::ContactForces forces(ve, contact, s.viscous_damping);
+  forces.compute(Eigen::Matrix2d::Zero(), 0.0);
+  const double dt_unit = micro::time_step(ve, contact, 1.0);
+  micro::DemStepper stepper(ve, s, s.time_step_factor * dt_unit, dt_unit);
+  Eigen::Matrix2d shear_step = Eigen::Matrix2d::Identity();
+  shear_step(0, 1) = 1.0e-7;  // γ per step: ≈ 1e-3 over a 10⁴-step measurement
+  for (auto _ : state) {
+    stepper.step(ve, forces, shear_step * ve.cell);
+    benchmark::DoNotOptimize(forces.stress());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(ve.grain_count()));
+  state.counters["ns_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * ve.grain_count()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
+  state.counters["list_builds"] = static_cast<double>(forces.list_builds());
+}
+BENCHMARK(BM_DemStepsSlowShear)->Iterations(20000)->Unit(benchmark::kMicrosecond);
+
+/// One evaluation: axial compression by range(1)·1e-5 from the committed prepared state.
+void BM_Evaluation(benchmark::State& state) {
+  DynamicsSettings s;
+  s.integrator = state.range(0) == 0 ? Integrator::gear : Integrator::fire;
+  s.max_steps = 200000;
+  micro::VolumePoint point(paper_ve(), paper_contacts(), s, micro::TangentSettings{});
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= 1.0e-5 * static_cast<double>(state.range(1));
+  micro::VeResponse r;
+  for (auto _ : state) r = point.evaluate(F, false);
+  state.counters["dem_steps"] = static_cast<double>(r.dem_steps);
+  state.counters["converged"] = r.converged ? 1.0 : 0.0;
+  state.counters["s22_MPa"] = r.cauchy(1, 1) * 1e-6;
+  state.counters["s11_MPa"] = r.cauchy(0, 0) * 1e-6;
+  state.counters["broken"] = static_cast<double>(r.broken_bonds);
+  state.SetLabel(s.integrator == Integrator::gear ? "gear" : "fire");
+}
+BENCHMARK(BM_Evaluation)
+    ->ArgsProduct({{0, 1}, {10, 100}})
+    ->ArgNames({"fire", "strain_1e-5"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+/// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
+void BM_SerializedSize(benchmark::State& state) {
+  const micro::VolumePoint point(paper_ve(), paper_contacts(), DynamicsSettings{},
+                                 micro::TangentSettings{});
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    std::ostringstream out;
+    boost::archive::binary_oarchive archive(out);
+    archive << point;
+    bytes = out.str().size();
+  }
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["grains"] = static_cast<double>(point.committed().grain_count());
+  state.counters["contacts"] = static_cast<double>(point.committed().contacts.size());
+}
+BENCHMARK(BM_SerializedSize)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace csm::bench
+
+BENCHMARK_MAIN();
