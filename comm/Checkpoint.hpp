@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -76,8 +77,9 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
 class CheckpointReader {
  public:
   /// Throws CheckpointError if the file is unreadable, truncated, of another format version,
-  /// has missing datasets or inconsistent offsets, or holds other than `expected_gp` gps.
-  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::size_t expected_gp);
+  /// has missing datasets or inconsistent offsets, or holds other than `expected_gp` gps
+  /// (no expectation: any count, e.g. a file of prepared VEs read on MPI_COMM_SELF).
+  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::optional<std::size_t> expected_gp);
   ~CheckpointReader();
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
@@ -104,7 +106,7 @@ class CheckpointReader {
     std::int64_t rows = 0;
   };
 
-  void readHeader(std::size_t expected_gp);
+  void readHeader(std::optional<std::size_t> expected_gp);
   void readColumns();
   void readMacro();
 

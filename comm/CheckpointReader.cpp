@@ -47,7 +47,8 @@ std::vector<std::string> memberNames(hid_t group, const std::string& where) {
 }
 }  // namespace
 
-CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::size_t expected_gp)
+CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& path,
+                                   std::optional<std::size_t> expected_gp)
     : path_(path) {
   silenceHdf5();
   const std::string where = "checkpoint " + path.string();
@@ -74,17 +75,18 @@ CheckpointReader::~CheckpointReader() {
   H5Fclose(file_);
 }
 
-void CheckpointReader::readHeader(std::size_t expected_gp) {
+void CheckpointReader::readHeader(std::optional<std::size_t> expected_gp) {
   const std::string where = "checkpoint " + path_.string();
   const std::int64_t version = readIntAttribute(file_, "format_version", where);
   if (version != kCheckpointFormat)
     throw CheckpointError(where + " has format version " + std::to_string(version) + "; this csm reads version " +
                           std::to_string(kCheckpointFormat));
   const std::int64_t gp_count = readIntAttribute(file_, "gp_count", where);
-  if (gp_count < 0 || static_cast<std::size_t>(gp_count) != expected_gp)
+  if (gp_count < 0) throw CheckpointError(where + " has a negative gp count");
+  if (expected_gp && static_cast<std::size_t>(gp_count) != *expected_gp)
     throw CheckpointError(where + " holds " + std::to_string(gp_count) + " gps but the scene has " +
-                          std::to_string(expected_gp));
-  n_gp_ = expected_gp;
+                          std::to_string(*expected_gp));
+  n_gp_ = static_cast<std::size_t>(gp_count);
   writer_ranks_ = static_cast<int>(readIntAttribute(file_, "rank_count", where));
   header_.git_hash = readStringAttribute(file_, "git_hash", where);
   H5Handle scene = openDataset(file_, "scene", where);

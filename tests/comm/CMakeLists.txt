@@ -36,7 +36,7 @@ function(farm_failure name np expect)
 endfunction()
 
 add_test(NAME comm_clean_runs COMMAND ${CMAKE_COMMAND} -E rm -f ${run_dir}/ckpt_step3.h5 ${run_dir}/ckpt_step3.h5.tmp
-                                      ${run_dir}/truncated.h5)
+                                      ${run_dir}/truncated.h5 ${run_dir}/tiny_step2.h5)
 set_tests_properties(comm_clean_runs PROPERTIES FIXTURES_SETUP comm_clean LABELS comm)
 
 # Rank-count and migration independence: bit-identical results.
@@ -76,3 +76,11 @@ set_tests_properties(comm_truncate_checkpoint PROPERTIES FIXTURES_REQUIRED "comm
                      FIXTURES_SETUP truncated LABELS comm)
 farm_failure(restart_truncated_np2 2 "truncated" --restart ${run_dir}/truncated.h5)
 set_tests_properties(comm_restart_truncated_np2 PROPERTIES FIXTURES_REQUIRED "comm_clean;truncated")
+
+# Fewer gps than ranks: a rank without points still takes part in the collective checkpoint.
+farm_run(tiny_np1 1 --gps 2)
+farm_run(tiny_ckpt_np3 3 --gps 2 --rotate --checkpoint-at 2 --checkpoint ${run_dir}/tiny_step2.h5)
+farm_run(tiny_restart_np2 2 --gps 2 --restart ${run_dir}/tiny_step2.h5)
+set_tests_properties(comm_tiny_restart_np2 PROPERTIES FIXTURES_REQUIRED "comm_clean;tiny_ckpt_np3")
+farm_same(tiny_np1 tiny_ckpt_np3)
+farm_same(tiny_np1 tiny_restart_np2)

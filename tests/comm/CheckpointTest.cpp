@@ -114,6 +114,14 @@ TEST_F(CheckpointFile, RoundTripIsBitExact) {
   EXPECT_EQ(restored.history().size(), 4u);
 }
 
+TEST_F(CheckpointFile, PreparedStatesAreReadWithoutAnExpectedCount) {
+  write(states());
+  CheckpointReader reader(MPI_COMM_SELF, path_, std::nullopt);
+  EXPECT_EQ(reader.gpCount(), 5u);
+  EXPECT_TRUE(sameBits(reader.state(3), states()[3]));
+  EXPECT_THROW((void)reader.state(5), CheckpointError);
+}
+
 TEST_F(CheckpointFile, ExistingFileIsNotOverwritten) {
   write(states());
   const auto before = fs::file_size(path_);
