@@ -38,8 +38,9 @@ namespace csm::comm {
 struct FarmSettings {
   /// Rebalance after a commit when max/mean of the measured rank loads exceeds this.
   double rebalance_threshold = 1.25;
-  /// A wait for workers that makes no progress for this long aborts the job (<= 0: never).
-  double watchdog_s = 600.0;
+  /// A wait for workers (one evaluation batch, a migration, a checkpoint) that takes longer
+  /// aborts the job (<= 0: never). It must exceed the longest batch of one worker.
+  double watchdog_s = 3600.0;
   /// Where rebalances are logged (none if null).
   std::ostream* log = nullptr;
 };
@@ -102,34 +103,18 @@ class MpiFarm final : public macro::MaterialPoints {
       throw std::invalid_argument("MpiFarm::evaluate: " + std::to_string(F_trial.size()) + " F for " +
                                   std::to_string(n_gp_) + " gps");
     out.resize(n_gp_);
-    const std::size_t record = recordLength(want_tangent);
-    std::vector<std::vector<std::size_t>> gps = gpsByRank();
-    std::vector<std::vector<double>> trials(static_cast<std::size_t>(ranks_)), results(trials.size());
+    const std::vector<std::vector<std::size_t>> gps = gpsByRank();
+    std::vector<WorkerBatch> batches;
     std::vector<MPI_Request> requests;
-    for (int w = 1; w < ranks_; ++w) {
-      const auto& mine = gps[static_cast<std::size_t>(w)];
-      std::vector<double> payload;
-      payload.reserve(4 * mine.size());
-      for (std::size_t gp : mine) payload.insert(payload.end(), {F_trial[gp](0, 0), F_trial[gp](0, 1), F_trial[gp](1, 0), F_trial[gp](1, 1)});
-      trials[static_cast<std::size_t>(w)] = commandMessage(FarmCommand::evaluate, want_tangent ? 1.0 : 0.0, std::move(payload));
-      results[static_cast<std::size_t>(w)].resize(record * mine.size());
-      requests.push_back(postSend(comm_, w, kCommandTag, trials[static_cast<std::size_t>(w)]));
-      requests.emplace_back();
-      checkMpi(MPI_Irecv(results[static_cast<std::size_t>(w)].data(), static_cast<int>(results[static_cast<std::size_t>(w)].size()),
-                         MPI_DOUBLE, w, kResultTag, comm_, &requests.back()),
-               "MPI_Irecv (results)");
-      traffic_.bytes_sent += static_cast<std::int64_t>(8 * trials[static_cast<std::size_t>(w)].size());
-      traffic_.bytes_received += static_cast<std::int64_t>(8 * results[static_cast<std::size_t>(w)].size());
-      traffic_.remote_gp_evaluations += static_cast<std::int64_t>(mine.size());
-    }
+    for (int w = 1; w < ranks_; ++w) batches.push_back(postBatch(w, gps[std::size_t(w)], F_trial, want_tangent, requests));
     std::map<std::size_t, std::string> raised;
-    for (std::size_t gp : gps[0])
+    for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
       if (evaluateGuarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
         raised[gp] = out[gp].failure;
     {
       WatchdogScope guard(watchdog_, "waiting for the workers' responses at load step " + std::to_string(step_));
       waitAllGently(static_cast<int>(requests.size()), requests.data());
-      for (int w = 1; w < ranks_; ++w) unpackWorker(w, gps[static_cast<std::size_t>(w)], results[static_cast<std::size_t>(w)], want_tangent, out, raised);
+      for (const WorkerBatch& batch : batches) unpackBatch(batch, want_tangent, out, raised);
     }
     for (std::size_t gp = 0; gp < n_gp_; ++gp) costs_[gp] += out[gp].stats.wall_s;
     if (!raised.empty()) {
@@ -166,6 +151,7 @@ class MpiFarm final : public macro::MaterialPoints {
     for (int r : target)
       if (r < 0 || r >= ranks_) throw std::invalid_argument("MpiFarm::migrate: owner rank " + std::to_string(r) + " out of range");
     broadcastCommand(FarmCommand::migrate, std::vector<double>(target.begin(), target.end()));
+    WatchdogScope guard(watchdog_, "migrating point states after load step " + std::to_string(step_));
     return exchangeStates(target);
   }
 
@@ -232,16 +218,49 @@ class MpiFarm final : public macro::MaterialPoints {
     for (int w = 1; w < ranks_; ++w) sendGently(comm_, w, kCommandTag, message);
   }
 
-  void unpackWorker(int w, const std::vector<std::size_t>& gps, const std::vector<double>& records, bool want_tangent,
-                    std::vector<macro::PointResponse>& out, std::map<std::size_t, std::string>& raised) {
+  /// One worker's share of an evaluation: its gps (ascending), the message of their F_trial
+  /// and the buffer of their response records.
+  struct WorkerBatch {
+    int rank;
+    std::vector<std::size_t> gps;
+    std::vector<double> trial, records;
+  };
+
+  /// Starts sending a worker its F_trial and receiving its records (two requests).
+  WorkerBatch postBatch(int w, const std::vector<std::size_t>& gps, const std::vector<macro::Tensor2>& F_trial,
+                        bool want_tangent, std::vector<MPI_Request>& requests) {
+    std::vector<double> payload;
+    payload.reserve(4 * gps.size());
+    for (std::size_t gp : gps) {
+      const macro::Tensor2& F = F_trial[gp];
+      payload.insert(payload.end(), {F(0, 0), F(0, 1), F(1, 0), F(1, 1)});
+    }
+    WorkerBatch batch{w, gps, commandMessage(FarmCommand::evaluate, want_tangent ? 1.0 : 0.0, std::move(payload)),
+                      std::vector<double>(recordLength(want_tangent) * gps.size())};
+    // The requests point into the batch's heap buffers, which survive moves of the batch
+    // (a moved vector keeps its storage).
+    requests.push_back(postSend(comm_, w, kCommandTag, batch.trial));
+    requests.emplace_back();
+    checkMpi(MPI_Irecv(batch.records.data(), static_cast<int>(batch.records.size()), MPI_DOUBLE, w, kResultTag,
+                       comm_, &requests.back()),
+             "MPI_Irecv (results)");
+    traffic_.bytes_sent += static_cast<std::int64_t>(sizeof(double) * batch.trial.size());
+    traffic_.bytes_received += static_cast<std::int64_t>(sizeof(double) * batch.records.size());
+    traffic_.remote_gp_evaluations += static_cast<std::int64_t>(gps.size());
+    return batch;
+  }
+
+  /// Copies a worker's records into `out` and, if some gp did not end ok, receives the reasons.
+  void unpackBatch(const WorkerBatch& batch, bool want_tangent, std::vector<macro::PointResponse>& out,
+                   std::map<std::size_t, std::string>& raised) {
     const std::size_t record = recordLength(want_tangent);
-    std::vector<PointStatus> status(gps.size());
-    for (std::size_t i = 0; i < gps.size(); ++i)
-      status[i] = unpackResponse(records.data() + i * record, want_tangent, out[gps[i]]);
+    std::vector<PointStatus> status(batch.gps.size());
+    for (std::size_t i = 0; i < batch.gps.size(); ++i)
+      status[i] = unpackResponse(batch.records.data() + i * record, want_tangent, out[batch.gps[i]]);
     if (std::all_of(status.begin(), status.end(), [](PointStatus s) { return s == PointStatus::ok; })) return;
-    for (auto& [gp, reason] : receiveReasons(comm_, w)) out.at(gp).failure = reason;
-    for (std::size_t i = 0; i < gps.size(); ++i)
-      if (status[i] == PointStatus::raised) raised[gps[i]] = out[gps[i]].failure;
+    for (auto& [gp, reason] : receiveReasons(comm_, batch.rank)) out.at(gp).failure = reason;
+    for (std::size_t i = 0; i < batch.gps.size(); ++i)
+      if (status[i] == PointStatus::raised) raised[batch.gps[i]] = out[batch.gps[i]].failure;
   }
 
   /// Worker: runs one command; false once told to stop.
