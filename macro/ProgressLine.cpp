@@ -20,4 +20,17 @@ std::string progress_line(const CurveRow& row, const MacroState& state,
   return line;
 }
 
+void ProgressReporter::on_step(const StepSnapshot& s) {
+  out_ << progress_line(s.row, s.state, final_axial_strain_) << std::endl;
+}
+
+void ProgressReporter::on_failed_attempt(const FailedAttempt& a) {
+  char line[96];
+  std::snprintf(line, sizeof line, "step %d  increment %.4e failed, cutting back: ", a.step,
+                a.increment);
+  out_ << line << a.reason << std::endl;
+}
+
+void ProgressReporter::on_stop(const RunStatus& status) { out_ << status.message << std::endl; }
+
 }  // namespace csm::macro

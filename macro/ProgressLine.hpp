@@ -1,7 +1,9 @@
 #pragma once
 /// The one-line progress report of a converged load step, for the terminal and the log.
+#include "macro/BiaxialObserver.hpp"
 #include "macro/MacroState.hpp"
 
+#include <ostream>
 #include <string>
 
 namespace csm::macro {
@@ -10,5 +12,20 @@ namespace csm::macro {
 /// Elapsed is the sum of the rows' wall times of `state`; the time left extrapolates it
 /// linearly in axial strain to final_axial_strain (a magnitude).
 std::string progress_line(const CurveRow& row, const MacroState& state, double final_axial_strain);
+
+/// An observer printing a progress line per step, a line per failed attempt and the stop
+/// message to a borrowed stream (the terminal or the log).
+class ProgressReporter : public BiaxialObserver {
+ public:
+  ProgressReporter(std::ostream& out, double final_axial_strain)
+      : out_(out), final_axial_strain_(final_axial_strain) {}
+  void on_step(const StepSnapshot& s) override;
+  void on_failed_attempt(const FailedAttempt& attempt) override;
+  void on_stop(const RunStatus& status) override;
+
+ private:
+  std::ostream& out_;
+  double final_axial_strain_;
+};
 
 }  // namespace csm::macro

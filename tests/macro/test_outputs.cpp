@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -59,6 +60,25 @@ TEST(ProgressLine, ExtrapolatesTheTimeLeft) {
   EXPECT_NE(line.find("Newton 4"), std::string::npos) << line;
   EXPECT_NE(line.find("elapsed 4 s"), std::string::npos) << line;
   EXPECT_NE(line.find("left ~12 s"), std::string::npos) << line;  // 4 s for 0.02, 0.06 to go
+}
+
+TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
+  std::ostringstream out;
+  ProgressReporter reporter(out, 0.04);
+  MacroState state;
+  state.curve = {CurveRow{1, 0.02, 1e6, 0, 0, 0, 0, 3, 2.0}};
+  const StructuredMesh mesh(1.0, 1.0, 1, 1);
+  const Eigen::VectorXd u;
+  const NewtonReport report;
+  reporter.on_failed_attempt({1, 0.04, "DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget"});
+  reporter.on_step({state.curve[0], state, mesh, u, {}, {}, report});
+  RunStatus status;
+  status.message = "reached the end";
+  reporter.on_stop(status);
+  EXPECT_EQ(out.str(),
+            "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget\n" +
+                progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
+  EXPECT_NE(out.str().find("left ~2 s"), std::string::npos) << out.str();
 }
 
 TEST(Settings, ValidationNamesTheField) {
