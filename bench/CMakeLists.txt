@@ -2,3 +2,6 @@
 add_executable(csm_micro_bench micro_bench.cpp)
 target_link_libraries(csm_micro_bench PRIVATE csm_micro benchmark::benchmark)
 target_include_directories(csm_micro_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(csm_micro_biaxial ve_biaxial.cpp)
+target_link_libraries(csm_micro_biaxial PRIVATE csm_micro)
+target_include_directories(csm_micro_biaxial PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,9 +6,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 namespace {
 
@@ -23,6 +26,7 @@ struct BenchOptions {
   int iterations = 10;
   std::size_t grains = 3750;  ///< 2 columns of 3750 doubles: a 60 kB state
   std::string checkpoint = "farm_bench.h5";
+  double idle_s = 2.0;  ///< the master sleeps this long (a stand-in for the macro solve)
 };
 
 double seconds(std::chrono::steady_clock::time_point since) {
@@ -48,6 +52,14 @@ void throughput(const BenchOptions& o, Farm& farm, int ranks) {
               farm.traffic().bytesPerGp());
 }
 
+/// CPU time (user + system) of this process so far.
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 void checkpoint(const BenchOptions& o, Farm& farm) {
   std::filesystem::remove(o.checkpoint);
   csm::comm::MacroSection macro;
@@ -60,21 +72,37 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
               bytes / 1e6, wall, 1e3 * wall / double(o.gps), bytes / double(o.gps) / 1e3);
 }
 
+/// Each rank's CPU time over the farm phase, against its share of the evaluations: a waiting
+/// rank that spun would add the master's idle time to its own.
+void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
+  std::vector<double> all(std::size_t(ranks), 0.0);
+  csm::comm::checkMpi(MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
+  if (rank != 0) return;
+  const double share = double(o.gps) * (o.iterations + 1) * o.cost_s / ranks;
+  for (int r = 0; r < ranks; ++r)
+    std::printf("rank %d: %.3f s CPU for about %.3f s of evaluations and %.1f s of master idling\n", r,
+                all[std::size_t(r)], share, o.idle_s);
+}
+
 int run(const BenchOptions& o) {
   const int rank = csm::comm::rankOf(MPI_COMM_WORLD), ranks = csm::comm::sizeOf(MPI_COMM_WORLD);
   DamageSettings s;
   s.cost_s = o.cost_s;
   s.grains = o.grains;
+  const double cpu_start = cpuSeconds();
   {
     Farm farm(MPI_COMM_WORLD, o.gps, [&](std::size_t gp) { return DamagePoint(gp, s); });
     if (!farm.isMaster()) {
       farm.serve();
     } else {
       throughput(o, farm, ranks);
+      // The workers wait for a command while the master is busy elsewhere (a macro solve).
+      std::this_thread::sleep_for(std::chrono::duration<double>(o.idle_s));
       checkpoint(o, farm);
       farm.stop();
     }
   }
+  reportCpu(cpuSeconds() - cpu_start, o, rank, ranks);
   // Restart read: every rank opens the file and reads the states of a block of gps.
   csm::comm::checkMpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
   const auto start = std::chrono::steady_clock::now();
@@ -105,6 +133,7 @@ int main(int argc, char** argv) {
   app.add_option("--iterations", o.iterations, "timed evaluations of all gps");
   app.add_option("--grains", o.grains, "rows of the grain table (2 doubles each)");
   app.add_option("--checkpoint", o.checkpoint, "checkpoint file written and read");
+  app.add_option("--idle", o.idle_s, "master sleep while the workers wait (s)");
   int status = 0;
   try {
     app.parse(argc, argv);
