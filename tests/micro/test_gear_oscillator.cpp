@@ -53,6 +53,36 @@ TEST(GearPredictorCorrector, UndampedTwoDiskOscillatorKeepsPeriodAndAmplitude) {
   EXPECT_EQ(ve.broken_bonds, 0);
 }
 
+TEST(GearPredictorCorrector, ViscousContactDampingDecaysAtItsDampingRatio) {
+  // Relative motion of two equal disks: m_eff = m/2, stiffness kn, dashpot 2β√(m_eff·kn): the
+  // amplitude decays as exp(−βω t), ω = √(kn/m_eff), by exp(−2πβ/√(1 − β²)) per damped period.
+  const ContactParameters p = testing::table1();
+  const double beta = 0.05;
+  VolumeElement ve = testing::two_disks(2.0 * kRadius);
+  testing::bond_touching(ve, p);
+  const double m = ve.mass(0), omega = std::sqrt(2.0 * p.kn / m);
+  const double V = 0.25 * omega * p.fnc / p.kn, W = ve.cell(0, 0);
+  ve.grains.vx[0] = -V / W;
+  ve.grains.vx[1] = V / W;
+  const double dt = time_step(ve, p, 0.05);
+  GearPredictorCorrector gear(ve, dt, 0.0);
+  ContactForces forces(ve, p, beta);
+  const double t_end = 5.0 * 2.0 * std::numbers::pi / (omega * std::sqrt(1.0 - beta * beta));
+  for (int k = 0; k < static_cast<int>(t_end / dt); ++k) {
+    gear.predict(ve.grains);
+    forces.compute(Eigen::Matrix2d::Zero(), dt);
+    gear.correct(ve.grains, ve.cell, forces.fx(), forces.fy(), forces.torque());
+  }
+  const double t = static_cast<int>(t_end / dt) * dt;
+  const double u = (ve.grains.sx[1] - ve.grains.sx[0]) * W - 2.0 * kRadius;
+  const double udot = (ve.grains.vx[1] - ve.grains.vx[0]) * W;
+  // Energy-based amplitude of the damped oscillator relative to its initial 2V/ω.
+  const double amplitude = std::sqrt(u * u + std::pow((udot + beta * omega * u) / omega, 2) /
+                                                 (1.0 - beta * beta));
+  EXPECT_NEAR(amplitude / (2.0 * V / omega * std::sqrt(1.0 / (1.0 - beta * beta))),
+              std::exp(-beta * omega * t), 2e-3);
+}
+
 TEST(GearPredictorCorrector, TimeStepAtTheStabilityLimitIsRefused) {
   const ContactParameters p = testing::table1();
   VolumeElement ve = testing::two_disks(2.0 * kRadius);

@@ -100,6 +100,23 @@ TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
   EXPECT_LT((turned.piola - R * rest.cauchy).norm(), 1e-6 * rest.cauchy.norm());
 }
 
+TEST(VolumePoint, FireAndGearRelaxToTheSameStressIncrement) {
+  VolumePoint gear_point = relaxed_point();
+  DynamicsSettings fire = testing::quasi_static();
+  fire.integrator = Integrator::fire;
+  VolumePoint fire_point(gear_point.committed(), testing::table1(), fire, {});
+  const VeResponse rest = gear_point.evaluate(Eigen::Matrix2d::Identity(), false);
+  const VeResponse by_gear = gear_point.evaluate(axial(1e-4), false);
+  const VeResponse by_fire = fire_point.evaluate(axial(1e-4), false);
+  ASSERT_TRUE(rest.converged && by_gear.converged && by_fire.converged) << by_fire.failure;
+  const Eigen::Matrix2d d_gear = by_gear.cauchy - rest.cauchy, d_fire = by_fire.cauchy - rest.cauchy;
+  std::printf("gear %lld steps, fire %lld steps, |dsigma| %.4g, difference %.3g\n",
+              static_cast<long long>(by_gear.dem_steps), static_cast<long long>(by_fire.dem_steps),
+              d_gear.norm(), (d_gear - d_fire).norm() / d_gear.norm());
+  EXPECT_LT((d_gear - d_fire).norm(), 1e-3 * d_gear.norm());
+  EXPECT_LT(by_fire.dem_steps, by_gear.dem_steps);
+}
+
 TEST(VolumePoint, NumericalTangentMatchesFiniteDifferencesOfEvaluate) {
   TangentSettings tangent;
   tangent.kind = TangentKind::numerical;
