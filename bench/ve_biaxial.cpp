@@ -1,6 +1,6 @@
 // Drained biaxial compression of one prepared 400-grain VE (σ11 = −σ3 held by the servo, F22
 // imposed): prints the response as CSV on stdout and a summary (peak, residual) on stderr.
-//   csm_micro_biaxial [gear|fire] [final axial strain] [increment]
+//   csm_micro_biaxial [gear|fire] [final axial strain] [increment] [force tolerance]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   micro::DynamicsSettings s;
   s.integrator = fire ? micro::Integrator::fire : micro::Integrator::gear;
   s.max_steps = 200000;
+  if (argc > 4) s.force_tolerance = std::atof(argv[4]);
   std::vector<micro::PathRow> rows;
   const int n = static_cast<int>(std::lround(final_strain / increment));
   for (int k = 1; k <= n; ++k) {

@@ -45,9 +45,10 @@ void throughput(const BenchOptions& o, Farm& farm, int ranks) {
   farm.commit();
   const double wall = seconds(start);
   const double rate = double(o.gps) * o.iterations / wall;
-  std::printf("ranks %d: %zu gps x %d iterations at %.3g s per evaluation: %.3f s, %.1f gp/s "
-              "(ideal %.1f gp/s, efficiency %.3f)\n",
-              ranks, o.gps, o.iterations, o.cost_s, wall, rate, ranks / o.cost_s, rate * o.cost_s / ranks);
+  std::printf(
+      "ranks %d: %zu gps x %d iterations at %.3g s per evaluation: %.3f s, %.1f gp/s "
+      "(ideal %.1f gp/s, efficiency %.3f)\n",
+      ranks, o.gps, o.iterations, o.cost_s, wall, rate, ranks / o.cost_s, rate * o.cost_s / ranks);
   std::printf("message bytes per remote gp evaluation: %.1f (tangent every other iteration)\n",
               farm.traffic().bytesPerGp());
 }
@@ -68,8 +69,8 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
   farm.writeCheckpoint(o.checkpoint, {"bench scene", "bench"}, macro);
   const double wall = seconds(start);
   const double bytes = double(std::filesystem::file_size(o.checkpoint));
-  std::printf("checkpoint write: %zu states, %.2f MB, %.3f s, %.3f ms per state (%.1f kB each)\n", o.gps,
-              bytes / 1e6, wall, 1e3 * wall / double(o.gps), bytes / double(o.gps) / 1e3);
+  std::printf("checkpoint write: %zu states, %.2f MB, %.3f s, %.3f ms per state (%.1f kB each)\n", o.gps, bytes / 1e6,
+              wall, 1e3 * wall / double(o.gps), bytes / double(o.gps) / 1e3);
 }
 
 /// Each rank's CPU time over the farm phase, against its share of the evaluations: a waiting
