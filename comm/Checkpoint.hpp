@@ -47,7 +47,7 @@ struct MacroSection {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & reals & ints;
+    ar& reals& ints;
   }
 };
 
@@ -58,7 +58,7 @@ struct CheckpointHeader {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & scene & git_hash;
+    ar& scene& git_hash;
   }
 };
 

@@ -165,8 +165,8 @@ micro::FlatState CheckpointReader::state(std::size_t gp) const {
     const std::string what = "checkpoint " + path_.string() + ": " + tableName(column.table) + "/" + column.name +
                              " of gp " + std::to_string(gp);
     if (column.real)
-      state.reals.push_back(
-          {column.table, column.name, readRows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});
+      state.reals.push_back({column.table, column.name,
+                             readRows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});
     else
       state.ints.push_back({column.table, column.name,
                             readRows<std::int64_t>(column.dataset, H5T_NATIVE_INT64, t.offset[gp], t.count[gp], what)});

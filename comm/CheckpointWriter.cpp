@@ -61,7 +61,8 @@ GlobalIndex globalIndex(MPI_Comm comm, std::size_t n_gp, const LocalStates& stat
   std::string error;
   try {
     for (const auto& [gp, state] : states) {
-      if (gp >= n_gp) throw CheckpointError("gp " + std::to_string(gp) + " out of range (" + std::to_string(n_gp) + " gps)");
+      if (gp >= n_gp)
+        throw CheckpointError("gp " + std::to_string(gp) + " out of range (" + std::to_string(n_gp) + " gps)");
       if (schemaOf(*state) != schema)
         throw CheckpointError("gp " + std::to_string(gp) + " has another column set than the others");
       const auto rows = rowCounts(*state, gp);
@@ -110,8 +111,7 @@ template <class T>
 void writeRuns(hid_t dataset, hid_t memory_type, const std::vector<T>& values,
                const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
-  if (runs.empty())
-    h5Check(H5Sselect_none(file_space.get()), what);
+  if (runs.empty()) h5Check(H5Sselect_none(file_space.get()), what);
   for (std::size_t i = 0; i < runs.size(); ++i)
     h5Check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR, &runs[i][0], nullptr,
                                 &runs[i][1], nullptr),
@@ -188,8 +188,7 @@ void writeColumns(hid_t points, const LocalStates& states, const GlobalIndex& in
   const auto& list = model.*columns;
   for (std::size_t c = 0; c < list.size(); ++c) {
     const auto table = static_cast<std::size_t>(list[c].table);
-    const std::int64_t rows =
-        index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
+    const std::int64_t rows = index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
     const std::string name = std::string(tableName(list[c].table)) + "/" + list[c].name;
     H5Handle dataset = createDataset(points, name, file_type, rows);
     if (rows == 0) continue;  // no gp has rows in this table

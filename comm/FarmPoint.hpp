@@ -14,18 +14,16 @@ namespace csm::comm {
 /// Boost.Serialization of its committed state (for migration between ranks) and a flat typed
 /// form (for checkpoints). Default-constructible so that an archive can be loaded into it.
 template <class P>
-concept FarmPoint =
-    std::default_initializable<P> && std::movable<P> &&
-    requires(P p, const P& cp, const macro::Tensor2& F, bool want_tangent,
-             const micro::FlatState& flat, boost::archive::binary_oarchive& oa,
-             boost::archive::binary_iarchive& ia) {
-      { p.evaluate(F, want_tangent) } -> std::same_as<macro::PointResponse>;
-      p.commit();
-      p.rollback();
-      { cp.flatten() } -> std::same_as<micro::FlatState>;
-      { P::unflatten(flat) } -> std::same_as<P>;
-      oa << cp;
-      ia >> p;
-    };
+concept FarmPoint = std::default_initializable<P> && std::movable<P> &&
+    requires(P p, const P& cp, const macro::Tensor2& F, bool want_tangent, const micro::FlatState& flat,
+             boost::archive::binary_oarchive& oa, boost::archive::binary_iarchive& ia) {
+  { p.evaluate(F, want_tangent) } -> std::same_as<macro::PointResponse>;
+  p.commit();
+  p.rollback();
+  { cp.flatten() } -> std::same_as<micro::FlatState>;
+  { P::unflatten(flat) } -> std::same_as<P>;
+  oa << cp;
+  ia >> p;
+};
 
 }  // namespace csm::comm

@@ -53,7 +53,8 @@ ReasonList receiveReasons(MPI_Comm comm, int worker) {
 std::vector<std::string> exchangeBytes(MPI_Comm comm, const std::vector<std::string>& outgoing) {
   const int size = sizeOf(comm);
   std::vector<int> send_counts(static_cast<std::size_t>(size)), receive_counts(static_cast<std::size_t>(size));
-  for (int r = 0; r < size; ++r) send_counts[static_cast<std::size_t>(r)] = static_cast<int>(outgoing[static_cast<std::size_t>(r)].size());
+  for (int r = 0; r < size; ++r)
+    send_counts[static_cast<std::size_t>(r)] = static_cast<int>(outgoing[static_cast<std::size_t>(r)].size());
   checkMpi(MPI_Alltoall(send_counts.data(), 1, MPI_INT, receive_counts.data(), 1, MPI_INT, comm), "MPI_Alltoall");
   std::vector<int> send_offsets(static_cast<std::size_t>(size), 0), receive_offsets(static_cast<std::size_t>(size), 0);
   std::exclusive_scan(send_counts.begin(), send_counts.end(), send_offsets.begin(), 0);
@@ -65,7 +66,8 @@ std::vector<std::string> exchangeBytes(MPI_Comm comm, const std::vector<std::str
            "MPI_Alltoallv");
   std::vector<std::string> incoming(static_cast<std::size_t>(size));
   for (std::size_t r = 0; r < incoming.size(); ++r)
-    incoming[r] = receive.substr(static_cast<std::size_t>(receive_offsets[r]), static_cast<std::size_t>(receive_counts[r]));
+    incoming[r] =
+        receive.substr(static_cast<std::size_t>(receive_offsets[r]), static_cast<std::size_t>(receive_counts[r]));
   return incoming;
 }
 

@@ -32,8 +32,8 @@ void checkGraph(const GpGraph& graph) {
         throw std::invalid_argument("gp graph: gp " + std::to_string(a) + " has an invalid neighbour " +
                                     std::to_string(b));
       if (std::find(graph[b].begin(), graph[b].end(), a) == graph[b].end())
-        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " +
-                                    std::to_string(b) + " has no way back");
+        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " + std::to_string(b) +
+                                    " has no way back");
     }
 }
 
@@ -78,8 +78,8 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;  // the same partition on every run and every rank
   options[METIS_OPTION_NUMBERING] = 0;
-  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
-                                     nullptr, &nparts, nullptr, nullptr, options, &objval, part.data());
+  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr, &nparts,
+                                     nullptr, nullptr, options, &objval, part.data());
   if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed with code " + std::to_string(rc));
   std::transform(part.begin(), part.end(), owner.begin(), [](idx_t p) { return static_cast<int>(p); });
   return owner;

@@ -48,9 +48,12 @@ class H5Handle {
 /// The table names used as group names.
 inline const char* tableName(micro::StateTable table) {
   switch (table) {
-    case micro::StateTable::ve: return "ve";
-    case micro::StateTable::grain: return "grain";
-    case micro::StateTable::contact: return "contact";
+    case micro::StateTable::ve:
+      return "ve";
+    case micro::StateTable::grain:
+      return "grain";
+    case micro::StateTable::contact:
+      return "contact";
   }
   return "?";
 }

@@ -64,8 +64,13 @@ class MpiFarm final : public macro::MaterialPoints {
 
   /// Collective. The initial partition balances gp counts over the graph (fallbackGraph if empty).
   MpiFarm(MPI_Comm comm, std::size_t n_gp, const Factory& make, FarmSettings settings = {}, GpGraph graph = {})
-      : comm_(comm), rank_(rankOf(comm)), ranks_(sizeOf(comm)), n_gp_(n_gp), settings_(settings),
-        graph_(graph.empty() ? fallbackGraph(n_gp) : std::move(graph)), costs_(n_gp, 0.0),
+      : comm_(comm),
+        rank_(rankOf(comm)),
+        ranks_(sizeOf(comm)),
+        n_gp_(n_gp),
+        settings_(settings),
+        graph_(graph.empty() ? fallbackGraph(n_gp) : std::move(graph)),
+        costs_(n_gp, 0.0),
         watchdog_(settings.watchdog_s) {
     if (graph_.size() != n_gp_) throw std::invalid_argument("MpiFarm: the gp graph does not have one entry per gp");
     if (rank_ == 0) owner_ = partitionGps(graph_, std::vector<double>(n_gp_, 1.0), ranks_);
@@ -106,7 +111,8 @@ class MpiFarm final : public macro::MaterialPoints {
     const std::vector<std::vector<std::size_t>> gps = gpsByRank();
     std::vector<WorkerBatch> batches;
     std::vector<MPI_Request> requests;
-    for (int w = 1; w < ranks_; ++w) batches.push_back(postBatch(w, gps[std::size_t(w)], F_trial, want_tangent, requests));
+    for (int w = 1; w < ranks_; ++w)
+      batches.push_back(postBatch(w, gps[std::size_t(w)], F_trial, want_tangent, requests));
     std::map<std::size_t, std::string> raised;
     for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
       if (evaluateGuarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
@@ -149,7 +155,8 @@ class MpiFarm final : public macro::MaterialPoints {
     requireMaster("migrate");
     if (target.size() != n_gp_) throw std::invalid_argument("MpiFarm::migrate: one owner per gp expected");
     for (int r : target)
-      if (r < 0 || r >= ranks_) throw std::invalid_argument("MpiFarm::migrate: owner rank " + std::to_string(r) + " out of range");
+      if (r < 0 || r >= ranks_)
+        throw std::invalid_argument("MpiFarm::migrate: owner rank " + std::to_string(r) + " out of range");
     broadcastCommand(FarmCommand::migrate, std::vector<double>(target.begin(), target.end()));
     WatchdogScope guard(watchdog_, "migrating point states after load step " + std::to_string(step_));
     return exchangeStates(target);
@@ -195,7 +202,8 @@ class MpiFarm final : public macro::MaterialPoints {
       try {
         points_.emplace(gp, make(gp));
       } catch (const std::exception& e) {
-        error = "rank " + std::to_string(rank_) + " cannot create the point of gp " + std::to_string(gp) + ": " + e.what();
+        error =
+            "rank " + std::to_string(rank_) + " cannot create the point of gp " + std::to_string(gp) + ": " + e.what();
       }
     }
     // Every rank learns of any rank's failure, so that none waits for a farm that is not there.
@@ -241,8 +249,8 @@ class MpiFarm final : public macro::MaterialPoints {
     // (a moved vector keeps its storage).
     requests.push_back(postSend(comm_, w, kCommandTag, batch.trial));
     requests.emplace_back();
-    checkMpi(MPI_Irecv(batch.records.data(), static_cast<int>(batch.records.size()), MPI_DOUBLE, w, kResultTag,
-                       comm_, &requests.back()),
+    checkMpi(MPI_Irecv(batch.records.data(), static_cast<int>(batch.records.size()), MPI_DOUBLE, w, kResultTag, comm_,
+                       &requests.back()),
              "MPI_Irecv (results)");
     traffic_.bytes_sent += static_cast<std::int64_t>(sizeof(double) * batch.trial.size());
     traffic_.bytes_received += static_cast<std::int64_t>(sizeof(double) * batch.records.size());
@@ -267,21 +275,26 @@ class MpiFarm final : public macro::MaterialPoints {
   bool serveOne(const std::vector<double>& message) {
     const auto command = static_cast<FarmCommand>(static_cast<int>(message.at(0)));
     switch (command) {
-      case FarmCommand::evaluate: workerEvaluate(message[1] != 0.0, message.data() + 2); return true;
+      case FarmCommand::evaluate:
+        workerEvaluate(message[1] != 0.0, message.data() + 2);
+        return true;
       case FarmCommand::commit:
         for (auto& [gp, point] : points_) point.commit();
         return true;
       case FarmCommand::rollback:
         for (auto& [gp, point] : points_) point.rollback();
         return true;
-      case FarmCommand::migrate: exchangeStates(std::vector<int>(message.begin() + 2, message.end())); return true;
+      case FarmCommand::migrate:
+        exchangeStates(std::vector<int>(message.begin() + 2, message.end()));
+        return true;
       case FarmCommand::checkpoint:
         try {
           collectiveCheckpoint({}, {}, {});
         } catch (const CheckpointError&) {  // the master reports it; the workers carry on
         }
         return true;
-      case FarmCommand::stop: return false;
+      case FarmCommand::stop:
+        return false;
     }
     throw std::runtime_error("unknown farm command " + std::to_string(message[0]));
   }

@@ -6,7 +6,7 @@
 namespace csm::comm {
 
 namespace {
-constexpr std::size_t kHead = 2;   // status, has_tangent
+constexpr std::size_t kHead = 2;    // status, has_tangent
 constexpr std::size_t kStress = 8;  // cauchy, piola (row-major)
 constexpr std::size_t kStats = 8;
 constexpr std::size_t kTangent = 16;
@@ -22,12 +22,9 @@ void unpackTensor(const double* in, macro::Tensor2& t) {
 }
 }  // namespace
 
-std::size_t recordLength(bool want_tangent) {
-  return kHead + kStress + kStats + (want_tangent ? kTangent : 0);
-}
+std::size_t recordLength(bool want_tangent) { return kHead + kStress + kStats + (want_tangent ? kTangent : 0); }
 
-void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent,
-                  double* record) {
+void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record) {
   record[0] = static_cast<double>(status);
   record[1] = response.has_tangent ? 1.0 : 0.0;
   packTensor(response.cauchy, record + kHead);
@@ -78,8 +75,7 @@ PointStatus unpackResponse(const double* record, bool want_tangent, macro::Point
 std::string packReasons(const ReasonList& reasons) {
   // Each entry: gp, byte length, then the text: "gp len text".
   std::string bytes;
-  for (const auto& [gp, text] : reasons)
-    bytes += std::to_string(gp) + ' ' + std::to_string(text.size()) + ' ' + text;
+  for (const auto& [gp, text] : reasons) bytes += std::to_string(gp) + ' ' + std::to_string(text.size()) + ' ' + text;
   return bytes;
 }
 

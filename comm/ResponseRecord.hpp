@@ -15,17 +15,16 @@ namespace csm::comm {
 
 /// How a gp's trial ended.
 enum class PointStatus : int {
-  ok = 0,          ///< a physical answer
+  ok = 0,             ///< a physical answer
   not_converged = 1,  ///< ok == false: the macro side cuts the step
-  raised = 2       ///< the point threw: the farm stops with a FarmError
+  raised = 2          ///< the point threw: the farm stops with a FarmError
 };
 
 /// Number of doubles of one record.
 [[nodiscard]] std::size_t recordLength(bool want_tangent);
 
 /// Writes `response` with `status` into `record` (recordLength(want_tangent) doubles).
-void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent,
-                  double* record);
+void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record);
 
 /// Reads a record back into `response` (failure text excluded) and returns its status.
 PointStatus unpackResponse(const double* record, bool want_tangent, macro::PointResponse& response);

@@ -23,9 +23,9 @@ namespace csm::comm::testing {
 /// How a DamagePoint misbehaves on purpose.
 enum class FailureMode : std::int64_t {
   none = 0,
-  raise = 1,         ///< throws once κ_trial > failure_level
-  not_converged = 2, ///< ok == false when κ_trial − κ > failure_level (a step too large)
-  hang = 3           ///< never returns once κ_trial > failure_level (for the watchdog)
+  raise = 1,          ///< throws once κ_trial > failure_level
+  not_converged = 2,  ///< ok == false when κ_trial − κ > failure_level (a step too large)
+  hang = 3            ///< never returns once κ_trial > failure_level (for the watchdog)
 };
 
 /// Parameters of a DamagePoint.
@@ -36,7 +36,7 @@ struct DamageSettings {
   double cost_s = 0.0;                ///< busy time per evaluation
   FailureMode failure = FailureMode::none;
   double failure_level = 0.0;
-  std::size_t grains = 3;             ///< rows of the grain table
+  std::size_t grains = 3;  ///< rows of the grain table
 };
 
 class DamagePoint {
@@ -125,8 +125,8 @@ class DamagePoint {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & s_.lambda & s_.mu & s_.kappa0 & s_.kappa_f & s_.cost_s & s_.failure & s_.failure_level & s_.grains;
-    ar & gp_ & kappa_ & grain_x_ & grain_r_ & history_;
+    ar& s_.lambda& s_.mu& s_.kappa0& s_.kappa_f& s_.cost_s& s_.failure& s_.failure_level& s_.grains;
+    ar& gp_& kappa_& grain_x_& grain_r_& history_;
   }
 
  private:
@@ -151,7 +151,8 @@ class DamagePoint {
   /// Applies the failure mode; true when `r` is the (failed) answer.
   bool misbehaves(macro::PointResponse& r) const {
     switch (s_.failure) {
-      case FailureMode::none: return false;
+      case FailureMode::none:
+        return false;
       case FailureMode::raise:
         if (trial_kappa_ > s_.failure_level)
           throw std::runtime_error("injected failure: kappa " + std::to_string(trial_kappa_) + " above " +

@@ -62,10 +62,10 @@ DamageSettings settingsFor(const DriverOptions& o, std::size_t gp) {
   s.grains = 2 + gp % 4;
   s.cost_s = (gp >= 8 && gp < 12 ? 4.0 : 1.0) * o.cost_s;  // the band costs more
   if (gp == o.failure_gp) {
-    s.failure = o.failure == "raise" ? FailureMode::raise
+    s.failure = o.failure == "raise"           ? FailureMode::raise
                 : o.failure == "not-converged" ? FailureMode::not_converged
-                : o.failure == "hang" ? FailureMode::hang
-                                      : FailureMode::none;
+                : o.failure == "hang"          ? FailureMode::hang
+                                               : FailureMode::none;
     s.failure_level = o.failure_level;
   }
   return s;

@@ -41,7 +41,7 @@ TEST(LocalFarm, TrialsNeverAccumulateHistory) {
   farm.evaluate({stretch(5e-4), stretch(5e-4)}, false, fresh);
   farm.evaluate({stretch(2e-2), stretch(2e-2)}, false, damaged);  // a trial far into damage
   EXPECT_GT(damaged[0].stats.void_ratio, 0.5);
-  farm.evaluate({stretch(5e-4), stretch(5e-4)}, false, again);    // no commit: still undamaged
+  farm.evaluate({stretch(5e-4), stretch(5e-4)}, false, again);  // no commit: still undamaged
   EXPECT_EQ(again[0].cauchy, fresh[0].cauchy);
   farm.rollback();
   farm.evaluate({stretch(5e-4), stretch(5e-4)}, false, again);
