@@ -114,11 +114,12 @@ class MpiFarm final : public macro::MaterialPoints {
     for (int w = 1; w < ranks_; ++w)
       batches.push_back(postBatch(w, gps[std::size_t(w)], F_trial, want_tangent, requests));
     std::map<std::size_t, std::string> raised;
-    for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
-      if (evaluateGuarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
-        raised[gp] = out[gp].failure;
     {
-      WatchdogScope guard(watchdog_, "waiting for the workers' responses at load step " + std::to_string(step_));
+      // The deadline covers the whole batch, the master's own share included.
+      WatchdogScope guard(watchdog_, "evaluating the material points of load step " + std::to_string(step_));
+      for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
+        if (evaluateGuarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
+          raised[gp] = out[gp].failure;
       waitAllGently(static_cast<int>(requests.size()), requests.data());
       for (const WorkerBatch& batch : batches) unpackBatch(batch, want_tangent, out, raised);
     }

@@ -69,6 +69,11 @@ farm_same(np1 restart_np1)
 farm_failure(raise_np2 2 "gp 23 [(]rank 1[)] failed at load step [0-9]+: injected failure" --failure raise --failure-gp 23
              --failure-level 5e-3)
 farm_failure(hang_np2 2 "csm watchdog: no progress" --failure hang --failure-gp 23 --failure-level 5e-3 --watchdog 3)
+# The same on the master's own share (gp 0 is on rank 0), on 3 ranks.
+farm_failure(raise_master_np3 3 "gp 0 [(]rank 0[)] failed at load step [0-9]+: injected failure" --failure raise
+             --failure-gp 0 --failure-level 5e-3)
+farm_failure(hang_master_np3 3 "csm watchdog: no progress for 3.0 s while evaluating" --failure hang --failure-gp 0
+             --failure-level 5e-3 --watchdog 3)
 add_test(NAME comm_truncate_checkpoint
          COMMAND ${CSM_PYTHON} -c "import shutil,os,sys; shutil.copy(sys.argv[1], sys.argv[2]); os.truncate(sys.argv[2], os.path.getsize(sys.argv[2]) // 2)"
                  ${run_dir}/ckpt_step3.h5 ${run_dir}/truncated.h5)
