@@ -91,6 +91,9 @@ TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
   const VeResponse turned = point.evaluate(R, false);
   ASSERT_TRUE(rest.converged && turned.converged) << turned.failure;
   const Eigen::Matrix2d expected = R * rest.cauchy * R.transpose();
+  std::printf("rigid rotation 0.3 rad: |sigma - R sigma0 R^T|/|sigma0| = %.3g (%lld steps)\n",
+              (turned.cauchy - expected).norm() / rest.cauchy.norm(),
+              static_cast<long long>(turned.dem_steps));
   EXPECT_LT((turned.cauchy - expected).norm(), 1e-6 * rest.cauchy.norm())
       << turned.cauchy << "\nexpected\n" << expected;
   EXPECT_EQ(turned.broken_bonds, rest.broken_bonds);
@@ -137,7 +140,9 @@ TEST(VolumePoint, NumericalTangentMatchesFiniteDifferencesOfEvaluate) {
     const Eigen::Matrix2d column = (plus.piola - minus.piola) / (2 * h);
     for (int m = 0; m < 4; ++m) fd(m, k) = column(m / 2, m % 2);
   }
-  EXPECT_LT((base.tangent - fd).norm(), 2e-2 * fd.norm()) << base.tangent << "\n\n" << fd;
+  std::printf("numerical tangent vs finite differences of evaluate: %.3g (relative)\n",
+              (base.tangent - fd).norm() / fd.norm());
+  EXPECT_LT((base.tangent - fd).norm(), 1e-3 * fd.norm()) << base.tangent << "\n\n" << fd;
   // The contact operator ignores the grains' non-affine relaxation: it is stiffer.
   const Eigen::Matrix4d contact = contact_tangent(*point.trial(), point.contact());
   for (int k : {0, 3}) EXPECT_GT(contact(k, k), base.tangent(k, k));
