@@ -64,6 +64,39 @@ BENCHMARK(BM_Evaluation)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+/// An evaluation at 1e-4 axial strain with its tangent: contact (0), forward (1) or central (2)
+/// differences; `vs_central` is ‖A − A_central‖/‖A_central‖, perturbation 1e-5 for both.
+void BM_EvaluationWithTangent(benchmark::State& state) {
+  DynamicsSettings s;
+  s.integrator = Integrator::fire;
+  s.max_steps = 200000;
+  s.force_tolerance = 1e-4;
+  s.stress_tolerance = 1e-5;
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= 1e-4;
+  const auto tangent_settings = [](int kind) {
+    micro::TangentSettings t;
+    t.kind = kind == 0 ? micro::TangentKind::contact : micro::TangentKind::numerical;
+    t.scheme = kind == 2 ? micro::DifferenceScheme::central : micro::DifferenceScheme::forward;
+    t.perturbation = 1e-5;
+    return t;
+  };
+  static const Eigen::Matrix4d reference = [&] {
+    micro::VolumePoint point(paper_ve(), paper_contacts(), s, tangent_settings(2));
+    return point.evaluate(F, true).tangent;
+  }();
+  const int kind = static_cast<int>(state.range(0));
+  micro::VolumePoint point(paper_ve(), paper_contacts(), s, tangent_settings(kind));
+  micro::VeResponse r;
+  for (auto _ : state) r = point.evaluate(F, true);
+  state.counters["dem_steps"] = static_cast<double>(r.dem_steps);
+  state.counters["has_tangent"] = r.has_tangent ? 1.0 : 0.0;
+  state.counters["vs_central"] = (r.tangent - reference).norm() / reference.norm();
+  state.counters["A2222_GPa"] = r.tangent(3, 3) * 1e-9;
+  state.SetLabel(kind == 0 ? "contact" : kind == 1 ? "forward" : "central");
+}
+BENCHMARK(BM_EvaluationWithTangent)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 /// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
 void BM_SerializedSize(benchmark::State& state) {
   const micro::VolumePoint point(paper_ve(), paper_contacts(), DynamicsSettings{},
