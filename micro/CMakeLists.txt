@@ -13,6 +13,7 @@ add_library(csm_micro
   Settings.cpp
   VolumeElement.cpp
   VolumeElementFlat.cpp
-  VolumePoint.cpp)
+  VolumePoint.cpp
+  VolumePointFlat.cpp)
 target_include_directories(csm_micro PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csm_micro PUBLIC Eigen3::Eigen Boost::serialization)

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "micro/FlatColumns.hpp"
 #include "micro/Require.hpp"
 #include "micro/VolumeElement.hpp"
 
@@ -38,21 +39,8 @@ auto ve_real_fields(Ve& ve) {
                     std::pair{"time", &ve.time}};
 }
 
-template <class T>
-const std::vector<T>& find_column(const std::vector<StateColumn<T>>& columns, StateTable table,
-                                  const std::string& name, std::size_t rows) {
-  const auto it = std::find_if(columns.begin(), columns.end(), [&](const StateColumn<T>& c) {
-    return c.table == table && c.name == name;
-  });
-  require(it != columns.end(), "VolumeElement::unflatten: missing column '" + name + "'");
-  require(rows == static_cast<std::size_t>(-1) || it->values.size() == rows,
-          "VolumeElement::unflatten: column '" + name + "' has " +
-              std::to_string(it->values.size()) + " rows, expected " + std::to_string(rows));
-  return it->values;
-}
-
 std::size_t row_count(const FlatState& flat, StateTable table, const char* name) {
-  return find_column(flat.reals, table, name, static_cast<std::size_t>(-1)).size();
+  return find_column(flat.reals, table, name, kAnyRows).size();
 }
 
 }  // namespace

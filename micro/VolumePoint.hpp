@@ -33,6 +33,13 @@ class VolumePoint {
   [[nodiscard]] const DynamicsSettings& dynamics() const { return dynamics_; }
   [[nodiscard]] const TangentSettings& tangent_settings() const { return tangent_; }
 
+  /// The committed VE's columns plus the settings as one-row `ve` columns (contact_*,
+  /// dynamics_*, tangent_*); the trial is not part of it.
+  [[nodiscard]] FlatState flatten() const;
+  /// Rebuilds a point from flatten()'s columns; throws std::invalid_argument naming a missing or
+  /// inconsistent column.
+  static VolumePoint unflatten(const FlatState& flat);
+
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & committed_ & contact_ & dynamics_ & tangent_;
@@ -40,6 +47,10 @@ class VolumePoint {
   }
 
  private:
+  /// The (name, value) pairs of the settings' real-valued one-row columns (VolumePointFlat.cpp).
+  template <class Point>
+  static auto real_settings(Point& p);
+
   /// A = ∂P/∂F by perturbing each component of F from the converged trial state.
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;

@@ -79,6 +79,31 @@ TEST(Serialization, FlattenUnflattenIsExactAndContinuesBitForBit) {
   EXPECT_EQ(save(a), save(b));
 }
 
+TEST(Serialization, VolumePointFlattenCarriesSettingsAndContinuesBitForBit) {
+  DynamicsSettings dyn = testing::quasi_static();
+  dyn.integrator = Integrator::fire;
+  dyn.max_steps = 123456;
+  TangentSettings tangent;
+  tangent.kind = TangentKind::contact;
+  tangent.perturbation = 3e-6;
+  VolumePoint original(testing::prepared_ve(), testing::table1(1.0), dyn, tangent);
+  ASSERT_TRUE(original.evaluate(shear(1e-3), false).converged);
+  original.commit();
+  VolumePoint restored = VolumePoint::unflatten(original.flatten());
+  EXPECT_EQ(save(restored), save(original));
+  EXPECT_EQ(restored.dynamics().integrator, Integrator::fire);
+  EXPECT_EQ(restored.dynamics().max_steps, 123456);
+  EXPECT_EQ(restored.tangent_settings().kind, TangentKind::contact);
+  EXPECT_EQ(restored.contact().nf, 1.0);
+  const VeResponse a = original.evaluate(shear(2e-3), true);
+  const VeResponse b = restored.evaluate(shear(2e-3), true);
+  EXPECT_TRUE(same_response(a, b));
+  EXPECT_EQ(a.tangent, b.tangent);
+  FlatState incomplete = original.flatten();
+  incomplete.ints.pop_back();
+  EXPECT_THROW(VolumePoint::unflatten(incomplete), std::invalid_argument);
+}
+
 TEST(Serialization, UnflattenRejectsInconsistentColumns) {
   const FlatState good = testing::prepared_ve().flatten();
   FlatState missing = good;

@@ -1,0 +1,73 @@
+// flatten/unflatten of VolumePoint: the committed VE's columns plus the settings as one-row
+// columns of the `ve` table, so a checkpointed point is self-contained.
+#include <array>
+
+#include "micro/FlatColumns.hpp"
+#include "micro/VolumePoint.hpp"
+
+namespace csm::micro {
+
+template <class Point>
+auto VolumePoint::real_settings(Point& p) {
+  auto& c = p.contact_;
+  auto& d = p.dynamics_;
+  return std::array{std::pair{"contact_kn", &c.kn},
+                    std::pair{"contact_kt", &c.kt},
+                    std::pair{"contact_kr", &c.kr},
+                    std::pair{"contact_mu", &c.mu},
+                    std::pair{"contact_fnc", &c.fnc},
+                    std::pair{"contact_ftc", &c.ftc},
+                    std::pair{"contact_Mc", &c.Mc},
+                    std::pair{"contact_lr", &c.lr},
+                    std::pair{"contact_nf", &c.nf},
+                    std::pair{"dynamics_time_step_factor", &d.time_step_factor},
+                    std::pair{"dynamics_local_damping", &d.local_damping},
+                    std::pair{"dynamics_viscous_damping", &d.viscous_damping},
+                    std::pair{"dynamics_inertial_number", &d.inertial_number},
+                    std::pair{"dynamics_stress_tolerance", &d.stress_tolerance},
+                    std::pair{"dynamics_force_tolerance", &d.force_tolerance},
+                    std::pair{"tangent_perturbation", &p.tangent_.perturbation}};
+}
+
+FlatState VolumePoint::flatten() const {
+  FlatState flat = committed_.flatten();
+  for (auto [name, value] : real_settings(*this))
+    flat.reals.push_back({StateTable::ve, name, {*value}});
+  const auto add_int = [&](const char* name, std::int64_t value) {
+    flat.ints.push_back({StateTable::ve, name, {value}});
+  };
+  add_int("dynamics_integrator", static_cast<std::int64_t>(dynamics_.integrator));
+  add_int("dynamics_min_steps_per_increment", dynamics_.min_steps_per_increment);
+  add_int("dynamics_hold_window", dynamics_.hold_window);
+  add_int("dynamics_max_steps", dynamics_.max_steps);
+  add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
+  add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
+  return flat;
+}
+
+VolumePoint VolumePoint::unflatten(const FlatState& flat) {
+  VolumePoint p;
+  p.committed_ = VolumeElement::unflatten(flat);
+  for (auto [name, value] : real_settings(p))
+    *value = find_column(flat.reals, StateTable::ve, name, 1).front();
+  const auto get = [&](const char* name) {
+    return find_column(flat.ints, StateTable::ve, name, 1).front();
+  };
+  const auto integrator = get("dynamics_integrator"), kind = get("tangent_kind"),
+             scheme = get("tangent_scheme");
+  require(integrator == 0 || integrator == 1, "unflatten: dynamics_integrator must be 0 or 1");
+  require(kind == 0 || kind == 1, "unflatten: tangent_kind must be 0 or 1");
+  require(scheme == 0 || scheme == 1, "unflatten: tangent_scheme must be 0 or 1");
+  p.dynamics_.integrator = static_cast<Integrator>(integrator);
+  p.dynamics_.min_steps_per_increment = static_cast<int>(get("dynamics_min_steps_per_increment"));
+  p.dynamics_.hold_window = static_cast<int>(get("dynamics_hold_window"));
+  p.dynamics_.max_steps = get("dynamics_max_steps");
+  p.tangent_.kind = static_cast<TangentKind>(kind);
+  p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
+  p.contact_.validate();
+  p.dynamics_.validate();
+  p.tangent_.validate();
+  return p;
+}
+
+}  // namespace csm::micro
