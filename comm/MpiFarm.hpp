@@ -6,11 +6,14 @@
 ///   MpiFarm<P> farm(comm, n_gp, make_point, settings);   // make_point(gp) for owned gps only
 ///   if (farm.isMaster()) { ... macro solve with farm as MaterialPoints ...; farm.stop(); }
 ///   else farm.serve();                                     // returns when the master stops
-/// Restart: open a CheckpointReader on every rank and make points from it:
-///   CheckpointReader ckpt(comm, path, n_gp);
-///   MpiFarm<P> farm(comm, n_gp, [&](std::size_t gp) { return P::unflatten(ckpt.state(gp)); });
+/// Restart: open a CheckpointReader on every rank and make points from it (each rank reads
+/// only the gps it owns), then close it on every rank:
+///   auto ckpt = std::make_unique<CheckpointReader>(comm, path, n_gp);
+///   MpiFarm<P> farm(comm, n_gp, [&](std::size_t gp) { return P::unflatten(ckpt->state(gp)); });
+///   MacroSection macro = ckpt->macro(); ckpt.reset();
 /// Checkpoint: the master calls farm.writeCheckpoint(path, header, macro); the workers take
-/// part from inside serve().
+/// part from inside serve(). MPI must be initialised with at least MPI_THREAD_FUNNELED (the
+/// watchdog thread only ever calls MPI_Abort). One rank works too: the master evaluates all.
 #include "comm/ArchiveBytes.hpp"
 #include "comm/Checkpoint.hpp"
 #include "comm/FarmError.hpp"
@@ -73,6 +76,9 @@ class MpiFarm final : public macro::MaterialPoints {
         costs_(n_gp, 0.0),
         watchdog_(settings.watchdog_s) {
     if (graph_.size() != n_gp_) throw std::invalid_argument("MpiFarm: the gp graph does not have one entry per gp");
+    if (!(settings_.rebalance_threshold >= 1.0))
+      throw std::invalid_argument("MpiFarm: rebalance_threshold is a max/mean load ratio and must be >= 1, got " +
+                                  std::to_string(settings_.rebalance_threshold));
     if (rank_ == 0) owner_ = partitionGps(graph_, std::vector<double>(n_gp_, 1.0), ranks_);
     owner_.resize(n_gp_);
     checkMpi(MPI_Bcast(owner_.data(), static_cast<int>(n_gp_), MPI_INT, 0, comm_), "MPI_Bcast (owners)");

@@ -1,6 +1,6 @@
 # comm tests: unit tests (one process) and MPI runs of the farm driver on 1, 2 and 3 ranks.
 add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitionTest.cpp CheckpointTest.cpp
-                               LocalFarmTest.cpp)
+                               LocalFarmTest.cpp MpiFarmSelfTest.cpp)
 target_link_libraries(comm_unit_tests PRIVATE csm_comm GTest::gtest)
 gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)
 
