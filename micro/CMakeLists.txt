@@ -8,6 +8,7 @@ add_library(csm_micro
   GearPredictorCorrector.cpp
   MixedControl.cpp
   NeighbourList.cpp
+  PathFiles.cpp
   Preparation.cpp
   QuasiStaticDriver.cpp
   Settings.cpp

@@ -5,6 +5,7 @@ add_executable(csm_micro_tests
   test_lattice.cpp
   test_mixed_control.cpp
   test_neighbour_list.cpp
+  test_path_files.cpp
   test_preparation.cpp
   test_serialization.cpp
   test_volume_point.cpp)

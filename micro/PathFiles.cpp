@@ -1,0 +1,104 @@
+#include "micro/PathFiles.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "micro/Require.hpp"
+
+namespace csm::micro {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(trim(field));
+  return fields;
+}
+
+/// Reads `count` finite numbers of one CSV line; `where` names source and line in errors.
+std::vector<double> numbers(const std::string& line, std::size_t count, const std::string& where) {
+  const auto fields = split(line);
+  require(fields.size() == count, where + ": expected " + std::to_string(count) +
+                                      " comma-separated values, found " +
+                                      std::to_string(fields.size()));
+  std::vector<double> values;
+  for (const auto& f : fields) {
+    char* end = nullptr;
+    const double v = std::strtod(f.c_str(), &end);
+    require(!f.empty() && end && *end == '\0' && std::isfinite(v),
+            where + ": '" + f + "' is not a finite number");
+    values.push_back(v);
+  }
+  return values;
+}
+
+/// The next line that is not blank; false at the end of the stream.
+bool next_line(std::istream& in, std::string& line, int& number) {
+  while (std::getline(in, line)) {
+    ++number;
+    if (!trim(line).empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
+  std::string line;
+  int number = 0;
+  require(next_line(in, line, number), source + ": empty path file (need a header F11,F12,F21,F22)");
+  const auto header = split(line);
+  static const char* kComponents[4] = {"11", "12", "21", "22"};
+  require(header.size() == 4, source + ":" + std::to_string(number) +
+                                  ": the header must name 4 components, e.g. F11,F12,F21,F22");
+  PathRow pattern;
+  for (int k = 0; k < 4; ++k) {
+    const std::string& h = header[k];
+    require(h.size() == 3 && (h[0] == 'F' || h[0] == 's') && h.substr(1) == kComponents[k],
+            source + ":" + std::to_string(number) + ": column " + std::to_string(k + 1) +
+                " must be F" + kComponents[k] + " or s" + kComponents[k] + ", got '" + h + "'");
+    pattern.stress_controlled[k] = h[0] == 's';
+  }
+  std::vector<PathRow> rows;
+  while (next_line(in, line, number)) {
+    const auto v = numbers(line, 4, source + ":" + std::to_string(number));
+    PathRow row = pattern;
+    for (int k = 0; k < 4; ++k) row.value[k] = v[k];
+    rows.push_back(row);
+  }
+  require(!rows.empty(), source + ": the path has a header but no rows");
+  return rows;
+}
+
+Packing read_packing(std::istream& in, const std::string& source) {
+  std::string line;
+  int number = 0;
+  require(next_line(in, line, number), source + ": empty packing file");
+  const std::string prefix = "# cell";
+  require(trim(line).rfind(prefix, 0) == 0,
+          source + ":" + std::to_string(number) + ": the first line must be '# cell H11,H12,H21,H22'");
+  const auto h = numbers(trim(line).substr(prefix.size()), 4, source + ":" + std::to_string(number));
+  Packing packing;
+  packing.cell << h[0], h[1], h[2], h[3];
+  require(packing.cell.determinant() > 0.0,
+          source + ":" + std::to_string(number) + ": the cell matrix must have det H > 0");
+  require(next_line(in, line, number) && split(line) == std::vector<std::string>{"x", "y", "r"},
+          source + ":" + std::to_string(number) + ": the second line must be the header x,y,r");
+  while (next_line(in, line, number)) {
+    const auto v = numbers(line, 3, source + ":" + std::to_string(number));
+    require(v[2] > 0.0, source + ":" + std::to_string(number) + ": radius must be > 0");
+    packing.disks.emplace_back(v[0], v[1], v[2]);
+  }
+  require(packing.disks.size() >= 2, source + ": a packing needs at least two disks");
+  return packing;
+}
+
+}  // namespace csm::micro

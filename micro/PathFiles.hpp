@@ -1,0 +1,26 @@
+#pragma once
+/// Readers of the text inputs of `csm ve` (stateless functions): the mixed-control path
+/// PATH.csv and the packing file PACK.csv of DESIGN.md. Errors name the source and the line.
+#include <Eigen/Core>
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "micro/MixedControl.hpp"
+
+namespace csm::micro {
+
+/// PATH.csv: a header naming the four components in the order 11, 12, 21, 22, each `Fij` (total
+/// deformation gradient from the reference state) or `sij` (Cauchy stress target, Pa, tension
+/// positive), then one row of four numbers per increment. Throws std::invalid_argument.
+std::vector<PathRow> read_path(std::istream& in, const std::string& source);
+
+/// A packing file: `# cell H11,H12,H21,H22` (m), a header `x,y,r`, one disk per row (m).
+struct Packing {
+  Eigen::Matrix2d cell = Eigen::Matrix2d::Identity();
+  std::vector<Eigen::Vector3d> disks;
+};
+Packing read_packing(std::istream& in, const std::string& source);
+
+}  // namespace csm::micro
