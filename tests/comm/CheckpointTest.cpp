@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <unistd.h>
 
@@ -120,6 +121,18 @@ TEST_F(CheckpointFile, PreparedStatesAreReadWithoutAnExpectedCount) {
   EXPECT_EQ(reader.gpCount(), 5u);
   EXPECT_TRUE(sameBits(reader.state(3), states()[3]));
   EXPECT_THROW((void)reader.state(5), CheckpointError);
+}
+
+TEST_F(CheckpointFile, StaleTemporaryOfACrashedWriteIsReplaced) {
+  {
+    std::ofstream stale(path_.string() + ".tmp");
+    stale << "half a checkpoint";
+  }
+  const auto flat = states();
+  write(flat);
+  EXPECT_FALSE(fs::exists(path_.string() + ".tmp"));
+  CheckpointReader reader(MPI_COMM_SELF, path_, 5);
+  EXPECT_TRUE(sameBits(reader.state(2), flat[2]));
 }
 
 TEST_F(CheckpointFile, ExistingFileIsNotOverwritten) {
