@@ -22,9 +22,10 @@ namespace {
 double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 constexpr int kPlacementAttempts = 100000;
-/// The compaction servo: ε̇_a = −ε̇_max·clamp(gain·(σ0 − p_a)/σ0, −1, 1) on each cell axis.
+/// The compaction servo: ε̇_a = −ε̇_max·clamp(gain·(σ0 − p_a)/σ0, −1, 1) on each cell axis, and
+/// a symmetric shear rate ε̇_12 = −½ε̇_max·clamp(gain·σ12/σ0, −1, 1).
 constexpr double kServoGain = 2.0;
-/// Servo accuracy on each axis pressure at the end of compaction.
+/// Servo accuracy on each axis pressure and on the shear stress (of σ0) at the end.
 constexpr double kPressureTolerance = 2.0e-3;
 /// Compaction runs faster (10× the inertial number) while the pressure is below this fraction.
 constexpr double kGasPressure = 0.1;
@@ -55,11 +56,16 @@ std::int64_t compact(VolumeElement& ve, const ContactParameters& contact,
       dynamics.inertial_number * std::sqrt(sigma0 / ve.density) / ve.mean_radius();
   for (std::int64_t k = 1; k <= kCompactionBudget; ++k) {
     const Eigen::Matrix2d& stress = forces.stress();
-    const Eigen::Vector2d error((sigma0 + stress(0, 0)) / sigma0, (sigma0 + stress(1, 1)) / sigma0);
+    // Axis errors drive the normal strain rates, the shear stress a symmetric shear rate: the
+    // compacted stress is isotropic, σ = −σ0·I.
+    const Eigen::Vector3d error((sigma0 + stress(0, 0)) / sigma0, (sigma0 + stress(1, 1)) / sigma0,
+                                0.5 * (stress(0, 1) + stress(1, 0)) / sigma0);
     const double boost = -stress.trace() / 2.0 < kGasPressure * sigma0 ? 10.0 : 1.0;
-    Eigen::Matrix2d stretch = Eigen::Matrix2d::Identity();
-    for (int a = 0; a < 2; ++a)
-      stretch(a, a) -= boost * rate_max * std::clamp(kServoGain * error(a), -1.0, 1.0) * dt;
+    const auto rate = [&](int a) {
+      return -boost * rate_max * std::clamp(kServoGain * error(a), -1.0, 1.0) * dt;
+    };
+    Eigen::Matrix2d stretch;
+    stretch << 1.0 + rate(0), 0.5 * rate(2), 0.5 * rate(2), 1.0 + rate(1);
     stepper.step(ve, forces, stretch * ve.cell);
     if (!forces.stress().allFinite())
       throw std::runtime_error("prepare_volume_element: non-finite stress during compaction");

@@ -27,8 +27,8 @@ TEST(MixedControl, DrainedBiaxialHoldsTheLateralStress) {
     const VeResponse& r = out[k];
     ASSERT_TRUE(r.converged) << k << ": " << r.failure;
     EXPECT_NEAR(r.cauchy(0, 0), -testing::kSigma0, 1e-3 * r.cauchy.norm()) << k;
-    EXPECT_DOUBLE_EQ(r.deformation_gradient(1, 1), rows[k].value[3]);
-    EXPECT_EQ(r.deformation_gradient(0, 1), 0.0);
+    EXPECT_NEAR(r.deformation_gradient(1, 1), rows[k].value[3], 1e-14);
+    EXPECT_NEAR(r.deformation_gradient(0, 1), 0.0, 1e-14);
     const double q = r.cauchy(0, 0) - r.cauchy(1, 1);  // σ1 − σ3, compression positive
     EXPECT_GT(q, last_q) << k;  // hardening in the first 0.3 % of axial strain
     last_q = q;
