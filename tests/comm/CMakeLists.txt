@@ -50,6 +50,9 @@ foreach(run np2_static np2_rotate np3_rotate np3_rebalance)
   farm_same(np1 ${run})
 endforeach()
 
+# Waiting workers do not spin: over 3 s of master idling, each uses well under 0.5 s of CPU.
+farm_run(idle_np3 3 --idle 3 --max-idle-cpu 0.5)
+
 # Step cuts on a non-converged point, rank-count independent too.
 farm_run(cut_np1 1 --failure not-converged --failure-gp 5 --failure-level 1.2e-3)
 farm_run(cut_np3 3 --failure not-converged --failure-gp 5 --failure-level 1.2e-3 --rotate)

@@ -8,9 +8,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 namespace {
 
@@ -32,6 +36,8 @@ struct DriverOptions {
   std::string failure = "none";
   std::size_t failure_gp = 0;
   double failure_level = 0.0;
+  double idle_s = 0.0;        ///< the master idles this long at the end, the workers waiting
+  double max_idle_cpu = 0.5;  ///< CPU seconds a waiting worker may spend in that time
 };
 
 /// The loading state the "macro side" keeps and checkpoints.
@@ -166,6 +172,26 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
   writeResults(o, farm, load);
 }
 
+/// CPU time (user + system) of this process so far.
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * double(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+/// Fails (status 1) if some worker spent more than max_idle_cpu of CPU while the master idled
+/// idle_s: a worker spinning in its wait for commands would spend about all of it.
+int checkIdleCost(const DriverOptions& o, double worker_cpu) {
+  double largest = 0.0;
+  csm::comm::checkMpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD), "MPI_Reduce");
+  if (csm::comm::rankOf(MPI_COMM_WORLD) != 0) return 0;
+  std::cerr << "largest worker CPU time " << largest << " s over a run with " << o.idle_s << " s of master idling\n";
+  if (largest <= o.max_idle_cpu) return 0;
+  std::cerr << "farm driver: a waiting worker used " << largest << " s of CPU (limit " << o.max_idle_cpu << ")\n";
+  return 1;
+}
+
 int run(const DriverOptions& o) {
   const std::string scene = "farm driver: gps " + std::to_string(o.gps);
   csm::comm::FarmSettings settings;
@@ -180,15 +206,17 @@ int run(const DriverOptions& o) {
   Farm farm(MPI_COMM_WORLD, o.gps, make, settings);
   const Loading start = reader ? loadingOf(reader->macro()) : Loading{};
   reader.reset();  // a collective close, while every rank is still here
+  const double cpu_start = cpuSeconds();
   if (!farm.isMaster()) {
     farm.serve();
-    return 0;
+    return o.idle_s > 0.0 ? checkIdleCost(o, cpuSeconds() - cpu_start) : 0;
   }
   drive(o, farm, start, scene);
   std::cerr << "farm traffic: " << farm.traffic().bytesPerGp() << " bytes per remote gp evaluation, "
             << farm.rebalanceCount() << " rebalances\n";
+  std::this_thread::sleep_for(std::chrono::duration<double>(o.idle_s));  // a long macro solve
   farm.stop();
-  return 0;
+  return o.idle_s > 0.0 ? checkIdleCost(o, 0.0) : 0;
 }
 
 }  // namespace
@@ -212,6 +240,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"none", "raise", "not-converged", "hang"}));
   app.add_option("--failure-gp", o.failure_gp, "gp that fails");
   app.add_option("--failure-level", o.failure_level, "kappa (or increment) at which it fails");
+  app.add_option("--idle", o.idle_s, "master idle time at the end, with the workers waiting (s)");
+  app.add_option("--max-idle-cpu", o.max_idle_cpu, "CPU time a waiting worker may use (s)");
   int status = 0;
   try {
     app.parse(argc, argv);
