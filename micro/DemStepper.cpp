@@ -7,7 +7,7 @@ namespace {
 
 /// FIRE's largest fictitious step, in units of √(m_min/kn): below the semi-implicit Euler limit
 /// ω·dt < 2 of the stiffest mode bounded as for Gear.
-constexpr double kFireMaxStepFactor = 0.25;
+constexpr double kFireMaxStepFactor = 0.15;
 
 }  // namespace
 
