@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "MicroTestSupport.hpp"
 #include "micro/ContactTangent.hpp"
@@ -82,6 +83,21 @@ TEST(VolumePoint, OutOfBudgetReportsNonConvergenceWithoutNaN) {
   EXPECT_NE(r.failure.find("max_steps"), std::string::npos) << r.failure;
   EXPECT_TRUE(r.cauchy.allFinite());
   EXPECT_EQ(r.dem_steps, 5);
+}
+
+TEST(VolumePoint, NonFiniteOrInvertedDeformationIsAFailureNotANaN) {
+  VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(0, 1) = std::numeric_limits<double>::quiet_NaN();
+  const VeResponse nan = point.evaluate(F, true);
+  EXPECT_FALSE(nan.converged);
+  EXPECT_NE(nan.failure.find("not finite"), std::string::npos) << nan.failure;
+  EXPECT_TRUE(nan.cauchy.allFinite() && nan.piola.allFinite() && nan.tangent.allFinite());
+  Eigen::Matrix2d mirror = Eigen::Matrix2d::Identity();
+  mirror(0, 0) = -1.0;
+  const VeResponse mirrored = point.evaluate(mirror, false);
+  EXPECT_FALSE(mirrored.converged);
+  EXPECT_NE(mirrored.failure.find("det F <= 0"), std::string::npos) << mirrored.failure;
 }
 
 TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
