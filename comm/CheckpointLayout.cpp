@@ -1,12 +1,47 @@
 #include "comm/CheckpointLayout.hpp"
 
+#include <sstream>
+
 namespace csm::comm {
 
+namespace {
+void checkColumnName(const std::string& name) {
+  if (name.empty() || name.find_first_of("/\n") != std::string::npos || name == "row_offset" || name == "row_count")
+    throw CheckpointError("column name '" + name + "' cannot be stored (empty, '/', newline or an index name)");
+}
+}  // namespace
+
 std::string schemaOf(const micro::FlatState& state) {
+  for (const auto& column : state.reals) checkColumnName(column.name);
+  for (const auto& column : state.ints) checkColumnName(column.name);
   std::string schema;
   for (const auto& column : state.reals) schema += schemaLine(true, column.table, column.name);
   for (const auto& column : state.ints) schema += schemaLine(false, column.table, column.name);
   return schema;
+}
+
+std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where) {
+  std::vector<SchemaEntry> entries;
+  std::istringstream lines(schema);
+  std::string line;
+  while (std::getline(lines, line)) {
+    // "kind table name": the name is the rest of the line.
+    const std::size_t a = line.find(' ');
+    const std::size_t b = a == std::string::npos ? a : line.find(' ', a + 1);
+    if (b == std::string::npos) throw CheckpointError(where + ": malformed column entry '" + line + "'");
+    const std::string kind = line.substr(0, a), table = line.substr(a + 1, b - a - 1);
+    SchemaEntry entry{kind == "real", micro::StateTable::ve, line.substr(b + 1)};
+    bool known = false;
+    for (auto candidate : kTables)
+      if (table == tableName(candidate)) {
+        entry.table = candidate;
+        known = true;
+      }
+    if ((kind != "real" && kind != "int") || !known || entry.name.empty())
+      throw CheckpointError(where + ": malformed column entry '" + line + "'");
+    entries.push_back(entry);
+  }
+  return entries;
 }
 
 void writeStringAttribute(hid_t object, const char* name, const std::string& value) {

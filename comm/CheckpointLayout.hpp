@@ -19,6 +19,16 @@ inline std::string schemaLine(bool real, micro::StateTable table, const std::str
 /// The ordered column list of a state, as the "columns" attribute stores it.
 std::string schemaOf(const micro::FlatState& state);
 
+/// One line of the column list.
+struct SchemaEntry {
+  bool real;
+  micro::StateTable table;
+  std::string name;
+};
+
+/// Parses a column list; `where` prefixes the message of a malformed entry.
+std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where);
+
 void writeStringAttribute(hid_t object, const char* name, const std::string& value);
 void writeIntAttribute(hid_t object, const char* name, std::int64_t value);
 [[nodiscard]] std::string readStringAttribute(hid_t object, const char* name, const std::string& where);

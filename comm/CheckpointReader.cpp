@@ -1,40 +1,9 @@
 // Opening, validation and per-gp reading of the checkpoint layout described in Checkpoint.hpp.
 #include "comm/CheckpointLayout.hpp"
 
-#include <sstream>
-
 namespace csm::comm {
 
 namespace {
-/// Splits the "columns" attribute into (kind, table, name) triples.
-struct SchemaEntry {
-  bool real;
-  micro::StateTable table;
-  std::string name;
-};
-
-std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where) {
-  std::vector<SchemaEntry> entries;
-  std::istringstream lines(schema);
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream fields(line);
-    std::string kind, table, name;
-    fields >> kind >> table >> name;
-    SchemaEntry entry{kind == "real", micro::StateTable::ve, name};
-    bool known = false;
-    for (auto candidate : kTables)
-      if (table == tableName(candidate)) {
-        entry.table = candidate;
-        known = true;
-      }
-    if ((kind != "real" && kind != "int") || !known || name.empty())
-      throw CheckpointError(where + ": malformed column entry '" + line + "'");
-    entries.push_back(entry);
-  }
-  return entries;
-}
-
 /// The names of the datasets in a group, in HDF5's name order.
 std::vector<std::string> memberNames(hid_t group, const std::string& where) {
   std::vector<std::string> names;

@@ -46,7 +46,13 @@ std::string sharedSchema(MPI_Comm comm, const LocalStates& states) {
   int mine = states.empty() ? size : rankOf(comm);
   int source = 0;
   checkMpi(MPI_Allreduce(&mine, &source, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (schema)");
-  std::string schema = states.empty() ? std::string() : schemaOf(*states.front().second);
+  std::string schema, error;
+  try {
+    if (!states.empty()) schema = schemaOf(*states.front().second);
+  } catch (const CheckpointError& e) {
+    error = e.what();
+  }
+  agree(comm, error);
   if (source < size) broadcastBytes(comm, schema, source);
   return schema;
 }
@@ -222,22 +228,11 @@ void refuseExisting(MPI_Comm comm, const std::filesystem::path& path) {
 /// on this rank).
 micro::FlatState modelOf(const std::string& schema) {
   micro::FlatState model;
-  std::size_t pos = 0;
-  while (pos < schema.size()) {
-    const std::size_t end = schema.find('\n', pos);
-    const std::string line = schema.substr(pos, end - pos);
-    pos = end + 1;
-    const std::size_t a = line.find(' ');
-    const std::size_t b = line.find(' ', a + 1);
-    const std::string kind = line.substr(0, a), table = line.substr(a + 1, b - a - 1), name = line.substr(b + 1);
-    micro::StateTable t = micro::StateTable::ve;
-    for (auto candidate : kTables)
-      if (table == tableName(candidate)) t = candidate;
-    if (kind == "real")
-      model.reals.push_back({t, name, {}});
+  for (const SchemaEntry& entry : parseSchema(schema, "column list"))
+    if (entry.real)
+      model.reals.push_back({entry.table, entry.name, {}});
     else
-      model.ints.push_back({t, name, {}});
-  }
+      model.ints.push_back({entry.table, entry.name, {}});
   return model;
 }
 

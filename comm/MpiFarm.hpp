@@ -284,8 +284,8 @@ class MpiFarm final : public macro::MaterialPoints {
     switch (command) {
       case FarmCommand::evaluate:
         if (message.size() != 2 + 4 * points_.size())
-          throw std::runtime_error("evaluation message with " + std::to_string(message.size() - 2) +
-                                   " values for " + std::to_string(points_.size()) + " resident gps");
+          throw std::runtime_error("evaluation message with " + std::to_string(message.size() - 2) + " values for " +
+                                   std::to_string(points_.size()) + " resident gps");
         workerEvaluate(message[1] != 0.0, message.data() + 2);
         return true;
       case FarmCommand::commit:

@@ -195,5 +195,14 @@ TEST_F(CheckpointFile, StatesWithDifferentColumnsAreRefused) {
   EXPECT_FALSE(fs::exists(path_));
 }
 
+TEST_F(CheckpointFile, ColumnNamesTheLayoutCannotCarryAreRefused) {
+  auto flat = states();
+  for (auto& state : flat) state.reals[0].name = "kappa/total";
+  EXPECT_THROW(write(flat), CheckpointError);
+  for (auto& state : flat) state.reals[0].name = "row_count";
+  EXPECT_THROW(write(flat), CheckpointError);
+  EXPECT_FALSE(fs::exists(path_));
+}
+
 }  // namespace
 }  // namespace csm::comm
