@@ -46,14 +46,19 @@ class CellRamp {
   double phi_ = 0.0, size_ = 0.0;
 };
 
-/// Applies the stress servo to the components of F it controls.
-void apply_servo(const StressControl& control, const Eigen::Matrix2d& stress,
-                 Eigen::Matrix2d& F_servo) {
+/// The cell of the next step: the ramp's, with the servo-controlled components of F replaced
+/// by their servo values (updated from the last stress).
+Eigen::Matrix2d servo_cell(const Eigen::Matrix2d& H_ramp, const StressControl& control,
+                           const Eigen::Matrix2d& stress, const Eigen::Matrix2d& H0,
+                           Eigen::Matrix2d& F_servo) {
+  Eigen::Matrix2d F = H_ramp * H0.inverse();
   for (int k = 0; k < 4; ++k) {
     if (!control.controlled[k]) continue;
     const int i = k / 2, j = k % 2;
     F_servo(i, j) += control.gain * (control.target(i, j) - stress(i, j)) * control.compliance[k];
+    F(i, j) = F_servo(i, j);
   }
+  return F * H0;
 }
 
 bool servo_settled(const StressControl* control, const Eigen::Matrix2d& stress,
@@ -69,6 +74,38 @@ bool servo_settled(const StressControl* control, const Eigen::Matrix2d& stress,
 }
 
 bool finite(const Eigen::Matrix2d& m) { return m.allFinite(); }
+
+/// The hold test, evaluated once per window after the ramp: steady stress, balanced forces,
+/// servo targets met.
+class EquilibriumTest {
+ public:
+  EquilibriumTest(const DynamicsSettings& s, const StressControl* control,
+                  const Eigen::Matrix2d& stress)
+      : s_(s), control_(control), window_stress_(stress) {}
+
+  /// Called after step k (1-based) of a run whose ramp has n_ramp steps.
+  bool passed(std::int64_t k, std::int64_t n_ramp, const ContactForces& forces) {
+    if (k < n_ramp || (k - n_ramp) % s_.hold_window != 0) return false;
+    const Eigen::Matrix2d& stress = forces.stress();
+    const double scale = stress.norm();
+    const double change = scale > 0.0 ? (stress - window_stress_).norm() / scale : 0.0;
+    window_stress_ = stress;
+    return k > n_ramp && change < s_.stress_tolerance &&
+           forces.unbalanced_force_ratio() < s_.force_tolerance &&
+           servo_settled(control_, stress, s_.stress_tolerance);
+  }
+
+ private:
+  const DynamicsSettings& s_;
+  const StressControl* control_;
+  Eigen::Matrix2d window_stress_;
+};
+
+/// FIRE's velocities are fictitious: its relaxed state is left at rest.
+void stop_grains(GrainArrays& g) {
+  for (auto* v : {&g.vx, &g.vy, &g.ax, &g.ay, &g.bx, &g.by, &g.omega, &g.alpha, &g.beta})
+    std::fill(v->begin(), v->end(), 0.0);
+}
 
 void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces& forces) {
   const Eigen::Matrix2d F = ve.deformation_gradient();
@@ -148,43 +185,22 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
       ramp_steps(ve, s, ramp.size(), 0.5 * forces.stress().trace(), dt, contact.kn);
   DemStepper stepper(ve, s, dt, dt_unit);
   Eigen::Matrix2d F_servo = ve.deformation_gradient();
-  Eigen::Matrix2d window_stress = forces.stress();
+  EquilibriumTest equilibrium(s, control, forces.stress());
   std::int64_t k = 0;
-  for (; k < s.max_steps; ++k) {
-    Eigen::Matrix2d H = ramp.at(std::min(1.0, static_cast<double>(k + 1) / n_ramp));
-    if (control) {
-      apply_servo(*control, forces.stress(), F_servo);
-      Eigen::Matrix2d Fk = H * ve.reference_cell.inverse();
-      for (int c = 0; c < 4; ++c)
-        if (control->controlled[c]) Fk(c / 2, c % 2) = F_servo(c / 2, c % 2);
-      H = Fk * ve.reference_cell;
-    }
+  while (k < s.max_steps && !r.converged) {
+    ++k;
+    Eigen::Matrix2d H = ramp.at(std::min(1.0, static_cast<double>(k) / n_ramp));
+    if (control) H = servo_cell(H, *control, forces.stress(), ve.reference_cell, F_servo);
     stepper.step(ve, forces, H);
     if (!finite(forces.stress()) || !ve.cell.allFinite()) {
-      r.dem_steps = k + 1;
+      r.dem_steps = k;
       return finish(failed(r, "non-finite stress or cell during the DEM run (step " +
-                                  std::to_string(k + 1) + ")"));
+                                  std::to_string(k) + ")"));
     }
-    if (k + 1 < n_ramp || (k + 1 - n_ramp) % s.hold_window != 0) continue;
-    const Eigen::Matrix2d& stress = forces.stress();
-    const double scale = stress.norm();
-    const double change = scale > 0.0 ? (stress - window_stress).norm() / scale : 0.0;
-    window_stress = stress;
-    if (k + 1 > n_ramp && change < s.stress_tolerance &&
-        forces.unbalanced_force_ratio() < s.force_tolerance &&
-        servo_settled(control, stress, s.stress_tolerance)) {
-      ++k;
-      r.converged = true;
-      break;
-    }
+    r.converged = equilibrium.passed(k, n_ramp, forces);
   }
   forces.store_contacts();
-  if (s.integrator == Integrator::fire) {
-    // FIRE's velocities are fictitious: the relaxed state is at rest.
-    for (auto* v : {&ve.grains.vx, &ve.grains.vy, &ve.grains.ax, &ve.grains.ay, &ve.grains.bx,
-                    &ve.grains.by, &ve.grains.omega, &ve.grains.alpha, &ve.grains.beta})
-      std::fill(v->begin(), v->end(), 0.0);
-  }
+  if (s.integrator == Integrator::fire) stop_grains(ve.grains);
   fill_statistics(r, ve, forces);
   r.dem_steps = k;
   if (!r.converged)
