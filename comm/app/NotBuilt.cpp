@@ -1,4 +1,4 @@
-// run, prepare and ve until the solver exists: they validate all their inputs exactly as the real
+// prepare and ve until they exist: they validate all their inputs exactly as the real
 // commands will (bad input still exits 2), then say plainly that the computation is not built.
 #include "comm/app/Commands.hpp"
 #include "comm/app/Console.hpp"
@@ -13,12 +13,6 @@ int not_built(const std::string& command, const std::string& what) {
 }
 
 }  // namespace
-
-int run_command(RunOptions options) {
-  const auto scene = load_scene(options.scene, "run");
-  if (!scene || !check_run_inputs(options, *scene)) return kBadInput;
-  return not_built("run", "the solver");
-}
 
 int prepare_command(const PrepareOptions& options) {
   const auto scene = load_scene(options.scene, "prepare");

@@ -1,0 +1,107 @@
+#include "comm/app/SceneModels.hpp"
+
+namespace csm::app {
+
+macro::BiaxialSettings biaxial_settings(const config::Scene& scene) {
+  macro::BiaxialSettings s;
+  s.width = scene.specimen.width;
+  s.height = scene.specimen.height;
+  s.nx = scene.specimen.nx;
+  s.ny = scene.specimen.ny;
+  s.loading = scene.loading.test == config::LoadingTest::compression
+                  ? macro::BiaxialLoading::compression
+                  : macro::BiaxialLoading::extension;
+  s.confining_pressure = scene.loading.confining_pressure;
+  s.final_axial_strain = scene.loading.final_axial_strain;
+  s.platen = scene.loading.platen == config::Platen::smooth ? macro::PlatenFriction::smooth
+                                                            : macro::PlatenFriction::rough;
+  return s;
+}
+
+macro::LoadStepping load_stepping(const config::Scene& scene) {
+  const config::SolverParams& p = scene.solver;
+  macro::LoadStepping s;
+  s.initial_increment = p.initial_increment;
+  s.min_increment = p.min_increment;
+  s.max_increment = p.max_increment;
+  s.growth_factor = p.growth_factor;
+  s.cut_factor = p.cut_factor;
+  s.easy_iterations = p.easy_iterations;
+  s.max_iterations = p.max_iterations;
+  s.residual_rtol = p.residual_rtol;
+  s.residual_atol = p.residual_atol;
+  s.correction_rtol = p.correction_rtol;
+  s.line_search = macro::line_search_from_name(std::string(config::name_of(p.line_search)));
+  return s;
+}
+
+micro::ContactParameters contact_parameters(const config::Scene& scene,
+                                            double bond_strength_factor) {
+  const config::ContactParams& c = scene.contact;
+  micro::ContactParameters law = micro::ContactParameters::from_dimensionless(
+      c.stiffness_level, c.stiffness_ratio, c.friction, c.normal_strength, c.shear_strength,
+      c.rolling_lever, c.rupture_exponent, scene.preparation.pressure, scene.grains.mean_radius);
+  law.fnc *= bond_strength_factor;
+  law.ftc *= bond_strength_factor;
+  law.Mc *= bond_strength_factor;
+  return law;
+}
+
+micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
+  const config::DemParams& d = scene.dem;
+  micro::DynamicsSettings s;
+  s.integrator = d.integrator == config::Integrator::gear ? micro::Integrator::gear
+                                                          : micro::Integrator::fire;
+  s.time_step_factor = d.time_step_factor;
+  s.local_damping = d.local_damping;
+  s.viscous_damping = d.viscous_damping;
+  s.inertial_number = d.inertial_number;
+  s.min_steps_per_increment = d.min_steps_per_increment;
+  s.hold_window = d.hold_window;
+  s.stress_tolerance = d.stress_tolerance;
+  s.force_tolerance = d.force_tolerance;
+  s.max_steps = d.max_steps;
+  return s;
+}
+
+micro::TangentSettings tangent_settings(const config::Scene& scene) {
+  micro::TangentSettings s;
+  s.kind = scene.tangent.kind == config::TangentKind::numerical ? micro::TangentKind::numerical
+                                                                 : micro::TangentKind::contact;
+  s.scheme = scene.tangent.scheme == config::DifferenceScheme::forward
+                 ? micro::DifferenceScheme::forward
+                 : micro::DifferenceScheme::central;
+  s.perturbation = scene.tangent.perturbation;
+  return s;
+}
+
+micro::PackingSettings packing_settings(const config::Scene& scene) {
+  micro::PackingSettings s;
+  s.count = scene.grains.count;
+  s.mean_radius = scene.grains.mean_radius;
+  s.radius_spread = scene.grains.radius_spread;
+  s.density = scene.grains.density;
+  s.seed = static_cast<std::uint64_t>(scene.grains.seed);
+  return s;
+}
+
+micro::PreparationSettings preparation_settings(const config::Scene& scene) {
+  const config::PreparationParams& p = scene.preparation;
+  micro::PreparationSettings s;
+  s.pressure = p.pressure;
+  s.target_coordination = p.target_coordination;
+  s.coordination_tolerance = p.coordination_tolerance;
+  s.compaction_friction = p.compaction_friction;
+  s.adjust_friction = p.adjust_friction;
+  s.initial_solid_fraction = p.initial_solid_fraction;
+  return s;
+}
+
+comm::FarmSettings farm_settings(const config::Scene& scene) {
+  comm::FarmSettings s;
+  s.rebalance_threshold = scene.parallel.rebalance_threshold;
+  s.watchdog_s = scene.parallel.watchdog_s;
+  return s;
+}
+
+}  // namespace csm::app

@@ -1,0 +1,77 @@
+#include "comm/app/SceneVolumes.hpp"
+
+#include "comm/Checkpoint.hpp"
+#include "comm/app/SceneModels.hpp"
+#include "config/SceneFile.hpp"
+#include "micro/Preparation.hpp"
+
+namespace csm::app {
+namespace {
+
+bool distinct_seeds(const config::Scene& scene) {
+  return scene.localisation.trigger == config::LocalisationTrigger::distinct_seeds;
+}
+
+std::size_t elements(const config::Scene& scene) {
+  return static_cast<std::size_t>(scene.specimen.nx) * static_cast<std::size_t>(scene.specimen.ny);
+}
+
+}  // namespace
+
+bool same_packings(const config::Scene& a, const config::Scene& b) {
+  config::PreparationParams pa = a.preparation, pb = b.preparation;
+  pa.cache.clear();
+  pb.cache.clear();
+  const bool same_count = distinct_seeds(a) == distinct_seeds(b) &&
+                          (!distinct_seeds(a) || elements(a) == elements(b));
+  return a.grains == b.grains && pa == pb && a.contact == b.contact && same_count;
+}
+
+SceneVolumes::SceneVolumes(const config::Scene& scene) : scene_(scene) {
+  if (scene_.preparation.cache.empty()) return;
+  cache_ = std::make_unique<comm::CheckpointReader>(MPI_COMM_SELF, scene_.preparation.cache,
+                                                     packing_count());
+  const config::Scene prepared = config::load_scene_text(cache_->header().scene);
+  if (!same_packings(prepared, scene_))
+    throw CacheMismatch("preparation.cache '" + scene_.preparation.cache +
+                        "' was prepared for other grains, preparation or contact settings than "
+                        "this scene's; run csm prepare again");
+}
+
+SceneVolumes::~SceneVolumes() = default;
+
+std::size_t SceneVolumes::packing_count() const {
+  return distinct_seeds(scene_) ? elements(scene_) : 1;
+}
+
+std::size_t SceneVolumes::packing_of_gp(std::size_t gp) const {
+  return distinct_seeds(scene_) ? gp / 4 : 0;
+}
+
+const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
+  if (auto found = packings_.find(k); found != packings_.end()) return found->second;
+  if (cache_)
+    return packings_.emplace(k, micro::VolumePoint::unflatten(cache_->state(k)).committed())
+        .first->second;
+  micro::PackingSettings grains = packing_settings(scene_);
+  grains.seed += k;
+  return packings_
+      .emplace(k, micro::prepare_volume_element(grains, preparation_settings(scene_),
+                                                contact_parameters(scene_),
+                                                dynamics_settings(scene_)))
+      .first->second;
+}
+
+bool SceneVolumes::weakened(std::size_t gp) const {
+  if (scene_.localisation.trigger != config::LocalisationTrigger::weak_element) return false;
+  const auto [ix, iy] = scene_.localisation.element;
+  return gp / 4 == static_cast<std::size_t>(iy * scene_.specimen.nx + ix);
+}
+
+VePoint SceneVolumes::point(std::size_t gp) {
+  const double factor = weakened(gp) ? scene_.localisation.bond_strength_factor : 1.0;
+  return VePoint(micro::VolumePoint(packing(packing_of_gp(gp)), contact_parameters(scene_, factor),
+                                    dynamics_settings(scene_), tangent_settings(scene_)));
+}
+
+}  // namespace csm::app

@@ -1,0 +1,28 @@
+#include "comm/app/VePoint.hpp"
+
+namespace csm::app {
+
+macro::PointResponse to_point_response(const micro::VeResponse& r) {
+  macro::PointResponse out;
+  out.cauchy = r.cauchy;
+  out.piola = r.piola;
+  out.tangent = r.tangent;
+  out.has_tangent = r.has_tangent;
+  out.stats.void_ratio = r.void_ratio;
+  out.stats.coordination = r.coordination;
+  out.stats.cohesive_coordination = r.cohesive_coordination;
+  out.stats.broken_bonds = r.broken_bonds;
+  out.stats.unbalanced_force_ratio = r.unbalanced_force_ratio;
+  out.stats.dem_steps = r.dem_steps;
+  out.stats.converged = r.converged;
+  out.stats.wall_s = r.wall_s;
+  out.ok = r.converged;
+  out.failure = r.converged ? std::string() : "VE did not reach equilibrium: " + r.failure;
+  return out;
+}
+
+macro::PointResponse VePoint::evaluate(const macro::Tensor2& F, bool want_tangent) {
+  return to_point_response(point_.evaluate(F, want_tangent));
+}
+
+}  // namespace csm::app
