@@ -24,4 +24,13 @@ int sizeOf(MPI_Comm comm) {
   return size;
 }
 
+DuplicateComm::DuplicateComm(MPI_Comm parent) { checkMpi(MPI_Comm_dup(parent, &comm_), "MPI_Comm_dup"); }
+
+DuplicateComm::~DuplicateComm() {
+  // Unchecked on purpose: a destructor cannot throw, and a failed free only leaks a handle.
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized && comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
+}
+
 }  // namespace csm::comm

@@ -22,4 +22,19 @@ void checkMpi(int rc, const char* what);
 /// Number of ranks in `comm`.
 [[nodiscard]] int sizeOf(MPI_Comm comm);
 
+/// A private duplicate of a communicator, freed on destruction (collectively, like its
+/// creation): the farm's messages and collectives never meet the caller's.
+class DuplicateComm {
+ public:
+  explicit DuplicateComm(MPI_Comm parent);
+  ~DuplicateComm();
+  DuplicateComm(const DuplicateComm&) = delete;
+  DuplicateComm& operator=(const DuplicateComm&) = delete;
+
+  [[nodiscard]] MPI_Comm get() const { return comm_; }
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+};
+
 }  // namespace csm::comm

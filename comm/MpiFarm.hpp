@@ -67,9 +67,10 @@ class MpiFarm final : public macro::MaterialPoints {
 
   /// Collective. The initial partition balances gp counts over the graph (fallbackGraph if empty).
   MpiFarm(MPI_Comm comm, std::size_t n_gp, const Factory& make, FarmSettings settings = {}, GpGraph graph = {})
-      : comm_(comm),
-        rank_(rankOf(comm)),
-        ranks_(sizeOf(comm)),
+      : duplicate_(comm),
+        comm_(duplicate_.get()),
+        rank_(rankOf(comm_)),
+        ranks_(sizeOf(comm_)),
         n_gp_(n_gp),
         settings_(settings),
         graph_(graph.empty() ? fallbackGraph(n_gp) : std::move(graph)),
@@ -192,7 +193,7 @@ class MpiFarm final : public macro::MaterialPoints {
       }
     } catch (const std::exception& e) {
       std::cerr << "csm worker rank " << rank_ << ": " << e.what() << "; aborting the MPI job" << std::endl;
-      MPI_Abort(comm_, 4);
+      MPI_Abort(MPI_COMM_WORLD, 4);
     }
   }
 
@@ -385,6 +386,7 @@ class MpiFarm final : public macro::MaterialPoints {
                    << " gps, predicted imbalance " << balanced << "\n";
   }
 
+  DuplicateComm duplicate_;  ///< the farm's own communicator
   MPI_Comm comm_;
   int rank_;
   int ranks_;
