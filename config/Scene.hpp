@@ -159,8 +159,11 @@ struct SolverParams {
   double cut_factor = 0.5;            ///< step cut after a failed step
   int easy_iterations = 4;            ///< Newton iterations at most for a step to count as easy
   int max_iterations = 15;
-  double residual_rtol = 1.0e-6;
-  double residual_atol = 1.0e-3;      ///< N/m
+  /// The force residual cannot fall below the noise of the VEs' equilibrium (dem.stress_tolerance
+  /// times the stress, over a gp's area): measured at about 1e-3 of a step's first residual and
+  /// 5-10 N/m on the smoke scene. Tighter tolerances make Newton stagnate, not converge further.
+  double residual_rtol = 1.0e-3;
+  double residual_atol = 20.0;        ///< N/m
   double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖
   LineSearch line_search = LineSearch::bt;
   bool operator==(const SolverParams&) const = default;

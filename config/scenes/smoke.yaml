@@ -1,5 +1,5 @@
 # A tiny biaxial compression for CI and the README's demo: 1 x 2 Q8 elements (8 Gauss points),
-# 60-grain VEs, four load steps of 1e-3. It exercises every part of a run (preparation, the farm,
+# 60-grain VEs, load steps of at most 1e-3 to 0.4 %. It exercises every part of a run (preparation, the farm,
 # Newton, checkpoints) and is meant to finish in about a minute on two cores; its numbers mean
 # nothing physically.
 name: smoke
@@ -23,7 +23,8 @@ dem:
   max_steps: 5000       # small VEs settle fast; a tight budget keeps CI quick
 
 tangent:
-  kind: contact         # cheap: no perturbed DEM solves
+  kind: numerical       # the contact tangent is about twice too stiff: Newton then converges
+                        # only linearly (rate ~0.5) and needs more than 15 iterations
 
 solver:
   initial_increment: 1.0e-3

@@ -77,8 +77,8 @@ TEST_F(SceneDefaults, SolverParallelOutputCheckpoint) {
   EXPECT_EQ(s.solver.cut_factor, 0.5);
   EXPECT_EQ(s.solver.easy_iterations, 4);
   EXPECT_EQ(s.solver.max_iterations, 15);
-  EXPECT_EQ(s.solver.residual_rtol, 1.0e-6);
-  EXPECT_EQ(s.solver.residual_atol, 1.0e-3);
+  EXPECT_EQ(s.solver.residual_rtol, 1.0e-3);
+  EXPECT_EQ(s.solver.residual_atol, 20.0);
   EXPECT_EQ(s.solver.correction_rtol, 1.0e-8);
   EXPECT_EQ(s.solver.line_search, LineSearch::bt);
   EXPECT_EQ(s.parallel.rebalance_threshold, 1.2);

@@ -1,0 +1,37 @@
+# Whole runs of the smoke scene with DEM material points: rank-count independence (1, 2, 3
+# ranks give the same curve bit for bit), restart equivalence (on the same and on another rank
+# count, and after a SIGKILL), all through the csm executable.
+set(smoke ${PROJECT_SOURCE_DIR}/config/scenes/smoke.yaml)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(csm $<TARGET_FILE:csm>)
+set(same ${CMAKE_CURRENT_SOURCE_DIR}/same_curve.sh)
+
+foreach(np 1 2 3)
+  add_test(NAME run.smoke_np${np}
+           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke} --out ${out}/np${np})
+  set_tests_properties(run.smoke_np${np} PROPERTIES FIXTURES_SETUP smoke_np${np} TIMEOUT 300
+                       PROCESSORS 2)
+  add_test(NAME run.smoke_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/np${np})
+  set_tests_properties(run.smoke_np${np}_clean PROPERTIES FIXTURES_SETUP smoke_np${np})
+  set_tests_properties(run.smoke_np${np} PROPERTIES DEPENDS run.smoke_np${np}_clean)
+endforeach()
+
+add_test(NAME run.ranks_1_2_identical COMMAND ${same} ${out}/np1/curve.csv ${out}/np2/curve.csv)
+add_test(NAME run.ranks_1_3_identical COMMAND ${same} ${out}/np1/curve.csv ${out}/np3/curve.csv)
+set_tests_properties(run.ranks_1_2_identical PROPERTIES FIXTURES_REQUIRED "smoke_np1;smoke_np2")
+set_tests_properties(run.ranks_1_3_identical PROPERTIES FIXTURES_REQUIRED "smoke_np1;smoke_np3")
+
+# Restart from the step-2 checkpoint of the 2-rank run, on 3 ranks and on 1, in fresh folders.
+foreach(np 1 3)
+  add_test(NAME run.restart_np2_to_np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- ${np} ${csm} ${smoke}
+                   ${out}/restart${np} ${out}/np2/checkpoint_0002.h5 ${out}/np2/curve.csv)
+  set_tests_properties(run.restart_np2_to_np${np} PROPERTIES FIXTURES_REQUIRED smoke_np2
+                       TIMEOUT 300 PROCESSORS 2)
+endforeach()
+
+add_test(NAME run.sigkill_then_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/killed_run.sh ${CSM_MPIEXEC} -- ${csm} ${smoke}
+                 ${out}/killed ${out}/np1/curve.csv)
+set_tests_properties(run.sigkill_then_restart PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 300
+                     PROCESSORS 2)
