@@ -1,0 +1,195 @@
+// csm ve: drive one volume element along a mixed-control path (PATH.csv) and write ve.csv, the
+// material-point test researchers calibrate with.
+//
+// The VE comes from the scene (its packing 0, prepared or read from preparation.cache), from a
+// `csm prepare` file (--ve: its first state, with the contact law it was prepared with), or from
+// a packing file used as given (--packing). Rank 0 does all the work; the other ranks return at
+// once with success. Bad input (path, packing or VE file) exits 2 before anything is driven.
+#include "comm/Checkpoint.hpp"
+#include "comm/app/Commands.hpp"
+#include "comm/app/Console.hpp"
+#include "comm/app/InputChecks.hpp"
+#include "comm/app/SceneModels.hpp"
+#include "comm/app/SceneVolumes.hpp"
+#include "micro/MixedControl.hpp"
+#include "micro/PathFiles.hpp"
+#include "micro/Preparation.hpp"
+#include "micro/VolumePoint.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace csm::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// An input file of csm ve that cannot be used (exit 2); the message names the file.
+class VeInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The VE to drive and the contact law it is driven with.
+struct DrivenVolume {
+  micro::VolumeElement ve;
+  micro::ContactParameters contact;
+};
+
+std::ifstream open_input(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw VeInputError("cannot read '" + path + "'");
+  return in;
+}
+
+/// The scene's packing 0 with the scene's contact law.
+DrivenVolume from_scene(const config::Scene& scene) {
+  SceneVolumes volumes(scene);
+  return {volumes.packing(0), contact_parameters(scene)};
+}
+
+/// State 0 of a `csm prepare` file, with the contact law stored beside it.
+DrivenVolume from_prepared(const std::string& path) {
+  const comm::CheckpointReader reader(MPI_COMM_SELF, path, std::nullopt);
+  if (reader.gpCount() == 0) throw VeInputError("--ve '" + path + "' holds no VE state");
+  const micro::VolumePoint point = micro::VolumePoint::unflatten(reader.state(0));
+  return {point.committed(), point.contact()};
+}
+
+/// A packing file used as given: the scene's dimensionless contact law made dimensional with
+/// σ0 = preparation.pressure and ⟨a⟩ = the packing's own mean radius (DESIGN.md).
+DrivenVolume from_packing(const std::string& path, bool bond_touching,
+                          const config::Scene& scene) {
+  std::ifstream in = open_input(path);
+  const micro::Packing packing = micro::read_packing(in, path);
+  double radius_sum = 0.0;
+  for (const Eigen::Vector3d& disk : packing.disks) radius_sum += disk.z();
+  config::Scene own_radius = scene;
+  own_radius.grains.mean_radius = radius_sum / static_cast<double>(packing.disks.size());
+  const micro::ContactParameters contact = contact_parameters(own_radius);
+  return {micro::volume_element_from_packing(packing.cell, packing.disks, contact,
+                                             scene.grains.density, bond_touching),
+          contact};
+}
+
+/// The VE the options name; a malformed packing, VE file or cache is a VeInputError.
+DrivenVolume volume_to_drive(const VeOptions& options, const config::Scene& scene) {
+  try {
+    if (!options.ve_file.empty()) return from_prepared(options.ve_file);
+    if (!options.packing_csv.empty())
+      return from_packing(options.packing_csv, options.bond_touching, scene);
+    return from_scene(scene);
+  } catch (const std::invalid_argument& e) {
+    throw VeInputError(e.what());
+  } catch (const comm::CheckpointError& e) {
+    throw VeInputError(e.what());
+  } catch (const CacheMismatch& e) {
+    throw VeInputError(e.what());
+  }
+}
+
+std::vector<micro::PathRow> read_path_file(const std::string& path) {
+  std::ifstream in = open_input(path);
+  try {
+    return micro::read_path(in, path);
+  } catch (const std::invalid_argument& e) {
+    throw VeInputError(e.what());
+  }
+}
+
+/// ve.csv, a row per path row, full precision, flushed row by row so a crash loses nothing
+/// already driven. Owns the open file; refuses to overwrite one.
+class VeCsv {
+ public:
+  static constexpr const char* kHeader =
+      "step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,cohesive_coordination,"
+      "broken_bonds,dem_steps,converged";
+
+  explicit VeCsv(const fs::path& path) : file_(std::fopen(path.c_str(), "wx")) {
+    if (!file_)
+      throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
+    std::fprintf(file_, "%s\n", kHeader);
+  }
+  ~VeCsv() { std::fclose(file_); }
+  VeCsv(const VeCsv&) = delete;
+  VeCsv& operator=(const VeCsv&) = delete;
+
+  void write(std::size_t step, const micro::VeResponse& r) {
+    const Eigen::Matrix2d& F = r.deformation_gradient;
+    const Eigen::Matrix2d& s = r.cauchy;
+    std::fprintf(file_,
+                 "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,"
+                 "%lld,%d\n",
+                 step, F(0, 0), F(0, 1), F(1, 0), F(1, 1), s(0, 0), s(0, 1), s(1, 0), s(1, 1),
+                 r.void_ratio, r.coordination, r.cohesive_coordination,
+                 static_cast<long long>(r.broken_bonds), static_cast<long long>(r.dem_steps),
+                 r.converged ? 1 : 0);
+    std::fflush(file_);
+  }
+
+ private:
+  std::FILE* file_;
+};
+
+/// The screen line of one row; q = s11 − s22 is the deviator of axial compression along 2.
+std::string progress_line(std::size_t step, const micro::VeResponse& r) {
+  const Eigen::Matrix2d& s = r.cauchy;
+  char line[192];
+  std::snprintf(line, sizeof line,
+                "step %zu: F22 = %.6f, s11 = %.6g Pa, s22 = %.6g Pa, q = %.6g Pa, broken bonds "
+                "%lld, %lld DEM steps%s\n",
+                step, r.deformation_gradient(1, 1), s(0, 0), s(1, 1), s(0, 0) - s(1, 1),
+                static_cast<long long>(r.broken_bonds), static_cast<long long>(r.dem_steps),
+                r.converged ? "" : " (not converged)");
+  return line;
+}
+
+/// Rank 0: drives the rows one by one (so each is written as soon as it is done) and stops at
+/// the first row that did not reach equilibrium.
+int drive_and_write(const VeOptions& options, const config::Scene& scene) {
+  const std::vector<micro::PathRow> rows = read_path_file(options.path_csv);
+  DrivenVolume driven = volume_to_drive(options, scene);
+  print_root("VE: " + std::to_string(driven.ve.grain_count()) + " grains, " +
+             std::to_string(driven.ve.bonded_count()) + " bonds; " +
+             std::to_string(rows.size()) + " path rows\n");
+  fs::create_directories(options.out_dir);
+  VeCsv csv(fs::path(options.out_dir) / "ve.csv");
+  const micro::DynamicsSettings dynamics = dynamics_settings(scene);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics)
+                                    .front();
+    csv.write(k + 1, r);
+    print_root(progress_line(k + 1, r));
+    if (!r.converged) {
+      report_error("ve", "row " + std::to_string(k + 1) + " of " + options.path_csv +
+                             " did not converge: " + r.failure + " (ve.csv holds rows 1.." +
+                             std::to_string(k + 1) + ")");
+      return kRunFailed;
+    }
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+int ve_command(const VeOptions& options) {
+  const auto scene = load_scene(options.scene, "ve");
+  if (!scene || !check_ve_inputs(options, *scene)) return kBadInput;
+  if (!is_root()) return kSuccess;
+  try {
+    return drive_and_write(options, *scene);
+  } catch (const VeInputError& e) {
+    report_error("ve", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    report_error("ve", e.what());
+    return kRunFailed;
+  }
+}
+
+}  // namespace csm::app
