@@ -53,10 +53,10 @@ TEST(SceneAcceptance, SmokeSceneIsTiny) {
   EXPECT_EQ(s.grains.count, 60);
   EXPECT_DOUBLE_EQ(s.loading.final_axial_strain, 0.004);
   EXPECT_DOUBLE_EQ(s.solver.initial_increment, 1.0e-3);
-  EXPECT_EQ(s.tangent.kind, TangentKind::contact);
+  EXPECT_EQ(s.tangent.kind, TangentKind::numerical);
   EXPECT_EQ(s.dem.max_steps, 5000);
   EXPECT_EQ(s.checkpoint.every, 2);
-  // Four load steps of 1e-3 reach the final strain.
+  // At most 1e-3 per load step: four steps at least to the final strain.
   EXPECT_NEAR(s.loading.final_axial_strain / s.solver.initial_increment, 4.0, 1e-12);
 }
 
