@@ -58,9 +58,7 @@ csm_cli_test(help STATUS 0 COMMAND ${csm_bin} --help
 csm_cli_test(version STATUS 0 COMMAND ${csm_bin} --version
              STDOUT "^csm ${PROJECT_VERSION} \\(git [^)]+\\)\nPETSc [0-9]+\\.[0-9]+\\.[0-9]+\nHDF5 [0-9]+\\.[0-9]+\\.[0-9]+[^\n]*\nMPI [^\n]+")
 
-# run, prepare and ve: inputs validated (exit 2), then plainly not built (exit 3).
-csm_cli_test(run_not_built STATUS 3 COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${work}/run
-             STDERR "^csm run: the solver is not built yet\n$")
+# run, prepare and ve: inputs validated (exit 2) before anything is computed or written.
 csm_cli_test(run_bad_scene STATUS 2 COMMAND ${csm_bin} run ${here}/malformed/out-of-range.yaml
              STDERR "contact.friction")
 csm_cli_test(run_refuses_to_overwrite STATUS 2
@@ -71,18 +69,47 @@ csm_cli_test(run_unreadable_restart STATUS 2
              STDERR "cannot read checkpoint")
 csm_cli_test(prepare_needs_out STATUS 2 COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml
              STDERR "--out")
-csm_cli_test(prepare_not_built STATUS 3
-             COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml --out ${work}/ve.h5
-             STDERR "csm prepare: the VE preparation is not built yet")
+csm_cli_test(prepare_refuses_to_overwrite STATUS 2
+             COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml --out ${here}/data/path.csv
+             STDERR "^csm prepare: [^\n]*path.csv exists already and would be overwritten")
+csm_cli_test(prepare_missing_folder STATUS 2
+             COMMAND ${csm_bin} prepare ${scenes}/smoke.yaml --out ${work}/no-such-folder/ve.h5
+             STDERR "the folder of --out [^\n]*no-such-folder/ve.h5' does not exist")
 csm_cli_test(ve_needs_path STATUS 2 COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --out ${work}/ve
              STDERR "--path")
 csm_cli_test(ve_one_source STATUS 2
              COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
                      --out ${work}/ve --ve ${here}/data/path.csv --packing ${here}/data/path.csv
              STDERR "excludes")
-csm_cli_test(ve_not_built STATUS 3
-             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv --out ${work}/ve
-             STDERR "csm ve: the VE driver is not built yet")
+csm_cli_test(ve_refuses_to_overwrite STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
+                     --out ${here}/data/finished-ve
+             STDERR "ve.csv exists already and would be overwritten")
+csm_cli_test(ve_path_wrong_header STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path-wrong-header.csv
+                     --out ${work}/ve-bad-path
+             STDERR "^csm ve: [^\n]*header.csv:1: column 3 must be F21 or s21, got 'G21'\n$")
+csm_cli_test(ve_path_not_a_number STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path-not-a-number.csv
+                     --out ${work}/ve-bad-path
+             STDERR "^csm ve: [^\n]*number.csv:3: 'zero' is not a finite number\n$")
+csm_cli_test(ve_not_a_prepared_file STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
+                     --out ${work}/ve-bad-file --ve ${here}/data/path.csv
+             STDERR "^csm ve: [^\n]*path.csv")
+csm_cli_test(ve_packing_malformed STATUS 2
+             COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
+                     --out ${work}/ve-bad-packing --packing ${here}/data/path.csv
+             STDERR "^csm ve: [^\n]*path.csv:1: the first line must be '# cell H11,H12,H21,H22'")
+
+# prepare and ve computing: outputs checked against independent numbers (ve_cases.py).
+string(REPLACE ";" " " mpiexec "${CSM_MPIEXEC}")
+foreach(case prepare_layout prepare_mpi2 drained_biaxial ve_from_prepared packing_lattice
+             not_converged)
+  add_test(NAME cli.${case}
+           COMMAND ${CSM_PYTHON} ${here}/ve_cases.py ${case} --csm ${csm_bin}
+                   --scene ${scenes}/smoke.yaml --mpiexec ${mpiexec})
+endforeach()
 
 # Under MPI: every rank parses and validates, only rank 0 prints, all ranks agree on the status.
 csm_cli_test(mpi2_check_smoke STATUS 0

@@ -1,0 +1,191 @@
+#!/usr/bin/python3
+"""Runs `csm prepare` and `csm ve` and checks what they write against independent numbers.
+
+Usage: ve_cases.py CASE --csm CSM --scene SCENE [--mpiexec "mpirun ..."]
+One ctest test per CASE; each works in a fresh temporary folder, so reruns never meet old output.
+"""
+import argparse
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+COLUMNS = ("step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,"
+           "cohesive_coordination,broken_bonds,dem_steps,converged")
+
+
+def run(command, expect=0):
+    """Runs a command, fails the case unless it exits with `expect`; returns its stdout."""
+    done = subprocess.run([str(c) for c in command], capture_output=True, text=True, check=False)
+    if done.returncode != expect:
+        sys.exit(f"{' '.join(map(str, command))}: exit {done.returncode}, expected {expect}\n"
+                 f"stdout:\n{done.stdout}\nstderr:\n{done.stderr}")
+    return done
+
+
+def check(condition, message):
+    if not condition:
+        sys.exit("FAILED: " + message)
+
+
+def scene_number(resolved, key):
+    """A number of the resolved scene text (`csm check` output), e.g. 'target_coordination'."""
+    return float(re.search(rf"^\s*{key}:\s*(\S+)$", resolved, re.M).group(1))
+
+
+def read_ve_csv(path):
+    lines = Path(path).read_text().splitlines()
+    check(lines[0] == COLUMNS, f"{path}: header '{lines[0]}'")
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2), lines
+
+
+def write_path(path, header, rows):
+    Path(path).write_text(header + "\n" + "".join(",".join(map(repr, r)) + "\n" for r in rows))
+
+
+def prepare(args, out, *extra):
+    return run([args.csm, "prepare", args.scene, "--out", out, *extra]).stdout
+
+
+def case_prepare_layout(args, work):
+    """The file h5py reads: 60 grains, the scene, and Z = 2·contacts/N near the target."""
+    out = work / "ve.h5"
+    printed = prepare(args, out)
+    with h5py.File(out, "r") as f:
+        check(f.attrs["format_version"] == 1 and f.attrs["gp_count"] == 1, "attributes")
+        check(f["/points/grain/radius"].shape == (60,), "60 grain radii")
+        contacts = f["/points/contact/i"].shape[0]
+        check(int(f["/points/contact/row_count"][0]) == contacts, "contact row_count")
+        check(int(np.sum(f["/points/contact/bonded"][()])) == contacts, "every contact bonded")
+        scene_text = bytes(f["/scene"][()]).decode()
+    resolved = run([args.csm, "check", args.scene]).stdout
+    check(scene_text == resolved, "/scene is the resolved scene")
+    z = 2.0 * contacts / 60
+    target = scene_number(resolved, "target_coordination")
+    tolerance = scene_number(resolved, "coordination_tolerance")
+    check(abs(z - target) <= tolerance, f"Z = {z} not within {tolerance} of {target}")
+    line = re.search(r"packing 0: seed 1, Z = (\S+), e = \S+, sigma0 = (\S+) Pa, (\d+) bonds",
+                     printed)
+    check(line is not None, "printed line:\n" + printed)
+    check(abs(float(line.group(1)) - z) < 1e-4 and int(line.group(3)) == contacts,
+          "printed Z and bonds agree with the file")
+    sigma0 = scene_number(resolved, "pressure")
+    check(abs(float(line.group(2)) / sigma0 - 1.0) < 0.01, "sigma0 reached within 1 %")
+    print(f"Z = {z:.4f} ({contacts} bonds), printed sigma0 = {line.group(2)} Pa")
+
+
+def case_prepare_mpi2(args, work):
+    """Under 2 ranks rank 0 prepares alone: one report line, a file the scene can read back."""
+    out = work / "ve.h5"
+    printed = run([*shlex.split(args.mpiexec), "-np", "2", args.csm, "prepare", args.scene,
+                   "--out", out]).stdout
+    check(printed.count("packing 0:") == 1, "one line per packing:\n" + printed)
+    with h5py.File(out, "r") as f:
+        check(f.attrs["rank_count"] == 1 and f["/points/grain/radius"].shape == (60,), "layout")
+
+
+def case_drained_biaxial(args, work):
+    """F22 from 1 to 0.97 in 1e-3 steps at s11 = -7 MPa: q rises to a peak, then softens."""
+    write_path(work / "path.csv", "s11,F12,F21,F22",
+               [(-7e6, 0, 0, round(1 - k * 1e-3, 3)) for k in range(1, 31)])
+    run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out"])
+    rows, _ = read_ve_csv(work / "out/ve.csv")
+    check(rows.shape[0] == 30 and np.all(rows[:, 14] == 1), "30 converged rows")
+    check(np.allclose(rows[:, 4], 1 - 1e-3 * np.arange(1, 31), atol=1e-12), "F22 imposed")
+    s11, s22, broken = rows[:, 5], rows[:, 8], rows[:, 12]
+    check(np.all(np.abs(s11 + 7e6) < 2e-3 * np.abs(s22)), "s11 held at -7 MPa by the servo")
+    q = s11 - s22
+    peak = int(np.argmax(q))
+    check(-s22[peak] > -s22[0] and q[peak] > q[0] + 2e6, f"peak q {q[peak]} over first {q[0]}")
+    check(peak < 29 and q[peak + 1:].min() < 0.8 * q[peak], "q drops after the peak")
+    check(np.all(np.diff(broken) >= 0) and broken[-1] > broken[0], "broken bonds increase")
+    print(f"q first {q[0]:.4g}, peak {q[peak]:.4g} at row {peak + 1}, last {q[-1]:.4g} Pa; "
+          f"broken bonds {int(broken[-1])}")
+
+
+def case_ve_from_prepared(args, work):
+    """The VE of `csm prepare` (--ve, or as preparation.cache) is the scene's VE, bit for bit."""
+    prepare(args, work / "ve.h5")
+    write_path(work / "path.csv", "s11,F12,F21,F22", [(-7e6, 0, 0, 0.999), (-7e6, 0, 0, 0.998)])
+    base = [args.csm, "ve", args.scene, "--path", work / "path.csv", "--out"]
+    run([*base, work / "scene"])
+    run([*base, work / "file", "--ve", work / "ve.h5"])
+    run([*base, work / "cache", "--set", f"preparation.cache={work / 've.h5'}"])
+    _, scene = read_ve_csv(work / "scene/ve.csv")
+    for source in ("file", "cache"):
+        _, other = read_ve_csv(work / source / "ve.csv")
+        check(other[1:] == scene[1:], f"{source} rows differ:\n{other[1:]}\n{scene[1:]}")
+
+
+def square_lattice(path, n=4, r=1.0e-4):
+    """n x n equal disks of radius r on a square lattice of spacing d = 2r: every disk touches
+    its four neighbours, the cell is L = n d wide."""
+    d = 2.0 * r
+    disks = "".join(f"{(i + 0.5) * d!r},{(j + 0.5) * d!r},{r!r}\n" for i in range(n)
+                    for j in range(n))
+    Path(path).write_text(f"# cell {n * d!r},0,0,{n * d!r}\nx,y,r\n" + disks)
+
+
+def case_packing_lattice(args, work):
+    """A bonded square lattice against its closed form.
+
+    With F = diag(1, 1 - eps) the lattice stays affine (it is in equilibrium by symmetry): each
+    of the n*n vertical contacts has branch length d(1 - eps) and overlap d*eps, so
+    fn = kn*d*eps, and the horizontal contacts keep zero overlap. Love-Weber over the cell area
+    L^2 (1 - eps):  s22 = -n^2 fn d (1 - eps) / (n^2 d^2 (1 - eps)) = -kn*eps,  s11 = s12 = 0.
+    kn = stiffness_level * sigma0 = 500 * 4 MPa = 2 GPa. In tension (eps < 0) the same holds
+    until the vertical bonds fail at -fn/fnc = 1 with fnc = normal_strength * sigma0 * <a>,
+    <a> = r the packing's own radius: kn*2r*|eps| = 6 sigma0 r, |eps| = 3/500 = 0.006 (with
+    the scene's mean radius 1.3e-4 it would be 0.0078). Past it all 16 break and s22 = 0.
+    """
+    square_lattice(work / "lattice.csv")
+    write_path(work / "path.csv", "F11,F12,F21,F22",
+               [(1, 0, 0, 0.999), (1, 0, 0, 1.0055), (1, 0, 0, 1.0065)])
+    run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
+         "--packing", work / "lattice.csv", "--bond-touching", "--set",
+         "contact.stiffness_level=500", "--set", "preparation.pressure=4e6"])
+    rows, _ = read_ve_csv(work / "out/ve.csv")
+    kn = 500 * 4e6
+    check(np.all(rows[:, 14] == 1), "converged")
+    expected_s22 = [-kn * 1e-3, kn * 0.0055, 0.0]
+    check(np.allclose(rows[:, 8], expected_s22, rtol=1e-9, atol=1e-6 * kn * 1e-3),
+          f"s22 {rows[:, 8]} against {expected_s22}")
+    check(np.all(np.abs(rows[:, 5:8]) < 1e-6 * kn * 1e-3), "s11 = s12 = s21 = 0")
+    check(list(rows[:, 12]) == [0, 0, 16], f"broken bonds {rows[:, 12]}")
+    check(list(rows[:, 11]) == [4, 4, 2], f"Zc {rows[:, 11]}")
+    print(f"s22 = {rows[:, 8]} Pa, expected {expected_s22}")
+
+
+def case_not_converged(args, work):
+    """A DEM budget too small for row 1: exit 1 naming the row, that row written unconverged."""
+    square_lattice(work / "lattice.csv")
+    write_path(work / "path.csv", "F11,F12,F21,F22", [(1, 0, 0, 0.999), (1, 0, 0, 0.998)])
+    done = run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
+                "--packing", work / "lattice.csv", "--bond-touching", "--set",
+                "dem.max_steps=20"], expect=1)
+    check(re.search(r"^csm ve: row 1 of \S*path.csv did not converge: .*max_steps",
+                    done.stderr), "message: " + done.stderr)
+    rows, _ = read_ve_csv(work / "out/ve.csv")
+    check(rows.shape[0] == 1 and rows[0, 14] == 0 and rows[0, 13] == 20, f"rows {rows}")
+
+
+def main():
+    cases = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("case", choices=sorted(cases))
+    parser.add_argument("--csm", required=True)
+    parser.add_argument("--scene", required=True)
+    parser.add_argument("--mpiexec", default="mpirun")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="csm-ve-") as work:
+        cases[args.case](args, Path(work))
+    print(f"{args.case}: passed")
+
+
+if __name__ == "__main__":
+    main()
