@@ -87,7 +87,8 @@ DrivenVolume volume_to_drive(const VeOptions& options, const config::Scene& scen
   } catch (const std::invalid_argument& e) {
     throw VeInputError(e.what());
   } catch (const comm::CheckpointError& e) {
-    throw VeInputError(e.what());
+    throw VeInputError(std::string(options.ve_file.empty() ? "preparation.cache" : "--ve") +
+                       ": " + e.what());
   } catch (const CacheMismatch& e) {
     throw VeInputError(e.what());
   }

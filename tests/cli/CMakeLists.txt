@@ -96,7 +96,7 @@ csm_cli_test(ve_path_not_a_number STATUS 2
 csm_cli_test(ve_not_a_prepared_file STATUS 2
              COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
                      --out ${work}/ve-bad-file --ve ${here}/data/path.csv
-             STDERR "^csm ve: [^\n]*path.csv")
+             STDERR "^csm ve: --ve: [^\n]*path.csv cannot be opened: not an HDF5 file")
 csm_cli_test(ve_packing_malformed STATUS 2
              COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
                      --out ${work}/ve-bad-packing --packing ${here}/data/path.csv
@@ -104,8 +104,8 @@ csm_cli_test(ve_packing_malformed STATUS 2
 
 # prepare and ve computing: outputs checked against independent numbers (ve_cases.py).
 string(REPLACE ";" " " mpiexec "${CSM_MPIEXEC}")
-foreach(case prepare_layout prepare_mpi2 drained_biaxial ve_from_prepared packing_lattice
-             not_converged)
+foreach(case prepare_layout prepare_mpi2 prepare_distinct_seeds drained_biaxial
+             ve_from_prepared packing_lattice not_converged)
   add_test(NAME cli.${case}
            COMMAND ${CSM_PYTHON} ${here}/ve_cases.py ${case} --csm ${csm_bin}
                    --scene ${scenes}/smoke.yaml --mpiexec ${mpiexec})

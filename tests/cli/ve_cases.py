@@ -89,6 +89,26 @@ def case_prepare_mpi2(args, work):
         check(f.attrs["rank_count"] == 1 and f["/points/grain/radius"].shape == (60,), "layout")
 
 
+def case_prepare_distinct_seeds(args, work):
+    """distinct_seeds: one packing per element (seeds 1 and 2), a cache csm ve accepts."""
+    trigger = ["--set", "localisation.trigger=distinct_seeds"]
+    printed = prepare(args, work / "ve.h5", *trigger)
+    seeds = re.findall(r"^packing (\d+): seed (\d+),", printed, re.M)
+    check(seeds == [("0", "1"), ("1", "2")], "one line per packing:\n" + printed)
+    with h5py.File(work / "ve.h5", "r") as f:
+        check(f.attrs["gp_count"] == 2, "two states")
+        check(list(f["/points/grain/row_count"][()]) == [60, 60], "60 grains each")
+        radius = f["/points/grain/radius"][()]
+        check(not np.array_equal(radius[:60], radius[60:]), "the two seeds differ")
+    write_path(work / "path.csv", "F11,F12,F21,F22", [(1, 0, 0, 0.9995)])
+    run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
+         *trigger, "--set", f"preparation.cache={work / 've.h5'}"])
+    done = run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "bad",
+                "--set", f"preparation.cache={work / 've.h5'}"], expect=2)
+    check(re.search(r"^csm ve: preparation.cache: .*ve.h5 holds 2 ", done.stderr),
+          "a cache of two packings is refused for one: " + done.stderr)
+
+
 def case_drained_biaxial(args, work):
     """F22 from 1 to 0.97 in 1e-3 steps at s11 = -7 MPa: q rises to a peak, then softens."""
     write_path(work / "path.csv", "s11,F12,F21,F22",
