@@ -55,10 +55,14 @@ DrivenVolume from_scene(const config::Scene& scene) {
 
 /// State 0 of a `csm prepare` file, with the contact law stored beside it.
 DrivenVolume from_prepared(const std::string& path) {
-  const comm::CheckpointReader reader(MPI_COMM_SELF, path, std::nullopt);
-  if (reader.gpCount() == 0) throw VeInputError("--ve '" + path + "' holds no VE state");
-  const micro::VolumePoint point = micro::VolumePoint::unflatten(reader.state(0));
-  return {point.committed(), point.contact()};
+  try {
+    const comm::CheckpointReader reader(MPI_COMM_SELF, path, std::nullopt);
+    if (reader.gpCount() == 0) throw VeInputError("it holds no VE state");
+    const micro::VolumePoint point = micro::VolumePoint::unflatten(reader.state(0));
+    return {point.committed(), point.contact()};
+  } catch (const std::exception& e) {  // unreadable, damaged, or not VE states
+    throw VeInputError("--ve '" + path + "': " + e.what());
+  }
 }
 
 /// A packing file used as given: the scene's dimensionless contact law made dimensional with
@@ -77,7 +81,7 @@ DrivenVolume from_packing(const std::string& path, bool bond_touching,
           contact};
 }
 
-/// The VE the options name; a malformed packing, VE file or cache is a VeInputError.
+/// The VE the options name; a malformed packing or cache is a VeInputError.
 DrivenVolume volume_to_drive(const VeOptions& options, const config::Scene& scene) {
   try {
     if (!options.ve_file.empty()) return from_prepared(options.ve_file);
@@ -87,8 +91,7 @@ DrivenVolume volume_to_drive(const VeOptions& options, const config::Scene& scen
   } catch (const std::invalid_argument& e) {
     throw VeInputError(e.what());
   } catch (const comm::CheckpointError& e) {
-    throw VeInputError(std::string(options.ve_file.empty() ? "preparation.cache" : "--ve") +
-                       ": " + e.what());
+    throw VeInputError("preparation.cache: " + std::string(e.what()));
   } catch (const CacheMismatch& e) {
     throw VeInputError(e.what());
   }

@@ -96,7 +96,7 @@ csm_cli_test(ve_path_not_a_number STATUS 2
 csm_cli_test(ve_not_a_prepared_file STATUS 2
              COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
                      --out ${work}/ve-bad-file --ve ${here}/data/path.csv
-             STDERR "^csm ve: --ve: [^\n]*path.csv cannot be opened: not an HDF5 file")
+             STDERR "^csm ve: --ve '[^\n]*path.csv': [^\n]*not an HDF5 file")
 csm_cli_test(ve_packing_malformed STATUS 2
              COMMAND ${csm_bin} ve ${scenes}/smoke.yaml --path ${here}/data/path.csv
                      --out ${work}/ve-bad-packing --packing ${here}/data/path.csv

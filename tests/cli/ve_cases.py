@@ -77,6 +77,29 @@ def case_prepare_layout(args, work):
     sigma0 = scene_number(resolved, "pressure")
     check(abs(float(line.group(2)) / sigma0 - 1.0) < 0.01, "sigma0 reached within 1 %")
     print(f"Z = {z:.4f} ({contacts} bonds), printed sigma0 = {line.group(2)} Pa")
+    empty = work / "empty.h5"
+    without_states(out, empty)
+    write_path(work / "path.csv", "F11,F12,F21,F22", [(1, 0, 0, 0.999)])
+    done = run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
+                "--ve", empty], expect=2)
+    check(re.search(r"^csm ve: --ve '\S*empty.h5': it holds no VE state$", done.stderr, re.M),
+          "a file without states is refused: " + done.stderr)
+
+
+def without_states(source, target):
+    """A copy of a prepared file with the same layout but no VE state (gp_count 0)."""
+    with h5py.File(source, "r") as src, h5py.File(target, "w") as dst:
+        for key, value in src.attrs.items():
+            dst.attrs[key] = value
+        dst.attrs["gp_count"] = np.int64(0)
+        src.copy("scene", dst)
+        src.copy("macro", dst)
+        points = dst.create_group("points")
+        points.attrs["columns"] = src["points"].attrs["columns"]
+        for table, columns in src["points"].items():
+            group = points.create_group(table)
+            for name, data in columns.items():
+                group.create_dataset(name, shape=(0,), dtype=data.dtype)
 
 
 def case_prepare_mpi2(args, work):
