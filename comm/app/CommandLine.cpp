@@ -12,8 +12,8 @@ constexpr const char* kDescription =
     "mpirun: rank 0 solves the FEM, the other ranks integrate the volume elements.";
 
 constexpr const char* kFooter =
-    "Exit status: 0 success, 1 the run failed, 2 bad input (nothing computed or written),\n"
-    "3 not built yet. Scene keys: docs/scene-reference.md.\n\n"
+    "Exit status: 0 success, 1 the run failed, 2 bad input (nothing computed or written).\n"
+    "Scene keys: docs/scene-reference.md.\n\n"
     "Example:\n"
     "  csm check config/scenes/fbs02-compression.yaml --set contact.friction=0.4\n"
     "  mpirun -np 4 csm run config/scenes/fbs02-compression.yaml --out out/fbs02";

@@ -13,7 +13,6 @@ enum ExitStatus : int {
   kSuccess = 0,
   kRunFailed = 1,   ///< the computation started but could not finish (e.g. below the minimum step)
   kBadInput = 2,    ///< bad command line, scene or input file: nothing was computed or written
-  kNotBuilt = 3,    ///< the subcommand exists but this build cannot do it yet
 };
 
 /// The scene every subcommand starts from, and its `--set key.path=value` overrides.
