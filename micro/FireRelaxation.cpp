@@ -15,16 +15,7 @@ constexpr double kGrow = 1.1, kShrink = 0.5, kAlphaStart = 0.1, kAlphaDecay = 0.
 }  // namespace
 
 FireRelaxation::FireRelaxation(const VolumeElement& ve, double dt_start, double dt_max)
-    : dt_(dt_start), dt_max_(dt_max), alpha_(kAlphaStart) {
-  const std::size_t n = ve.grain_count();
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double m = ve.mass(k), r = ve.grains.radius[k];
-    inv_mass_[k] = 1.0 / m;
-    inv_inertia_[k] = 1.0 / (0.5 * m * r * r);
-  }
-}
+    : dt_(dt_start), dt_max_(dt_max), alpha_(kAlphaStart), inverse_(ve) {}
 
 void FireRelaxation::move(GrainArrays& g) const {
   for (std::size_t k = 0; k < g.size(); ++k) {
@@ -41,11 +32,11 @@ void FireRelaxation::accelerate(GrainArrays& g, const Eigen::Matrix2d& H,
   double power = 0.0, v_sq = 0.0, f_sq = 0.0;
   for (std::size_t k = 0; k < g.size(); ++k) {
     // Real-space fluctuation velocity, accelerated by the force (semi-implicit Euler).
-    const double ux = H(0, 0) * g.vx[k] + H(0, 1) * g.vy[k] + dt_ * fx[k] * inv_mass_[k];
-    const double uy = H(1, 0) * g.vx[k] + H(1, 1) * g.vy[k] + dt_ * fy[k] * inv_mass_[k];
+    const double ux = H(0, 0) * g.vx[k] + H(0, 1) * g.vy[k] + dt_ * fx[k] * inverse_.mass[k];
+    const double uy = H(1, 0) * g.vx[k] + H(1, 1) * g.vy[k] + dt_ * fy[k] * inverse_.mass[k];
     g.vx[k] = Hinv(0, 0) * ux + Hinv(0, 1) * uy;
     g.vy[k] = Hinv(1, 0) * ux + Hinv(1, 1) * uy;
-    g.omega[k] += dt_ * torque[k] * inv_inertia_[k];
+    g.omega[k] += dt_ * torque[k] * inverse_.inertia[k];
     const double r = g.radius[k], w = g.omega[k] * r, q = torque[k] / r;
     power += fx[k] * ux + fy[k] * uy + q * w;
     v_sq += ux * ux + uy * uy + w * w;

@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "micro/InverseMasses.hpp"
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
@@ -29,7 +30,7 @@ class FireRelaxation {
  private:
   double dt_, dt_max_, alpha_;
   int positive_steps_ = 0;
-  std::vector<double> inv_mass_, inv_inertia_;
+  InverseMasses inverse_;
 };
 
 }  // namespace csm::micro

@@ -17,16 +17,7 @@ double damped(double force, double velocity, double c) {
 
 GearPredictorCorrector::GearPredictorCorrector(const VolumeElement& ve, double dt,
                                                double local_damping)
-    : dt_(dt), damping_(local_damping) {
-  const std::size_t n = ve.grain_count();
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double m = ve.mass(k), r = ve.grains.radius[k];
-    inv_mass_[k] = 1.0 / m;
-    inv_inertia_[k] = 1.0 / (0.5 * m * r * r);
-  }
-}
+    : dt_(dt), damping_(local_damping), inverse_(ve) {}
 
 void GearPredictorCorrector::predict(GrainArrays& g) const {
   const double h = dt_, h2 = 0.5 * h * h, h3 = h * h * h / 6.0;
@@ -62,10 +53,10 @@ void GearPredictorCorrector::correct(GrainArrays& g, const Eigen::Matrix2d& H,
     const double Fx = damped(fx[k], ux, damping_), Fy = damped(fy[k], uy, damping_);
     const double T = damped(torque[k], g.omega[k], damping_);
     update(g.sx[k], g.vx[k], g.ax[k], g.bx[k],
-           (Hinv(0, 0) * Fx + Hinv(0, 1) * Fy) * inv_mass_[k]);
+           (Hinv(0, 0) * Fx + Hinv(0, 1) * Fy) * inverse_.mass[k]);
     update(g.sy[k], g.vy[k], g.ay[k], g.by[k],
-           (Hinv(1, 0) * Fx + Hinv(1, 1) * Fy) * inv_mass_[k]);
-    update(g.theta[k], g.omega[k], g.alpha[k], g.beta[k], T * inv_inertia_[k]);
+           (Hinv(1, 0) * Fx + Hinv(1, 1) * Fy) * inverse_.mass[k]);
+    update(g.theta[k], g.omega[k], g.alpha[k], g.beta[k], T * inverse_.inertia[k]);
   }
 }
 

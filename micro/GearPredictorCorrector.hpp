@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "micro/InverseMasses.hpp"
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
@@ -33,7 +34,7 @@ class GearPredictorCorrector {
 
  private:
   double dt_, damping_;
-  std::vector<double> inv_mass_, inv_inertia_;
+  InverseMasses inverse_;
 };
 
 }  // namespace csm::micro
