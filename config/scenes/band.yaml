@@ -1,0 +1,52 @@
+# A small biaxial compression in which a shear band starts (issues 5 and 6): 2 x 4 Q8 elements
+# (32 Gauss points), 80-grain VEs with Table 1 as written, sigma3 = 7 MPa, one weaker element at
+# the left edge below mid-height. It goes through a first peak of q at 0.45 % and stops at 0.6 %,
+# 6-7 % below that peak, with the strain concentrated in a band at about 45 degrees from the weak
+# element down to the bottom right corner; about 20 s on two cores. Why it stops there, and what
+# was tried to go further into the softening: docs/band-scene.md.
+name: band
+
+specimen:
+  width: 0.011
+  height: 0.022
+  nx: 2
+  ny: 4
+
+loading:
+  test: compression
+  confining_pressure: 7.0e6
+  final_axial_strain: 0.006   # beyond, these small VEs harden again and Newton stalls near 1.8 %
+
+localisation:
+  trigger: weak_element
+  element: [0, 1]             # left edge, second row of four
+  bond_strength_factor: 0.8
+
+grains:
+  count: 80                   # 150 grains peak later (0.6 %) and stall sooner (0.86 %)
+  seed: 1
+
+dem:
+  integrator: gear            # FIRE stalled at the first peak (0.45 %)
+  max_steps: 5000
+
+tangent:
+  kind: numerical             # the contact tangent converged at a rate of ~0.92 on this mesh
+  scheme: forward
+  perturbation: 1.0e-5
+
+solver:
+  line_search: basic          # bt stagnates at the onset of bond breakage (DIVERGED_LINE_SEARCH)
+  initial_increment: 5.0e-4
+  max_increment: 5.0e-4
+  max_iterations: 20
+  easy_iterations: 6
+  residual_atol: 400          # N/m: one bond rupture in an 80-grain VE moves a nodal force by
+                              # a few hundred N/m, so tighter tolerances chase rupture noise
+
+output:
+  fields_every: 1
+  vtk: true
+
+checkpoint:
+  every: 2                    # step 10, after the peak (step 9), is where the restart test starts
