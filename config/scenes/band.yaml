@@ -1,9 +1,9 @@
-# A small biaxial compression in which a shear band starts (issues 5 and 6): 2 x 4 Q8 elements
+# A small biaxial compression in which a shear band forms (issues 5 and 6): 2 x 4 Q8 elements
 # (32 Gauss points), 80-grain VEs with Table 1 as written, sigma3 = 7 MPa, one weaker element at
-# the left edge below mid-height. It goes through a first peak of q at 0.45 % and stops at 0.6 %,
-# 6-7 % below that peak, with the strain concentrated in a band at about 45 degrees from the weak
-# element down to the bottom right corner; about 20 s on two cores. Why it stops there, and what
-# was tried to go further into the softening: docs/band-scene.md.
+# the left edge in the second row. q peaks at 11.7 MPa at 0.70 % and drops to 9.3 MPa (-20 %) at
+# 0.90 %, where the run stops, with the strain in a band at about 44 degrees rising from the weak
+# element to the right face; about 40 s on two cores. Why it stops there, and what was tried
+# to go further into the softening: docs/band-scene.md.
 name: band
 
 specimen:
@@ -15,7 +15,7 @@ specimen:
 loading:
   test: compression
   confining_pressure: 7.0e6
-  final_axial_strain: 0.006   # beyond, these small VEs harden again and Newton stalls near 1.8 %
+  final_axial_strain: 0.009   # Newton stalls at 0.97 % (docs/band-scene.md)
 
 localisation:
   trigger: weak_element
@@ -24,7 +24,7 @@ localisation:
 
 grains:
   count: 80                   # 150 grains peak later (0.6 %) and stall sooner (0.86 %)
-  seed: 1
+  seed: 2                     # seed 1 hardens again after a first drop (docs/band-scene.md)
 
 dem:
   integrator: gear            # FIRE stalled at the first peak (0.45 %)
@@ -33,7 +33,7 @@ dem:
 tangent:
   kind: numerical             # the contact tangent converged at a rate of ~0.92 on this mesh
   scheme: forward
-  perturbation: 1.0e-5
+  perturbation: 1.0e-4      # 1e-5 picks up single ruptures as huge stiffnesses; the steps then shrink
 
 solver:
   line_search: basic          # bt stagnates at the onset of bond breakage (DIVERGED_LINE_SEARCH)
@@ -49,4 +49,4 @@ output:
   vtk: true
 
 checkpoint:
-  every: 2                    # step 10, after the peak (step 9), is where the restart test starts
+  every: 10                   # step 20, after the peak (step 14), is where the restart test starts

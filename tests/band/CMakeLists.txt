@@ -1,7 +1,7 @@
 # The band scene end to end (issues 5 and 6): a 2-rank run through the peak into softening,
 # checked for a drop of q after the peak and a localised, inclined band; a restart from the
 # first checkpoint after the peak on 1 rank that must give the same curve bit for bit; and the
-# report page with its band section. The folder's tests take about 40 s on 2 cores.
+# report page with its band section. The folder's tests take about 60 s on 2 cores.
 set(scene ${PROJECT_SOURCE_DIR}/config/scenes/band.yaml)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(csm $<TARGET_FILE:csm>)
@@ -14,10 +14,10 @@ add_test(NAME band.run_np2 COMMAND ${CSM_MPIEXEC} -np 2 ${csm} run ${scene} --ou
 set_tests_properties(band.run_np2 PROPERTIES FIXTURES_REQUIRED band_clean FIXTURES_SETUP band_run
                      TIMEOUT 300 PROCESSORS 2)
 
-# q at the end at least 5 % below the peak; band inclination to the horizontal in [30, 75] deg
+# q at the end at least 15 % below the peak; band inclination to the horizontal in [30, 75] deg
 # (why these numbers: docs/band-scene.md).
 add_test(NAME band.softens_and_localises
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_band.sh ${tools} ${out}/np2 0.05 30 75)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_band.sh ${tools} ${out}/np2 0.15 30 75)
 set_tests_properties(band.softens_and_localises PROPERTIES FIXTURES_REQUIRED band_run
                      ENVIRONMENT MPLBACKEND=Agg TIMEOUT 120)
 
