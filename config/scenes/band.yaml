@@ -23,17 +23,17 @@ localisation:
   bond_strength_factor: 0.8
 
 grains:
-  count: 80                   # 150 grains peak later (0.6 %) and stall sooner (0.86 %)
+  count: 80                   # 150 grains (seed 1) stalled at 0.86 %, twice the cost
   seed: 2                     # seed 1 hardens again after a first drop (docs/band-scene.md)
 
 dem:
-  integrator: gear            # FIRE stalled at the first peak (0.45 %)
+  integrator: gear            # FIRE (seed 1) stalled at the first peak, 0.45 %
   max_steps: 5000
 
 tangent:
-  kind: numerical             # the contact tangent converged at a rate of ~0.92 on this mesh
+  kind: numerical             # the contact tangent converges at a rate of ~0.92 near the peak
   scheme: forward
-  perturbation: 1.0e-4      # 1e-5 picks up single ruptures as huge stiffnesses; the steps then shrink
+  perturbation: 1.0e-4        # with 1e-5 this scene stalls at its peak (0.74 %)
 
 solver:
   line_search: basic          # bt stagnates at the onset of bond breakage (DIVERGED_LINE_SEARCH)
