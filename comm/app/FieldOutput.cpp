@@ -51,12 +51,7 @@ output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s) {
   for (int n = 0; n < mesh.node_count(); ++n) f.displacement.row(n) = u(n).transpose();
   const auto n_gp = static_cast<Eigen::Index>(s.responses.size());
   output::GaussPointFields& gp = f.gp;
-  gp.current.resize(n_gp, 2);
-  gp.void_ratio.resize(n_gp);
-  gp.coordination.resize(n_gp);
-  gp.cohesive_coordination.resize(n_gp);
-  gp.broken_bonds.resize(n_gp);
-  gp.cost_s.resize(n_gp);
+  gp.resize(n_gp);
   for (int e = 0; e < mesh.element_count(); ++e)
     for (int k = 0; k < 4; ++k)
       gp.current.row(4 * e + k) =

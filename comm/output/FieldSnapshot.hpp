@@ -46,6 +46,17 @@ struct GaussPointFields {
   GpScalars cohesive_coordination;       ///< Zc, bonded contacts per grain
   GpCounts broken_bonds;
   GpScalars cost_s;                      ///< wall time of the gp's VE in this step (s)
+
+  /// Sizes the per-gp arrays (current, the scalars, the counts) for n gps; F and cauchy are
+  /// filled by push_back.
+  void resize(Eigen::Index n) {
+    current.resize(n, 2);
+    void_ratio.resize(n);
+    coordination.resize(n);
+    cohesive_coordination.resize(n);
+    broken_bonds.resize(n);
+    cost_s.resize(n);
+  }
 };
 
 /// One output step: the load level, the nodal displacements and the gp fields.

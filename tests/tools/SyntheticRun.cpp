@@ -81,12 +81,7 @@ output::FieldSnapshot synthetic_snapshot(const SyntheticBand& band, const output
     s.displacement.row(i) = displacement(band, f, mesh.nodes.row(i).transpose(), compression, slip);
   const Eigen::Index n = mesh.gp_count();
   auto& gp = s.gp;
-  gp.current.resize(n, 2);
-  gp.void_ratio.resize(n);
-  gp.coordination.resize(n);
-  gp.cohesive_coordination.resize(n);
-  gp.broken_bonds.resize(n);
-  gp.cost_s.resize(n);
+  gp.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector2d X = mesh.gauss_points.row(i).transpose();
     const double s_band = (X - f.centre).dot(f.n);
