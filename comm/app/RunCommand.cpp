@@ -131,9 +131,12 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
   comm::FarmSettings settings = farm_settings(scene);
   if (is_root()) settings.log = &log;
 
-  SceneVolumes volumes(scene);
+  // A restart takes every VE from the checkpoint: the scene's packings (and its cache file)
+  // are needed only for a fresh run.
+  std::optional<SceneVolumes> volumes;
+  if (!restart) volumes.emplace(scene);
   const auto make = [&](std::size_t gp) {
-    return restart ? restored_point(*restart->reader, gp, scene) : volumes.point(gp);
+    return restart ? restored_point(*restart->reader, gp, scene) : volumes->point(gp);
   };
   comm::MpiFarm<VePoint> farm(MPI_COMM_WORLD, n_gp, make, settings);
   std::optional<macro::MacroState> start;
