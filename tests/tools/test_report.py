@@ -35,9 +35,10 @@ class ReportTest(unittest.TestCase):
         with open(os.path.join(self.run_dir, "post", "report.html"), encoding="utf-8") as stream:
             page = stream.read()
         self.assertNotIn("not available", page)
-        # curve, strain maps, band map, band profiles, VE snapshot
-        self.assertEqual(page.count("data:image/png;base64,"), 5)
-        for text in ("peak_q_mpa", "inclination_deg", "zone_criterion", "cohesive_coordination"):
+        # curve, strain maps, band map, band profiles, band sections, VE snapshot
+        self.assertEqual(page.count("data:image/png;base64,"), 6)
+        for text in ("peak_q_mpa", "inclination_deg", "zone_criterion", "cohesive_coordination",
+                     "core_max_void_ratio", "core_width_m"):
             self.assertIn(text, page)
 
     def test_study_report_fits_mohr_coulomb(self):

@@ -2,8 +2,9 @@
 
 For each run folder: the q-eps11 curve (plot_curve, with the paper's reference for
 compression runs when `--paper compression`), von Mises strain maps (fields), the band
-analysis (shear_band) and a VE snapshot (ve_snapshot) from the latest checkpoint_*.h5 when
-there is one. With several runs: their curves together and, when they span two confining
+analysis (shear_band), the void ratio and Zc sections across the band (band_sections) when
+the run has a localised band, and a VE snapshot (ve_snapshot) from the latest checkpoint_*.h5
+when there is one. With several runs: their curves together and, when they span two confining
 pressures or more, the Mohr-Coulomb fit. Images are embedded in the page; the summaries are
 shown as tables and also kept as JSON beside it. A part that cannot be made says why on the
 page instead of stopping the report.
@@ -15,8 +16,8 @@ import html
 import json
 import os
 
-from . import (tool_fields, tool_mohr_coulomb, tool_plot_curve, tool_shear_band,
-               tool_ve_snapshot)
+from . import (tool_band_sections, tool_fields, tool_mohr_coulomb, tool_plot_curve,
+               tool_shear_band, tool_ve_snapshot)
 from .cli import KNOWN_ERRORS, default_out
 from .summary import output_folder
 
@@ -24,6 +25,11 @@ RUN_KEYS = {
     "plot_curve": ("peak_q_mpa", "axial_strain_at_peak", "residual_q_mpa", "initial_modulus_pa"),
     "shear_band": ("step", "axial_strain", "localised", "inclination_deg", "angle_deg",
                    "thickness_m", "length_m", "detection_criterion", "zone_criterion"),
+    "band_sections": ("step", "axial_strain", "core_max_void_ratio", "paper_core_max_void_ratio",
+                      "far_void_ratio", "initial_void_ratio_mean", "sampling_rule",
+                      "zone_criterion", "width_criterion", "section", "fraction",
+                      "core_width_m", "band_width_m", "core_min_cohesive_coordination",
+                      "zone_means"),
     "mohr_coulomb": ("c_mpa", "phi_deg", "A_pa", "B", "fit"),
     "ve_snapshot": ("file", "ve", "grains", "contacts", "intact_bonds", "broken_bonds",
                     "coordination", "cohesive_coordination"),
@@ -109,7 +115,12 @@ def _run_section(page, run, out, args):
               [run, "--out", out, "--strains"] + [str(s) for s in args.strains],
               keys=("step", "axial_strain", "von_mises_min", "von_mises_max"),
               table_of=lambda s: s["maps"])
-    page.tool("Shear band", tool_shear_band, [run, "--out", out])
+    band = page.tool("Shear band", tool_shear_band, [run, "--out", out])
+    if band and band["localised"]:
+        page.tool("Sections across the band", tool_band_sections, [run, "--out", out],
+                  table_of=lambda s: [s] + s["sections"])
+    elif band:
+        page.note("no localised band: no sections across it")
     checkpoint = latest_checkpoint(run)
     if checkpoint:
         page.tool("Volume element", tool_ve_snapshot, [checkpoint, "--out", out])
