@@ -159,6 +159,9 @@ struct SolverParams {
   double cut_factor = 0.5;            ///< step cut after a failed step
   int easy_iterations = 4;            ///< Newton iterations at most for a step to count as easy
   int max_iterations = 15;
+  /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
+  /// (modified Newton), 1: every iteration (full Newton).
+  int tangent_every = 1;
   /// The force residual cannot fall below the noise of the VEs' equilibrium (dem.stress_tolerance
   /// times the stress, over a gp's area): measured at about 1e-3 of a step's first residual and
   /// 5-10 N/m on the smoke scene. Tighter tolerances make Newton stagnate, not converge further.

@@ -127,6 +127,7 @@ void declare(Keys& k, SolverParams& p) {
   k("cut_factor", p.cut_factor, open(0.0, 1.0), kOptional);
   k("easy_iterations", p.easy_iterations, at_least(1), kOptional);
   k("max_iterations", p.max_iterations, at_least(1), kOptional);
+  k("tangent_every", p.tangent_every, at_least(0), kOptional);
   k("residual_rtol", p.residual_rtol, open(0.0, 1.0), kOptional);
   k("residual_atol", p.residual_atol, positive(), kOptional);
   k("correction_rtol", p.correction_rtol, open(0.0, 1.0), kOptional);

@@ -67,6 +67,7 @@ void LoadStepping::validate() const {
   require(cut_factor > 0.0 && cut_factor < 1.0, s, "cut_factor", "in (0, 1)", cut_factor);
   require(easy_iterations >= 0, s, "easy_iterations", ">= 0", easy_iterations);
   require(max_iterations >= 1, s, "max_iterations", ">= 1", max_iterations);
+  require(tangent_every >= 0, s, "tangent_every", ">= 0", tangent_every);
   require(residual_rtol >= 0.0, s, "residual_rtol", ">= 0", residual_rtol);
   require(residual_atol >= 0.0, s, "residual_atol", ">= 0", residual_atol);
   require(correction_rtol >= 0.0, s, "correction_rtol", ">= 0", correction_rtol);

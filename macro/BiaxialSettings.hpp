@@ -45,6 +45,7 @@ struct LoadStepping {
   double cut_factor = 0.5;      ///< after a failed step
   int easy_iterations = 4;
   int max_iterations = 12;
+  int tangent_every = 1;        ///< see NewtonSettings
   double residual_rtol = 1e-8;
   double residual_atol = 1e-6;  ///< N/m
   double correction_rtol = 1e-10;
@@ -53,7 +54,8 @@ struct LoadStepping {
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
   [[nodiscard]] NewtonSettings newton() const {
-    return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search};
+    return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search,
+            tangent_every};
   }
 };
 

@@ -60,6 +60,11 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscCall(SNESSetJacobian(snes_, J_, J_, &SnesNewton::form_jacobian, this));
   PetscCall(SNESSetTolerances(snes_, settings.residual_atol, settings.residual_rtol,
                               settings.correction_rtol, settings.max_iterations, 1000000));
+  // PETSc rebuilds the Jacobian at iterations i with i % lag == 0 of each solve: a lag beyond
+  // the iteration limit builds it once per solve.
+  const PetscInt lag = settings.tangent_every > 0 ? settings.tangent_every
+                                                  : settings.max_iterations + 1;
+  PetscCall(SNESSetLagJacobian(snes_, lag));
   SNESLineSearch ls = nullptr;
   PetscCall(SNESGetLineSearch(snes_, &ls));
   PetscCall(SNESLineSearchSetType(ls, line_search_type(settings.line_search)));
@@ -85,13 +90,17 @@ SnesNewton::~SnesNewton() {
   (void)VecDestroy(&r_);
 }
 
-bool SnesNewton::evaluate_at(const Eigen::VectorXd& u) {
-  if (cache_valid_ && same_bits(u, cached_u_)) return cache_ok_;
+bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
+  const bool same_u = cache_valid_ && same_bits(u, cached_u_);
+  if (same_u && (cache_has_tangent_ || !want_tangent || !cache_ok_)) return cache_ok_;
   cache_valid_ = false;
-  F_ = problem_.deformation_gradients(u);
-  points_.evaluate(F_, true, responses_);
+  if (!same_u) F_ = problem_.deformation_gradients(u);
+  points_.evaluate(F_, want_tangent, responses_);
+  ++evaluations_;
+  if (want_tangent) ++tangent_evaluations_;
   cached_u_ = u;
   cache_valid_ = true;
+  cache_has_tangent_ = want_tangent;
   cache_ok_ = true;
   for (std::size_t gp = 0; gp < responses_.size() && cache_ok_; ++gp) {
     if (!responses_[gp].ok || !finite_response(responses_[gp])) {
@@ -160,7 +169,7 @@ PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
   try {
     const Eigen::VectorXd u = to_eigen(x);
     if (!cache_valid_ || !same_bits(u, cached_u_)) ++stale_jacobians_;
-    ok = evaluate_at(u);
+    ok = evaluate_at(u, true);
   } catch (...) {
     pending_ = std::current_exception();
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "material point evaluation threw");

@@ -3,10 +3,13 @@
 ///
 /// Owns the SNES (newtonls, direct sparse LU via KSPPREONLY + PCLU), the exactly preallocated
 /// SeqAIJ tangent and the cache of the last material-point evaluation; borrows the problem and
-/// the material points. The residual callback evaluates every gp WITH its tangent and caches
-/// the responses; the Jacobian callback assembles from that cache (it re-evaluates only if SNES
-/// asks for a Jacobian at another point than the last residual, and counts it). A failed gp or
-/// a non-finite number is reported to SNES as a domain error, so the solve diverges.
+/// the material points. The residual callback evaluates every gp without its tangent (a
+/// line search's rejected points never pay for one) and caches the responses; the Jacobian
+/// callback asks the points for their tangents at the cached F (material points answer a
+/// repeated F from their last trial; a Jacobian at another point than the last residual is
+/// counted). With `tangent_every` = k the tangent is rebuilt only every k-th iteration of a
+/// solve (modified Newton), 0 meaning once per solve. A failed gp or a non-finite number is
+/// reported to SNES as a domain error, so the solve diverges.
 /// Dirichlet dofs: residual rows u_d - value_d, rows and columns of the tangent eliminated
 /// symmetrically (MatZeroRowsColumns, unit diagonal). Options prefix "macro_".
 #include "macro/EquilibriumProblem.hpp"
@@ -29,6 +32,7 @@ struct NewtonSettings {
   double correction_rtol = 1e-10; ///< |du| < rtol |u|
   int max_iterations = 12;
   LineSearch line_search = LineSearch::bt;
+  int tangent_every = 1;          ///< rebuild the tangent every k iterations; 0: once per solve
 };
 
 /// Prescribed displacement values on a set of dofs.
@@ -63,8 +67,12 @@ class SnesNewton {
   [[nodiscard]] const std::vector<Tensor2>& deformation_gradients() const { return F_; }
   [[nodiscard]] const std::vector<PointResponse>& responses() const { return responses_; }
   [[nodiscard]] const Eigen::VectorXd& full_residual() const { return residual_; }
-  /// Evaluates the material points at u unless the cache already holds u; false on failure.
-  bool evaluate_at(const Eigen::VectorXd& u);
+  /// Evaluates the material points at u (with their tangents if asked) unless the cache
+  /// already holds that; false on failure.
+  bool evaluate_at(const Eigen::VectorXd& u, bool want_tangent = false);
+  /// Material-point evaluations asked for by this solver so far, and those with tangents.
+  [[nodiscard]] int evaluations() const { return evaluations_; }
+  [[nodiscard]] int tangent_evaluations() const { return tangent_evaluations_; }
   /// Jacobians requested at a point the cache did not hold (0 with bt and basic line search).
   [[nodiscard]] int stale_jacobians() const { return stale_jacobians_; }
 
@@ -90,6 +98,7 @@ class SnesNewton {
 
   bool cache_valid_ = false;
   bool cache_ok_ = false;
+  bool cache_has_tangent_ = false;
   Eigen::VectorXd cached_u_;
   std::vector<Tensor2> F_;
   std::vector<PointResponse> responses_;
@@ -97,6 +106,8 @@ class SnesNewton {
   std::string failure_;
   std::exception_ptr pending_;
   int stale_jacobians_ = 0;
+  int evaluations_ = 0;
+  int tangent_evaluations_ = 0;
 };
 
 }  // namespace csm::macro

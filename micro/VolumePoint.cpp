@@ -1,6 +1,7 @@
 #include "micro/VolumePoint.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <stdexcept>
 
 #include "micro/ContactTangent.hpp"
@@ -18,19 +19,32 @@ VolumePoint::VolumePoint(VolumeElement committed, const ContactParameters& conta
   committed_.check_consistency();
 }
 
+bool VolumePoint::trial_answers(const Eigen::Matrix2d& F) const {
+  return trial_ && trial_response_.converged &&
+         std::memcmp(F.data(), trial_F_.data(), sizeof(double) * 4) == 0;
+}
+
 VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   const auto start = std::chrono::steady_clock::now();
-  VolumeElement trial = committed_;
-  VeResponse r = drive_to(trial, F, contact_, dynamics_);
-  if (r.converged && want_tangent) {
+  VeResponse r;
+  if (trial_answers(F)) {
+    r = trial_response_;
+    r.dem_steps = 0;
+  } else {
+    VolumeElement trial = committed_;
+    r = drive_to(trial, F, contact_, dynamics_);
+    trial_ = std::move(trial);
+    trial_F_ = F;
+  }
+  if (r.converged && want_tangent && !r.has_tangent) {
     if (tangent_.kind == TangentKind::contact) {
-      r.tangent = contact_tangent(trial, contact_);
+      r.tangent = contact_tangent(*trial_, contact_);
       r.has_tangent = true;
     } else {
-      r.has_tangent = numerical_tangent(trial, F, r.piola, r);
+      r.has_tangent = numerical_tangent(*trial_, F, r.piola, r);
     }
   }
-  trial_ = std::move(trial);
+  trial_response_ = r;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
@@ -65,7 +79,7 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
 void VolumePoint::commit() {
   if (!trial_) throw std::logic_error("VolumePoint::commit: no trial to commit");
   committed_ = std::move(*trial_);
-  trial_.reset();
+  rollback();
 }
 
 }  // namespace csm::micro

@@ -3,7 +3,9 @@
 ///
 /// `evaluate` drives a copy of the committed VE to F·H0 and keeps it as the trial; `commit`
 /// adopts the trial, `rollback` drops it. Evaluation is deterministic: the same committed
-/// state and F give the same bits. Serialization carries the committed state and the settings.
+/// state and F give the same bits, so a second call at the bits of the last trial's F reuses
+/// that trial (a Newton solver asks for the stress first and for the tangent only at the
+/// points it accepts). Serialization carries the committed state and the settings.
 #include <Eigen/Core>
 
 #include <optional>
@@ -21,7 +23,9 @@ class VolumePoint {
   VolumePoint(VolumeElement committed, const ContactParameters& contact,
               const DynamicsSettings& dynamics, const TangentSettings& tangent);
 
-  /// Trial response at the total deformation gradient F (relative to H0).
+  /// Trial response at the total deformation gradient F (relative to H0). At the bits of the
+  /// last trial's F it answers from that trial, adding the tangent if asked and not yet there;
+  /// dem_steps and wall_s count the work of this call only.
   VeResponse evaluate(const Eigen::Matrix2d& F, bool want_tangent);
   /// Adopts the last trial; throws std::logic_error when there is none.
   void commit();
@@ -43,7 +47,7 @@ class VolumePoint {
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & committed_ & contact_ & dynamics_ & tangent_;
-    if (Archive::is_loading::value) trial_.reset();
+    if (Archive::is_loading::value) rollback();
   }
 
  private:
@@ -55,8 +59,13 @@ class VolumePoint {
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;
 
+  /// Whether the last trial answers a call at F (the same bits, and a physical answer).
+  [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
+
   VolumeElement committed_;
   std::optional<VolumeElement> trial_;
+  Eigen::Matrix2d trial_F_ = Eigen::Matrix2d::Identity();  ///< the F the trial was driven to
+  VeResponse trial_response_;                               ///< and its answer
   ContactParameters contact_;
   DynamicsSettings dynamics_;
   TangentSettings tangent_;

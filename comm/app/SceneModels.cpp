@@ -28,6 +28,7 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.cut_factor = p.cut_factor;
   s.easy_iterations = p.easy_iterations;
   s.max_iterations = p.max_iterations;
+  s.tangent_every = p.tangent_every;
   s.residual_rtol = p.residual_rtol;
   s.residual_atol = p.residual_atol;
   s.correction_rtol = p.correction_rtol;

@@ -99,6 +99,33 @@ TEST(SnesNewton, EveryLineSearchConvergesWithoutStaleJacobians) {
   }
 }
 
+// Full Newton asks for a tangent at every iteration but the last residual; modified Newton
+// (tangent_every = 0) builds it once, converges linearly (each residual a fixed fraction of
+// the last, not squared) and needs more residual-only evaluations to reach the same tolerance.
+TEST(SnesNewton, ModifiedNewtonBuildsOneTangentPerSolve) {
+  SingleSolve full_setup, modified_setup;
+  NeoHookeanPoints full_points(full_setup.points(), kElastic, -2e7 * Tensor2::Identity());
+  NeoHookeanPoints modified_points(modified_setup.points(), kElastic, -2e7 * Tensor2::Identity());
+  SnesNewton full(full_setup.problem, full_points,
+                  NewtonSettings{1e-10, 1e-6, 0.0, 40, LineSearch::basic, 1});
+  SnesNewton modified(modified_setup.problem, modified_points,
+                      NewtonSettings{1e-10, 1e-6, 0.0, 40, LineSearch::basic, 0});
+  const NewtonReport f = full.solve(full_setup.bc, full_setup.u);
+  const NewtonReport m = modified.solve(modified_setup.bc, modified_setup.u);
+  ASSERT_TRUE(f.converged && m.converged) << f.reason << " " << m.reason;
+  EXPECT_EQ(full.tangent_evaluations(), f.iterations);
+  EXPECT_EQ(modified.tangent_evaluations(), 1);
+  EXPECT_GT(m.iterations, f.iterations);
+  EXPECT_EQ(modified.evaluations(), m.iterations + 1 + 1);  // a residual per iterate, 1 tangent
+  const std::vector<double>& r = m.residual_norms;
+  for (std::size_t k = 2; k + 1 < r.size(); ++k) {
+    const double rate = r[k + 1] / r[k];
+    EXPECT_LT(rate, 0.9) << "iteration " << k + 1;
+    EXPECT_GT(r[k + 1], 1e-3 * r[k] * r[k] / r[0]) << "not quadratic at iteration " << k + 1;
+  }
+  EXPECT_NEAR((full_setup.u - modified_setup.u).norm(), 0.0, 1e-8 * full_setup.u.norm());
+}
+
 /// Material points that poison one gp's stress with a NaN, or throw.
 class BrokenPoints : public MaterialPoints {
  public:

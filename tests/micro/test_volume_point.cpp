@@ -61,8 +61,9 @@ TEST(VolumePoint, EvaluateNeverChangesTheCommittedState) {
 
 TEST(VolumePoint, SameCommittedStateAndFGiveTheSameBitsAndCommitAdoptsTheTrial) {
   VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  VolumePoint twin = point;
   const VeResponse a = point.evaluate(axial(5e-4), false);
-  const VeResponse b = point.evaluate(axial(5e-4), false);
+  const VeResponse b = twin.evaluate(axial(5e-4), false);
   ASSERT_TRUE(a.converged && b.converged);
   EXPECT_EQ(std::memcmp(a.cauchy.data(), b.cauchy.data(), sizeof(double) * 4), 0);
   EXPECT_EQ(a.dem_steps, b.dem_steps);
@@ -71,6 +72,24 @@ TEST(VolumePoint, SameCommittedStateAndFGiveTheSameBitsAndCommitAdoptsTheTrial) 
   EXPECT_TRUE(same_bits(trial, point.committed().flatten()));
   EXPECT_THROW(point.commit(), std::logic_error);
   EXPECT_LT(a.cauchy(1, 1), -testing::kSigma0);  // axial compression adds to the pressure
+}
+
+// Newton asks for the stress at a trial, then for the tangent at the same F: the second call
+// answers from the trial (no DEM steps for the stress) and gives the bits of a one-call tangent.
+TEST(VolumePoint, TangentAskedAtTheLastTrialReusesItAndMatchesAOneCallTangent) {
+  VolumePoint point(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  VolumePoint twin = point;
+  const VeResponse stress_only = point.evaluate(axial(5e-4), false);
+  const VeResponse reused = point.evaluate(axial(5e-4), true);
+  const VeResponse at_once = twin.evaluate(axial(5e-4), true);
+  ASSERT_TRUE(stress_only.converged && reused.converged && at_once.converged);
+  EXPECT_EQ(std::memcmp(reused.cauchy.data(), stress_only.cauchy.data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(std::memcmp(reused.tangent.data(), at_once.tangent.data(), sizeof(double) * 16), 0);
+  EXPECT_EQ(reused.dem_steps + stress_only.dem_steps, at_once.dem_steps);
+  EXPECT_GT(reused.dem_steps, 0);  // the four perturbed drives
+  const VeResponse again = point.evaluate(axial(5e-4), true);
+  EXPECT_EQ(again.dem_steps, 0);
+  EXPECT_GT(point.evaluate(axial(6e-4), false).dem_steps, 0);  // another F drives again
 }
 
 TEST(VolumePoint, OutOfBudgetReportsNonConvergenceWithoutNaN) {
