@@ -97,6 +97,7 @@ class BandSectionsToolTest(unittest.TestCase):
         self.assertEqual(summary["step"], 3)
         self.assertAlmostEqual(summary["inclination_deg"], 51.0, delta=2.0)
         self.assertAlmostEqual(summary["strip_width_m"], ELEMENT, places=12)
+        self.assertFalse(summary["strips_overlap"])  # sections 20 mm apart, strips 2.5 mm wide
         self.assertAlmostEqual(summary["far_void_ratio"], E_OUT, delta=1e-3)
         self.assertAlmostEqual(summary["initial_void_ratio_mean"], E_OUT, places=12)
         self.assertEqual([s["fraction"] for s in summary["sections"]], [0.25, 0.5, 0.75])

@@ -107,6 +107,8 @@ def run(args):
         "angle_deg": band.angle_deg, "inclination_deg": band.inclination_deg,
         "centre_m": band.centre, "direction": band.direction, "length_m": band.length,
         "strip_width_m": strip,
+        # Neighbouring sections share gps when they are closer than a strip width.
+        "strips_overlap": bool(strip > band.length / (args.sections + 1)),
         "sampling_rule": micro.SAMPLING_RULE.format(half=strip / 2),
         "zone_criterion": micro.ZONE_CRITERION, "width_criterion": micro.WIDTH_CRITERION,
         "far_void_ratio": far,
