@@ -9,3 +9,4 @@ target_include_directories(csm_micro_biaxial PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/comm/CMakeLists.txt)
   add_subdirectory(comm)
 endif()
+add_subdirectory(peers)
