@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+
 namespace csm::micro {
 namespace {
 
@@ -13,10 +15,13 @@ constexpr double kFireMaxStepFactor = 0.15;
 
 DemStepper::DemStepper(const VolumeElement& ve, const DynamicsSettings& s, double dt,
                        double dt_unit) {
+  // FIRE starts at the Gear step cut to its own largest step: a time_step_factor above it would
+  // make the first steps unstable and break bonds before FIRE's step control reacts.
+  const double fire_max = kFireMaxStepFactor * dt_unit;
   if (s.integrator == Integrator::gear)
     gear_.emplace(ve, dt, s.local_damping);
   else
-    fire_.emplace(ve, dt, kFireMaxStepFactor * dt_unit);
+    fire_.emplace(ve, std::min(dt, fire_max), fire_max);
 }
 
 void DemStepper::step(VolumeElement& ve, ContactForces& forces, const Eigen::Matrix2d& H_new) {

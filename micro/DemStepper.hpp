@@ -15,7 +15,8 @@ namespace csm::micro {
 
 class DemStepper {
  public:
-  /// `dt` is Gear's step and FIRE's first step; `dt_unit` = √(m_min/kn) scales FIRE's largest.
+  /// `dt` is Gear's step and FIRE's first step (cut to FIRE's largest, 0.15·dt_unit);
+  /// `dt_unit` = √(m_min/kn).
   DemStepper(const VolumeElement& ve, const DynamicsSettings& s, double dt, double dt_unit);
 
   /// Moves the cell to H_new (affinely, grains keep their reduced coordinates), updates the

@@ -32,6 +32,8 @@ constexpr double kGasPressure = 0.1;
 constexpr std::int64_t kCompactionBudget = 5000000;
 constexpr int kFrictionSearchRuns = 10;
 constexpr double kMaxFriction = 2.0;
+/// Accepted |p − σ0|/σ0 of the bonded VE after its relaxation at fixed cell.
+constexpr double kRelaxedPressureTolerance = 0.02;
 
 bool overlaps_placed(const VolumeElement& ve, std::size_t g) {
   const auto& s = ve.grains;
@@ -88,6 +90,33 @@ VolumeElement compacted(const VolumeElement& gas, ContactParameters contact, dou
   report.dem_steps += compact(ve, contact, dynamics, sigma0);
   ++report.compactions;
   return ve;
+}
+
+/// The compaction runs Gear whatever the integrator: a step at or beyond its stability limit
+/// would spend the whole compaction budget (or blow up) before any other check sees it.
+void require_stable_compaction(const ContactParameters& contact, const DynamicsSettings& dynamics) {
+  const double limit = max_time_step_factor(contact);
+  require(dynamics.time_step_factor < limit,
+          "prepare_volume_element: time_step_factor " + std::to_string(dynamics.time_step_factor) +
+              " is at or beyond the Gear stability limit " + std::to_string(limit) +
+              " of the compaction");
+}
+
+/// Weak bonds cannot hold a packing compacted at a friction above the contact friction: at fixed
+/// cell it rearranges, breaks them and unjams (a cohesionless frictionless VE keeps no contact).
+void require_pressure_kept(const VeResponse& relaxed, const VolumeElement& ve,
+                           const PreparationSettings& prep, const ContactParameters& contact,
+                           double compaction_friction) {
+  const double pressure = -0.5 * relaxed.cauchy.trace();
+  if (std::fabs(pressure - prep.pressure) <= kRelaxedPressureTolerance * prep.pressure) return;
+  throw std::runtime_error(
+      "prepare_volume_element: compacted at friction " + std::to_string(compaction_friction) +
+      " and bonded, the VE relaxed at contact friction " + std::to_string(contact.mu) +
+      " to a mean stress of " + std::to_string(pressure) + " Pa instead of sigma0 = " +
+      std::to_string(prep.pressure) + " Pa (" + std::to_string(ve.bonded_count()) +
+      " bonds left, Z = " + std::to_string(ve.coordination()) +
+      "): its bonds cannot hold it; use stronger bonds, or compact at a friction no higher than "
+      "the contact friction (adjust_friction off)");
 }
 
 /// Bisection of the compaction friction on Z(μ), which decreases with μ.
@@ -160,6 +189,7 @@ VolumeElement prepare_volume_element(const PackingSettings& packing,
   preparation.validate();
   contact.validate();
   dynamics.validate();
+  require_stable_compaction(contact, dynamics);
   PreparationReport local;
   PreparationReport& rep = report ? *report : local;
   const VolumeElement gas = random_gas(packing, preparation.initial_solid_fraction);
@@ -184,6 +214,7 @@ VolumeElement prepare_volume_element(const PackingSettings& packing,
   if (!relaxed.converged)
     throw std::runtime_error("prepare_volume_element: bonded VE did not relax: " +
                              relaxed.failure);
+  require_pressure_kept(relaxed, ve, preparation, contact, rep.compaction_friction);
   ve.set_reference_to_current();
   ve.broken_bonds = 0;
   return ve;

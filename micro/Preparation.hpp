@@ -31,7 +31,10 @@ VolumeElement random_gas(const PackingSettings& packing, double initial_solid_fr
 /// The complete preparation of DESIGN.md: compaction by a stress servo on both cell axes to
 /// σ0 (within 0.2 %), the compaction friction bisected to reach the target Z when
 /// adjust_friction, then every contact bonded, the VE relaxed at fixed cell and H0 = H.
-/// Throws std::runtime_error when no friction in [0, 2] brings Z within the tolerance.
+/// Throws std::invalid_argument when time_step_factor is at or beyond max_time_step_factor (the
+/// compaction is Gear), std::runtime_error when no friction in [0, 2] brings Z within the
+/// tolerance or when the relaxed bonded VE's mean stress is more than 2 % off σ0 (bonds too weak
+/// to hold a packing compacted at a friction above the contact friction: it unjams).
 VolumeElement prepare_volume_element(const PackingSettings& packing,
                                      const PreparationSettings& preparation,
                                      const ContactParameters& contact,
