@@ -30,6 +30,8 @@ enum class TangentKind { numerical, contact };
 enum class DifferenceScheme { forward, central };
 /// PETSc SNES line search type (SNESLineSearchType names).
 enum class LineSearch { bt, basic, l2 };
+/// First Newton iterate of a load step.
+enum class StepPredictor { axial, secant };
 
 /// The names of the choices of each enum, in enumerator order; they are the scene-file spellings.
 constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "extension"};
@@ -39,6 +41,7 @@ constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
 constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contact"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
+constexpr std::array<std::string_view, 2> kPredictorNames{"axial", "secant"};
 
 constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
 constexpr std::span<const std::string_view> choices(Platen) { return kPlatenNames; }
@@ -47,6 +50,7 @@ constexpr std::span<const std::string_view> choices(Integrator) { return kIntegr
 constexpr std::span<const std::string_view> choices(TangentKind) { return kTangentKindNames; }
 constexpr std::span<const std::string_view> choices(DifferenceScheme) { return kSchemeNames; }
 constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSearchNames; }
+constexpr std::span<const std::string_view> choices(StepPredictor) { return kPredictorNames; }
 
 /// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
 template <class Enum>
@@ -169,6 +173,7 @@ struct SolverParams {
   double residual_atol = 20.0;        ///< N/m
   double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖
   LineSearch line_search = LineSearch::bt;
+  StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;
 };
 

@@ -45,6 +45,11 @@ LineSearch line_search_from_name(const std::string& name) {
                                                   {"l2", LineSearch::l2}});
 }
 
+StepPredictor predictor_from_name(const std::string& name) {
+  return choose<StepPredictor>("predictor", name, {{"axial", StepPredictor::axial},
+                                                   {"secant", StepPredictor::secant}});
+}
+
 void BiaxialSettings::validate() const {
   const std::string s = "BiaxialSettings";
   require(width > 0.0 && std::isfinite(width), s, "width", "> 0", width);

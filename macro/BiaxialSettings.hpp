@@ -18,6 +18,11 @@ BiaxialLoading loading_from_name(const std::string& name);
 PlatenFriction platen_from_name(const std::string& name);
 LineSearch line_search_from_name(const std::string& name);
 
+/// The first Newton iterate of a load step: the last field plus a uniform axial strain
+/// increment, or plus the last step's displacement increment scaled to the new step (secant).
+enum class StepPredictor { axial, secant };
+StepPredictor predictor_from_name(const std::string& name);
+
 /// The specimen, its mesh and the loading programme.
 struct BiaxialSettings {
   double width = 0.011;   ///< m
@@ -50,6 +55,7 @@ struct LoadStepping {
   double residual_atol = 1e-6;  ///< N/m
   double correction_rtol = 1e-10;
   LineSearch line_search = LineSearch::bt;
+  StepPredictor predictor = StepPredictor::axial;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

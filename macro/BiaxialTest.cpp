@@ -35,6 +35,19 @@ Eigen::VectorXd axial_predictor(const StructuredMesh& mesh, const Eigen::VectorX
   return trial;
 }
 
+// The secant predictor: u + (Δλ/Δλ_last)·(u − u_last), the last step's displacement
+// increment scaled to the new step. A localising specimen deforms mostly in its band, which a
+// uniform axial field does not know; the last increment does.
+Eigen::VectorXd secant_predictor(const MacroState& state, const Eigen::VectorXd& u,
+                                 double level_change) {
+  const Eigen::Map<const Eigen::VectorXd> previous(state.previous_displacements.data(),
+                                                   u.size());
+  const std::size_t rows = state.curve.size();
+  const double last_change = state.curve[rows - 1].axial_strain -
+                             (rows > 1 ? state.curve[rows - 2].axial_strain : 0.0);
+  return u + (level_change / last_change) * (u - previous);
+}
+
 std::string failure_text(const NewtonReport& report) {
   return report.failure.empty() ? report.reason : report.reason + ", " + report.failure;
 }
@@ -110,6 +123,13 @@ void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& st
                                 " displacements for a mesh of " +
                                 std::to_string(mesh_.dof_count()) + " dofs");
   }
+  if (!state.previous_displacements.empty() &&
+      state.previous_displacements.size() != state.displacements.size()) {
+    throw std::invalid_argument("BiaxialTest: start state has " +
+                                std::to_string(state.previous_displacements.size()) +
+                                " previous displacements for a mesh of " +
+                                std::to_string(mesh_.dof_count()) + " dofs");
+  }
   if (!(state.increment > 0.0)) {
     throw std::invalid_argument("BiaxialTest: start state has a non-positive increment");
   }
@@ -125,7 +145,10 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
   while (state.increment >= stepping_.min_increment) {
     attempt.level = state.increment >= final_level - level ? final_level : level + state.increment;
     const DirichletConditions bc = boundary_conditions(attempt.level);
-    attempt.u = axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
+    const bool secant = stepping_.predictor == StepPredictor::secant &&
+                        state.previous_displacements.size() == static_cast<std::size_t>(u.size());
+    attempt.u = secant ? secant_predictor(state, u, sign() * (attempt.level - level))
+                       : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
     attempt.report = newton.solve(bc, attempt.u);
     if (attempt.report.converged) return attempt;
@@ -143,6 +166,7 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.newton_iterations = attempt.report.iterations;
   row.wall_s = wall_s;
   state.axial_strain = row.axial_strain;
+  state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());
   state.curve.push_back(row);
   if (attempt.report.iterations <= stepping_.easy_iterations) {

@@ -23,6 +23,9 @@ struct CurveRow {
 
 struct MacroState {
   std::vector<double> displacements;  ///< nodal (u_x, u_y), dof 2n + i, last converged step
+  /// The displacements one converged step earlier (empty before the second step): with the
+  /// curve they give the last step's increment, which the secant predictor extrapolates.
+  std::vector<double> previous_displacements;
   double axial_strain = 0.0;          ///< signed, as in CurveRow
   double increment = 0.0;             ///< next increment to try (axial strain magnitude)
   int step = 0;                       ///< converged steps so far

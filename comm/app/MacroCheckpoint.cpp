@@ -38,6 +38,7 @@ const std::vector<T>& require(const std::map<std::string, std::vector<T>>& array
 comm::MacroSection to_macro_section(const macro::MacroState& state) {
   comm::MacroSection s;
   s.reals["displacements"] = state.displacements;
+  s.reals["previous_displacements"] = state.previous_displacements;
   s.reals["load"] = {state.axial_strain, state.increment};
   s.ints["step"] = {state.step};
   for (const auto& [name, member] : kCurveReals) {
@@ -54,6 +55,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
 macro::MacroState from_macro_section(const comm::MacroSection& section) {
   macro::MacroState state;
   state.displacements = require(section.reals, "displacements", 0);
+  state.previous_displacements = require(section.reals, "previous_displacements", 0);
   const auto& load = require(section.reals, "load", 2);
   state.axial_strain = load[0];
   state.increment = load[1];

@@ -146,3 +146,55 @@ TEST(BiaxialTest, RejectsMismatchedPointsAndStates) {
 
 }  // namespace
 }  // namespace csm::macro
+
+namespace csm::macro {
+namespace {
+
+struct FirstResiduals : BiaxialObserver {
+  std::vector<double> first;  ///< |R| of each converged step's first iterate
+  int iterations = 0;
+  Eigen::VectorXd u;
+  void on_step(const StepSnapshot& s) override {
+    first.push_back(s.newton.residual_norms.front());
+    iterations += s.newton.iterations;
+    u = s.displacements;
+  }
+};
+
+FirstResiduals run_with(StepPredictor predictor) {
+  BiaxialSettings settings = small_specimen();
+  settings.nx = 2;
+  settings.ny = 4;
+  settings.platen = PlatenFriction::rough;  // barrelling: the field is not a uniform strain
+  settings.final_axial_strain = 0.04;
+  LoadStepping stepping;
+  stepping.initial_increment = stepping.max_increment = 0.01;
+  stepping.residual_rtol = 1e-12;
+  stepping.residual_atol = 1e-6;
+  stepping.correction_rtol = 0.0;
+  stepping.line_search = LineSearch::basic;
+  stepping.predictor = predictor;
+  BiaxialTest test(settings, stepping);
+  NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                          -7e6 * Tensor2::Identity());
+  FirstResiduals recorder;
+  EXPECT_EQ(test.run(points, recorder).outcome, RunOutcome::completed);
+  return recorder;
+}
+
+// Equal steps on a barrelling specimen: from the second step on, the last increment is a far
+// better first iterate than a uniform axial strain (the first residual is at least 10 times
+// smaller), Newton needs fewer iterations, and both land on the same solution.
+TEST(LoadStepping, SecantPredictorStartsCloserAndEndsOnTheSameSolution) {
+  const FirstResiduals axial = run_with(StepPredictor::axial);
+  const FirstResiduals secant = run_with(StepPredictor::secant);
+  ASSERT_EQ(axial.first.size(), 4u);
+  ASSERT_EQ(secant.first.size(), 4u);
+  EXPECT_EQ(secant.first[0], axial.first[0]);  // the first step has no last increment
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_LT(secant.first[k], 0.1 * axial.first[k]) << k;
+  EXPECT_LT(secant.iterations, axial.iterations);
+  EXPECT_LT((secant.u - axial.u).norm(), 1e-9 * axial.u.norm());
+}
+
+}  // namespace
+}  // namespace csm::macro
