@@ -1,6 +1,7 @@
 #!/bin/bash
-# Biaxial compression at sigma3 = 2, 7 and 12 MPa (each VE prepared at its own confinement),
-# then the Mohr-Coulomb fit of the three peaks and a study report of the three runs.
+# Biaxial compression at sigma3 = 2, 7 and 12 MPa of one material (VEs prepared and bonded at
+# the scene's sigma0 = 7 MPa, then consolidated to each sigma3 by csm run), then the
+# Mohr-Coulomb fit of the three peaks and a study report of the three runs.
 #   usage: jobs/confinement-sweep.sh [OUT_DIR] [--set key=value ...]   (NP ranks, default 2)
 #   SIGMA3_MPA="2 7 12" chooses the confinements.
 source "$(dirname "$0")/common.sh"
@@ -13,7 +14,7 @@ for mpa in ${SIGMA3_MPA:-2 7 12}; do
   require_fresh "$run"
   pa="${mpa}e6"
   mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
-    --set "loading.confining_pressure=$pa" --set "preparation.pressure=$pa" "$@"
+    --set "loading.confining_pressure=$pa" "$@"
   runs+=("$run")
 done
 "$CSM_TOOLS/mohr_coulomb" "${runs[@]}" --out "$out/post"

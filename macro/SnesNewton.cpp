@@ -212,6 +212,17 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
   report.converged = reason > 0;
   report.reason = SNESConvergedReasons[reason];
   report.failure = failure_;
+  // newtonls declares CONVERGED_SNORM_RELATIVE when a line search fails with a Newton step
+  // below correction_rtol·|u|, even if the line search never found an evaluable point (a VE
+  // out of budget): a step that did not reduce the residual is not a solution.
+  SNESLineSearch ls = nullptr;
+  SNESLineSearchReason ls_reason = SNES_LINESEARCH_SUCCEEDED;
+  petsc_check(SNESGetLineSearch(snes_, &ls), "SNESGetLineSearch");
+  petsc_check(SNESLineSearchGetReason(ls, &ls_reason), "SNESLineSearchGetReason");
+  if (reason == SNES_CONVERGED_SNORM_RELATIVE && ls_reason != SNES_LINESEARCH_SUCCEEDED) {
+    report.converged = false;
+    report.reason = "DIVERGED_LINE_SEARCH";
+  }
   u = to_eigen(x_);
   if (report.converged && !evaluate_at(u)) {
     report.converged = false;

@@ -6,6 +6,7 @@ add_library(csm_micro
   DemStepper.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp
+  Consolidation.cpp
   MixedControl.cpp
   NeighbourList.cpp
   PathFiles.cpp

@@ -3,6 +3,7 @@
 #include "comm/Checkpoint.hpp"
 #include "comm/app/SceneModels.hpp"
 #include "config/SceneFile.hpp"
+#include "micro/Consolidation.hpp"
 #include "micro/Preparation.hpp"
 
 namespace csm::app {
@@ -62,6 +63,16 @@ const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
       .first->second;
 }
 
+const micro::VolumeElement& SceneVolumes::confined(std::size_t k) {
+  const double sigma3 = scene_.loading.confining_pressure;
+  if (sigma3 == scene_.preparation.pressure) return packing(k);
+  if (auto found = confined_.find(k); found != confined_.end()) return found->second;
+  return confined_
+      .emplace(k, micro::consolidated(packing(k), sigma3, contact_parameters(scene_),
+                                      dynamics_settings(scene_)))
+      .first->second;
+}
+
 bool SceneVolumes::weakened(std::size_t gp) const {
   if (scene_.localisation.trigger != config::LocalisationTrigger::weak_element) return false;
   const auto [ix, iy] = scene_.localisation.element;
@@ -70,7 +81,7 @@ bool SceneVolumes::weakened(std::size_t gp) const {
 
 VePoint SceneVolumes::point(std::size_t gp) {
   const double factor = weakened(gp) ? scene_.localisation.bond_strength_factor : 1.0;
-  return VePoint(micro::VolumePoint(packing(packing_of_gp(gp)), contact_parameters(scene_, factor),
+  return VePoint(micro::VolumePoint(confined(packing_of_gp(gp)), contact_parameters(scene_, factor),
                                     dynamics_settings(scene_), tangent_settings(scene_)));
 }
 

@@ -38,7 +38,10 @@ class SceneVolumes {
   [[nodiscard]] std::size_t packing_of_gp(std::size_t gp) const;
   /// The prepared VE of packing k (prepared or read on first use).
   const micro::VolumeElement& packing(std::size_t k);
-  /// The material point of gp: its packing with the contact law of its element.
+  /// Packing k at the test's confining pressure: the prepared VE itself when σ3 = σ0, else
+  /// the prepared VE consolidated isotropically from σ0 to σ3 (micro/Consolidation.hpp).
+  const micro::VolumeElement& confined(std::size_t k);
+  /// The material point of gp: its packing at σ3 with the contact law of its element.
   VePoint point(std::size_t gp);
 
  private:
@@ -47,6 +50,7 @@ class SceneVolumes {
   config::Scene scene_;
   std::unique_ptr<comm::CheckpointReader> cache_;
   std::map<std::size_t, micro::VolumeElement> packings_;
+  std::map<std::size_t, micro::VolumeElement> confined_;
 };
 
 /// True when two scenes prepare the same VEs: same grains, preparation (the cache path aside),

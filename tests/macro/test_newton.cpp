@@ -1,5 +1,6 @@
 // Newton's quadratic convergence with the consistent tangent, and the domain-error path.
 #include "macro/BiaxialTest.hpp"
+#include "macro/FailingPointWrapper.hpp"
 #include "macro/NeoHookeanPoints.hpp"
 
 #include <cmath>
@@ -166,6 +167,34 @@ TEST(SnesNewton, MaterialExceptionReachesTheCaller) {
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "worker 3 lost gp 5");
   }
+}
+
+}  // namespace
+}  // namespace csm::macro
+
+namespace csm::macro {
+namespace {
+
+// One SnesNewton for two solves, as in a run: a small converged step, then a large one whose
+// first Newton iterate moves gp 0 beyond its limit, so the basic line search fails. PETSc's
+// newtonls then compares the correction with correction_rtol·|u| using the norms its line
+// search kept from the last solve, and calls the failure CONVERGED_SNORM_RELATIVE at
+// iteration 0; SnesNewton must report the failed line search, never a solution.
+TEST(SnesNewton, AFailedLineSearchIsNeverASolution) {
+  SingleSolve s;
+  NeoHookeanPoints inner(s.points(), kElastic, -2e7 * Tensor2::Identity());
+  FailingPointWrapper points(inner, 0, 2e-3);
+  SnesNewton newton(s.problem, points, NewtonSettings{1e-10, 1e-6, 1e-3, 20, LineSearch::basic});
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(s.test.mesh().dof_count());
+  const DirichletConditions small = s.test.boundary_conditions(5e-4);
+  for (std::size_t d = 0; d < small.dofs.size(); ++d) u(small.dofs[d]) = small.values[d];
+  ASSERT_TRUE(newton.solve(small, u).converged);
+  points.commit();
+  for (std::size_t d = 0; d < s.bc.dofs.size(); ++d) u(s.bc.dofs[d]) = s.bc.values[d];
+  const NewtonReport report = newton.solve(s.bc, u);
+  EXPECT_FALSE(report.converged);
+  EXPECT_EQ(report.reason, "DIVERGED_LINE_SEARCH");
+  EXPECT_GE(points.failures(), 1);
 }
 
 }  // namespace

@@ -57,14 +57,14 @@ class JobScriptsTest(unittest.TestCase):
         self.assertEqual(again.returncode, 2)
         self.assertIn("already holds a run", again.stderr)
 
-    def test_sweep_sets_both_pressures_and_fits_mohr_coulomb(self):
+    def test_sweep_changes_only_the_confinement_and_fits_mohr_coulomb(self):
         done = self.job("confinement-sweep.sh", self.out, SIGMA3_MPA="2 12")
         self.assertEqual(done.returncode, 0, done.stderr)
         calls = self.calls()
         self.assertEqual(len(calls), 2)
         for call, pa in zip(calls, ("2e6", "12e6")):
             self.assertIn(f"loading.confining_pressure={pa}", call)
-            self.assertIn(f"preparation.pressure={pa}", call)
+            self.assertNotIn("preparation.pressure", call)  # one material, sigma0 = 7 MPa
         with open(os.path.join(self.out, "post", "mohr_coulomb.json"), encoding="utf-8") as stream:
             summary = json.load(stream)
         self.assertAlmostEqual(summary["c_mpa"], 3.0, delta=1e-6)
