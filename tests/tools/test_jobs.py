@@ -80,6 +80,48 @@ class JobScriptsTest(unittest.TestCase):
         self.assertIn("tangent.kind=contact", second)
         self.assertEqual(second[second.index("--out") + 1], os.path.join(self.out, "restarted"))
 
+    def test_tradeoffs_runs_one_change_per_variant_resumes_and_tabulates(self):
+        done = self.job("tradeoffs.sh", self.out, GRAINS="50 200")
+        self.assertEqual(done.returncode, 0, done.stderr)
+        expected = {
+            "base": {}, "grains-50": {"grains.count": "50"}, "grains-200": {"grains.count": "200"},
+            "hold-loose": {"dem.stress_tolerance": "1e-3", "dem.force_tolerance": "1e-2"},
+            "hold-looser": {"dem.stress_tolerance": "3e-3", "dem.force_tolerance": "3e-2"},
+            "fire": {"dem.integrator": "fire"}, "contact-tangent": {"tangent.kind": "contact"},
+            "modified-newton": {"solver.tangent_every": "0"},
+            "axial-predictor": {"solver.predictor": "axial"},
+            "step-1e-3": {"solver.max_increment": "1e-3"},
+            "step-2.5e-3": {"solver.max_increment": "2.5e-3"},
+            "mesh-4x8": {"specimen.nx": "4", "specimen.ny": "8", "localisation.element": "[0,3]"},
+            "finest": {"grains.count": "200", "dem.stress_tolerance": "1e-4",
+                       "dem.force_tolerance": "1e-3", "solver.max_increment": "1e-3"}}
+        calls = self.calls()
+        self.assertEqual(len(calls), len(expected))
+        for call, (name, sets) in zip(calls, expected.items()):
+            self.assertEqual(call[:4], ["run", os.path.join(TOP, "config/scenes/tradeoffs.yaml"),
+                                        "--out", os.path.join(self.out, name)])
+            given = [call[i + 1] for i, a in enumerate(call) if a == "--set"]
+            self.assertEqual(dict(s.split("=", 1) for s in given), sets, name)
+            self.assertEqual(len(given), len(sets), name)  # no key set twice
+        with open(os.path.join(self.out, "post", "tradeoffs.json"), encoding="utf-8") as stream:
+            summary = json.load(stream)
+        self.assertEqual(summary["reference"], "finest")
+        self.assertEqual(len(summary["variants"]), len(expected))
+        self.assertTrue(all(v["status"] == "completed" for v in summary["variants"]))
+        # finished variants are skipped; an interrupted one is moved aside and run again
+        os.remove(os.path.join(self.out, "fire", "status.txt"))
+        again = self.job("tradeoffs.sh", self.out, GRAINS="50 200")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertEqual([c[3] for c in self.calls()[len(expected):]],
+                         [os.path.join(self.out, "fire")])
+        (aside,) = os.listdir(os.path.join(self.out, "interrupted"))
+        self.assertTrue(aside.startswith("fire-"))
+        # a finished folder run with other settings is refused, not overwritten
+        other = self.job("tradeoffs.sh", self.out, GRAINS="50", VARIANTS="finest")
+        self.assertEqual(other.returncode, 2)
+        self.assertIn("run with other settings", other.stderr)
+        self.assertEqual(len(self.calls()), len(expected) + 1)
+
     def test_requeued_slurm_job_resumes_from_its_latest_checkpoint(self):
         env = {"SLURM_SUBMIT_DIR": TOP, "SLURM_JOB_ID": "1"}
         for attempt in range(2):

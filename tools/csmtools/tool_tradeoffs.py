@@ -1,0 +1,263 @@
+"""tradeoffs: the speed-accuracy table of a study folder (jobs/tradeoffs.sh): one run folder
+per variant, each compared with a reference variant.
+
+A variant is a sub-folder of OUT_DIR holding curve.csv or variant.txt (the job's record of
+its --set overrides and ranks); status.txt (exit status and seconds of the whole csm process,
+also written by the job) says how it ended: completed (0), stopped (1: a load step fell below
+solver.min_increment), timed out (124), failed (other), unfinished (no status.txt). Per variant:
+  wall_s       sum of curve.csv's wall_s (load steps on the ranks used, failed attempts
+               included; VE preparation excluded, it is in job_wall_s)
+  newton       sum of the Newton iterations of the converged attempts
+  steps        load steps, reached_strain the |axial strain| of the last one
+  job_wall_s   seconds of the whole csm process (status.txt), load the machine's 1-minute
+               load average before and after it
+  peak q, strain at peak, plateau q (mean q over the last 20 % of the strain range; completed
+               runs only): csmtools.curve.summarize_curve
+  band angle   inclination to the horizontal of the band at the last step of fields.h5
+               (shear_band's analysis, csmtools/band.py), 'none' when it is not localised,
+               'no fields.h5' when the run wrote none
+and the relative error of each quantity against the reference, (x - x_ref) / |x_ref|.
+The Pareto front is taken over the completed variants in (wall_s, |error in peak q|): a
+variant is on it when no other is at most as slow and at most as wrong, and better in one.
+Writes tradeoffs.json, tradeoffs.md (the table) and pareto.png.
+"""
+import argparse
+import os
+
+import numpy as np
+from matplotlib.ticker import ScalarFormatter
+
+from . import plotting
+from .band import BandError, is_localised
+from .curve import CurveError, read_curve, summarize_curve
+from .fields import FieldsFile
+from .summary import output_folder, write_summary
+from .tool_shear_band import analyse
+from .tool_shear_band import build_parser as shear_band_parser
+
+STATUS_OF_EXIT = {0: "completed", 1: "stopped", 124: "timed out"}
+COMPARED = ("peak_q_pa", "axial_strain_at_peak", "plateau_q_pa", "band_angle_deg")
+
+
+class StudyError(CurveError):
+    """A study folder whose runs cannot be compared."""
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="tradeoffs", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("study", help="study folder: one run folder per variant")
+    parser.add_argument("--reference", default="finest",
+                        help="variant the others are compared with (default: finest)")
+    parser.add_argument("--out", help="output folder (default: STUDY/post)")
+    return parser
+
+
+def _key_values(path):
+    """The key=value lines of a job record, repeated keys collected in lists."""
+    record = {}
+    with open(path, encoding="utf-8") as stream:
+        for line in stream:
+            key, sep, value = line.strip().partition("=")
+            if not sep:
+                raise StudyError(f"{path}: line '{line.strip()}' is not key=value")
+            record.setdefault(key, []).append(value)
+    return record
+
+
+def _status(folder):
+    """How the run ended, from the job's status.txt: status, exit status, seconds, loads."""
+    path = os.path.join(folder, "status.txt")
+    if not os.path.isfile(path):
+        return {"status": "unfinished", "exit_status": None, "job_wall_s": None, "load": None}
+    record = _key_values(path)
+    try:
+        code = int(record["exit_status"][0])
+        numbers = {key: float(record[key][0]) if key in record else None
+                   for key in ("elapsed_s", "load_start", "load_end")}
+    except (KeyError, ValueError):
+        raise StudyError(f"{path}: needs exit_status=<integer> and numbers for elapsed_s, "
+                         "load_start, load_end") from None
+    load = None if numbers["load_start"] is None else [numbers["load_start"], numbers["load_end"]]
+    return {"status": STATUS_OF_EXIT.get(code, "failed"), "exit_status": code,
+            "job_wall_s": numbers["elapsed_s"], "load": load}
+
+
+def _last_line(path):
+    if not os.path.isfile(path):
+        return None
+    with open(path, encoding="utf-8", errors="replace") as stream:
+        lines = [line.strip() for line in stream if line.strip()]
+    return lines[-1] if lines else None
+
+
+def _band(folder):
+    """('localised', inclination in deg) of the band at the last stored step of fields.h5,
+    ('none', None) when the strain is not localised, ('no fields.h5', None) without the file."""
+    path = os.path.join(folder, "fields.h5")
+    if not os.path.isfile(path):
+        return "no fields.h5", None
+    with FieldsFile(path) as fields:
+        step = fields.read_step(fields.resolve_step())
+        try:
+            result = analyse(fields, step, shear_band_parser().parse_args([folder]))
+        except BandError:
+            return "none", None
+    if not is_localised(result["far"], result["peak"]):
+        return "none", None
+    return "localised", result["band"].inclination_deg
+
+
+def measure(folder):
+    """The numbers of one variant folder (module docstring)."""
+    record_path = os.path.join(folder, "variant.txt")
+    record = _key_values(record_path) if os.path.isfile(record_path) else {}
+    ended = _status(folder)
+    row = {"variant": os.path.basename(folder), "folder": folder,
+           "changes": record.get("set", []), "np": int(record["np"][0]) if "np" in record else None,
+           **ended,
+           "message": _last_line(os.path.join(folder, "log.txt")),
+           "steps": 0, "band": "no curve", "wall_s": None, "newton": None,
+           "reached_strain": None, **{key: None for key in COMPARED}}
+    curve_path = os.path.join(folder, "curve.csv")
+    if not os.path.isfile(curve_path):
+        return row
+    curve = read_curve(curve_path)
+    summary = summarize_curve(curve)
+    band, angle = _band(folder)
+    row.update(band=band, steps=summary["rows"], wall_s=float(np.sum(curve["wall_s"])),
+               newton=int(np.sum(curve["newton_iterations"])),
+               reached_strain=abs(summary["final_axial_strain"]),
+               peak_q_pa=summary["peak_q_pa"], axial_strain_at_peak=summary["axial_strain_at_peak"],
+               plateau_q_pa=summary["residual_q_pa"] if ended["status"] == "completed" else None,
+               band_angle_deg=angle)
+    return row
+
+
+def relative_errors(row, reference):
+    """(x - x_ref) / |x_ref| of each compared quantity; None where one is missing or x_ref = 0."""
+    return {key: None if row[key] is None or not reference[key] else
+            (row[key] - reference[key]) / abs(reference[key]) for key in COMPARED}
+
+
+def pareto_front(rows):
+    """Names of the completed rows no other completed row dominates in (wall_s, |peak error|)."""
+    points = [(r["variant"], r["wall_s"], abs(r["error"]["peak_q_pa"])) for r in rows
+              if r["status"] == "completed" and r["wall_s"] is not None
+              and r["error"]["peak_q_pa"] is not None]
+    return [name for name, wall, err in points
+            if not any(w <= wall and e <= err and (w < wall or e < err) for _, w, e in points)]
+
+
+def variant_folders(study):
+    if not os.path.isdir(study):
+        raise FileNotFoundError(f"no study folder {study}")
+    folders = sorted(os.path.join(study, name) for name in os.listdir(study)
+                     if any(os.path.isfile(os.path.join(study, name, f))
+                            for f in ("curve.csv", "variant.txt")))
+    if not folders:
+        raise StudyError(f"{study}: no variant folder (a sub-folder with curve.csv or variant.txt)")
+    return folders
+
+
+def _fmt(value, scale=1.0, digits=3):
+    return "—" if value is None else f"{value * scale:.{digits}g}"
+
+
+def _seconds(value):
+    return "—" if value is None else f"{value:.0f}" if value >= 10 else f"{value:.2g}"
+
+
+def _pct(value):
+    return "—" if value is None else f"{100 * value:+.1f} %"
+
+
+def _state(row):
+    if row["status"] == "completed" or row["reached_strain"] is None:
+        return row["status"]
+    return f"{row['status']} at {100 * row['reached_strain']:.2f} %"
+
+
+def table(rows, reference):
+    """The markdown table of the study, one line per variant."""
+    head = ("| variant | change | status | steps | Newton | wall s | job s | load "
+            "| peak q MPa | err | ε at peak % | err | plateau q MPa | err | band ° | err | front |")
+    lines = [head, "|" + " --- |" * (head.count("|") - 1)]
+    for r in rows:
+        e = r["error"]
+        band = _fmt(r["band_angle_deg"]) if r["band"] == "localised" else r["band"]
+        cells = [r["variant"] + (" (reference)" if r["variant"] == reference else ""),
+                 ", ".join(r["changes"]) or "—", _state(r), str(r["steps"]),
+                 _fmt(r["newton"], 1, 6), _seconds(r["wall_s"]), _seconds(r["job_wall_s"]),
+                 "—" if r["load"] is None else "–".join(f"{x:.1f}" for x in r["load"]),
+                 _fmt(r["peak_q_pa"], 1e-6),
+                 _pct(e["peak_q_pa"]), _fmt(r["axial_strain_at_peak"], 100),
+                 _pct(e["axial_strain_at_peak"]), _fmt(r["plateau_q_pa"], 1e-6),
+                 _pct(e["plateau_q_pa"]), band, _pct(e["band_angle_deg"]),
+                 "yes" if r["pareto"] else ""]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def draw_pareto(rows, reference, path):
+    """Wall time against |error in peak q|, the front joined; the reference sits at zero."""
+    figure, axes = plotting.new_figure(width=6.5, height=4.5)
+    axis = axes[0, 0]
+    for r in rows:
+        if r["wall_s"] is None or r["error"]["peak_q_pa"] is None:
+            continue
+        done = r["status"] == "completed"
+        style = ("o" if done else "x", "tab:red" if r["pareto"] else ("0.35" if done else "0.6"))
+        axis.plot(r["wall_s"], 100 * abs(r["error"]["peak_q_pa"]), style[0], color=style[1])
+        axis.annotate(r["variant"] + ("" if done else f" ({r['status']})"),
+                      (r["wall_s"], 100 * abs(r["error"]["peak_q_pa"])), fontsize=7,
+                      xytext=(3, 3), textcoords="offset points")
+    front = sorted((r["wall_s"], 100 * abs(r["error"]["peak_q_pa"])) for r in rows if r["pareto"])
+    if front:
+        axis.step(*zip(*front), where="post", color="tab:red", linewidth=1, label="Pareto front")
+        axis.legend(fontsize=8)
+    errors = [100 * abs(r["error"]["peak_q_pa"]) for r in rows
+              if r["wall_s"] is not None and r["error"]["peak_q_pa"] is not None]
+    axis.set_xscale("log")
+    axis.xaxis.set_major_formatter(ScalarFormatter())
+    axis.set_yscale("symlog", linthresh=0.1)
+    axis.set_ylim(0, 2 * max(errors + [1.0]))
+    axis.margins(x=0.15)
+    axis.set(xlabel="wall time of the load steps (s)",
+             ylabel=f"|error in peak q| vs {reference} (%)")
+    axis.grid(alpha=0.3, which="both")
+    return plotting.save(figure, path)
+
+
+def run(args):
+    rows = [measure(folder) for folder in variant_folders(args.study)]
+    by_name = {r["variant"]: r for r in rows}
+    if args.reference not in by_name:
+        raise StudyError(f"{args.study}: no reference variant '{args.reference}' "
+                         f"(variants: {', '.join(by_name)})")
+    reference = by_name[args.reference]
+    if reference["status"] != "completed":
+        raise StudyError(f"reference variant '{args.reference}' did not complete "
+                         f"({_state(reference)}): nothing to compare with")
+    for r in rows:
+        r["error"] = relative_errors(r, reference)
+    front = pareto_front(rows)
+    for r in rows:
+        r["pareto"] = r["variant"] in front
+    out = output_folder(args.out or os.path.join(args.study, "post"))
+    md_path = os.path.join(out, "tradeoffs.md")
+    with open(md_path, "w", encoding="utf-8") as stream:
+        stream.write(table(rows, args.reference))
+    plot_path = draw_pareto(rows, args.reference, os.path.join(out, "pareto.png"))
+    json_path = os.path.join(out, "tradeoffs.json")
+    summary = {"tool": "tradeoffs", "study": args.study, "reference": args.reference,
+               "variants": rows, "pareto_front": front,
+               "definitions": {"error": "(x - x_ref) / |x_ref|",
+                               "pareto": "completed variants not dominated in "
+                                         "(wall_s, |error in peak q|)",
+                               "plateau": "mean q over the last 20 % of the axial strain range",
+                               "band_angle_deg": "inclination of the localised band at the "
+                                                 "last step of fields.h5"},
+               "files": [md_path, plot_path, json_path]}
+    write_summary(json_path, summary)
+    return summary
