@@ -24,6 +24,8 @@ enum class Platen { smooth, rough };
 enum class LocalisationTrigger { none, weak_element, distinct_seeds };
 /// DEM time integration: Gear predictor-corrector dynamics, or FIRE minimisation.
 enum class Integrator { gear, fire };
+/// Where a VE trial of a load step starts: the committed state, or the step's last trial.
+enum class TrialStart { committed, last_trial };
 /// Tangent operator of a VE: finite differences of the VE response, or the contact stiffness sum.
 enum class TangentKind { numerical, contact };
 /// Finite-difference scheme of the numerical tangent.
@@ -38,6 +40,7 @@ constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "exte
 constexpr std::array<std::string_view, 2> kPlatenNames{"smooth", "rough"};
 constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", "distinct_seeds"};
 constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
+constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_trial"};
 constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contact"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
@@ -47,6 +50,7 @@ constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadi
 constexpr std::span<const std::string_view> choices(Platen) { return kPlatenNames; }
 constexpr std::span<const std::string_view> choices(LocalisationTrigger) { return kTriggerNames; }
 constexpr std::span<const std::string_view> choices(Integrator) { return kIntegratorNames; }
+constexpr std::span<const std::string_view> choices(TrialStart) { return kTrialStartNames; }
 constexpr std::span<const std::string_view> choices(TangentKind) { return kTangentKindNames; }
 constexpr std::span<const std::string_view> choices(DifferenceScheme) { return kSchemeNames; }
 constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSearchNames; }
@@ -143,6 +147,7 @@ struct DemParams {
   double stress_tolerance = 1.0e-4;  ///< relative stress change allowed over the window
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed at equilibrium
   int max_steps = 20000;           ///< DEM step budget of one evaluation
+  TrialStart trial_start = TrialStart::committed;
   bool operator==(const DemParams&) const = default;
 };
 

@@ -109,6 +109,7 @@ void declare(Keys& k, DemParams& p) {
   k("stress_tolerance", p.stress_tolerance, open(0.0, 1.0), kOptional);
   k("force_tolerance", p.force_tolerance, open(0.0, 1.0), kOptional);
   k("max_steps", p.max_steps, at_least(1), kOptional);
+  k("trial_start", p.trial_start, any(), kOptional);
 }
 
 template <class Keys>

@@ -183,6 +183,14 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   const CellRamp ramp(ve.cell, F * ve.reference_cell);
   const std::int64_t n_ramp =
       ramp_steps(ve, s, ramp.size(), 0.5 * forces.stress().trace(), dt, contact.kn);
+  // An increment whose ramp alone exceeds the budget cannot reach equilibrium: say so at once
+  // rather than spend max_steps on it (a Newton overshoot asks for such trials).
+  if (n_ramp > s.max_steps) {
+    r.deformation_gradient = ve.deformation_gradient();
+    r.cauchy = forces.stress();
+    return finish(failed(r, "the ramp of this increment needs " + std::to_string(n_ramp) +
+                                " DEM steps, beyond max_steps = " + std::to_string(s.max_steps)));
+  }
   DemStepper stepper(ve, s, dt, dt_unit);
   Eigen::Matrix2d F_servo = ve.deformation_gradient();
   EquilibriumTest equilibrium(s, control, forces.stress());

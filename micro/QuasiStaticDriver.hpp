@@ -37,7 +37,8 @@ double max_time_step_factor(const ContactParameters& contact);
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);
 
 /// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
-/// servo instead of F. Never throws on physics: a failure comes back in the response.
+/// servo instead of F. Never throws on physics: a failure comes back in the response, at once
+/// (no DEM step, `ve` untouched) when the ramp alone would exceed max_steps.
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
                     const DynamicsSettings& dynamics, const StressControl* control = nullptr);
 

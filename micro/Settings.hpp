@@ -6,6 +6,10 @@ namespace csm::micro {
 
 /// DEM time integration: Gear predictor-corrector dynamics, or FIRE quasi-static minimisation.
 enum class Integrator : int { gear = 0, fire = 1 };
+/// Where a trial of a load step starts: from the committed state (every Newton iterate is
+/// independent of the others), or from the step's last trial (bonds broken by an earlier
+/// iterate stay broken, so ruptures cannot flip from one iterate to the next).
+enum class TrialStart : int { committed = 0, last_trial = 1 };
 
 /// How one evaluation drives the DEM: time step, damping, loading rate and equilibrium test.
 struct DynamicsSettings {
@@ -19,6 +23,7 @@ struct DynamicsSettings {
   double stress_tolerance = 1.0e-4;   ///< relative stress change allowed over the window
   double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed at equilibrium
   std::int64_t max_steps = 20000;     ///< DEM step budget of one evaluation (ramp + hold)
+  TrialStart trial_start = TrialStart::committed;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
@@ -27,6 +32,7 @@ struct DynamicsSettings {
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & integrator & time_step_factor & local_damping & viscous_damping & inertial_number;
     ar & min_steps_per_increment & hold_window & stress_tolerance & force_tolerance & max_steps;
+    ar & trial_start;
   }
 };
 

@@ -31,7 +31,10 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     r = trial_response_;
     r.dem_steps = 0;
   } else {
-    VolumeElement trial = committed_;
+    // A failed trial is no state to continue from: that iterate starts from the committed one.
+    const bool from_trial = dynamics_.trial_start == TrialStart::last_trial && trial_ &&
+                            trial_response_.converged;
+    VolumeElement trial = from_trial ? std::move(*trial_) : committed_;
     r = drive_to(trial, F, contact_, dynamics_);
     trial_ = std::move(trial);
     trial_F_ = F;

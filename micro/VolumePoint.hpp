@@ -1,7 +1,8 @@
 #pragma once
 /// What a Gauss point owns: a committed VE, the last trial, and the settings that drive them.
 ///
-/// `evaluate` drives a copy of the committed VE to F·H0 and keeps it as the trial; `commit`
+/// `evaluate` drives a copy of the committed VE (or, with TrialStart::last_trial, the last
+/// converged trial of the step) to F·H0 and keeps it as the trial; `commit`
 /// adopts the trial, `rollback` drops it. Evaluation is deterministic: the same committed
 /// state and F give the same bits, so a second call at the bits of the last trial's F reuses
 /// that trial (a Newton solver asks for the stress first and for the tangent only at the

@@ -40,6 +40,7 @@ FlatState VolumePoint::flatten() const {
   add_int("dynamics_min_steps_per_increment", dynamics_.min_steps_per_increment);
   add_int("dynamics_hold_window", dynamics_.hold_window);
   add_int("dynamics_max_steps", dynamics_.max_steps);
+  add_int("dynamics_trial_start", static_cast<std::int64_t>(dynamics_.trial_start));
   add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
   add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
   return flat;
@@ -54,14 +55,16 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
     return find_column(flat.ints, StateTable::ve, name, 1).front();
   };
   const auto integrator = get("dynamics_integrator"), kind = get("tangent_kind"),
-             scheme = get("tangent_scheme");
+             scheme = get("tangent_scheme"), trial_start = get("dynamics_trial_start");
   require(integrator == 0 || integrator == 1, "unflatten: dynamics_integrator must be 0 or 1");
   require(kind == 0 || kind == 1, "unflatten: tangent_kind must be 0 or 1");
+  require(trial_start == 0 || trial_start == 1, "unflatten: dynamics_trial_start must be 0 or 1");
   require(scheme == 0 || scheme == 1, "unflatten: tangent_scheme must be 0 or 1");
   p.dynamics_.integrator = static_cast<Integrator>(integrator);
   p.dynamics_.min_steps_per_increment = static_cast<int>(get("dynamics_min_steps_per_increment"));
   p.dynamics_.hold_window = static_cast<int>(get("dynamics_hold_window"));
   p.dynamics_.max_steps = get("dynamics_max_steps");
+  p.dynamics_.trial_start = static_cast<TrialStart>(trial_start);
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
   p.contact_.validate();

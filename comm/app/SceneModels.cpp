@@ -63,6 +63,8 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   s.stress_tolerance = d.stress_tolerance;
   s.force_tolerance = d.force_tolerance;
   s.max_steps = d.max_steps;
+  s.trial_start = d.trial_start == config::TrialStart::committed ? micro::TrialStart::committed
+                                                                 : micro::TrialStart::last_trial;
   return s;
 }
 

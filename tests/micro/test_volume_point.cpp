@@ -92,16 +92,57 @@ TEST(VolumePoint, TangentAskedAtTheLastTrialReusesItAndMatchesAOneCallTangent) {
   EXPECT_GT(point.evaluate(axial(6e-4), false).dem_steps, 0);  // another F drives again
 }
 
+// With trial_start = last_trial, a second iterate of the step continues from the first: the
+// same bits as committing the first and driving on. The default starts every iterate afresh.
+TEST(VolumePoint, LastTrialStartContinuesFromTheStepsLastIterate) {
+  DynamicsSettings continuing = testing::quasi_static();
+  continuing.trial_start = TrialStart::last_trial;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), continuing, {});
+  VolumePoint stepwise = point;
+  point.evaluate(axial(5e-4), false);
+  const VeResponse continued = point.evaluate(axial(8e-4), false);
+  stepwise.evaluate(axial(5e-4), false);
+  stepwise.commit();
+  const VeResponse committed_then_driven = stepwise.evaluate(axial(8e-4), false);
+  ASSERT_TRUE(continued.converged && committed_then_driven.converged);
+  EXPECT_EQ(std::memcmp(continued.cauchy.data(), committed_then_driven.cauchy.data(),
+                        sizeof(double) * 4), 0);
+
+  VolumePoint fresh(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  VolumePoint direct = fresh;
+  fresh.evaluate(axial(5e-4), false);
+  const VeResponse afresh = fresh.evaluate(axial(8e-4), false);
+  const VeResponse at_once = direct.evaluate(axial(8e-4), false);
+  EXPECT_EQ(std::memcmp(afresh.cauchy.data(), at_once.cauchy.data(), sizeof(double) * 4), 0);
+}
+
+// The budget is spent on the hold: min_steps_per_increment = 10 ramp steps, then a hold that
+// needs far more than the 5 steps left.
 TEST(VolumePoint, OutOfBudgetReportsNonConvergenceWithoutNaN) {
+  DynamicsSettings tight = testing::quasi_static();
+  tight.integrator = Integrator::fire;
+  tight.max_steps = 15;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), tight, {});
+  const VeResponse r = point.evaluate(axial(1e-3), true);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.has_tangent);
+  EXPECT_NE(r.failure.find("no equilibrium within max_steps = 15"), std::string::npos)
+      << r.failure;
+  EXPECT_TRUE(r.cauchy.allFinite());
+  EXPECT_EQ(r.dem_steps, 15);
+}
+
+// Gear's ramp of a 1e-3 increment at I = 1e-3 takes ~100 steps: with a budget of 5 the trial
+// fails before any DEM step, naming the ramp length.
+TEST(VolumePoint, ARampBeyondTheBudgetFailsAtOnce) {
   DynamicsSettings tight = testing::quasi_static();
   tight.max_steps = 5;
   VolumePoint point(testing::prepared_ve(), testing::table1(), tight, {});
   const VeResponse r = point.evaluate(axial(1e-3), true);
   EXPECT_FALSE(r.converged);
-  EXPECT_FALSE(r.has_tangent);
-  EXPECT_NE(r.failure.find("max_steps"), std::string::npos) << r.failure;
+  EXPECT_NE(r.failure.find("beyond max_steps = 5"), std::string::npos) << r.failure;
+  EXPECT_EQ(r.dem_steps, 0);
   EXPECT_TRUE(r.cauchy.allFinite());
-  EXPECT_EQ(r.dem_steps, 5);
 }
 
 TEST(VolumePoint, NonFiniteOrInvertedDeformationIsAFailureNotANaN) {
