@@ -34,7 +34,7 @@ expect_message() {
   grep -qF -- "$1" "$root/$case.stderr" || fail "no message '$1' on stderr"
 }
 
-# expect_completed: exit 0 and the curve's last row at the final axial strain $1.
+# expect_completed STRAIN: the curve's last row is at the final axial strain STRAIN.
 expect_completed() {
   local last
   last=$(tail -n 1 "$out/curve.csv" | cut -d, -f2)
@@ -66,7 +66,7 @@ case $case in
     expect_completed 0.002 && expect_finite ;;
   pressure_50MPa)
     # residual_atol is absolute (N/m): scaled with σ3 (20 N/m at 7 MPa) it stays above the VE
-    # noise, which grows with σ0; at the default 20 N/m the run still completes, after 35 cuts.
+    # noise, which grows with σ0; at the default 20 N/m it completes in 125 steps after 61 cuts.
     run 0 --set loading.confining_pressure=5e7 --set loading.final_axial_strain=0.002 \
       --set solver.residual_atol=143
     expect_completed 0.002 && expect_finite ;;
