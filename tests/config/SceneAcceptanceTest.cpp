@@ -22,12 +22,12 @@ TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
   EXPECT_EQ(s.grains.count, 400);
   EXPECT_DOUBLE_EQ(s.preparation.pressure, 7.0e6);
   EXPECT_DOUBLE_EQ(s.preparation.target_coordination, 3.05);
-  // Table 1 in the normalisation of DESIGN.md.
+  // Table 1 in the normalisation of DESIGN.md, bond strengths calibrated (docs/VALIDATION.md).
   EXPECT_DOUBLE_EQ(s.contact.stiffness_level, 750.0);
   EXPECT_DOUBLE_EQ(s.contact.stiffness_ratio, 1.0);
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.5);
-  EXPECT_DOUBLE_EQ(s.contact.normal_strength, 6.0);
-  EXPECT_DOUBLE_EQ(s.contact.shear_strength, 6.0);
+  EXPECT_DOUBLE_EQ(s.contact.normal_strength, 22.0);
+  EXPECT_DOUBLE_EQ(s.contact.shear_strength, 22.0);
   EXPECT_DOUBLE_EQ(s.contact.rolling_lever, 0.1);
   EXPECT_DOUBLE_EQ(s.contact.rupture_exponent, 2.0);
   EXPECT_EQ(s.localisation.trigger, LocalisationTrigger::weak_element);
