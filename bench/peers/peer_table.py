@@ -85,12 +85,14 @@ def csm_figures(out):
     solves = sum(int(r["newton_iterations"]) for r in rows)
     step_wall = sum(float(r["wall_s"]) for r in rows)
     wall, cpu = read_time(out / "csm.time")
-    return len(rows), solves, wall, cpu, step_wall
+    rounds = sum(int(n) for n in re.findall(r"total number of function evaluations=(\d+)",
+                                            (out / "csm.txt").read_text()))
+    return len(rows), solves, wall, cpu, step_wall, rounds
 
 
 def whole_rows(out):
     y_steps, y_solves, y_wall, y_cpu = yade_figures(out)
-    c_steps, c_solves, c_wall, c_cpu, c_step_wall = csm_figures(out)
+    c_steps, c_solves, c_wall, c_cpu, c_step_wall, c_rounds = csm_figures(out)
     per = lambda seconds, solves: 1e3 * seconds / solves / GAUSS_POINTS  # ms
     yw, yc = per(y_wall, y_solves), per(y_cpu, y_solves)
     cw, cc, cs = per(c_wall, c_solves), per(c_cpu, c_solves), per(c_step_wall, c_solves)
@@ -103,7 +105,16 @@ def whole_rows(out):
             f"| csm run yade-biaxial.yaml | {c_steps} | {c_solves} | {c_wall:.1f} | {cw:.2f} "
             f"| {cc:.2f} | {yw / cw:.1f} | {yc / cc:.1f} |",
             f"| csm, load steps only (curve.csv wall_s) | | | {c_step_wall:.1f} | {cs:.2f} | | "
-            f"{yw / cs:.1f} | |"]
+            f"{yw / cs:.1f} | |",
+            "",
+            "| CPU per … | YADE | csm | YADE/csm |",
+            "|---|---|---|---|",
+            f"| Newton iteration per gp, ms | {yc:.2f} | {cc:.2f} | {yc / cc:.1f} |",
+            # YADE evaluates every RVE once after each solve; csm once per function evaluation.
+            f"| VE evaluation round per gp, ms ({y_solves} and {c_rounds} rounds) | {yc:.2f} | "
+            f"{per(c_cpu, c_rounds):.2f} | {yc / per(c_cpu, c_rounds):.1f} |",
+            f"| load step, s | {y_cpu / y_steps:.1f} | {c_cpu / c_steps:.2f} | "
+            f"{(y_cpu / y_steps) / (c_cpu / c_steps):.1f} |"]
 
 
 def q_rows(out):
@@ -123,6 +134,16 @@ def q_rows(out):
     return lines
 
 
+def yade_rve_rows(out):
+    """YADE's DEM step and scene round trip on one core (yade_rve_cost.py)."""
+    words = (out / "yade_rve_cost.txt").read_text().split()
+    value = dict(zip(words[1::2], words[2::2]))
+    return [f"YADE's RVE on one core (yade_rve_cost.py, {value['bodies']} disks): DEM step "
+            f"{value['dem_ns_wall']} ns per particle-step wall, {value['dem_ns_cpu']} CPU; "
+            f"scene to string and back {value['trip_ms_wall']} ms wall, "
+            f"{value['trip_ms_cpu']} CPU ({value['scene_bytes']} bytes)."]
+
+
 def main():
     if len(sys.argv) != 2:
         fail("usage: peer_table.py OUT_DIR")
@@ -130,6 +151,8 @@ def main():
     print("\n".join(kernel_rows(out)))
     print()
     print("\n".join(whole_rows(out)))
+    print()
+    print("\n".join(yade_rve_rows(out)))
     print()
     print("\n".join(q_rows(out)))
     print()

@@ -66,6 +66,9 @@ echo "== FEM×DEM: YADE, then csm ($load_steps load steps, 2 processes each)"
 mkdir -p "$out/yade"
 (cd "$out/yade" && yade -n -x /usr/share/doc/yade/examples/FEMxDEM/prepareRVE.py \
   > prep.log 2>&1 < /dev/null) || fail "YADE's prepareRVE.py failed, see $out/yade/prep.log"
+note_load yade_rve_cost
+(cd "$out/yade" && yade -n -x "$here/yade_rve_cost.py" < /dev/null 2>&1 | grep "^yade_rve_cost") \
+  > "$out/yade_rve_cost.txt" || fail "yade_rve_cost.py failed"
 note_load yade_whole
 timed yade bash "$peer_yade" "$out/yade" "$load_steps" | tee "$out/yade.txt"
 grep -aq "Convergence reached" "$out/yade/bx.log" || fail "YADE did not converge a step; see $out/yade/bx.log"
@@ -76,9 +79,12 @@ scene=$repo/config/scenes/yade-biaxial.yaml
 "$build/comm/app/csm" prepare "$scene" --out "$out/yade-biaxial-ve.h5" \
   --set dem.hold_window=10 --set dem.stress_tolerance=1e-4 --set dem.force_tolerance=1e-3
 final=$("$python" -c "print($load_steps * 1e-3)")
-timed csm mpirun --allow-run-as-root --oversubscribe -np 2 "$build/comm/app/csm" run "$scene" \
-  --out "$out/csm" --set "preparation.cache=$out/yade-biaxial-ve.h5" \
-  --set "loading.final_axial_strain=$final"
+# -macro_snes_view: PETSc reports each solve's function evaluations, i.e. the rounds of VE
+# evaluations (a Jacobian at the last F is answered from the trial, without DEM steps).
+PETSC_OPTIONS="-macro_snes_view" timed csm mpirun --allow-run-as-root --oversubscribe -np 2 \
+  "$build/comm/app/csm" run "$scene" --out "$out/csm" \
+  --set "preparation.cache=$out/yade-biaxial-ve.h5" --set "loading.final_axial_strain=$final" \
+  | tee "$out/csm.txt" | grep -v -e "^ " -e "^SNES Object"
 note_load done
 
 "$python" "$here/peer_table.py" "$out" | tee "$out/table.md"
