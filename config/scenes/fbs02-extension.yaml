@@ -65,7 +65,9 @@ dem:
   trial_start: last_trial
 
 tangent:
-  kind: numerical
+  # The contact-stiffness operator: no extra DEM runs, stiffer than the VE, so Newton steps
+  # fall short instead of overshooting into the rupture of the next bonds (docs/TRADEOFFS.md).
+  kind: contact
   scheme: forward
   perturbation: 1.0e-5
 
@@ -78,6 +80,7 @@ solver:
   residual_atol: 100.0
   correction_rtol: 1.0e-3
   line_search: basic
+  max_iterations: 30
 
 checkpoint:
   every: 10
