@@ -20,9 +20,11 @@ grains=${GRAINS:-50 200 400}
 finest_grains=$(printf '%s\n' 100 $grains | sort -n | tail -n 1)
 require_csm
 
-# The matrix: a name and its --set overrides. The base scene's own values of each knob are
-# gear, hold tolerances 1e-4/1e-3 (tight), the numerical tangent, full Newton (tangent_every 1),
-# the secant predictor, max_increment 5e-3 and the 2 x 4 mesh; the variants take the others.
+# The matrix: a name and its --set overrides. The base scene's own value of each knob (the
+# FBS02 calibration) is not repeated: gear, hold tolerances 1e-3/1e-2 (loose), trials from the
+# last iterate, the contact tangent, full Newton (tangent_every 1), the secant predictor,
+# max_increment 2.5e-3 and the 2 x 4 mesh; the variants take the other values. The finest run
+# combines the tight hold, the smallest step and the most grains (100: the base's count).
 names=()
 declare -A overrides
 variant() {
@@ -31,14 +33,15 @@ variant() {
 }
 variant base
 for count in $grains; do variant "grains-$count" "grains.count=$count"; done
-variant hold-loose dem.stress_tolerance=1e-3 dem.force_tolerance=1e-2
+variant hold-tight dem.stress_tolerance=1e-4 dem.force_tolerance=1e-3
 variant hold-looser dem.stress_tolerance=3e-3 dem.force_tolerance=3e-2
 variant fire dem.integrator=fire
-variant contact-tangent tangent.kind=contact
+variant committed-trial dem.trial_start=committed
+variant numerical-tangent tangent.kind=numerical
 variant modified-newton solver.tangent_every=0
 variant axial-predictor solver.predictor=axial
 variant step-1e-3 solver.max_increment=1e-3
-variant step-2.5e-3 solver.max_increment=2.5e-3
+variant step-5e-3 solver.max_increment=5e-3
 variant mesh-4x8 specimen.nx=4 specimen.ny=8 "localisation.element=[0,3]"
 variant finest "grains.count=$finest_grains" dem.stress_tolerance=1e-4 dem.force_tolerance=1e-3 \
   solver.max_increment=1e-3

@@ -2,8 +2,9 @@
 # material and numerics of fbs02-compression.yaml on a reduced specimen, 2 x 4 Q8 elements
 # (32 Gauss points) with 100-grain VEs, compressed to 3 % axial strain. The grains (but their
 # count), preparation, contact, dem, tangent and solver sections are copies of
-# fbs02-compression.yaml at commit SYNCED_FROM; the study changes one key at a time from here
-# with --set, so this file must follow that scene whenever its calibration changes.
+# fbs02-compression.yaml at commit ae35935 (its calibration; the reasons are in its comments).
+# The study changes one key at a time from here with --set, so this file must follow that
+# scene whenever its calibration changes, and jobs/tradeoffs.sh's matrix with it.
 name: tradeoffs
 
 specimen:
@@ -41,8 +42,8 @@ contact:
   stiffness_level: 750
   stiffness_ratio: 1.0
   friction: 0.5
-  normal_strength: 6.0
-  shear_strength: 6.0
+  normal_strength: 22.0       # calibrated (docs/VALIDATION.md): VE peak 38.5 MPa at 2.05 %
+  shear_strength: 22.0
   rolling_lever: 0.1
   rupture_exponent: 2.0
 
@@ -51,17 +52,24 @@ dem:
   time_step_factor: 0.1
   local_damping: 0.7
   inertial_number: 1.0e-3
+  stress_tolerance: 1.0e-3
+  force_tolerance: 1.0e-2
   max_steps: 20000
+  trial_start: last_trial
 
 tangent:
-  kind: numerical
+  kind: contact
   scheme: forward
   perturbation: 1.0e-5
 
 solver:
   initial_increment: 1.0e-3
   min_increment: 1.0e-6
-  max_increment: 5.0e-3
+  max_increment: 2.5e-3
+  residual_atol: 100.0
+  correction_rtol: 1.0e-3
+  line_search: basic
+  max_iterations: 30
 
 output:
   fields_every: 1             # the band angle is read from the last step of fields.h5

@@ -85,13 +85,14 @@ class JobScriptsTest(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         expected = {
             "base": {}, "grains-50": {"grains.count": "50"}, "grains-200": {"grains.count": "200"},
-            "hold-loose": {"dem.stress_tolerance": "1e-3", "dem.force_tolerance": "1e-2"},
+            "hold-tight": {"dem.stress_tolerance": "1e-4", "dem.force_tolerance": "1e-3"},
             "hold-looser": {"dem.stress_tolerance": "3e-3", "dem.force_tolerance": "3e-2"},
-            "fire": {"dem.integrator": "fire"}, "contact-tangent": {"tangent.kind": "contact"},
+            "fire": {"dem.integrator": "fire"}, "committed-trial": {"dem.trial_start": "committed"},
+            "numerical-tangent": {"tangent.kind": "numerical"},
             "modified-newton": {"solver.tangent_every": "0"},
             "axial-predictor": {"solver.predictor": "axial"},
             "step-1e-3": {"solver.max_increment": "1e-3"},
-            "step-2.5e-3": {"solver.max_increment": "2.5e-3"},
+            "step-5e-3": {"solver.max_increment": "5e-3"},
             "mesh-4x8": {"specimen.nx": "4", "specimen.ny": "8", "localisation.element": "[0,3]"},
             "finest": {"grains.count": "200", "dem.stress_tolerance": "1e-4",
                        "dem.force_tolerance": "1e-3", "solver.max_increment": "1e-3"}}
