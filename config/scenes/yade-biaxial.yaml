@@ -10,7 +10,11 @@
 # Not representable here: YADE's kn grows with the radii (here one kn, its mean-pair value) and
 # YADE has no bonds (here every bond of the preparation is ~1e-6 of the contact forces and breaks
 # at the first tangential load); YADE's Newton stops on |du|/|u| < 1e-2 of the load step's u,
-# csm's correction test is on the whole displacement. Every key is in docs/scene-reference.md.
+# csm's correction test is on the whole displacement. The loose dem tests below also end this
+# scene's own preparation early; run_peers.sh therefore prepares the VE with tight ones
+# (csm prepare --set dem.hold_window=10 --set dem.stress_tolerance=1e-4 --set
+# dem.force_tolerance=1e-3) and passes it as preparation.cache. Every key is in
+# docs/scene-reference.md.
 name: yade-biaxial
 
 specimen:
