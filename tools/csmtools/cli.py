@@ -27,6 +27,18 @@ def default_out(path):
     return os.path.join(run, "post")
 
 
+def add_step_arguments(parser):
+    """The arguments of a tool that reads one step of a run: the run, which step, the
+    configuration the gps are taken in and the output folder."""
+    parser.add_argument("run", help="run folder or fields.h5")
+    which = parser.add_mutually_exclusive_group()
+    which.add_argument("--step", type=int, help="step number (default: the last stored)")
+    which.add_argument("--strain", type=float, help="axial strain in percent (nearest step)")
+    parser.add_argument("--configuration", choices=("current", "reference"), default="current",
+                        help="analyse on the deformed (default) or the reference gp positions")
+    parser.add_argument("--out", help="output folder (default: RUN/post)")
+
+
 def tool_main(name, build_parser, run, argv=None):
     """Parses argv, runs the tool, prints what it wrote; exit 2 with one message on bad input."""
     args = build_parser().parse_args(argv)

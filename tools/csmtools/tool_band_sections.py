@@ -14,7 +14,7 @@ import numpy as np
 
 from . import plotting
 from . import sections as micro
-from .cli import default_out, locate
+from .cli import add_step_arguments, default_out, locate
 from .fields import FieldsFile, element_polygons, polygon_areas
 from .summary import output_folder, write_summary
 
@@ -41,17 +41,11 @@ def _length(text):
 def build_parser():
     parser = argparse.ArgumentParser(prog="band_sections", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", help="run folder or fields.h5")
-    which = parser.add_mutually_exclusive_group()
-    which.add_argument("--step", type=int, help="step number (default: the last stored)")
-    which.add_argument("--strain", type=float, help="axial strain in percent (nearest step)")
+    add_step_arguments(parser)
     parser.add_argument("--sections", type=_count, default=3,
                         help="number of sections, at k/(n+1) of the band chord (default 3)")
     parser.add_argument("--strip-width", type=_length,
                         help="width of the strip of gps per section (m; default one element size)")
-    parser.add_argument("--configuration", choices=("current", "reference"), default="current",
-                        help="analyse on the deformed (default) or the reference gp positions")
-    parser.add_argument("--out", help="output folder (default: RUN/post)")
     return parser
 
 

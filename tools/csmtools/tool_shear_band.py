@@ -16,7 +16,7 @@ import numpy as np
 
 from . import band as geometry
 from . import plotting
-from .cli import default_out, locate
+from .cli import add_step_arguments, default_out, locate
 from .fields import (FieldsFile, boundary_segments, element_polygons, gauss_point_quadrants,
                      polygon_areas)
 from .summary import output_folder, write_summary
@@ -28,19 +28,13 @@ ZONE_NAMES = {1: "I core", 2: "II adjacent", 3: "III outside"}
 def build_parser():
     parser = argparse.ArgumentParser(prog="shear_band", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("run", help="run folder or fields.h5")
-    which = parser.add_mutually_exclusive_group()
-    which.add_argument("--step", type=int, help="step number (default: the last stored)")
-    which.add_argument("--strain", type=float, help="axial strain in percent (nearest step)")
+    add_step_arguments(parser)
     parser.add_argument("--quantile", type=float, default=0.8,
                         help="strain quantile above which gps define the band (default 0.8)")
     parser.add_argument("--sections", type=float, nargs="+", default=[0.25, 0.5, 0.75],
                         help="positions of the sections as fractions of the band chord")
     parser.add_argument("--section-width", type=float,
                         help="width of the strip of gps per section (m; default 1.5 gp spacings)")
-    parser.add_argument("--configuration", choices=("current", "reference"), default="current",
-                        help="analyse on the deformed (default) or the reference gp positions")
-    parser.add_argument("--out", help="output folder (default: RUN/post)")
     return parser
 
 
