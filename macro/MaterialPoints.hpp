@@ -2,9 +2,11 @@
 /// The material-point contract: how the FEM sees the constitutive law at its Gauss points.
 ///
 /// The macro side owns nothing of the material's history. Implementations own, per Gauss point
-/// (gp), a committed state; `evaluate` computes trial responses that always start from the
-/// committed state (Newton iterations never accumulate history), `commit` adopts the last trial
-/// of every gp, `rollback` discards the trials. Implementations: analytical materials in macro/
+/// (gp), a committed state; `evaluate` computes trial responses from the committed state
+/// (or, when the VEs are set to `dem.trial_start: last_trial`, from the step's last trial, so
+/// that damage done by one Newton iterate stays for the next), `commit` adopts the last trial
+/// of every gp, `rollback` discards the trials. A repeated call at the same F may answer from
+/// the last trial (a tangent asked after the stress). Implementations: analytical materials in macro/
 /// (for testing the FEM alone), the local and MPI farms of DEM volume elements in comm/.
 #include <Eigen/Core>
 
