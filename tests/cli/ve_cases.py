@@ -205,16 +205,17 @@ def case_packing_lattice(args, work):
 
 
 def case_not_converged(args, work):
-    """A DEM budget too small for row 1: exit 1 naming the row, that row written unconverged."""
+    """A DEM budget too small for row 1: exit 1 naming the row, that row written unconverged
+    (the ramp alone needs more than 20 steps, so the VE fails before its first DEM step)."""
     square_lattice(work / "lattice.csv")
     write_path(work / "path.csv", "F11,F12,F21,F22", [(1, 0, 0, 0.999), (1, 0, 0, 0.998)])
     done = run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
                 "--packing", work / "lattice.csv", "--bond-touching", "--set",
                 "dem.max_steps=20"], expect=1)
-    check(re.search(r"^csm ve: row 1 of \S*path.csv did not converge: .*max_steps",
+    check(re.search(r"^csm ve: row 1 of \S*path.csv did not converge: .*beyond max_steps = 20",
                     done.stderr), "message: " + done.stderr)
     rows, _ = read_ve_csv(work / "out/ve.csv")
-    check(rows.shape[0] == 1 and rows[0, 14] == 0 and rows[0, 13] == 20, f"rows {rows}")
+    check(rows.shape[0] == 1 and rows[0, 14] == 0 and rows[0, 13] == 0, f"rows {rows}")
 
 
 def main():
