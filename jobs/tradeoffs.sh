@@ -7,6 +7,8 @@
 #   GRAINS="50 200 400"     grain counts of the grains-N variants; the finest run takes the largest
 #   VARIANTS="base finest"  run only these variants (default: all, in the order below)
 #   VARIANT_TIMEOUT_S=1800  wall limit of one run; a run cut there is recorded as timed out
+#   BASE_SETS="grains.count=400"  overrides of every variant (the base of another series), but
+#                           of the keys a variant sets itself
 # Resumable: a variant whose folder holds status.txt (csm finished, with success or with a
 # stop) is skipped when it was run with the same settings and refused when not; a folder left
 # by an interrupted run is moved to OUT_DIR/interrupted/ and the variant is run again. Each
@@ -17,14 +19,16 @@ source "$(dirname "$0")/common.sh"
 out=${1:-$CSM_TOP/out/tradeoffs}
 scene=$CSM_SCENES/tradeoffs.yaml
 grains=${GRAINS:-50 200 400}
-finest_grains=$(printf '%s\n' 100 $grains | sort -n | tail -n 1)
+base_grains=100  # the scene's grains.count, unless BASE_SETS sets another
+for change in ${BASE_SETS:-}; do [ "${change%%=*}" != grains.count ] || base_grains=${change#*=}; done
+finest_grains=$(printf '%s\n' "$base_grains" $grains | sort -n | tail -n 1)
 require_csm
 
 # The matrix: a name and its --set overrides. The base scene's own value of each knob (the
 # FBS02 calibration) is not repeated: gear, hold tolerances 1e-3/1e-2 (loose), trials from the
 # last iterate, the contact tangent, full Newton (tangent_every 1), the secant predictor,
 # max_increment 2.5e-3 and the 2 x 4 mesh; the variants take the other values. The finest run
-# combines the tight hold, the smallest step and the most grains (100: the base's count).
+# combines the tight hold, the smallest step and the most grains.
 names=()
 declare -A overrides
 variant() {
@@ -54,13 +58,19 @@ for name in "${chosen[@]}"; do
   fi
 done
 
+# The overrides of a variant, one a line: its own, then those of BASE_SETS on other keys.
+changes_of() {
+  local change own=" ${overrides[$1]}"
+  for change in ${overrides[$1]}; do echo "$change"; done
+  for change in ${BASE_SETS:-}; do [[ $own == *" ${change%%=*}="* ]] || echo "$change"; done
+}
+
 # What a variant's folder must have been run with: the scene's content, the ranks, the changes.
 settings_of() {
   echo "scene=$scene"
   echo "scene_sha1=$(sha1sum "$scene" | cut -d' ' -f1)"
   echo "np=${NP:-2}"
-  local change
-  for change in ${overrides[$1]}; do echo "set=$change"; done
+  changes_of "$1" | sed 's/^/set=/'
 }
 
 # 0: run it; 1: finished before with these settings, skip it. Refuses other settings.
@@ -90,7 +100,7 @@ for name in "${chosen[@]}"; do
   mkdir -p "$dir"
   settings_of "$name" > "$dir/variant.txt"
   sets=()
-  for change in ${overrides[$name]}; do sets+=(--set "$change"); done
+  for change in $(changes_of "$name"); do sets+=(--set "$change"); done
   echo "job: $name: csm run ${sets[*]}"
   start=$(date +%s.%N)
   load_start=$(cut -d' ' -f1 /proc/loadavg)

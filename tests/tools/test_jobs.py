@@ -122,6 +122,16 @@ class JobScriptsTest(unittest.TestCase):
         self.assertEqual(other.returncode, 2)
         self.assertIn("run with other settings", other.stderr)
         self.assertEqual(len(self.calls()), len(expected) + 1)
+        # another series: BASE_SETS on every variant, but for the keys the variant sets itself
+        series = self.job("tradeoffs.sh", os.path.join(self.out, "series"), GRAINS="50 200",
+                          VARIANTS="base finest", BASE_SETS="grains.count=400 dem.integrator=fire")
+        self.assertEqual(series.returncode, 0, series.stderr)
+        base, finest = ([call[i + 1] for i, a in enumerate(call) if a == "--set"]
+                        for call in self.calls()[len(expected) + 1:])
+        self.assertEqual(base, ["grains.count=400", "dem.integrator=fire"])
+        self.assertEqual(finest, ["grains.count=400", "dem.stress_tolerance=1e-4",
+                                  "dem.force_tolerance=1e-3", "solver.max_increment=1e-3",
+                                  "dem.integrator=fire"])
 
     def test_requeued_slurm_job_resumes_from_its_latest_checkpoint(self):
         env = {"SLURM_SUBMIT_DIR": TOP, "SLURM_JOB_ID": "1"}

@@ -74,8 +74,11 @@ class TradeoffsTest(unittest.TestCase):
         make_variant(cls.study, "dominated", piecewise_curve(31, 0.010, 32.4, 20.0))
         # slower than the reference and wrong: dominated
         make_variant(cls.study, "slow", piecewise_curve(121, 0.010, 36.0, 20.0))
-        # fast, but stopped at 1.5 %: never on the front, no plateau
+        # stopped at 1.5 %, in the softening: -3 %, 11 s to its peak; no plateau
         make_variant(cls.study, "stopped", piecewise_curve(16, 0.010, 29.1, 20.0, reach=0.015),
+                     exit_status=1)
+        # stopped at 0.5 % while q still rose: the fastest, but its peak is a lower bound
+        make_variant(cls.study, "rising", piecewise_curve(6, 0.010, 30.0, 20.0, reach=0.005),
                      exit_status=1)
         cls.out = os.path.join(root, "post")
         cls.done = toolsupport.run_tool("tradeoffs", cls.study, "--out", cls.out)
@@ -94,6 +97,8 @@ class TradeoffsTest(unittest.TestCase):
         finest = self.rows["finest"]
         self.assertEqual((finest["steps"], finest["newton"]), (61, 183))
         self.assertAlmostEqual(finest["wall_s"], 61.0)
+        self.assertAlmostEqual(finest["wall_to_peak_s"], 21.0)  # rows 0 to 1 % by 0.05 %
+        self.assertAlmostEqual(self.rows["coarse"]["wall_to_peak_s"], 7.0)  # 0 to 1.2 % by 0.2 %
         self.assertAlmostEqual(finest["job_wall_s"], 100.5)
         self.assertEqual(finest["load"], [2.5, 3.3])
         self.assertEqual(finest["changes"], ["grains.count=400"])
@@ -114,6 +119,9 @@ class TradeoffsTest(unittest.TestCase):
     def test_stopped_run_has_its_peak_but_no_plateau(self):
         stopped = self.rows["stopped"]
         self.assertEqual(stopped["status"], "stopped")
+        self.assertTrue(stopped["peak_passed"])
+        self.assertFalse(self.rows["rising"]["peak_passed"])
+        self.assertAlmostEqual(self.rows["rising"]["error"]["peak_q_pa"], -0.5, places=9)
         self.assertAlmostEqual(stopped["reached_strain"], 0.015, places=9)
         self.assertAlmostEqual(stopped["error"]["peak_q_pa"], -0.03, places=9)
         self.assertIsNone(stopped["plateau_q_pa"])
@@ -131,8 +139,11 @@ class TradeoffsTest(unittest.TestCase):
         self.assertIsNone(self.rows["coarse"]["error"]["band_angle_deg"])
         self.assertEqual(self.rows["slow"]["band"], "no fields.h5")
 
-    def test_pareto_front_of_the_completed_runs(self):
-        self.assertEqual(sorted(self.summary["pareto_front"]), ["coarse", "finest", "medium"])
+    def test_pareto_front_of_the_runs_past_their_peak(self):
+        # (wall to peak, |error|): coarse (7, 10 %), stopped (11, 3 %) and finest (21, 0) are
+        # not dominated; medium (11, 5 %) and dominated (11, 8 %) are by stopped, slow (41,
+        # 20 %) by finest; rising (6, 50 %) has not passed its peak and does not compete.
+        self.assertEqual(sorted(self.summary["pareto_front"]), ["coarse", "finest", "stopped"])
 
     def test_markdown_table_and_plot(self):
         with open(os.path.join(self.out, "tradeoffs.md"), encoding="utf-8") as stream:
@@ -140,13 +151,15 @@ class TradeoffsTest(unittest.TestCase):
         self.assertEqual(len(lines), 2 + len(self.rows))
         coarse = next(line for line in lines if line.startswith("| coarse |"))
         cells = [c.strip() for c in coarse.strip("|").split("|")]
-        self.assertEqual(cells[2:6], ["completed", "16", "48", "16"])
-        self.assertEqual(cells[7], "2.5–3.3")
-        self.assertEqual(cells[8:16], ["33", "+10.0 %", "1.2", "+20.0 %", "18", "-10.0 %",
+        self.assertEqual(cells[2:7], ["completed", "16", "48", "16", "7"])
+        self.assertEqual(cells[8], "2.5–3.3")
+        self.assertEqual(cells[9:17], ["33", "+10.0 %", "1.2", "+20.0 %", "18", "-10.0 %",
                                        "none", "—"])
-        self.assertEqual(cells[16], "yes")
+        self.assertEqual(cells[17], "yes")
         stopped = next(line for line in lines if line.startswith("| stopped |"))
-        self.assertIn("stopped at 1.50 %", stopped)
+        self.assertIn("| stopped at 1.50 % |", stopped)
+        rising = next(line for line in lines if line.startswith("| rising |"))
+        self.assertIn("| stopped at 0.50 %, peak not passed |", rising)
         self.assertTrue(os.path.getsize(os.path.join(self.out, "pareto.png")) > 1000)
 
     def test_bad_input_exits_2_with_the_reason(self):
@@ -155,7 +168,8 @@ class TradeoffsTest(unittest.TestCase):
                      ((root,), "no variant folder"),
                      ((self.study, "--reference", "nothere", "--out", root),
                       "no reference variant 'nothere'"),
-                     ((self.study, "--reference", "stopped", "--out", root), "did not complete")]
+                     ((self.study, "--reference", "rising", "--out", root),
+                      "did not pass its peak")]
             for args, message in cases:
                 done = toolsupport.run_tool("tradeoffs", *args)
                 self.assertEqual(done.returncode, 2, args)

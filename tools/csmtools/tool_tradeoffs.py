@@ -6,19 +6,24 @@ its --set overrides and ranks); status.txt (exit status and seconds of the whole
 also written by the job) says how it ended: completed (0), stopped (1: a load step fell below
 solver.min_increment), timed out (124), failed (other), unfinished (no status.txt). Per variant:
   wall_s       sum of curve.csv's wall_s (load steps on the ranks used, failed attempts
-               included; VE preparation excluded, it is in job_wall_s)
+               included; VE preparation excluded, it is in job_wall_s); wall_to_peak_s the
+               same sum up to the row of the peak, the cost of the peak whatever follows it
   newton       sum of the Newton iterations of the converged attempts
   steps        load steps, reached_strain the |axial strain| of the last one
   job_wall_s   seconds of the whole csm process (status.txt), load the machine's 1-minute
                load average before and after it
   peak q, strain at peak, plateau q (mean q over the last 20 % of the strain range; completed
-               runs only): csmtools.curve.summarize_curve
+               runs only): csmtools.curve.summarize_curve; peak_passed when q fell at least
+               PEAK_DROP (2 %) below the peak after it, else the "peak" of a run that stopped
+               on a rise or a flat top is only a lower bound
   band angle   inclination to the horizontal of the band at the last step of fields.h5
                (shear_band's analysis, csmtools/band.py), 'none' when it is not localised,
                'no fields.h5' when the run wrote none
 and the relative error of each quantity against the reference, (x - x_ref) / |x_ref|.
-The Pareto front is taken over the completed variants in (wall_s, |error in peak q|): a
-variant is on it when no other is at most as slow and at most as wrong, and better in one.
+The reference must have passed its peak. The Pareto front is taken over the variants that
+passed their peak, in (wall_to_peak_s, |error in peak q|): a variant is on it when no other is
+at most as slow and at most as wrong, and better in one. Wall time to the peak, not to the
+end, because runs that stop in the post-peak drop spend their last seconds cutting steps.
 Writes tradeoffs.json, tradeoffs.md (the table) and pareto.png.
 """
 import argparse
@@ -36,6 +41,7 @@ from .tool_shear_band import analyse
 from .tool_shear_band import build_parser as shear_band_parser
 
 STATUS_OF_EXIT = {0: "completed", 1: "stopped", 124: "timed out"}
+PEAK_DROP = 0.02  # well above the VEs' equilibrium noise (~1e-3 of the stresses)
 COMPARED = ("peak_q_pa", "axial_strain_at_peak", "plateau_q_pa", "band_angle_deg")
 
 
@@ -117,15 +123,20 @@ def measure(folder):
            "changes": record.get("set", []), "np": int(record["np"][0]) if "np" in record else None,
            **ended,
            "message": _last_line(os.path.join(folder, "log.txt")),
-           "steps": 0, "band": "no curve", "wall_s": None, "newton": None,
-           "reached_strain": None, **{key: None for key in COMPARED}}
+           "steps": 0, "band": "no curve", "wall_s": None, "wall_to_peak_s": None,
+           "newton": None, "reached_strain": None, "peak_passed": False,
+           **{key: None for key in COMPARED}}
     curve_path = os.path.join(folder, "curve.csv")
     if not os.path.isfile(curve_path):
         return row
     curve = read_curve(curve_path)
     summary = summarize_curve(curve)
     band, angle = _band(folder)
+    peak = int(np.argmax(np.abs(curve["q"])))
     row.update(band=band, steps=summary["rows"], wall_s=float(np.sum(curve["wall_s"])),
+               wall_to_peak_s=float(np.sum(curve["wall_s"][: peak + 1])),
+               peak_passed=bool(np.any(np.abs(curve["q"][peak:]) <=
+                                       (1 - PEAK_DROP) * abs(curve["q"][peak]))),
                newton=int(np.sum(curve["newton_iterations"])),
                reached_strain=abs(summary["final_axial_strain"]),
                peak_q_pa=summary["peak_q_pa"], axial_strain_at_peak=summary["axial_strain_at_peak"],
@@ -140,11 +151,15 @@ def relative_errors(row, reference):
             (row[key] - reference[key]) / abs(reference[key]) for key in COMPARED}
 
 
+def on_front(row):
+    """Whether a row competes for the Pareto front: its peak was passed and compared."""
+    return row["peak_passed"] and row["error"]["peak_q_pa"] is not None
+
+
 def pareto_front(rows):
-    """Names of the completed rows no other completed row dominates in (wall_s, |peak error|)."""
-    points = [(r["variant"], r["wall_s"], abs(r["error"]["peak_q_pa"])) for r in rows
-              if r["status"] == "completed" and r["wall_s"] is not None
-              and r["error"]["peak_q_pa"] is not None]
+    """Names of the rows that no other dominates in (wall_to_peak_s, |peak error|)."""
+    points = [(r["variant"], r["wall_to_peak_s"], abs(r["error"]["peak_q_pa"])) for r in rows
+              if on_front(r)]
     return [name for name, wall, err in points
             if not any(w <= wall and e <= err and (w < wall or e < err) for _, w, e in points)]
 
@@ -173,22 +188,26 @@ def _pct(value):
 
 
 def _state(row):
-    if row["status"] == "completed" or row["reached_strain"] is None:
+    if row["reached_strain"] is None:
         return row["status"]
-    return f"{row['status']} at {100 * row['reached_strain']:.2f} %"
+    ended = "" if row["status"] == "completed" else \
+        f" at {100 * row['reached_strain']:.2f} %"
+    return row["status"] + ended + ("" if row["peak_passed"] else ", peak not passed")
 
 
 def table(rows, reference):
     """The markdown table of the study, one line per variant."""
-    head = ("| variant | change | status | steps | Newton | wall s | job s | load "
-            "| peak q MPa | err | ε at peak % | err | plateau q MPa | err | band ° | err | front |")
+    head = ("| variant | change | status | steps | Newton | wall s | to peak s | job s "
+            "| load | peak q MPa | err | ε at peak % | err | plateau q MPa | err | band ° | err "
+            "| front |")
     lines = [head, "|" + " --- |" * (head.count("|") - 1)]
     for r in rows:
         e = r["error"]
         band = _fmt(r["band_angle_deg"]) if r["band"] == "localised" else r["band"]
         cells = [r["variant"] + (" (reference)" if r["variant"] == reference else ""),
                  ", ".join(r["changes"]) or "—", _state(r), str(r["steps"]),
-                 _fmt(r["newton"], 1, 6), _seconds(r["wall_s"]), _seconds(r["job_wall_s"]),
+                 _fmt(r["newton"], 1, 6), _seconds(r["wall_s"]), _seconds(r["wall_to_peak_s"]),
+                 _seconds(r["job_wall_s"]),
                  "—" if r["load"] is None else "–".join(f"{x:.1f}" for x in r["load"]),
                  _fmt(r["peak_q_pa"], 1e-6),
                  _pct(e["peak_q_pa"]), _fmt(r["axial_strain_at_peak"], 100),
@@ -200,30 +219,30 @@ def table(rows, reference):
 
 
 def draw_pareto(rows, reference, path):
-    """Wall time against |error in peak q|, the front joined; the reference sits at zero."""
+    """Wall time to the peak against |error in peak q|, the front joined; the reference at 0.
+    Runs that did not pass their peak are crosses (their peak is a lower bound)."""
     figure, axes = plotting.new_figure(width=6.5, height=4.5)
     axis = axes[0, 0]
-    for r in rows:
-        if r["wall_s"] is None or r["error"]["peak_q_pa"] is None:
-            continue
-        done = r["status"] == "completed"
-        style = ("o" if done else "x", "tab:red" if r["pareto"] else ("0.35" if done else "0.6"))
-        axis.plot(r["wall_s"], 100 * abs(r["error"]["peak_q_pa"]), style[0], color=style[1])
-        axis.annotate(r["variant"] + ("" if done else f" ({r['status']})"),
-                      (r["wall_s"], 100 * abs(r["error"]["peak_q_pa"])), fontsize=7,
-                      xytext=(3, 3), textcoords="offset points")
-    front = sorted((r["wall_s"], 100 * abs(r["error"]["peak_q_pa"])) for r in rows if r["pareto"])
+    shown = [r for r in rows if r["wall_to_peak_s"] is not None and
+             r["error"]["peak_q_pa"] is not None]
+    for r in shown:
+        error = 100 * abs(r["error"]["peak_q_pa"])
+        colour = "tab:red" if r["pareto"] else "0.35"
+        axis.plot(r["wall_to_peak_s"], error, "o" if r["peak_passed"] else "x", color=colour)
+        axis.annotate(r["variant"] + ("" if r["peak_passed"] else " (peak not passed)"),
+                      (r["wall_to_peak_s"], error), fontsize=7, xytext=(3, 3),
+                      textcoords="offset points")
+    front = sorted((r["wall_to_peak_s"], 100 * abs(r["error"]["peak_q_pa"]))
+                   for r in rows if r["pareto"])
     if front:
         axis.step(*zip(*front), where="post", color="tab:red", linewidth=1, label="Pareto front")
         axis.legend(fontsize=8)
-    errors = [100 * abs(r["error"]["peak_q_pa"]) for r in rows
-              if r["wall_s"] is not None and r["error"]["peak_q_pa"] is not None]
     axis.set_xscale("log")
     axis.xaxis.set_major_formatter(ScalarFormatter())
-    axis.set_yscale("symlog", linthresh=0.1)
-    axis.set_ylim(0, 2 * max(errors + [1.0]))
+    axis.set_yscale("symlog", linthresh=1.0)
+    axis.set_ylim(0, 2 * max([100 * abs(r["error"]["peak_q_pa"]) for r in shown] + [1.0]))
     axis.margins(x=0.15)
-    axis.set(xlabel="wall time of the load steps (s)",
+    axis.set(xlabel="wall time of the load steps up to the peak (s)",
              ylabel=f"|error in peak q| vs {reference} (%)")
     axis.grid(alpha=0.3, which="both")
     return plotting.save(figure, path)
@@ -236,8 +255,8 @@ def run(args):
         raise StudyError(f"{args.study}: no reference variant '{args.reference}' "
                          f"(variants: {', '.join(by_name)})")
     reference = by_name[args.reference]
-    if reference["status"] != "completed":
-        raise StudyError(f"reference variant '{args.reference}' did not complete "
+    if not reference["peak_passed"]:
+        raise StudyError(f"reference variant '{args.reference}' did not pass its peak "
                          f"({_state(reference)}): nothing to compare with")
     for r in rows:
         r["error"] = relative_errors(r, reference)
@@ -253,8 +272,8 @@ def run(args):
     summary = {"tool": "tradeoffs", "study": args.study, "reference": args.reference,
                "variants": rows, "pareto_front": front,
                "definitions": {"error": "(x - x_ref) / |x_ref|",
-                               "pareto": "completed variants not dominated in "
-                                         "(wall_s, |error in peak q|)",
+                               "pareto": "variants past their peak not dominated in "
+                                         "(wall_to_peak_s, |error in peak q|)",
                                "plateau": "mean q over the last 20 % of the axial strain range",
                                "band_angle_deg": "inclination of the localised band at the "
                                                  "last step of fields.h5"},
