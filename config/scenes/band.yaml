@@ -43,6 +43,8 @@ solver:
   easy_iterations: 6
   residual_atol: 400          # N/m: one bond rupture in an 80-grain VE moves a nodal force by
                               # a few hundred N/m, so tighter tolerances chase rupture noise
+  predictor: axial            # the settings below were chosen with it (docs/band-scene.md); the
+                              # secant predictor takes 49 steps instead of 37 here (113 s vs 65 s)
 
 output:
   fields_every: 1
