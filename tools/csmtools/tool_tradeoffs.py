@@ -218,33 +218,51 @@ def table(rows, reference):
     return "\n".join(lines) + "\n"
 
 
+def _label_offsets(axis, points, labels, fontsize=7):
+    """Vertical offsets (points) that keep the labels of nearby markers from overlapping:
+    each label goes to the first row below its marker that no earlier label occupies."""
+    axis.figure.canvas.draw()
+    scale = axis.figure.dpi / 72.0
+    height, width = 1.3 * fontsize * scale, 0.6 * fontsize * scale
+    placed, offsets = [], []
+    for (x, y), text in zip(axis.transData.transform(points), labels):
+        row = 0
+        while any(abs(y - row * height - py) < height and x < px + pw and px < x + len(text) * width
+                  for px, py, pw in placed):
+            row += 1
+        placed.append((x, y - row * height, len(text) * width))
+        offsets.append(3 - row * height / scale)
+    return offsets
+
+
 def draw_pareto(rows, reference, path):
     """Wall time to the peak against |error in peak q|, the front joined; the reference at 0.
     Runs that did not pass their peak are crosses (their peak is a lower bound)."""
-    figure, axes = plotting.new_figure(width=6.5, height=4.5)
+    figure, axes = plotting.new_figure(width=7.5, height=5.0)
     axis = axes[0, 0]
-    shown = [r for r in rows if r["wall_to_peak_s"] is not None and
-             r["error"]["peak_q_pa"] is not None]
-    for r in shown:
-        error = 100 * abs(r["error"]["peak_q_pa"])
-        colour = "tab:red" if r["pareto"] else "0.35"
-        axis.plot(r["wall_to_peak_s"], error, "o" if r["peak_passed"] else "x", color=colour)
-        axis.annotate(r["variant"] + ("" if r["peak_passed"] else " (peak not passed)"),
-                      (r["wall_to_peak_s"], error), fontsize=7, xytext=(3, 3),
-                      textcoords="offset points")
-    front = sorted((r["wall_to_peak_s"], 100 * abs(r["error"]["peak_q_pa"]))
-                   for r in rows if r["pareto"])
+    shown = sorted((r for r in rows if r["wall_to_peak_s"] is not None and
+                    r["error"]["peak_q_pa"] is not None), key=lambda r: r["wall_to_peak_s"])
+    points = [(r["wall_to_peak_s"], 100 * abs(r["error"]["peak_q_pa"])) for r in shown]
+    for r, point in zip(shown, points):
+        axis.plot(*point, "o" if r["peak_passed"] else "x",
+                  color="tab:red" if r["pareto"] else "0.35")
+    front = sorted(point for r, point in zip(shown, points) if r["pareto"])
     if front:
         axis.step(*zip(*front), where="post", color="tab:red", linewidth=1, label="Pareto front")
         axis.legend(fontsize=8)
     axis.set_xscale("log")
     axis.xaxis.set_major_formatter(ScalarFormatter())
     axis.set_yscale("symlog", linthresh=1.0)
-    axis.set_ylim(0, 2 * max([100 * abs(r["error"]["peak_q_pa"]) for r in shown] + [1.0]))
+    axis.set_ylim(0, 2 * max([error for _, error in points] + [1.0]))
     axis.margins(x=0.15)
     axis.set(xlabel="wall time of the load steps up to the peak (s)",
              ylabel=f"|error in peak q| vs {reference} (%)")
     axis.grid(alpha=0.3, which="both")
+    labels = [r["variant"] + ("" if r["peak_passed"] else " (peak not passed)") for r in shown]
+    for point, text, dy in zip(points, labels, _label_offsets(axis, points, labels)):
+        leader = dict(arrowstyle="-", color="0.6", linewidth=0.5) if dy < 0 else None
+        axis.annotate(text, point, fontsize=7, xytext=(3, dy), textcoords="offset points",
+                      arrowprops=leader)
     return plotting.save(figure, path)
 
 
