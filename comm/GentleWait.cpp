@@ -9,12 +9,12 @@
 namespace csm::comm {
 
 namespace {
-/// A sleep that doubles from 20 µs to a 2 ms ceiling.
+/// A sleep that doubles from 20 µs to a 250 µs ceiling.
 class Backoff {
  public:
   void pause() {
     std::this_thread::sleep_for(delay_);
-    delay_ = std::min(delay_ * 2, std::chrono::microseconds(2000));
+    delay_ = std::min(delay_ * 2, std::chrono::microseconds(250));
   }
 
  private:

@@ -3,7 +3,8 @@
 ///
 /// Open MPI's blocking calls poll at full speed; on an oversubscribed machine a waiting rank
 /// would steal the core of the rank it waits for. These helpers sleep between tests, from
-/// 20 µs up to 2 ms, so an idle rank costs almost nothing and a reply is seen within ~2 ms.
+/// 20 µs up to 250 µs, so an idle rank costs little CPU and a reply is seen within ~0.25 ms
+/// (a 2 ms ceiling cost the smoke scene's 30 ms Newton iterations half their parallel gain).
 #include <mpi.h>
 
 namespace csm::comm {
