@@ -39,6 +39,12 @@ def add_step_arguments(parser):
     parser.add_argument("--out", help="output folder (default: RUN/post)")
 
 
+def requested_step(fields, args):
+    """The step named by add_step_arguments' --step / --strain (default: the last stored)."""
+    strain = None if args.strain is None else args.strain / 100
+    return fields.read_step(fields.resolve_step(args.step, strain))
+
+
 def tool_main(name, build_parser, run, argv=None):
     """Parses argv, runs the tool, prints what it wrote; exit 2 with one message on bad input."""
     args = build_parser().parse_args(argv)

@@ -14,7 +14,7 @@ import numpy as np
 
 from . import plotting
 from . import sections as micro
-from .cli import add_step_arguments, default_out, locate
+from .cli import add_step_arguments, default_out, locate, requested_step
 from .fields import FieldsFile, element_polygons, polygon_areas
 from .summary import output_folder, write_summary
 
@@ -85,8 +85,7 @@ def run(args):
     path = locate(args.run, "fields.h5")
     out = output_folder(args.out or default_out(args.run))
     with FieldsFile(path) as fields:
-        name = fields.resolve_step(args.step, None if args.strain is None else args.strain / 100)
-        step = fields.read_step(name)
+        step = requested_step(fields, args)
         initial = fields.read_step(fields.step_names[0])
         located = micro.locate_band(fields, step, args.configuration)
         strip = args.strip_width or _element_size(fields, step, args.configuration)

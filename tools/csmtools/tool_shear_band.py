@@ -16,7 +16,7 @@ import numpy as np
 
 from . import band as geometry
 from . import plotting
-from .cli import add_step_arguments, default_out, locate
+from .cli import add_step_arguments, default_out, locate, requested_step
 from .fields import (FieldsFile, boundary_segments, element_polygons, gauss_point_quadrants,
                      polygon_areas)
 from .summary import output_folder, write_summary
@@ -119,8 +119,7 @@ def run(args):
     path = locate(args.run, "fields.h5")
     out = output_folder(args.out or default_out(args.run))
     with FieldsFile(path) as fields:
-        name = fields.resolve_step(args.step, None if args.strain is None else args.strain / 100)
-        step = fields.read_step(name)
+        step = requested_step(fields, args)
         result = analyse(fields, step, args)
         map_path = _draw_map(fields, step, result, os.path.join(out, "band_map.png"))
     profiles_path = _draw_profiles(result, os.path.join(out, "band_profiles.png"))
