@@ -45,27 +45,37 @@ ZONE_NAMES = {1: "core", 2: "transition", 3: "outside"}
 
 @dataclass
 class LocatedBand:
-    """A step's band (band.py) with the gp positions it was found on and its strain levels."""
+    """A step's band (band.py) with the mesh nodes and gp positions it was found on and the
+    step's strain levels."""
     band: geometry.Band
+    nodes: np.ndarray
     points: np.ndarray
     far: float
     peak: float
 
 
-def locate_band(fields, step, configuration="current", quantile=0.8):
-    """The band of a step; BandError when the von Mises strain shows no localisation."""
+def detect_step_band(fields, step, configuration="current", quantile=0.8,
+                     require_localised=False):
+    """The band axis of a step on the current or reference gp positions. With
+    require_localised, BandError (before any fit) when the von Mises strain shows no
+    localisation; otherwise the fit of whatever strain concentration there is."""
     current = configuration == "current"
     nodes = fields.current_nodes(step) if current else fields.nodes
     points = step["gp_coordinates"] if current else fields.gauss_points
     strain = step["von_mises_strain"]
     far, peak = geometry.strain_levels(strain)
-    if not geometry.is_localised(far, peak):
+    if require_localised and not geometry.is_localised(far, peak):
         raise geometry.BandError(
             f"no shear band at step {step['step']}: the von Mises strain's p95 {peak:.4g} is below "
             f"{geometry.LOCALISED_RATIO} x its median {far:.4g}")
     band = geometry.detect_band(points, strain, boundary_segments(nodes, fields.elements),
                                 quantile)
-    return LocatedBand(band, points, far, peak)
+    return LocatedBand(band, nodes, points, far, peak)
+
+
+def locate_band(fields, step, configuration="current", quantile=0.8):
+    """The band of a step; BandError when the von Mises strain shows no localisation."""
+    return detect_step_band(fields, step, configuration, quantile, require_localised=True)
 
 
 def section_fractions(count):

@@ -17,8 +17,9 @@ import numpy as np
 from . import band as geometry
 from . import plotting
 from .cli import add_step_arguments, default_out, locate, requested_step
-from .fields import (FieldsFile, boundary_segments, element_polygons, gauss_point_quadrants,
+from .fields import (FieldsFile, element_polygons, gauss_point_quadrants,
                      polygon_areas)
+from .sections import detect_step_band
 from .summary import output_folder, write_summary
 
 ZONE_COLOURS = {1: "tab:red", 2: "tab:orange", 3: "tab:blue"}
@@ -42,13 +43,10 @@ def analyse(fields, step, args):
     """Band, zones and sections of one step: the numbers of the summary."""
     if not 0.0 < args.quantile < 1.0:
         raise geometry.BandError(f"--quantile {args.quantile} is not inside (0, 1)")
-    current = args.configuration == "current"
-    nodes = fields.current_nodes(step) if current else fields.nodes
-    points = step["gp_coordinates"] if current else fields.gauss_points
+    located = detect_step_band(fields, step, args.configuration, args.quantile)
+    band, nodes, points = located.band, located.nodes, located.points
+    far, peak = located.far, located.peak
     vm = step["von_mises_strain"]
-    outline = boundary_segments(nodes, fields.elements)
-    band = geometry.detect_band(points, vm, outline, args.quantile)
-    far, peak = geometry.strain_levels(vm)
     zones = geometry.classify_zones(vm, far, peak)
     areas = polygon_areas(gauss_point_quadrants(nodes, fields.elements))
     thickness = geometry.band_thickness(band, zones, areas)
