@@ -186,8 +186,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   // An increment whose ramp alone exceeds the budget cannot reach equilibrium: say so at once
   // rather than spend max_steps on it (a Newton overshoot asks for such trials).
   if (n_ramp > s.max_steps) {
-    r.deformation_gradient = ve.deformation_gradient();
-    r.cauchy = forces.stress();
+    fill_statistics(r, ve, forces);
     return finish(failed(r, "the ramp of this increment needs " + std::to_string(n_ramp) +
                                 " DEM steps, beyond max_steps = " + std::to_string(s.max_steps)));
   }
