@@ -1,7 +1,9 @@
 // csm ve: drive one volume element along a mixed-control path (PATH.csv) and write ve.csv, the
 // material-point test researchers calibrate with.
 //
-// The VE comes from the scene (its packing 0, prepared or read from preparation.cache), from a
+// The VE comes from the scene (its packing 0, prepared or read from preparation.cache, at the
+// test's confining pressure as csm run's Gauss points start: consolidated from σ0 to σ3 when
+// loading.confining_pressure differs from preparation.pressure), from a
 // `csm prepare` file (--ve: its first state, with the contact law it was prepared with), or from
 // a packing file used as given (--packing). Rank 0 does all the work; the other ranks return at
 // once with success. Bad input (path, packing or VE file) exits 2 before anything is driven.
@@ -47,10 +49,11 @@ std::ifstream open_input(const std::string& path) {
   return in;
 }
 
-/// The scene's packing 0 with the scene's contact law.
+/// The scene's packing 0 at σ3, the state csm run starts a Gauss point from, with the scene's
+/// contact law.
 DrivenVolume from_scene(const config::Scene& scene) {
   SceneVolumes volumes(scene);
-  return {volumes.packing(0), contact_parameters(scene)};
+  return {volumes.confined(0), contact_parameters(scene)};
 }
 
 /// State 0 of a `csm prepare` file, with the contact law stored beside it.

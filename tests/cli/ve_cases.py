@@ -165,6 +165,18 @@ def case_ve_from_prepared(args, work):
         check(other[1:] == scene[1:], f"{source} rows differ:\n{other[1:]}\n{scene[1:]}")
 
 
+def case_ve_at_confinement(args, work):
+    """From the scene, csm ve starts where csm run does: at loading.confining_pressure, the VE
+    prepared at σ0 = 7 MPa consolidated to 2 MPa (a held row keeps both stresses at -2 MPa)."""
+    write_path(work / "path.csv", "s11,F12,F21,F22", [(-2e6, 0, 0, 1.0)])
+    run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / "out",
+         "--set", "loading.confining_pressure=2e6"])
+    rows, _ = read_ve_csv(work / "out/ve.csv")
+    s11, s22 = rows[0, 5], rows[0, 8]
+    check(abs(s11 + 2e6) < 2e4 and abs(s22 + 2e6) < 1e5,
+          f"held at 2 MPa after consolidation: s11 {s11}, s22 {s22}")
+
+
 def square_lattice(path, n=4, r=1.0e-4):
     """n x n equal disks of radius r on a square lattice of spacing d = 2r: every disk touches
     its four neighbours, the cell is L = n d wide."""
