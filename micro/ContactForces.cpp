@@ -85,17 +85,18 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
+  const std::size_t pairs = pi_.size();
+  fn_.resize(pairs);
   // Raw views: the pair loop is the hot spot of the whole code.
   const double *sx = g.sx.data(), *sy = g.sy.data(), *radius = g.radius.data(),
                *omega = g.omega.data(), *ux = ux_.data(), *uy = uy_.data();
   double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
-  double *ft_state = ft_.data(), *moment_state = moment_.data();
+  double *ft_state = ft_.data(), *moment_state = moment_.data(), *fn_state = fn_.data();
   std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
   const double L00 = L(0, 0), L01 = L(0, 1), L10 = L(1, 0), L11 = L(1, 1);
   const double w = 0.5 * (L10 - L01);
-  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0, force_sum = 0.0;
+  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;
   std::int64_t count = 0, broken = 0;
-  const std::size_t pairs = pi_.size();
   for (std::size_t p = 0; p < pairs; ++p) {
     const int i = pi_[p], j = pj_[p];
     double dsx = sx[j] - sx[i], dsy = sy[j] - sy[i];
@@ -130,6 +131,7 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
           -damping_coefficient_ * std::sqrt(mi * mj / (mi + mj)) * (vx * nx + vy * ny);
       fn = bonded[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
     }
+    fn_state[p] = fn;
     const double ft = ft_state[p], M = moment_state[p];
     const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
     fx[j] += fjx;
@@ -143,22 +145,26 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
     s01 -= fjx * ly;
     s10 -= fjy * lx;
     s11 -= fjy * ly;
-    force_sum += std::sqrt(fjx * fjx + fjy * fjy);
   }
   const double inv_area = 1.0 / ve_.area();
   stress_ << s00 * inv_area, s01 * inv_area, s10 * inv_area, s11 * inv_area;
-  contact_force_sum_ = force_sum;
   active_ = count;
   ve_.broken_bonds += broken;
 }
 
 double ContactForces::unbalanced_force_ratio() const {
-  if (active_ == 0 || contact_force_sum_ == 0.0) return 0.0;
+  // |f^c| = √(fn² + ft²) in the contact frame, summed here rather than in the pair loop: the
+  // ratio is asked once per hold window, the loop runs every step (its square root and
+  // loop-carried sum were the hottest instructions of a step).
+  double contact_force_sum = 0.0;
+  for (std::size_t p = 0; p < fn_.size(); ++p)
+    if (active_flag_[p]) contact_force_sum += std::sqrt(fn_[p] * fn_[p] + ft_[p] * ft_[p]);
+  if (active_ == 0 || contact_force_sum == 0.0) return 0.0;
   double resultant = 0.0;
   for (std::size_t k = 0; k < fx_.size(); ++k)
     resultant += std::sqrt(fx_[k] * fx_[k] + fy_[k] * fy_[k]);
   const double mean_resultant = resultant / static_cast<double>(fx_.size());
-  const double mean_contact = contact_force_sum_ / static_cast<double>(active_);
+  const double mean_contact = contact_force_sum / static_cast<double>(active_);
   return mean_resultant / mean_contact;
 }
 

@@ -61,10 +61,10 @@ class ContactForces {
   std::vector<std::int32_t> pi_, pj_;
   std::vector<std::uint8_t> active_flag_, bonded_;
   std::vector<double> ft_, moment_;
+  std::vector<double> fn_;  ///< normal force of each active pair at the last compute()
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
   Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
-  double contact_force_sum_ = 0.0;
   std::int64_t active_ = 0;
 };
 

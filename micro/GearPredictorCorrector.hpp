@@ -1,6 +1,7 @@
 #pragma once
 /// The third-order (4-value) Gear predictor-corrector for the grains' reduced positions and
-/// rotations (Allen & Tildesley); stateless apart from its constants, the VE owns the values.
+/// rotations (Allen & Tildesley); holds its constants and per-grain scratch accelerations, the
+/// VE owns the values.
 ///
 /// Predictor (Taylor series): r += v dt + a dt²/2 + b dt³/6, v += a dt + b dt²/2, a += b dt.
 /// Corrector with Δa = a(F) − a_p and the scaled coefficients (1/6, 5/6, 1, 1/3):
@@ -28,13 +29,14 @@ class GearPredictorCorrector {
 
   void predict(GrainArrays& g) const;
   void correct(GrainArrays& g, const Eigen::Matrix2d& H, const std::vector<double>& fx,
-               const std::vector<double>& fy, const std::vector<double>& torque) const;
+               const std::vector<double>& fy, const std::vector<double>& torque);
 
   [[nodiscard]] double dt() const { return dt_; }
 
  private:
   double dt_, damping_;
   InverseMasses inverse_;
+  std::vector<double> accel_x_, accel_y_, accel_theta_;  ///< a(F) of the corrector, per grain
 };
 
 }  // namespace csm::micro
