@@ -80,17 +80,16 @@ bool finite(const Eigen::Matrix2d& m) { return m.allFinite(); }
 class EquilibriumTest {
  public:
   EquilibriumTest(const DynamicsSettings& s, const StressControl* control,
-                  const Eigen::Matrix2d& stress)
-      : s_(s), control_(control), window_stress_(stress) {}
+                  const Eigen::Matrix2d& stress, double stress_floor)
+      : s_(s), control_(control), window_stress_(stress), stress_floor_(stress_floor) {}
 
   /// Called after step k (1-based) of a run whose ramp has n_ramp steps.
   bool passed(std::int64_t k, std::int64_t n_ramp, const ContactForces& forces) {
     if (k < n_ramp || (k - n_ramp) % s_.hold_window != 0) return false;
     const Eigen::Matrix2d& stress = forces.stress();
-    const double scale = stress.norm();
-    const double change = scale > 0.0 ? (stress - window_stress_).norm() / scale : 0.0;
+    const bool settled = stress_settled(window_stress_, stress, s_.stress_tolerance, stress_floor_);
     window_stress_ = stress;
-    return k > n_ramp && change < s_.stress_tolerance &&
+    return k > n_ramp && settled &&
            forces.unbalanced_force_ratio() < s_.force_tolerance &&
            servo_settled(control_, stress, s_.stress_tolerance);
   }
@@ -99,6 +98,7 @@ class EquilibriumTest {
   const DynamicsSettings& s_;
   const StressControl* control_;
   Eigen::Matrix2d window_stress_;
+  double stress_floor_;
 };
 
 /// FIRE's velocities are fictitious: its relaxed state is left at rest.
@@ -123,8 +123,8 @@ void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces
 std::int64_t ramp_steps(const VolumeElement& ve, const DynamicsSettings& s, double size,
                         double mean_stress, double dt, double kn) {
   if (s.integrator == Integrator::fire) return s.min_steps_per_increment;
-  // Without contacts the stress scale falls back to a small fraction of the contact stiffness.
-  const double sigma = std::max(std::fabs(mean_stress), 1.0e-4 * kn);
+  // Without contacts the stress scale falls back to the skeleton floor.
+  const double sigma = std::max(std::fabs(mean_stress), skeleton_stress_floor(kn));
   const double rate = s.inertial_number * std::sqrt(sigma / ve.density) / ve.mean_radius();
   const double n = std::ceil(size / (rate * dt));
   return std::max<std::int64_t>(s.min_steps_per_increment,
@@ -138,6 +138,13 @@ VeResponse failed(VeResponse r, std::string why) {
 }
 
 }  // namespace
+
+double skeleton_stress_floor(double kn) { return 1.0e-4 * kn; }
+
+bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& current,
+                    double tolerance, double floor) {
+  return (current - previous).norm() / std::max(current.norm(), floor) < tolerance;
+}
 
 double max_time_step_factor(const ContactParameters& contact) {
   // Gershgorin bound of the mass-normalised stiffness per contact: translations 2(kn + kt)/m,
@@ -192,7 +199,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   }
   DemStepper stepper(ve, s, dt, dt_unit);
   Eigen::Matrix2d F_servo = ve.deformation_gradient();
-  EquilibriumTest equilibrium(s, control, forces.stress());
+  EquilibriumTest equilibrium(s, control, forces.stress(), skeleton_stress_floor(contact.kn));
   std::int64_t k = 0;
   while (k < s.max_steps && !r.converged) {
     ++k;

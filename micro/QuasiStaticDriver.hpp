@@ -7,7 +7,8 @@
 /// along. Gear ramps over n = max(min_steps, |ΔF − I|/(ε̇ dt)) steps with ε̇ = I·√(σ/ρ)/⟨a⟩ (σ the
 /// current mean stress magnitude); FIRE ramps over min_steps (its time is fictitious). Then the
 /// cell is held until, over each hold window, the stress changes by less than stress_tolerance
-/// (relative) and the unbalanced force ratio is below force_tolerance, or max_steps are spent.
+/// (relative to ‖σ‖, or to the skeleton floor 1e-4·kn when ‖σ‖ is below it) and the unbalanced
+/// force ratio is below force_tolerance, or max_steps are spent.
 #include <Eigen/Core>
 
 #include <array>
@@ -32,6 +33,15 @@ struct StressControl {
 /// Largest time_step_factor α accepted for Gear: ω_max·dt < √2 with a Gershgorin bound of the
 /// stiffest mode of a packing with at most 6 contacts per grain (docs/micro.md).
 double max_time_step_factor(const ContactParameters& contact);
+
+/// The stress scale of a VE that has lost its load-bearing skeleton (no contacts, or a few
+/// rattling clusters): 1e-4·kn, the stress of a 1e-4 overlap. Below it, a relative stress test
+/// would ask a near-empty VE (a band VE at Z ≈ 1 carries kPa) for ever smaller fluctuations.
+double skeleton_stress_floor(double kn);
+
+/// The hold test's stress part: ‖current − previous‖ / max(‖current‖, floor) < tolerance.
+bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& current,
+                    double tolerance, double floor);
 
 /// dt = α·√(m_min/kn) of this VE.
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);

@@ -41,12 +41,17 @@ contact:                # Table 1, dimensionless (docs/scene-reference.md gives 
   stiffness_level: 750  # kn / sigma0
   stiffness_ratio: 1.0  # kn / kt
   friction: 0.5         # mu
-  # Calibrated (docs/VALIDATION.md): Table 1's 6 gives a VE peak of 10 MPa, a quarter of the
-  # paper's 38 MPa; the normalisation hides a factor (reference/notes.md: ~pi). 22 brings this
-  # packing (seed 1) to 38.5 MPa at 2.05 % in a drained VE test.
-  normal_strength: 22.0 # fnc / (sigma0 <a>)
-  shear_strength: 22.0  # ftc / (sigma0 <a>)
-  rolling_lever: 0.1    # lr / (mu <a>): Mc = fnc lr, kr = kn lr^2
+  # Calibrated (docs/VALIDATION.md, jobs/ve-calibration.sh at 2, 7 and 12 MPa). Table 1 as
+  # read (fnc = ftc = 6, lr = 0.1 mu <a>) gives VEs whose debonded friction angle is ~16 deg and
+  # whose peak the bonds set alone (c = 16 MPa, phi = 5 deg at fnc = ftc = 22). The debonded
+  # friction angle grows with the rolling lever: 16, 27, 34, 36, 39 deg at rolling_lever 0.1,
+  # 0.5, 1, 2, 4; rolling_lever 2 (lr = <a>, rolling resistance standing in for the angularity
+  # disks lack) gives the paper's residual phi = 36 deg. A tensile strength of 3 and a shear
+  # strength of 12 then put the VE peaks at 19.2 / 39.6 / 55.0 MPa at 2 / 7 / 12 MPa
+  # (c = 3.0 MPa, phi = 39.9 deg; the peak at 2.15 % at 7 MPa, seed 1).
+  normal_strength: 3.0  # fnc / (sigma0 <a>)
+  shear_strength: 12.0  # ftc / (sigma0 <a>)
+  rolling_lever: 2.0    # lr / (mu <a>): Mc = fnc lr, kr = kn lr^2
   rupture_exponent: 2.0 # nf
 
 dem:

@@ -42,7 +42,7 @@ contact:
   stiffness_level: 750
   stiffness_ratio: 1.0
   friction: 0.5
-  normal_strength: 22.0       # calibrated (docs/VALIDATION.md): VE peak 38.5 MPa at 2.05 %
+  normal_strength: 22.0       # the first FBS02 calibration (the study was made with it)
   shear_strength: 22.0
   rolling_lever: 0.1
   rupture_exponent: 2.0

@@ -22,13 +22,14 @@ TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
   EXPECT_EQ(s.grains.count, 400);
   EXPECT_DOUBLE_EQ(s.preparation.pressure, 7.0e6);
   EXPECT_DOUBLE_EQ(s.preparation.target_coordination, 3.05);
-  // Table 1 in the normalisation of DESIGN.md, bond strengths calibrated (docs/VALIDATION.md).
+  // Table 1 in the normalisation of DESIGN.md; bond strengths and rolling lever calibrated on
+  // three confinements (docs/VALIDATION.md).
   EXPECT_DOUBLE_EQ(s.contact.stiffness_level, 750.0);
   EXPECT_DOUBLE_EQ(s.contact.stiffness_ratio, 1.0);
   EXPECT_DOUBLE_EQ(s.contact.friction, 0.5);
-  EXPECT_DOUBLE_EQ(s.contact.normal_strength, 22.0);
-  EXPECT_DOUBLE_EQ(s.contact.shear_strength, 22.0);
-  EXPECT_DOUBLE_EQ(s.contact.rolling_lever, 0.1);
+  EXPECT_DOUBLE_EQ(s.contact.normal_strength, 3.0);
+  EXPECT_DOUBLE_EQ(s.contact.shear_strength, 12.0);
+  EXPECT_DOUBLE_EQ(s.contact.rolling_lever, 2.0);
   EXPECT_DOUBLE_EQ(s.contact.rupture_exponent, 2.0);
   EXPECT_EQ(s.localisation.trigger, LocalisationTrigger::weak_element);
   EXPECT_EQ(s.localisation.element, (std::array<int, 2>{0, 4}));
