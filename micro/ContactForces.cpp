@@ -152,7 +152,7 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   ve_.broken_bonds += broken;
 }
 
-double ContactForces::unbalanced_force_ratio() const {
+double ContactForces::unbalanced_force_ratio(double force_floor) const {
   // |f^c| = √(fn² + ft²) in the contact frame, summed here rather than in the pair loop: the
   // ratio is asked once per hold window, the loop runs every step (its square root and
   // loop-carried sum were the hottest instructions of a step).
@@ -165,7 +165,7 @@ double ContactForces::unbalanced_force_ratio() const {
     resultant += std::sqrt(fx_[k] * fx_[k] + fy_[k] * fy_[k]);
   const double mean_resultant = resultant / static_cast<double>(fx_.size());
   const double mean_contact = contact_force_sum / static_cast<double>(active_);
-  return mean_resultant / mean_contact;
+  return mean_resultant / std::max(mean_contact, force_floor);
 }
 
 void ContactForces::bond_touching(double gap_tolerance) {

@@ -45,8 +45,10 @@ class ContactForces {
   [[nodiscard]] const std::vector<double>& torque() const { return torque_; }
   /// Love–Weber Cauchy stress (1/A) Σ_c f^c ⊗ l^c, tension positive (Pa).
   [[nodiscard]] const Eigen::Matrix2d& stress() const { return stress_; }
-  /// mean_g |Σ contact forces on g| / mean_c |f^c|; 0 without contacts.
-  [[nodiscard]] double unbalanced_force_ratio() const;
+  /// mean_g |Σ contact forces on g| / max(mean_c |f^c|, force_floor); 0 without contacts.
+  /// The floor (N/m) keeps a VE whose few remaining contacts carry next to nothing from being
+  /// measured against its rattlers' own forces.
+  [[nodiscard]] double unbalanced_force_ratio(double force_floor = 0.0) const;
   [[nodiscard]] std::int64_t contact_count() const { return active_; }
   [[nodiscard]] std::int64_t list_builds() const { return list_.builds(); }
 

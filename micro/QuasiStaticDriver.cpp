@@ -79,9 +79,12 @@ bool finite(const Eigen::Matrix2d& m) { return m.allFinite(); }
 /// servo targets met.
 class EquilibriumTest {
  public:
+  /// `stress_floor`: the skeleton floor (Pa); the force floor is its contact force, the floor
+  /// times the mean radius (the force of a 1e-4 overlap).
   EquilibriumTest(const DynamicsSettings& s, const StressControl* control,
-                  const Eigen::Matrix2d& stress, double stress_floor)
-      : s_(s), control_(control), window_stress_(stress), stress_floor_(stress_floor) {}
+                  const Eigen::Matrix2d& stress, double stress_floor, double mean_radius)
+      : s_(s), control_(control), window_stress_(stress), stress_floor_(stress_floor),
+        force_floor_(stress_floor * mean_radius) {}
 
   /// Called after step k (1-based) of a run whose ramp has n_ramp steps.
   bool passed(std::int64_t k, std::int64_t n_ramp, const ContactForces& forces) {
@@ -90,7 +93,7 @@ class EquilibriumTest {
     const bool settled = stress_settled(window_stress_, stress, s_.stress_tolerance, stress_floor_);
     window_stress_ = stress;
     return k > n_ramp && settled &&
-           forces.unbalanced_force_ratio() < s_.force_tolerance &&
+           forces.unbalanced_force_ratio(force_floor_) < s_.force_tolerance &&
            servo_settled(control_, stress, s_.stress_tolerance);
   }
 
@@ -98,7 +101,7 @@ class EquilibriumTest {
   const DynamicsSettings& s_;
   const StressControl* control_;
   Eigen::Matrix2d window_stress_;
-  double stress_floor_;
+  double stress_floor_, force_floor_;
 };
 
 /// FIRE's velocities are fictitious: its relaxed state is left at rest.
@@ -199,7 +202,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   }
   DemStepper stepper(ve, s, dt, dt_unit);
   Eigen::Matrix2d F_servo = ve.deformation_gradient();
-  EquilibriumTest equilibrium(s, control, forces.stress(), skeleton_stress_floor(contact.kn));
+  EquilibriumTest equilibrium(s, control, forces.stress(), skeleton_stress_floor(contact.kn),
+                              ve.mean_radius());
   std::int64_t k = 0;
   while (k < s.max_steps && !r.converged) {
     ++k;

@@ -8,7 +8,8 @@
 /// current mean stress magnitude); FIRE ramps over min_steps (its time is fictitious). Then the
 /// cell is held until, over each hold window, the stress changes by less than stress_tolerance
 /// (relative to ‖σ‖, or to the skeleton floor 1e-4·kn when ‖σ‖ is below it) and the unbalanced
-/// force ratio is below force_tolerance, or max_steps are spent.
+/// force ratio (against the mean contact force, or the floor's 1e-4·kn·⟨a⟩ when that is larger)
+/// is below force_tolerance, or max_steps are spent.
 #include <Eigen/Core>
 
 #include <array>

@@ -49,7 +49,9 @@ void add_prepare(CLI::App& app, PrepareOptions& options) {
 }
 
 void add_ve(CLI::App& app, VeOptions& options) {
-  CLI::App* ve = app.add_subcommand("ve", "drive one volume element along a deformation path");
+  CLI::App* ve = app.add_subcommand(
+      "ve", "drive one volume element along a deformation path (from the scene: its packing 0 "
+            "at loading.confining_pressure, consolidated from preparation.pressure as in csm run)");
   add_scene(*ve, options.scene);
   ve->add_option("--path", options.path_csv,
                  "CSV path, header F11,F12,F21,F22 (any component may be a stress target s11..)")

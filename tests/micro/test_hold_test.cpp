@@ -1,8 +1,10 @@
-// The stress part of the hold test: relative to the VE's stress, and to the skeleton floor
-// 1e-4·kn once a VE has lost its load-bearing skeleton.
+// The hold test: its stress part relative to the VE's stress, or to the skeleton floor 1e-4·kn
+// once a VE has lost its load-bearing skeleton; its force part against the mean contact force,
+// or the floor's contact force 1e-4·kn·⟨a⟩.
 #include <gtest/gtest.h>
 
 #include "MicroTestSupport.hpp"
+#include "micro/ContactForces.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
@@ -39,6 +41,21 @@ TEST(HoldTest, AVeWithoutSkeletonIsMeasuredAgainstTheFloor) {
 TEST(HoldTest, AnEmptyVeIsSettled) {
   EXPECT_TRUE(stress_settled(Eigen::Matrix2d::Zero(), Eigen::Matrix2d::Zero(), 1.0e-3,
                              skeleton_stress_floor(table1().kn)));
+}
+
+TEST(HoldTest, TheUnbalancedForceRatioOfAnIsolatedPairIsOneOrItsShareOfTheFloor) {
+  // Two disks pressed together by an overlap of 1e-7 r and nothing else: each grain's
+  // resultant is the contact force, so the ratio is 1, however small the force. Against a
+  // floor 1000 times that force it is 1e-3.
+  const ContactParameters law = table1();
+  VolumeElement ve = testing::two_disks(2.0 * testing::kRadius * (1.0 - 0.5e-7));
+  ContactForces forces(ve, law, 0.0);
+  forces.compute(Eigen::Matrix2d::Zero(), 0.0);
+  ASSERT_EQ(forces.contact_count(), 1);
+  const double f = law.kn * 1.0e-7 * testing::kRadius;
+  EXPECT_NEAR(forces.unbalanced_force_ratio(), 1.0, 1e-12);
+  EXPECT_NEAR(forces.unbalanced_force_ratio(1.0e3 * f), 1.0e-3, 1e-9);
+  EXPECT_NEAR(forces.unbalanced_force_ratio(1.0e-3 * f), 1.0, 1e-12);  // a floor below: no change
 }
 
 }  // namespace
