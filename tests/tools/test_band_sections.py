@@ -145,9 +145,7 @@ class BandSectionsToolTest(unittest.TestCase):
 class BandSectionsErrorTest(unittest.TestCase):
     def expect_error(self, run, *options, message):
         with tempfile.TemporaryDirectory() as out:
-            done = toolsupport.run_tool("band_sections", run, "--out", out, *options)
-            self.assertEqual(done.returncode, 2, done.stdout)
-            self.assertIn(message, done.stderr)
+            toolsupport.assert_refused(self, message, "band_sections", run, "--out", out, *options)
             self.assertEqual(os.listdir(out), [])
 
     def test_step_without_a_band(self):

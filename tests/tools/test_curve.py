@@ -52,9 +52,7 @@ class CurveSummaryTest(unittest.TestCase):
         self.assertEqual(summary["paper"]["peak_q_pa"], 38e6)
 
     def test_script_rejects_a_folder_without_curve(self):
-        done = toolsupport.run_tool("plot_curve", self.folder.name)
-        self.assertEqual(done.returncode, 2)
-        self.assertIn("no curve.csv", done.stderr)
+        toolsupport.assert_refused(self, "no curve.csv", "plot_curve", self.folder.name)
 
 
 if __name__ == "__main__":

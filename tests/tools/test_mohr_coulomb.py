@@ -54,9 +54,7 @@ class MohrCoulombTest(unittest.TestCase):
             self.assertTrue(os.path.isfile(os.path.join(out, "mohr_coulomb.png")))
 
     def test_script_rejects_a_malformed_point(self):
-        done = toolsupport.run_tool("mohr_coulomb", "--points", "7-38", "2:20")
-        self.assertEqual(done.returncode, 2)
-        self.assertIn("SIGMA3:Q", done.stderr)
+        toolsupport.assert_refused(self, "SIGMA3:Q", "mohr_coulomb", "--points", "7-38", "2:20")
 
 
 if __name__ == "__main__":

@@ -117,10 +117,9 @@ class ShearBandToolTest(unittest.TestCase):
         self.assertAlmostEqual(summary["inclination_deg"], ANGLE, delta=2.0)
 
     def test_unknown_step_is_named(self):
-        done = toolsupport.run_tool("shear_band", toolsupport.synthetic_run("paper"), "--step", "99",
-                                    "--out", tempfile.gettempdir())
-        self.assertEqual(done.returncode, 2)
-        self.assertIn("no step 99", done.stderr)
+        run = toolsupport.synthetic_run("paper")
+        toolsupport.assert_refused(self, "no step 99", "shear_band", run, "--step", "99",
+                                   "--out", tempfile.gettempdir())
 
 
 if __name__ == "__main__":

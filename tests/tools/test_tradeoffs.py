@@ -171,16 +171,12 @@ class TradeoffsTest(unittest.TestCase):
                      ((self.study, "--reference", "rising", "--out", root),
                       "did not pass its peak")]
             for args, message in cases:
-                done = toolsupport.run_tool("tradeoffs", *args)
-                self.assertEqual(done.returncode, 2, args)
-                self.assertIn(message, done.stderr)
+                toolsupport.assert_refused(self, message, "tradeoffs", *args)
             broken = os.path.join(root, "broken")
             make_variant(broken, "finest", piecewise_curve(5, 0.01, 1.0, 1.0))
             with open(os.path.join(broken, "finest", "status.txt"), "w", encoding="utf-8") as f:
                 f.write("exit_status=zero\n")
-            done = toolsupport.run_tool("tradeoffs", broken)
-            self.assertEqual(done.returncode, 2)
-            self.assertIn("needs exit_status=<integer>", done.stderr)
+            toolsupport.assert_refused(self, "needs exit_status=<integer>", "tradeoffs", broken)
 
 
 if __name__ == "__main__":

@@ -79,9 +79,7 @@ class VeSnapshotTest(unittest.TestCase):
         text = os.path.join(self.folder.name, "notes.txt")
         with open(text, "w", encoding="utf-8") as stream:
             stream.write("not a VE")
-        done = toolsupport.run_tool("ve_snapshot", text)
-        self.assertEqual(done.returncode, 2)
-        self.assertIn("not an HDF5 file", done.stderr)
+        toolsupport.assert_refused(self, "not an HDF5 file", "ve_snapshot", text)
 
 
 if __name__ == "__main__":

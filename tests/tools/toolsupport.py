@@ -26,6 +26,15 @@ def run_tool(name, *args):
                           text=True, timeout=120, check=False)
 
 
+def assert_refused(test, message, name, *args):
+    """Runs tools/<name> and asserts that it refuses the input: exit 2 with `message` on stderr.
+    Returns the CompletedProcess for further checks."""
+    done = run_tool(name, *args)
+    test.assertEqual(done.returncode, 2, f"{name} {args}: {done.stdout}")
+    test.assertIn(message, done.stderr)
+    return done
+
+
 def write_curve(path, eps, q, sigma3=7e6):
     """A curve.csv with the header of DESIGN.md from axial strain and q arrays."""
     with open(path, "w", newline="", encoding="utf-8") as stream:
