@@ -20,8 +20,8 @@ struct DynamicsSettings {
   double inertial_number = 1.0e-3;    ///< I = ε̇·⟨a⟩·√(ρ/σ) of the imposed increments
   int min_steps_per_increment = 10;   ///< ramp length at least (also the FIRE ramp length)
   int hold_window = 10;               ///< steps over which the stress must be steady
-  double stress_tolerance = 1.0e-4;   ///< relative stress change allowed over the window
-  double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed at equilibrium
+  double stress_tolerance = 1.0e-4;   ///< stress change over the window / max(‖σ‖, 1e-4·kn)
+  double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
   std::int64_t max_steps = 20000;     ///< DEM step budget of one evaluation (ramp + hold)
   TrialStart trial_start = TrialStart::committed;
 
