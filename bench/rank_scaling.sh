@@ -65,8 +65,8 @@ run_concurrent() {
   for c in "${pids[@]}"; do wait "$c" || fail "a concurrent copy of pair $k failed"; done
 }
 
-same_curve() {  # same_curve A B: the curves agree in every column before wall_s
-  cut -d, -f1-8 "$1" | cmp -s - <(cut -d, -f1-8 "$2")
+same_curve() {  # same_curve A B: the curves agree in every column but wall_s
+  cut -d, -f1-8,10- "$1" | cmp -s - <(cut -d, -f1-8,10- "$2")
 }
 
 echo "pair,serial_s,parallel_s,concurrent_s,efficiency,ceiling,farm_share" > "$out/pairs.csv"
@@ -86,7 +86,7 @@ for k in $(seq "$pairs"); do
   done
   serial=$out/pair$k-np1/curve.csv
   same_curve "$serial" "$out/pair$k-np$np/curve.csv" ||
-    fail "pair $k: curve.csv differs between 1 and $np ranks (columns before wall_s)"
+    fail "pair $k: curve.csv differs between 1 and $np ranks (columns but wall_s)"
   concurrent=0
   for c in $(seq "$np"); do
     same_curve "$serial" "$out/pair$k-copy$c/curve.csv" || fail "pair $k: copy $c differs"

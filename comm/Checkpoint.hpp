@@ -32,7 +32,7 @@
 namespace csm::comm {
 
 /// The layout version written and the only one read.
-inline constexpr std::int64_t kCheckpointFormat = 1;
+inline constexpr std::int64_t kCheckpointFormat = 2;
 
 /// A checkpoint that cannot be written, or a file refused as damaged or mismatched.
 class CheckpointError : public std::runtime_error {

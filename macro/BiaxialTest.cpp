@@ -160,11 +160,13 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
 }
 
 CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& newton,
-                                  double wall_s, MacroState& state) const {
+                                  const StepCost& cost, MacroState& state) const {
   CurveRow row = measure(newton, attempt.u, attempt.level);
   row.step = ++state.step;
   row.newton_iterations = attempt.report.iterations;
-  row.wall_s = wall_s;
+  row.wall_s = cost.wall_s;
+  row.dem_steps = cost.dem_steps;
+  row.dem_evaluations = cost.dem_evaluations;
   state.axial_strain = row.axial_strain;
   state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());
@@ -188,6 +190,7 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   double level = sign() * state.axial_strain;
   while (level < settings_.final_axial_strain) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t dem_steps0 = newton.dem_steps(), dem_evaluations0 = newton.dem_evaluations();
     const StepAttempt attempt = solve_step(newton, points, observer, state, u, level);
     if (!attempt.report.converged) {
       status.outcome = RunOutcome::step_too_small;
@@ -203,7 +206,9 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     points.commit();
     u = attempt.u;
     level = attempt.level;
-    const CurveRow row = record_step(attempt, newton, seconds_since(t0), state);
+    const StepCost cost{seconds_since(t0), newton.dem_steps() - dem_steps0,
+                        newton.dem_evaluations() - dem_evaluations0};
+    const CurveRow row = record_step(attempt, newton, cost, state);
     observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses(),
                       attempt.report});
   }

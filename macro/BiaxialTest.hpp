@@ -60,7 +60,12 @@ class BiaxialTest {
   void check_start(const MaterialPoints& points, const MacroState& state) const;
   StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
                          MacroState& state, const Eigen::VectorXd& u, double level) const;
-  CurveRow record_step(const StepAttempt& attempt, const SnesNewton& newton, double wall_s,
+  /// What a load step cost, failed attempts included (CurveRow's last three columns).
+  struct StepCost {
+    double wall_s = 0.0;
+    std::int64_t dem_steps = 0, dem_evaluations = 0;
+  };
+  CurveRow record_step(const StepAttempt& attempt, const SnesNewton& newton, const StepCost& cost,
                        MacroState& state) const;
 
   BiaxialSettings settings_;

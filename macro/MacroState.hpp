@@ -4,6 +4,7 @@
 /// Plain data the driver exports after every converged step and can start from; comm/ writes
 /// it into the checkpoint. Together with the committed material-point states it determines the
 /// rest of the run bit for bit.
+#include <cstdint>
 #include <vector>
 
 namespace csm::macro {
@@ -19,6 +20,10 @@ struct CurveRow {
   double volumetric_strain = 0.0;  ///< -(A - A0)/A0 from the deformed boundary
   int newton_iterations = 0;       ///< of the converged attempt
   double wall_s = 0.0;             ///< wall time of the step, failed attempts included
+  /// The VE work of the step, failed attempts included: DEM steps over all gps, and the gp
+  /// evaluations that ran any (answers from a cached trial or a linearisation cost none).
+  std::int64_t dem_steps = 0;
+  std::int64_t dem_evaluations = 0;
 };
 
 struct MacroState {

@@ -102,6 +102,10 @@ bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
   cache_valid_ = true;
   cache_has_tangent_ = want_tangent;
   cache_ok_ = true;
+  for (const PointResponse& r : responses_) {
+    dem_steps_ += r.stats.dem_steps;
+    dem_evaluations_ += r.stats.dem_steps > 0 ? 1 : 0;
+  }
   for (std::size_t gp = 0; gp < responses_.size() && cache_ok_; ++gp) {
     if (!responses_[gp].ok || !finite_response(responses_[gp])) {
       cache_ok_ = false;

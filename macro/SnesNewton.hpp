@@ -73,6 +73,10 @@ class SnesNewton {
   /// Material-point evaluations asked for by this solver so far, and those with tangents.
   [[nodiscard]] int evaluations() const { return evaluations_; }
   [[nodiscard]] int tangent_evaluations() const { return tangent_evaluations_; }
+  /// DEM steps reported by the material points over all evaluations so far, and the gp
+  /// evaluations that reported any.
+  [[nodiscard]] std::int64_t dem_steps() const { return dem_steps_; }
+  [[nodiscard]] std::int64_t dem_evaluations() const { return dem_evaluations_; }
   /// Jacobians requested at a point the cache did not hold (0 with bt and basic line search).
   [[nodiscard]] int stale_jacobians() const { return stale_jacobians_; }
 
@@ -108,6 +112,8 @@ class SnesNewton {
   int stale_jacobians_ = 0;
   int evaluations_ = 0;
   int tangent_evaluations_ = 0;
+  std::int64_t dem_steps_ = 0;
+  std::int64_t dem_evaluations_ = 0;
 };
 
 }  // namespace csm::macro

@@ -1,6 +1,8 @@
 #include "comm/app/MacroCheckpoint.hpp"
 
 #include <array>
+#include <cstdint>
+#include <type_traits>
 
 namespace csm::app {
 namespace {
@@ -19,6 +21,10 @@ constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 2> kCurveIn
     {"curve_step", &macro::CurveRow::step},
     {"curve_newton_iterations", &macro::CurveRow::newton_iterations},
 }};
+constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 2> kCurveCounts{{
+    {"curve_dem_steps", &macro::CurveRow::dem_steps},
+    {"curve_dem_evaluations", &macro::CurveRow::dem_evaluations},
+}};
 
 template <class T>
 const std::vector<T>& require(const std::map<std::string, std::vector<T>>& arrays,
@@ -33,6 +39,28 @@ const std::vector<T>& require(const std::map<std::string, std::vector<T>>& array
   return found->second;
 }
 
+/// Appends one array per curve column to `arrays`.
+template <class T, class Columns>
+void store_columns(std::map<std::string, std::vector<T>>& arrays, const Columns& columns,
+                   const std::vector<macro::CurveRow>& curve) {
+  for (const auto& [name, member] : columns) {
+    auto& column = arrays[name];
+    for (const macro::CurveRow& row : curve) column.push_back(static_cast<T>(row.*member));
+  }
+}
+
+/// Fills the curve columns from `arrays`, each of which must hold a value per row.
+template <class T, class Columns>
+void load_columns(const std::map<std::string, std::vector<T>>& arrays, const Columns& columns,
+                  std::vector<macro::CurveRow>& curve) {
+  for (const auto& [name, member] : columns) {
+    const auto& column = require(arrays, name, curve.size());
+    using Member = std::remove_reference_t<decltype(curve.front().*member)>;
+    for (std::size_t r = 0; r < curve.size(); ++r)
+      curve[r].*member = static_cast<Member>(column[r]);
+  }
+}
+
 }  // namespace
 
 comm::MacroSection to_macro_section(const macro::MacroState& state) {
@@ -41,14 +69,9 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   s.reals["previous_displacements"] = state.previous_displacements;
   s.reals["load"] = {state.axial_strain, state.increment};
   s.ints["step"] = {state.step};
-  for (const auto& [name, member] : kCurveReals) {
-    auto& column = s.reals[name];
-    for (const macro::CurveRow& row : state.curve) column.push_back(row.*member);
-  }
-  for (const auto& [name, member] : kCurveInts) {
-    auto& column = s.ints[name];
-    for (const macro::CurveRow& row : state.curve) column.push_back(row.*member);
-  }
+  store_columns(s.reals, kCurveReals, state.curve);
+  store_columns(s.ints, kCurveInts, state.curve);
+  store_columns(s.ints, kCurveCounts, state.curve);
   return s;
 }
 
@@ -62,14 +85,9 @@ macro::MacroState from_macro_section(const comm::MacroSection& section) {
   state.step = static_cast<int>(require(section.ints, "step", 1)[0]);
   const std::size_t rows = require(section.ints, "curve_step", 0).size();
   state.curve.resize(rows);
-  for (const auto& [name, member] : kCurveReals) {
-    const auto& column = require(section.reals, name, rows);
-    for (std::size_t r = 0; r < rows; ++r) state.curve[r].*member = column[r];
-  }
-  for (const auto& [name, member] : kCurveInts) {
-    const auto& column = require(section.ints, name, rows);
-    for (std::size_t r = 0; r < rows; ++r) state.curve[r].*member = static_cast<int>(column[r]);
-  }
+  load_columns(section.reals, kCurveReals, state.curve);
+  load_columns(section.ints, kCurveInts, state.curve);
+  load_columns(section.ints, kCurveCounts, state.curve);
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

@@ -64,6 +64,54 @@ TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
   EXPECT_TRUE(attempts.stopped);
 }
 
+/// Reports gp·1 DEM steps for gp g on every evaluation (gp 0: none) and counts the evaluations
+/// of each load step, failed attempts included.
+class CostlyPoints : public MaterialPoints {
+ public:
+  explicit CostlyPoints(MaterialPoints& inner) : inner_(inner) {}
+  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
+  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                std::vector<PointResponse>& out) override {
+    inner_.evaluate(F_trial, want_tangent, out);
+    for (std::size_t gp = 0; gp < out.size(); ++gp) out[gp].stats.dem_steps = static_cast<std::int64_t>(gp);
+    ++calls_;
+  }
+  void commit() override {
+    inner_.commit();
+    calls_per_step.push_back(calls_);
+    calls_ = 0;
+  }
+  void rollback() override { inner_.rollback(); }
+  std::vector<std::int64_t> calls_per_step;
+
+ private:
+  MaterialPoints& inner_;
+  std::int64_t calls_ = 0;
+};
+
+// The same cutback sequence as above: each row carries the DEM work of its step's attempts.
+TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
+  LoadStepping stepping;
+  stepping.initial_increment = 0.004;
+  stepping.max_increment = 0.004;
+  stepping.growth_factor = 2.0;
+  stepping.easy_iterations = 100;
+  BiaxialTest test(small_specimen(), stepping);
+  NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  FailingPointWrapper failing(elastic, 0, 0.003);
+  CostlyPoints points(failing);
+  Attempts attempts;
+  ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
+  const auto gps = static_cast<std::int64_t>(points.size());
+  ASSERT_EQ(points.calls_per_step.size(), attempts.rows.size());
+  for (std::size_t k = 0; k < attempts.rows.size(); ++k) {
+    const std::int64_t calls = points.calls_per_step[k];
+    EXPECT_GT(calls, attempts.rows[k].newton_iterations) << k;
+    EXPECT_EQ(attempts.rows[k].dem_evaluations, calls * (gps - 1)) << k;
+    EXPECT_EQ(attempts.rows[k].dem_steps, calls * gps * (gps - 1) / 2) << k;
+  }
+}
+
 TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
   LoadStepping stepping;
   stepping.initial_increment = 0.004;

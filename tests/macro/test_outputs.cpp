@@ -29,10 +29,10 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "curve.csv").string();
-  const CurveRow previous{1, 0.1, 2.0, 3.0, 4.0, 5.0, 6.0, 3, 0.5};
+  const CurveRow previous{1, 0.1, 2.0, 3.0, 4.0, 5.0, 6.0, 3, 0.5, 12345678901, 800};
   {
     CurveCsvWriter writer(path, {previous});
-    const CurveRow row{2, 1.0 / 3.0, -1e7, 2e6, 7e6 + 0.125, 7e6, -2e-3, 4, 1.25};
+    const CurveRow row{2, 1.0 / 3.0, -1e7, 2e6, 7e6 + 0.125, 7e6, -2e-3, 4, 1.25, 0, 0};
     MacroState state;
     const StructuredMesh mesh(1.0, 1.0, 1, 1);
     const Eigen::VectorXd u;
@@ -44,9 +44,11 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   std::getline(in, header);
   std::getline(in, first);
   std::getline(in, second);
-  EXPECT_EQ(header, "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s");
-  EXPECT_EQ(first, "1,0.10000000000000001,2,3,4,5,6,3,0.5");
-  EXPECT_EQ(second, "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25");
+  EXPECT_EQ(header,
+            "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,"
+            "dem_steps,dem_evaluations");
+  EXPECT_EQ(first, "1,0.10000000000000001,2,3,4,5,6,3,0.5,12345678901,800");
+  EXPECT_EQ(second, "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0");
   const std::string message = error_of([&] { CurveCsvWriter again(path); });
   EXPECT_NE(message.find("refusing to overwrite"), std::string::npos) << message;
   std::filesystem::remove_all(dir);

@@ -1,8 +1,10 @@
 """curve.csv of a run: reading, the summary of a stress-strain curve, the paper's reference.
 
 Columns (DESIGN.md): step, axial_strain, q, p, sigma1, sigma3, volumetric_strain,
-newton_iterations, wall_s. Stresses in Pa, compression positive; q = sigma1 - sigma3 < 0 and
-axial_strain < 0 in extension; strains as fractions.
+newton_iterations, wall_s, dem_steps, dem_evaluations (the last three: the step's cost; the
+DEM work is not read here, so curves written before it was added still load). Stresses in
+Pa, compression positive; q = sigma1 - sigma3 < 0 and axial_strain < 0 in extension; strains
+as fractions.
 """
 import csv
 
