@@ -4,6 +4,7 @@ add_library(csm_micro
   ContactParameters.cpp
   ContactTangent.cpp
   DemStepper.cpp
+  ElasticUnloading.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp
   Consolidation.cpp
