@@ -148,9 +148,6 @@ struct DemParams {
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
   int max_steps = 20000;           ///< DEM step budget of one evaluation
   TrialStart trial_start = TrialStart::committed;
-  /// A VE whose last DEM-run step was an elastic unloading answers the next steps from its
-  /// linearisation while F stays within this reach (max component) of its committed F; 0 = off.
-  double elastic_skip_strain = 0.0;
   bool operator==(const DemParams&) const = default;
 };
 

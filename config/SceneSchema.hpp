@@ -110,7 +110,6 @@ void declare(Keys& k, DemParams& p) {
   k("force_tolerance", p.force_tolerance, open(0.0, 1.0), kOptional);
   k("max_steps", p.max_steps, at_least(1), kOptional);
   k("trial_start", p.trial_start, any(), kOptional);
-  k("elastic_skip_strain", p.elastic_skip_strain, closed(0.0, 0.1), kOptional);
 }
 
 template <class Keys>

@@ -4,7 +4,6 @@ add_library(csm_micro
   ContactParameters.cpp
   ContactTangent.cpp
   DemStepper.cpp
-  ElasticUnloading.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp
   Consolidation.cpp

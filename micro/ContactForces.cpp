@@ -168,24 +168,6 @@ double ContactForces::unbalanced_force_ratio(double force_floor) const {
   return mean_resultant / std::max(mean_contact, force_floor);
 }
 
-ContactReserve ContactForces::reserve() const {
-  // The clamp of BondedContactLaw::update leaves a capped contact exactly at its cap; a contact
-  // that has slipped and then unloaded sits strictly inside it.
-  constexpr double kAtCap = 1.0 - 1.0e-12;
-  ContactReserve out;
-  for (std::size_t p = 0; p < fn_.size(); ++p) {
-    if (!active_flag_[p]) continue;
-    if (bonded_[p]) {
-      out.max_rupture_index =
-          std::max(out.max_rupture_index, law_.rupture_index(fn_[p], ft_[p], moment_[p]));
-    } else if (std::fabs(ft_[p]) >= kAtCap * law_.mu * fn_[p] ||
-               std::fabs(moment_[p]) >= kAtCap * law_.lr * fn_[p]) {
-      ++out.at_cap;
-    }
-  }
-  return out;
-}
-
 void ContactForces::bond_touching(double gap_tolerance) {
   refresh_list();
   const auto& g = ve_.grains;

@@ -12,7 +12,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "micro/BondedContact.hpp"
@@ -21,13 +20,6 @@
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
-
-/// The margin of a VE's contacts to rupture and slip: the largest rupture index ζ of an intact
-/// bond (−∞ without bonds) and the count of unbonded contacts at their Coulomb or rolling cap.
-struct ContactReserve {
-  double max_rupture_index = -std::numeric_limits<double>::infinity();
-  std::int64_t at_cap = 0;
-};
 
 class ContactForces {
  public:
@@ -58,8 +50,6 @@ class ContactForces {
   /// measured against its rattlers' own forces.
   [[nodiscard]] double unbalanced_force_ratio(double force_floor = 0.0) const;
   [[nodiscard]] std::int64_t contact_count() const { return active_; }
-  /// How close the contacts of the last compute() are to an irreversible change.
-  [[nodiscard]] ContactReserve reserve() const;
   [[nodiscard]] std::int64_t list_builds() const { return list_.builds(); }
 
  private:

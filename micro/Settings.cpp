@@ -15,7 +15,6 @@ void DynamicsSettings::validate() const {
   require_positive(stress_tolerance, "dynamics stress_tolerance");
   require_positive(force_tolerance, "dynamics force_tolerance");
   require(max_steps >= 1, "dynamics max_steps must be >= 1");
-  require_non_negative(elastic_skip_strain, "dynamics elastic_skip_strain");
 }
 
 void TangentSettings::validate() const { require_positive(perturbation, "tangent perturbation"); }

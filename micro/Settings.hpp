@@ -24,10 +24,6 @@ struct DynamicsSettings {
   double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
   std::int64_t max_steps = 20000;     ///< DEM step budget of one evaluation (ramp + hold)
   TrialStart trial_start = TrialStart::committed;
-  /// A VE whose last DEM-driven step was an elastic unloading (ElasticUnloading.hpp) answers
-  /// from its linearisation while |F − F_c|∞ stays within this reach of its committed F_c,
-  /// without running the DEM; 0 = never (VolumePoint.hpp).
-  double elastic_skip_strain = 0.0;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
@@ -36,7 +32,7 @@ struct DynamicsSettings {
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & integrator & time_step_factor & local_damping & viscous_damping & inertial_number;
     ar & min_steps_per_increment & hold_window & stress_tolerance & force_tolerance & max_steps;
-    ar & trial_start & elastic_skip_strain;
+    ar & trial_start;
   }
 };
 

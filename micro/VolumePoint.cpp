@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "micro/ContactTangent.hpp"
-#include "micro/ElasticUnloading.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
@@ -21,42 +20,8 @@ VolumePoint::VolumePoint(VolumeElement committed, const ContactParameters& conta
 }
 
 bool VolumePoint::trial_answers(const Eigen::Matrix2d& F) const {
-  return (trial_ || linear_trial_) && trial_response_.converged &&
+  return trial_ && trial_response_.converged &&
          std::memcmp(F.data(), trial_F_.data(), sizeof(double) * 4) == 0;
-}
-
-bool VolumePoint::may_skip(const Eigen::Matrix2d& F) const {
-  return elastic_ && !trial_ && dynamics_.elastic_skip_strain > 0.0 &&
-         (F - committed_.deformation_gradient()).cwiseAbs().maxCoeff() <=
-             dynamics_.elastic_skip_strain;
-}
-
-VeResponse VolumePoint::linearised(const Eigen::Matrix2d& F) {
-  std::int64_t tangent_steps = 0;
-  if (!elastic_tangent_) {
-    VolumeElement at_rest = committed_;
-    VeResponse c = measure(at_rest, contact_);
-    c.has_tangent = c.converged && numerical_tangent(committed_, c.deformation_gradient, c.piola, c);
-    tangent_steps = c.dem_steps;
-    if (!c.has_tangent) {
-      elastic_ = false;
-      VeResponse none;
-      none.dem_steps = tangent_steps;
-      return none;
-    }
-    elastic_tangent_ = c;
-  }
-  const VeResponse& c = *elastic_tangent_;
-  VeResponse r = c;
-  const Eigen::Matrix2d dF = F - c.deformation_gradient;
-  for (int m = 0; m < 4; ++m)
-    for (int k = 0; k < 4; ++k) r.piola(m / 2, m % 2) += c.tangent(m, k) * dF(k / 2, k % 2);
-  const double J = F.determinant();
-  r.cauchy = r.piola * F.transpose() / J;
-  r.deformation_gradient = F;
-  r.void_ratio = (1.0 + c.void_ratio) * J / c.deformation_gradient.determinant() - 1.0;
-  r.dem_steps = tangent_steps;
-  return r;
 }
 
 VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
@@ -65,19 +30,13 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   if (trial_answers(F)) {
     r = trial_response_;
     r.dem_steps = 0;
-  } else if (may_skip(F) && (r = linearised(F)).converged) {
-    linear_trial_ = true;
-    trial_F_ = F;
   } else {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial = dynamics_.trial_start == TrialStart::last_trial && trial_ &&
                             trial_response_.converged;
     VolumeElement trial = from_trial ? std::move(*trial_) : committed_;
-    const std::int64_t spent = r.dem_steps;  // on a linearisation that could not be had
     r = drive_to(trial, F, contact_, dynamics_);
-    r.dem_steps += spent;
     trial_ = std::move(trial);
-    linear_trial_ = false;
     trial_F_ = F;
   }
   if (r.converged && want_tangent && !r.has_tangent) {
@@ -121,15 +80,8 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
 }
 
 void VolumePoint::commit() {
-  if (linear_trial_) {
-    rollback();
-    return;
-  }
   if (!trial_) throw std::logic_error("VolumePoint::commit: no trial to commit");
-  if (dynamics_.elastic_skip_strain > 0.0)
-    elastic_ = elastic_unloading(committed_, *trial_, contact_);
   committed_ = std::move(*trial_);
-  elastic_tangent_.reset();
   rollback();
 }
 

@@ -7,14 +7,6 @@
 /// state and F give the same bits, so a second call at the bits of the last trial's F reuses
 /// that trial (a Newton solver asks for the stress first and for the tangent only at the
 /// points it accepts). Serialization carries the committed state and the settings.
-///
-/// Elastic skip (dynamics.elastic_skip_strain > 0): when the committed step was an elastic
-/// unloading (ElasticUnloading.hpp), the first trial of the next step at F within that reach of
-/// the committed F_c (|F − F_c|∞) is answered without DEM as P_c + A_c : (F − F_c), with A_c the
-/// numerical tangent of the committed state (computed once per committed state, never stored:
-/// it is a function of that state's bits, so restarts and migrations recompute the same one).
-/// Committing such a trial keeps the committed VE; the next DEM trial drives it from F_c to
-/// wherever F has gone. A step that has run the DEM once keeps running it.
 #include <Eigen/Core>
 
 #include <optional>
@@ -38,10 +30,7 @@ class VolumePoint {
   VeResponse evaluate(const Eigen::Matrix2d& F, bool want_tangent);
   /// Adopts the last trial; throws std::logic_error when there is none.
   void commit();
-  void rollback() {
-    trial_.reset();
-    linear_trial_ = false;
-  }
+  void rollback() { trial_.reset(); }
 
   [[nodiscard]] const VolumeElement& committed() const { return committed_; }
   [[nodiscard]] const VolumeElement* trial() const { return trial_ ? &*trial_ : nullptr; }
@@ -58,11 +47,8 @@ class VolumePoint {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & committed_ & contact_ & dynamics_ & tangent_ & elastic_;
-    if (Archive::is_loading::value) {
-      rollback();
-      elastic_tangent_.reset();
-    }
+    ar & committed_ & contact_ & dynamics_ & tangent_;
+    if (Archive::is_loading::value) rollback();
   }
 
  private:
@@ -76,18 +62,9 @@ class VolumePoint {
 
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).
   [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
-  /// Whether a trial at F may be the linearisation of the committed state (see above).
-  [[nodiscard]] bool may_skip(const Eigen::Matrix2d& F) const;
-  /// The linearised answer at F; computes A_c first if needed. Not converged (and the point
-  /// no longer elastic) if A_c cannot be had; dem_steps counts A_c's DEM runs.
-  VeResponse linearised(const Eigen::Matrix2d& F);
 
   VolumeElement committed_;
-  bool elastic_ = false;  ///< the committed step was an elastic unloading
-  /// P_c and A_c of the committed state, once asked for (cauchy, piola, tangent, statistics).
-  std::optional<VeResponse> elastic_tangent_;
-  std::optional<VolumeElement> trial_;       ///< the DEM trial of this step
-  bool linear_trial_ = false;                ///< the trial is the linearisation instead
+  std::optional<VolumeElement> trial_;
   Eigen::Matrix2d trial_F_ = Eigen::Matrix2d::Identity();  ///< the F the trial was driven to
   VeResponse trial_response_;                               ///< and its answer
   ContactParameters contact_;

@@ -1,6 +1,5 @@
 // flatten/unflatten of VolumePoint: the committed VE's columns plus the settings as one-row
-// columns of the `ve` table, so a checkpointed point is self-contained. Of the elastic skip's
-// state only the flag is stored: A_c is recomputed from the committed state's bits.
+// columns of the `ve` table, so a checkpointed point is self-contained.
 #include <array>
 
 #include "micro/FlatColumns.hpp"
@@ -27,7 +26,6 @@ auto VolumePoint::real_settings(Point& p) {
                     std::pair{"dynamics_inertial_number", &d.inertial_number},
                     std::pair{"dynamics_stress_tolerance", &d.stress_tolerance},
                     std::pair{"dynamics_force_tolerance", &d.force_tolerance},
-                    std::pair{"dynamics_elastic_skip_strain", &d.elastic_skip_strain},
                     std::pair{"tangent_perturbation", &p.tangent_.perturbation}};
 }
 
@@ -45,7 +43,6 @@ FlatState VolumePoint::flatten() const {
   add_int("dynamics_trial_start", static_cast<std::int64_t>(dynamics_.trial_start));
   add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
   add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
-  add_int("elastic_unloading", elastic_ ? 1 : 0);
   return flat;
 }
 
@@ -58,13 +55,11 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
     return find_column(flat.ints, StateTable::ve, name, 1).front();
   };
   const auto integrator = get("dynamics_integrator"), kind = get("tangent_kind"),
-             scheme = get("tangent_scheme"), trial_start = get("dynamics_trial_start"),
-             elastic = get("elastic_unloading");
+             scheme = get("tangent_scheme"), trial_start = get("dynamics_trial_start");
   require(integrator == 0 || integrator == 1, "unflatten: dynamics_integrator must be 0 or 1");
   require(kind == 0 || kind == 1, "unflatten: tangent_kind must be 0 or 1");
   require(trial_start == 0 || trial_start == 1, "unflatten: dynamics_trial_start must be 0 or 1");
   require(scheme == 0 || scheme == 1, "unflatten: tangent_scheme must be 0 or 1");
-  require(elastic == 0 || elastic == 1, "unflatten: elastic_unloading must be 0 or 1");
   p.dynamics_.integrator = static_cast<Integrator>(integrator);
   p.dynamics_.min_steps_per_increment = static_cast<int>(get("dynamics_min_steps_per_increment"));
   p.dynamics_.hold_window = static_cast<int>(get("dynamics_hold_window"));
@@ -72,7 +67,6 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
   p.dynamics_.trial_start = static_cast<TrialStart>(trial_start);
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
-  p.elastic_ = elastic == 1;
   p.contact_.validate();
   p.dynamics_.validate();
   p.tangent_.validate();

@@ -65,7 +65,6 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   s.max_steps = d.max_steps;
   s.trial_start = d.trial_start == config::TrialStart::committed ? micro::TrialStart::committed
                                                                  : micro::TrialStart::last_trial;
-  s.elastic_skip_strain = d.elastic_skip_strain;
   return s;
 }
 
