@@ -24,12 +24,14 @@ def piecewise_curve(rows, peak_strain, peak_mpa, plateau_mpa, soft_end=0.02, rea
     return eps, q
 
 
-def make_variant(study, name, curve, exit_status=0, changes=(), fields=None):
+def make_variant(study, name, curve, exit_status=0, changes=(), fields=None, dem_per_row=None):
     """A run folder as jobs/tradeoffs.sh leaves it; toolsupport.write_curve books 1 s and
-    3 Newton iterations per row. fields: a fields.h5 to copy in, or None."""
+    3 Newton iterations per row, and with dem_per_row that many DEM steps per row.
+    fields: a fields.h5 to copy in, or None."""
     folder = os.path.join(study, name)
     os.makedirs(folder)
-    toolsupport.write_curve(os.path.join(folder, "curve.csv"), *curve)
+    dem = None if dem_per_row is None else [dem_per_row] * len(curve[0])
+    toolsupport.write_curve(os.path.join(folder, "curve.csv"), *curve, dem_steps=dem)
     with open(os.path.join(folder, "variant.txt"), "w", encoding="utf-8") as stream:
         stream.write("scene=tradeoffs.yaml\nnp=2\n" + "".join(f"set={c}\n" for c in changes))
     with open(os.path.join(folder, "status.txt"), "w", encoding="utf-8") as stream:
@@ -153,9 +155,11 @@ class TradeoffsTest(unittest.TestCase):
         cells = [c.strip() for c in coarse.strip("|").split("|")]
         self.assertEqual(cells[2:7], ["completed", "16", "48", "16", "7"])
         self.assertEqual(cells[8], "2.5–3.3")
-        self.assertEqual(cells[9:17], ["33", "+10.0 %", "1.2", "+20.0 %", "18", "-10.0 %",
-                                       "none", "—"])
-        self.assertEqual(cells[17], "yes")
+        self.assertEqual(cells[9:12], ["—", "—", "—"])  # no work columns in these curves
+        self.assertEqual(cells[12:20], ["33", "+10.0 %", "1.2", "+20.0 %", "18", "-10.0 %",
+                                        "none", "—"])
+        self.assertEqual(cells[20], "yes")
+        self.assertEqual(self.summary["pareto_cost"], "wall_to_peak_s")
         stopped = next(line for line in lines if line.startswith("| stopped |"))
         self.assertIn("| stopped at 1.50 % |", stopped)
         rising = next(line for line in lines if line.startswith("| rising |"))
@@ -177,6 +181,32 @@ class TradeoffsTest(unittest.TestCase):
             with open(os.path.join(broken, "finest", "status.txt"), "w", encoding="utf-8") as f:
                 f.write("exit_status=zero\n")
             toolsupport.assert_refused(self, "needs exit_status=<integer>", "tradeoffs", broken)
+
+
+class TradeoffsWorkTest(unittest.TestCase):
+    """Curves with the DEM work columns: exact costs, and the front taken in DEM steps."""
+
+    def test_front_in_dem_steps_when_every_run_has_them(self):
+        with tempfile.TemporaryDirectory() as root:
+            study = os.path.join(root, "study")
+            # finest: 61 rows (peak at row 20), 1000 DEM steps a row: 21000 to the peak
+            make_variant(study, "finest", piecewise_curve(61, 0.010, 30.0, 20.0), dem_per_row=1000)
+            # quick: 11 s of wall to its peak, but 11 x 1000 DEM steps, +5 %
+            make_variant(study, "quick", piecewise_curve(31, 0.010, 31.5, 20.0), dem_per_row=1000)
+            # lean: 21 s of wall to its peak, 21 x 100 DEM steps, +5 %: it dominates quick in
+            # DEM steps, where quick would dominate it in wall time
+            make_variant(study, "lean", piecewise_curve(61, 0.010, 31.5, 20.0), dem_per_row=100)
+            out = os.path.join(root, "post")
+            done = toolsupport.run_tool("tradeoffs", study, "--out", out)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with open(os.path.join(out, "tradeoffs.json"), encoding="utf-8") as stream:
+                summary = json.load(stream)
+        rows = {r["variant"]: r for r in summary["variants"]}
+        self.assertEqual((rows["quick"]["dem_steps"], rows["quick"]["dem_steps_to_peak"],
+                          rows["quick"]["dem_evaluations"]), (31000, 11000, 310))
+        self.assertEqual(rows["lean"]["dem_steps_to_peak"], 2100)
+        self.assertEqual(summary["pareto_cost"], "dem_steps_to_peak")
+        self.assertEqual(sorted(summary["pareto_front"]), ["finest", "lean"])
 
 
 if __name__ == "__main__":

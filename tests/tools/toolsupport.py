@@ -35,14 +35,19 @@ def assert_refused(test, message, name, *args):
     return done
 
 
-def write_curve(path, eps, q, sigma3=7e6):
-    """A curve.csv with the header of DESIGN.md from axial strain and q arrays."""
+def write_curve(path, eps, q, sigma3=7e6, dem_steps=None):
+    """A curve.csv with the header of DESIGN.md from axial strain and q arrays; with
+    `dem_steps` (per row) also the work columns, each row's DEM evaluations dem_steps // 100."""
+    work = ["dem_steps", "dem_evaluations"] if dem_steps is not None else []
     with open(path, "w", newline="", encoding="utf-8") as stream:
         writer = csv.writer(stream)
         writer.writerow(["step", "axial_strain", "q", "p", "sigma1", "sigma3",
-                         "volumetric_strain", "newton_iterations", "wall_s"])
+                         "volumetric_strain", "newton_iterations", "wall_s"] + work)
         for step, (e, v) in enumerate(zip(eps, q)):
-            writer.writerow([step, e, v, sigma3 + v / 2, sigma3 + v, sigma3, -0.3 * e, 3, 1.0])
+            row = [step, e, v, sigma3 + v / 2, sigma3 + v, sigma3, -0.3 * e, 3, 1.0]
+            if work:
+                row += [dem_steps[step], dem_steps[step] // 100]
+            writer.writerow(row)
 
 
 def peak_plateau_curve(modulus=38e6 / 0.022, peak=0.022, plateau=20e6, softening_end=0.04):

@@ -2,7 +2,7 @@
 
 Columns (DESIGN.md): step, axial_strain, q, p, sigma1, sigma3, volumetric_strain,
 newton_iterations, wall_s, dem_steps, dem_evaluations (the last three: the step's cost; the
-DEM work is not read here, so curves written before it was added still load). Stresses in
+DEM work is optional, so curves written before it was added still load). Stresses in
 Pa, compression positive; q = sigma1 - sigma3 < 0 and axial_strain < 0 in extension; strains
 as fractions.
 """
@@ -12,6 +12,8 @@ import numpy as np
 
 COLUMNS = ("step", "axial_strain", "q", "p", "sigma1", "sigma3", "volumetric_strain",
            "newton_iterations", "wall_s")
+# The VE work of each step, read when present (curves of older csm versions lack it).
+WORK_COLUMNS = ("dem_steps", "dem_evaluations")
 
 # The paper's biaxial compression at sigma3 = 7 MPa (Fig. 5a): peak and residual plateau.
 PAPER = {
@@ -25,17 +27,19 @@ class CurveError(ValueError):
 
 
 def read_curve(path):
-    """Returns a dict of numpy arrays, one per column of curve.csv, in row order."""
+    """Returns a dict of numpy arrays, one per column of curve.csv (COLUMNS, and WORK_COLUMNS
+    when the file has them), in row order."""
     with open(path, newline="", encoding="utf-8") as stream:
         reader = csv.DictReader(stream)
         missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
             raise CurveError(f"{path}: not a csm curve.csv, missing column(s) {', '.join(missing)}")
+        columns = COLUMNS + tuple(c for c in WORK_COLUMNS if c in reader.fieldnames)
         rows = list(reader)
     if not rows:
         raise CurveError(f"{path}: curve.csv has no data row")
     try:
-        return {c: np.array([float(r[c]) for r in rows]) for c in COLUMNS}
+        return {c: np.array([float(r[c]) for r in rows]) for c in columns}
     except ValueError as error:
         raise CurveError(f"{path}: non-numeric value in curve.csv ({error})") from None
 

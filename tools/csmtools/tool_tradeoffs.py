@@ -8,6 +8,10 @@ solver.min_increment), timed out (124), failed (other), unfinished (no status.tx
   wall_s       sum of curve.csv's wall_s (load steps on the ranks used, failed attempts
                included; VE preparation excluded, it is in job_wall_s); wall_to_peak_s the
                same sum up to the row of the peak, the cost of the peak whatever follows it
+  dem_steps    sum of curve.csv's dem_steps (every VE, failed attempts included), and
+               dem_steps_to_peak the same up to the peak; dem_evaluations the gp evaluations
+               that ran the DEM: exact, whatever the load of the machine (None for curves
+               without these columns)
   newton       sum of the Newton iterations of the converged attempts
   steps        load steps, reached_strain the |axial strain| of the last one
   job_wall_s   seconds of the whole csm process (status.txt), load the machine's 1-minute
@@ -21,9 +25,10 @@ solver.min_increment), timed out (124), failed (other), unfinished (no status.tx
                'no fields.h5' when the run wrote none
 and the relative error of each quantity against the reference, (x - x_ref) / |x_ref|.
 The reference must have passed its peak. The Pareto front is taken over the variants that
-passed their peak, in (wall_to_peak_s, |error in peak q|): a variant is on it when no other is
-at most as slow and at most as wrong, and better in one. Wall time to the peak, not to the
-end, because runs that stop in the post-peak drop spend their last seconds cutting steps.
+passed their peak, in (cost to the peak, |error in peak q|): a variant is on it when no other
+is at most as costly and at most as wrong, and better in one. The cost is dem_steps_to_peak
+when every such variant has it (exact), else wall_to_peak_s. To the peak, not to the end,
+because runs that stop in the post-peak drop spend their last seconds cutting steps.
 Writes tradeoffs.json, tradeoffs.md (the table) and pareto.png.
 """
 import argparse
@@ -124,6 +129,7 @@ def measure(folder):
            **ended,
            "message": _last_line(os.path.join(folder, "log.txt")),
            "steps": 0, "band": "no curve", "wall_s": None, "wall_to_peak_s": None,
+           "dem_steps": None, "dem_steps_to_peak": None, "dem_evaluations": None,
            "newton": None, "reached_strain": None, "peak_passed": False,
            **{key: None for key in COMPARED}}
     curve_path = os.path.join(folder, "curve.csv")
@@ -142,6 +148,10 @@ def measure(folder):
                peak_q_pa=summary["peak_q_pa"], axial_strain_at_peak=summary["axial_strain_at_peak"],
                plateau_q_pa=summary["residual_q_pa"] if ended["status"] == "completed" else None,
                band_angle_deg=angle)
+    if "dem_steps" in curve:
+        row.update(dem_steps=int(np.sum(curve["dem_steps"])),
+                   dem_steps_to_peak=int(np.sum(curve["dem_steps"][: peak + 1])),
+                   dem_evaluations=int(np.sum(curve["dem_evaluations"])))
     return row
 
 
@@ -156,9 +166,17 @@ def on_front(row):
     return row["peak_passed"] and row["error"]["peak_q_pa"] is not None
 
 
+def cost_key(rows):
+    """The cost the front is taken in: dem_steps_to_peak if every candidate has it."""
+    candidates = [r for r in rows if on_front(r)]
+    exact = candidates and all(r["dem_steps_to_peak"] is not None for r in candidates)
+    return "dem_steps_to_peak" if exact else "wall_to_peak_s"
+
+
 def pareto_front(rows):
-    """Names of the rows that no other dominates in (wall_to_peak_s, |peak error|)."""
-    points = [(r["variant"], r["wall_to_peak_s"], abs(r["error"]["peak_q_pa"])) for r in rows
+    """Names of the rows that no other dominates in (cost to the peak, |peak error|)."""
+    key = cost_key(rows)
+    points = [(r["variant"], r[key], abs(r["error"]["peak_q_pa"])) for r in rows
               if on_front(r)]
     return [name for name, wall, err in points
             if not any(w <= wall and e <= err and (w < wall or e < err) for _, w, e in points)]
@@ -198,7 +216,7 @@ def _state(row):
 def table(rows, reference):
     """The markdown table of the study, one line per variant."""
     head = ("| variant | change | status | steps | Newton | wall s | to peak s | job s "
-            "| load | peak q MPa | err | ε at peak % | err | plateau q MPa | err | band ° | err "
+            "| load | DEM steps M | to peak M | VE evals | peak q MPa | err | ε at peak % | err | plateau q MPa | err | band ° | err "
             "| front |")
     lines = [head, "|" + " --- |" * (head.count("|") - 1)]
     for r in rows:
@@ -209,7 +227,8 @@ def table(rows, reference):
                  _fmt(r["newton"], 1, 6), _seconds(r["wall_s"]), _seconds(r["wall_to_peak_s"]),
                  _seconds(r["job_wall_s"]),
                  "—" if r["load"] is None else "–".join(f"{x:.1f}" for x in r["load"]),
-                 _fmt(r["peak_q_pa"], 1e-6),
+                 _fmt(r["dem_steps"], 1e-6), _fmt(r["dem_steps_to_peak"], 1e-6),
+                 _fmt(r["dem_evaluations"], 1, 7), _fmt(r["peak_q_pa"], 1e-6),
                  _pct(e["peak_q_pa"]), _fmt(r["axial_strain_at_peak"], 100),
                  _pct(e["axial_strain_at_peak"]), _fmt(r["plateau_q_pa"], 1e-6),
                  _pct(e["plateau_q_pa"]), band, _pct(e["band_angle_deg"]),
@@ -236,13 +255,14 @@ def _label_offsets(axis, points, labels, fontsize=7):
 
 
 def draw_pareto(rows, reference, path):
-    """Wall time to the peak against |error in peak q|, the front joined; the reference at 0.
-    Runs that did not pass their peak are crosses (their peak is a lower bound)."""
+    """Cost to the peak (cost_key) against |error in peak q|, the front joined; the reference
+    at 0. Runs that did not pass their peak are crosses (their peak is a lower bound)."""
     figure, axes = plotting.new_figure(width=7.5, height=5.0)
     axis = axes[0, 0]
-    shown = sorted((r for r in rows if r["wall_to_peak_s"] is not None and
-                    r["error"]["peak_q_pa"] is not None), key=lambda r: r["wall_to_peak_s"])
-    points = [(r["wall_to_peak_s"], 100 * abs(r["error"]["peak_q_pa"])) for r in shown]
+    key = cost_key(rows)
+    shown = sorted((r for r in rows if r[key] is not None and
+                    r["error"]["peak_q_pa"] is not None), key=lambda r: r[key])
+    points = [(r[key], 100 * abs(r["error"]["peak_q_pa"])) for r in shown]
     for r, point in zip(shown, points):
         axis.plot(*point, "o" if r["peak_passed"] else "x",
                   color="tab:red" if r["pareto"] else "0.35")
@@ -255,7 +275,8 @@ def draw_pareto(rows, reference, path):
     axis.set_yscale("symlog", linthresh=1.0)
     axis.set_ylim(0, 2 * max([error for _, error in points] + [1.0]))
     axis.margins(x=0.15)
-    axis.set(xlabel="wall time of the load steps up to the peak (s)",
+    axis.set(xlabel="DEM steps of all VEs up to the peak" if key == "dem_steps_to_peak" else
+             "wall time of the load steps up to the peak (s)",
              ylabel=f"|error in peak q| vs {reference} (%)")
     axis.grid(alpha=0.3, which="both")
     labels = [r["variant"] + ("" if r["peak_passed"] else " (peak not passed)") for r in shown]
@@ -288,10 +309,10 @@ def run(args):
     plot_path = draw_pareto(rows, args.reference, os.path.join(out, "pareto.png"))
     json_path = os.path.join(out, "tradeoffs.json")
     summary = {"tool": "tradeoffs", "study": args.study, "reference": args.reference,
-               "variants": rows, "pareto_front": front,
+               "variants": rows, "pareto_front": front, "pareto_cost": cost_key(rows),
                "definitions": {"error": "(x - x_ref) / |x_ref|",
                                "pareto": "variants past their peak not dominated in "
-                                         "(wall_to_peak_s, |error in peak q|)",
+                                         "(pareto_cost, |error in peak q|)",
                                "plateau": "mean q over the last 20 % of the axial strain range",
                                "band_angle_deg": "inclination of the localised band at the "
                                                  "last step of fields.h5"},
