@@ -35,7 +35,7 @@ import argparse
 import os
 
 import numpy as np
-from matplotlib.ticker import ScalarFormatter
+from matplotlib.ticker import FuncFormatter
 
 from . import plotting
 from .band import BandError, is_localised
@@ -260,9 +260,10 @@ def draw_pareto(rows, reference, path):
     figure, axes = plotting.new_figure(width=7.5, height=5.0)
     axis = axes[0, 0]
     key = cost_key(rows)
+    scale = 1e-6 if key == "dem_steps_to_peak" else 1.0  # DEM steps in millions
     shown = sorted((r for r in rows if r[key] is not None and
                     r["error"]["peak_q_pa"] is not None), key=lambda r: r[key])
-    points = [(r[key], 100 * abs(r["error"]["peak_q_pa"])) for r in shown]
+    points = [(scale * r[key], 100 * abs(r["error"]["peak_q_pa"])) for r in shown]
     for r, point in zip(shown, points):
         axis.plot(*point, "o" if r["peak_passed"] else "x",
                   color="tab:red" if r["pareto"] else "0.35")
@@ -271,11 +272,11 @@ def draw_pareto(rows, reference, path):
         axis.step(*zip(*front), where="post", color="tab:red", linewidth=1, label="Pareto front")
         axis.legend(fontsize=8)
     axis.set_xscale("log")
-    axis.xaxis.set_major_formatter(ScalarFormatter())
+    axis.xaxis.set_major_formatter(FuncFormatter(lambda value, _: f"{value:g}"))
     axis.set_yscale("symlog", linthresh=1.0)
     axis.set_ylim(0, 2 * max([error for _, error in points] + [1.0]))
     axis.margins(x=0.15)
-    axis.set(xlabel="DEM steps of all VEs up to the peak" if key == "dem_steps_to_peak" else
+    axis.set(xlabel="DEM steps of all VEs up to the peak (millions)" if scale != 1.0 else
              "wall time of the load steps up to the peak (s)",
              ylabel=f"|error in peak q| vs {reference} (%)")
     axis.grid(alpha=0.3, which="both")
