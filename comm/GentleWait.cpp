@@ -6,18 +6,34 @@
 #include <chrono>
 #include <thread>
 
+#include <sys/prctl.h>
+
 namespace csm::comm {
 
 namespace {
-/// A sleep that doubles from 20 µs to a 250 µs ceiling.
+/// A sleep that doubles from 20 µs to a ceiling of 100 µs for the first 10 ms of a wait and
+/// 250 µs after that: the replies of a Newton iteration of a small scene come within a few ms
+/// (a coarse sleep there cost the smoke scene 4 % of its throughput), while a long wait (a
+/// worker's batch of a large scene) is best polled rarely (each MPI test costs ~10 µs of CPU).
 class Backoff {
  public:
+  Backoff() {
+    // Linux rounds a sleep up by the thread's timer slack (50 µs by default), on top of the
+    // wake-up; without it a 100 µs sleep takes ~120 µs here instead of ~180 µs.
+    static const int no_slack = prctl(PR_SET_TIMERSLACK, 1UL);
+    (void)no_slack;
+  }
+
   void pause() {
     std::this_thread::sleep_for(delay_);
-    delay_ = std::min(delay_ * 2, std::chrono::microseconds(250));
+    const auto ceiling = std::chrono::steady_clock::now() - start_ < std::chrono::milliseconds(10)
+                             ? std::chrono::microseconds(100)
+                             : std::chrono::microseconds(250);
+    delay_ = std::min(delay_ * 2, ceiling);
   }
 
  private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::chrono::microseconds delay_{20};
 };
 }  // namespace
