@@ -41,16 +41,21 @@ BiaxialSettings small_specimen() {
   return s;
 }
 
-// gp 0 fails whenever its F moves by more than 0.003 in one step: with nu = 0.3 a step of 0.004
-// moves it by ~0.0046 (fails), a step of 0.002 by ~0.0023 (passes). Growth 2 after every step.
-TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
+/// Steps of 0.004 cut by half on failure and doubled after every step (growth 2, every step easy).
+LoadStepping cutback_stepping() {
   LoadStepping stepping;
   stepping.initial_increment = 0.004;
   stepping.max_increment = 0.004;
   stepping.growth_factor = 2.0;
   stepping.cut_factor = 0.5;
   stepping.easy_iterations = 100;
-  BiaxialTest test(small_specimen(), stepping);
+  return stepping;
+}
+
+// gp 0 fails whenever its F moves by more than 0.003 in one step: with nu = 0.3 a step of 0.004
+// moves it by ~0.0046 (fails), a step of 0.002 by ~0.0023 (passes).
+TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
+  BiaxialTest test(small_specimen(), cutback_stepping());
   NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
   FailingPointWrapper points(inner, 0, 0.003);
   Attempts attempts;
@@ -91,12 +96,7 @@ class CostlyPoints : public MaterialPoints {
 
 // The same cutback sequence as above: each row carries the DEM work of its step's attempts.
 TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
-  LoadStepping stepping;
-  stepping.initial_increment = 0.004;
-  stepping.max_increment = 0.004;
-  stepping.growth_factor = 2.0;
-  stepping.easy_iterations = 100;
-  BiaxialTest test(small_specimen(), stepping);
+  BiaxialTest test(small_specimen(), cutback_stepping());
   NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
   FailingPointWrapper failing(elastic, 0, 0.003);
   CostlyPoints points(failing);
