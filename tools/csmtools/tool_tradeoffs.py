@@ -39,7 +39,7 @@ from matplotlib.ticker import FuncFormatter
 
 from . import plotting
 from .band import BandError, is_localised
-from .curve import CurveError, read_curve, summarize_curve
+from .curve import WORK_COLUMNS, CurveError, read_curve, summarize_curve
 from .fields import FieldsFile
 from .summary import output_folder, write_summary
 from .tool_shear_band import analyse
@@ -148,7 +148,7 @@ def measure(folder):
                peak_q_pa=summary["peak_q_pa"], axial_strain_at_peak=summary["axial_strain_at_peak"],
                plateau_q_pa=summary["residual_q_pa"] if ended["status"] == "completed" else None,
                band_angle_deg=angle)
-    if "dem_steps" in curve:
+    if all(column in curve for column in WORK_COLUMNS):
         row.update(dem_steps=int(np.sum(curve["dem_steps"])),
                    dem_steps_to_peak=int(np.sum(curve["dem_steps"][: peak + 1])),
                    dem_evaluations=int(np.sum(curve["dem_evaluations"])))
