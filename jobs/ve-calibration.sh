@@ -33,6 +33,21 @@ write_path() {
   done
 }
 
+# mohr_coulomb NAME SIGMA3:Q...: with two confinements or more, c and phi of the peaks by
+# tools/mohr_coulomb into OUT_DIR/NAME-mohr-coulomb, printed; a fit it refuses is reported.
+mohr_coulomb() {
+  local name=$1 fit="$out/$1-mohr-coulomb"
+  shift
+  [ $# -ge 2 ] || return 0
+  if "$CSM_TOOLS/mohr_coulomb" --points "$@" --out "$fit" > "$fit.log" 2>&1; then
+    "$python" -c 'import json, sys; d = json.load(open(sys.argv[1]))
+print("Mohr-Coulomb %s: c = %.2f MPa, phi = %.1f deg" % (sys.argv[2], d["c_mpa"], d["phi_deg"]))' \
+      "$fit/mohr_coulomb.json" "$name"
+  else
+    echo "job: no Mohr-Coulomb fit for $name: $(tail -n 1 "$fit.log")" >&2
+  fi
+}
+
 table="$out/ve-calibration.csv"
 echo "case,seed,sigma3_mpa,coordination,peak_q_mpa,peak_strain_pct,late_q_mpa,wall_s" > "$table"
 for case in $CASES; do
@@ -47,6 +62,7 @@ for case in $CASES; do
     "$CSM_BIN" prepare "$scene" --out "$prepared" "${set_args[@]}" > "$prepared.log"
     prepare_s=$(echo "$(date +%s.%N) - $start" | bc)
     z=$(sed -n 's/.*Z = \([0-9.]*\).*/\1/p' "$prepared.log" | head -n 1)
+    peaks=()  # SIGMA3:Q in MPa, for tools/mohr_coulomb
     for mpa in ${SIGMA3_MPA:-7}; do
       run="$out/${label}_seed${seed}_${mpa}MPa"
       require_fresh "$run"
@@ -69,29 +85,10 @@ for case in $CASES; do
         END { printf "%s,%s,%s,%s,%.2f,%.2f,%s,%.1f\n", c, seed, m, z, peak, at,
                      nl ? sprintf("%.2f", late / nl) : "nan", wall }' \
         "$run/ve.csv" >> "$table"
+      peaks+=("$mpa:$(tail -n 1 "$table" | cut -d, -f5)")
     done
+    mohr_coulomb "${label}_seed${seed}" "${peaks[@]}"
   done
 done
 column -s, -t "$table"
-# Mohr-Coulomb from the peaks (reference/notes.md): sigma1 = A + B sigma3 by least squares,
-# sin(phi) = (B - 1)/(B + 1), c = A / (2 sqrt(B)).
-"$python" - "$table" <<'EOF'
-import csv, math, sys
-from collections import defaultdict
-peaks = defaultdict(list)
-for r in csv.DictReader(open(sys.argv[1])):
-    s3 = float(r["sigma3_mpa"])
-    peaks[(r["case"], r["seed"])].append((s3, s3 + float(r["peak_q_mpa"])))
-for (case, seed), points in peaks.items():
-    if len({s3 for s3, _ in points}) < 2:
-        continue
-    n = len(points)
-    mx = sum(s3 for s3, _ in points) / n
-    my = sum(s1 for _, s1 in points) / n
-    B = sum((s3 - mx) * (s1 - my) for s3, s1 in points) / sum((s3 - mx) ** 2 for s3, _ in points)
-    A = my - B * mx
-    phi = math.degrees(math.asin((B - 1) / (B + 1))) if B > 0 else float("nan")
-    c = A / (2 * math.sqrt(B)) if B > 0 else float("nan")
-    print(f"Mohr-Coulomb {case} seed {seed}: c = {c:.2f} MPa, phi = {phi:.1f} deg")
-EOF
 echo "job: table at $table"
