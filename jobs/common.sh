@@ -39,20 +39,28 @@ require_fresh() {
   fi
 }
 
+# may_stop CMD...: runs CMD and returns its exit status when that is 0 or 1 (csm stopped early
+# with a checkpoint: a load step or a VE row below its tolerance, whose results so far count);
+# any other status (bad input, a crash) ends the job with that status.
+may_stop() {
+  local status=0
+  "$@" || status=$?
+  [ "$status" -le 1 ] || exit "$status"
+  return "$status"
+}
+
 # run_through_softening SCENE OUT [--set ...]: csm run of SCENE into OUT; if it stops after its
 # peak (exit 1: the brittle drop, where no load step converges to the scene's tolerance however
 # small, as bonds keep breaking), continue from its last checkpoint into OUT-post-peak, accepting
 # a step on the correction alone, ||du|| < POST_PEAK_RTOL ||u|| (default 1e-2, the test of YADE's
 # FEMxDEM), so the softening and the band can be followed. Sets RUNS to the run folders made.
 run_through_softening() {
-  local scene=$1 out=$2 status=0 checkpoint
+  local scene=$1 out=$2 checkpoint
   shift 2
   require_fresh "$out"
   require_fresh "$out-post-peak"
-  mpi_launch "$CSM_BIN" run "$scene" --out "$out" "$@" || status=$?
-  [ "$status" -le 1 ] || exit "$status"
   RUNS=("$out")
-  [ "$status" -eq 1 ] || return 0
+  may_stop mpi_launch "$CSM_BIN" run "$scene" --out "$out" "$@" && return 0
   checkpoint=$(latest_checkpoint "$out")
   [ -n "$checkpoint" ] || { echo "job: $out stopped without a checkpoint" >&2; exit 1; }
   echo "job: continuing from $checkpoint with solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"

@@ -15,11 +15,9 @@ for mpa in ${SIGMA3_MPA:-2 7 12}; do
   pa="${mpa}e6"
   # A run that stops (exit 1: a load step below min_increment, with a checkpoint) still has
   # its peak; the sweep goes on. Bad input (exit 2) stops the sweep.
-  status=0
-  mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
-    --set "loading.confining_pressure=$pa" "$@" || status=$?
-  [ "$status" -le 1 ] || exit "$status"
-  [ "$status" -eq 0 ] || echo "job: the run at $mpa MPa stopped early; its peak is used" >&2
+  may_stop mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
+    --set "loading.confining_pressure=$pa" "$@" ||
+    echo "job: the run at $mpa MPa stopped early; its peak is used" >&2
   runs+=("$run")
 done
 "$CSM_TOOLS/mohr_coulomb" "${runs[@]}" --out "$out/post"

@@ -16,10 +16,9 @@ for seed in ${SEEDS:-1 2 3}; do
   run="$out/seed$seed"
   require_fresh "$run"
   status=0
-  mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
+  may_stop mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
     --set "grains.seed=$seed" --set "loading.final_axial_strain=${FINAL_STRAIN:-0.03}" "$@" ||
-    status=$?
-  [ "$status" -le 1 ] || exit "$status"
+    status=1
   /usr/bin/python3 - "$run/curve.csv" "$seed" "$status" >> "$table" <<'PY'
 import csv, sys
 rows = [(float(r["axial_strain"]), float(r["q"])) for r in csv.DictReader(open(sys.argv[1]))]

@@ -70,12 +70,9 @@ for case in $CASES; do
       start=$(date +%s.%N)
       # A VE that stops (exit 1: a row without equilibrium) still has its rows; bad input
       # (exit 2) stops the job.
-      status=0
-      "$CSM_BIN" ve "$scene" --path "$run.path.csv" --out "$run" "${set_args[@]}" \
+      may_stop "$CSM_BIN" ve "$scene" --path "$run.path.csv" --out "$run" "${set_args[@]}" \
         --set "preparation.cache=$prepared" --set "loading.confining_pressure=${mpa}e6" \
-        > "$run.log" || status=$?
-      [ "$status" -le 1 ] || exit "$status"
-      [ "$status" -eq 0 ] || echo "job: $run stopped early (see $run.log); its rows are used" >&2
+        > "$run.log" || echo "job: $run stopped early (see $run.log); its rows are used" >&2
       wall=$(echo "$(date +%s.%N) - $start + $prepare_s" | bc)
       awk -F, -v c="$label" -v seed="$seed" -v m="$mpa" -v z="$z" -v wall="$wall" '
         NR == 1 { for (k = 1; k <= NF; ++k) col[$k] = k; next }
