@@ -22,6 +22,9 @@ for seed in ${SEEDS:-1 2 3}; do
   /usr/bin/python3 - "$run/curve.csv" "$seed" "$status" >> "$table" <<'PY'
 import csv, sys
 rows = [(float(r["axial_strain"]), float(r["q"])) for r in csv.DictReader(open(sys.argv[1]))]
+if not rows:  # stopped before its first load step converged
+    print(f"{sys.argv[2]},nan,nan,nan,0.000,{sys.argv[3]}")
+    sys.exit()
 strain, q = max(rows, key=lambda r: r[1])
 # Secant modulus at the first row past half the peak: the elastic part of the curve.
 half = next(r for r in rows if r[1] >= 0.5 * q)
