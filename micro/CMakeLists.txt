@@ -13,9 +13,15 @@ add_library(csm_micro
   Preparation.cpp
   QuasiStaticDriver.cpp
   Settings.cpp
+  TouchingPairs.cpp
   VolumeElement.cpp
   VolumeElementFlat.cpp
   VolumePoint.cpp
   VolumePointFlat.cpp)
 target_include_directories(csm_micro PUBLIC ${PROJECT_SOURCE_DIR})
+# No fused multiply-adds: the vectorised pair kinematics must round as the scalar code does, on
+# every target (prepared packings and pinned test values depend on the last bit). No errno from
+# sqrt: a libm call kept only to set errno stops GCC from vectorising a loop with a square root;
+# sqrt itself is correctly rounded either way.
+target_compile_options(csm_micro PRIVATE -ffp-contract=off -fno-math-errno)
 target_link_libraries(csm_micro PUBLIC Eigen3::Eigen Boost::serialization)

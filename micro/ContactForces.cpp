@@ -85,39 +85,74 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  const std::size_t pairs = pi_.size();
-  fn_.resize(pairs);
-  // Raw views: the pair loop is the hot spot of the whole code.
+  fn_.resize(pi_.size());
+  collect_touching(L);
+  touching_.kinematics(0.5 * (L(1, 0) - L(0, 1)), dt);
+  apply_contact_law();
+}
+
+void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
+  const auto& g = ve_.grains;
+  const double H00 = ve_.cell(0, 0), H01 = ve_.cell(0, 1), H10 = ve_.cell(1, 0),
+               H11 = ve_.cell(1, 1);
+  const double L00 = L(0, 0), L01 = L(0, 1), L10 = L(1, 0), L11 = L(1, 1);
   const double *sx = g.sx.data(), *sy = g.sy.data(), *radius = g.radius.data(),
                *omega = g.omega.data(), *ux = ux_.data(), *uy = uy_.data();
-  double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
-  double *ft_state = ft_.data(), *moment_state = moment_.data(), *fn_state = fn_.data();
-  std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
-  const double L00 = L(0, 0), L01 = L(0, 1), L10 = L(1, 0), L11 = L(1, 1);
-  const double w = 0.5 * (L10 - L01);
-  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;
-  std::int64_t count = 0, broken = 0;
-  for (std::size_t p = 0; p < pairs; ++p) {
-    const int i = pi_[p], j = pj_[p];
+  const std::uint8_t* active = active_flag_.data();
+  const std::int32_t *pi = pi_.data(), *pj = pj_.data();
+  TouchingPairs& t = touching_;
+  t.resize(pi_.size());
+  // Local pointers: through the vectors' own members every store would reload them.
+  std::int32_t* pair = t.pair.data();
+  double *tlx = t.lx.data(), *tly = t.ly.data(), *td2 = t.d2.data(), *tri = t.ri.data(),
+         *trj = t.rj.data(), *tvx = t.vx.data(), *tvy = t.vy.data(), *twi = t.omega_i.data(),
+         *twj = t.omega_j.data();
+  std::size_t m = 0;
+  for (std::size_t p = 0; p < pi_.size(); ++p) {
+    const int i = pi[p], j = pj[p];
     double dsx = sx[j] - sx[i], dsy = sy[j] - sy[i];
     nearest_image(dsx, dsy);
     const double lx = H00 * dsx + H01 * dsy, ly = H10 * dsx + H11 * dsy;
     const double ri = radius[i], rj = radius[j];
     const double d2 = lx * lx + ly * ly;
     if (!active[p] && d2 >= (ri + rj) * (ri + rj)) continue;
-    const double d = std::sqrt(d2);
-    const double nx = lx / d, ny = ly / d, tx = -ny, ty = nx;
+    pair[m] = static_cast<std::int32_t>(p);
+    tlx[m] = lx;
+    tly[m] = ly;
+    td2[m] = d2;
+    tri[m] = ri;
+    trj[m] = rj;
     // Relative velocity of j's centre: affine L·l plus fluctuations.
-    const double vx = L00 * lx + L01 * ly + ux[j] - ux[i];
-    const double vy = L10 * lx + L11 * ly + uy[j] - uy[i];
-    const double omega_n = (vx * tx + vy * ty) / d;
-    const double wi = omega[i] + w, wj = omega[j] + w;
-    const double dut = (omega_n * (ri + rj) - wi * ri - wj * rj) * dt;
-    const double dtheta = (omega[j] - omega[i]) * dt;
+    tvx[m] = L00 * lx + L01 * ly + ux[j] - ux[i];
+    tvy[m] = L10 * lx + L11 * ly + uy[j] - uy[i];
+    twi[m] = omega[i];
+    twj[m] = omega[j];
+    ++m;
+  }
+  t.count = m;
+}
+
+void ContactForces::apply_contact_law() {
+  const TouchingPairs& t = touching_;
+  const BondedContactLaw law = law_;  // a local copy: stores below cannot change its constants
+  const double damping = damping_coefficient_;
+  const double* radius = ve_.grains.radius.data();
+  const std::int32_t *pi = pi_.data(), *pj = pj_.data(), *pair = t.pair.data();
+  const double *overlap = t.overlap.data(), *dut = t.dut.data(), *dtheta = t.dtheta.data(),
+               *vn = t.vn.data(), *tnx = t.nx.data(), *tny = t.ny.data(), *tlx = t.lx.data(),
+               *tly = t.ly.data();
+  double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
+  double *ft_state = ft_.data(), *moment_state = moment_.data(), *fn_state = fn_.data();
+  std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
+  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;
+  std::int64_t count = 0, broken = 0;
+  for (std::size_t k = 0; k < t.count; ++k) {
+    const std::size_t p = static_cast<std::size_t>(pair[k]);
+    const int i = pi[p], j = pj[p];
     double fn = 0.0;
     bool broke = false;
-    const auto outcome =
-        law_.update(ri + rj - d, dut, dtheta, bonded[p], ft_state[p], moment_state[p], fn, broke);
+    const auto outcome = law.update(overlap[k], dut[k], dtheta[k], bonded[p], ft_state[p],
+                                    moment_state[p], fn, broke);
     broken += broke ? 1 : 0;
     if (outcome == ContactOutcome::lost) {
       active[p] = 0;
@@ -125,22 +160,23 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
     }
     active[p] = 1;
     ++count;
-    if (damping_coefficient_ > 0.0) {
+    if (damping > 0.0) {
       const double mi = ve_.mass(i), mj = ve_.mass(j);
-      const double dashpot =
-          -damping_coefficient_ * std::sqrt(mi * mj / (mi + mj)) * (vx * nx + vy * ny);
+      const double dashpot = -damping * std::sqrt(mi * mj / (mi + mj)) * vn[k];
       fn = bonded[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
     }
     fn_state[p] = fn;
     const double ft = ft_state[p], M = moment_state[p];
+    const double nx = tnx[k], ny = tny[k], tx = -ny, ty = nx;
     const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
     fx[j] += fjx;
     fy[j] += fjy;
     fx[i] -= fjx;
     fy[i] -= fjy;
-    torque[i] -= ri * ft + M;
-    torque[j] += M - rj * ft;
+    torque[i] -= radius[i] * ft + M;
+    torque[j] += M - radius[j] * ft;
     // Love–Weber with the force on i (by j) and the branch from i to j: tension positive.
+    const double lx = tlx[k], ly = tly[k];
     s00 -= fjx * lx;
     s01 -= fjx * ly;
     s10 -= fjy * lx;

@@ -17,6 +17,7 @@
 #include "micro/BondedContact.hpp"
 #include "micro/ContactParameters.hpp"
 #include "micro/NeighbourList.hpp"
+#include "micro/TouchingPairs.hpp"
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
@@ -54,6 +55,10 @@ class ContactForces {
 
  private:
   void refresh_list();
+  /// Gathers the candidate pairs that touch or are bonded into touching_ (sorted order).
+  void collect_touching(const Eigen::Matrix2d& L);
+  /// The contact law of every touching pair, its forces, torques and stress, in sorted order.
+  void apply_contact_law();
 
   VolumeElement& ve_;
   BondedContactLaw law_;
@@ -66,6 +71,7 @@ class ContactForces {
   std::vector<double> fn_;  ///< normal force of each active pair at the last compute()
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
+  TouchingPairs touching_;
   Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
   std::int64_t active_ = 0;
 };

@@ -1,0 +1,48 @@
+#include "micro/TouchingPairs.hpp"
+
+#include <cmath>
+
+namespace csm::micro {
+namespace {
+
+/// The kinematics of TouchingPairs::kinematics over raw arrays: __restrict parameters tell GCC
+/// the arrays are distinct, so it vectorises the loop without run-time alias checks.
+void contact_kinematics(std::size_t m, double w, double dt, const double* __restrict lx,
+                        const double* __restrict ly, const double* __restrict d2,
+                        const double* __restrict ri, const double* __restrict rj,
+                        const double* __restrict vx, const double* __restrict vy,
+                        const double* __restrict omega_i, const double* __restrict omega_j,
+                        double* __restrict nx, double* __restrict ny,
+                        double* __restrict overlap, double* __restrict dut,
+                        double* __restrict dtheta, double* __restrict vn) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const double d = std::sqrt(d2[k]);
+    const double n_x = lx[k] / d, n_y = ly[k] / d, t_x = -n_y, t_y = n_x;
+    const double omega_n = (vx[k] * t_x + vy[k] * t_y) / d;
+    const double wi = omega_i[k] + w, wj = omega_j[k] + w;
+    dut[k] = (omega_n * (ri[k] + rj[k]) - wi * ri[k] - wj * rj[k]) * dt;
+    dtheta[k] = (omega_j[k] - omega_i[k]) * dt;
+    overlap[k] = ri[k] + rj[k] - d;
+    vn[k] = vx[k] * n_x + vy[k] * n_y;
+    nx[k] = n_x;
+    ny[k] = n_y;
+  }
+}
+
+}  // namespace
+
+void TouchingPairs::resize(std::size_t capacity) {
+  if (pair.size() >= capacity) return;
+  pair.resize(capacity);
+  for (auto* a : {&lx, &ly, &d2, &ri, &rj, &vx, &vy, &omega_i, &omega_j, &nx, &ny, &overlap,
+                  &dut, &dtheta, &vn})
+    a->resize(capacity);
+}
+
+void TouchingPairs::kinematics(double w, double dt) {
+  contact_kinematics(count, w, dt, lx.data(), ly.data(), d2.data(), ri.data(), rj.data(),
+                     vx.data(), vy.data(), omega_i.data(), omega_j.data(), nx.data(), ny.data(),
+                     overlap.data(), dut.data(), dtheta.data(), vn.data());
+}
+
+}  // namespace csm::micro
