@@ -101,7 +101,7 @@ void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
   const std::uint8_t* active = active_flag_.data();
   const std::int32_t *pi = pi_.data(), *pj = pj_.data();
   TouchingPairs& t = touching_;
-  t.resize(pi_.size());
+  t.resize(pi_.size() + 1);  // + 1: the last candidate is written even when it is not kept
   // Local pointers: through the vectors' own members every store would reload them.
   std::int32_t* pair = t.pair.data();
   double *tlx = t.lx.data(), *tly = t.ly.data(), *td2 = t.d2.data(), *tri = t.ri.data(),
@@ -115,7 +115,9 @@ void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
     const double lx = H00 * dsx + H01 * dsy, ly = H10 * dsx + H11 * dsy;
     const double ri = radius[i], rj = radius[j];
     const double d2 = lx * lx + ly * ly;
-    if (!active[p] && d2 >= (ri + rj) * (ri + rj)) continue;
+    // Written at m whether or not the pair touches, kept by advancing m: no branch to
+    // mispredict on pairs that come and go in the skin.
+    const bool touching = active[p] || d2 < (ri + rj) * (ri + rj);
     pair[m] = static_cast<std::int32_t>(p);
     tlx[m] = lx;
     tly[m] = ly;
@@ -127,7 +129,7 @@ void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
     tvy[m] = L10 * lx + L11 * ly + uy[j] - uy[i];
     twi[m] = omega[i];
     twj[m] = omega[j];
-    ++m;
+    m += touching ? 1 : 0;
   }
   t.count = m;
 }
