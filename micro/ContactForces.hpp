@@ -18,6 +18,7 @@
 #include "micro/ContactParameters.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/TouchingPairs.hpp"
+#include "micro/VectorClones.hpp"
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
@@ -56,9 +57,9 @@ class ContactForces {
  private:
   void refresh_list();
   /// Gathers the candidate pairs that touch or are bonded into touching_ (sorted order).
-  void collect_touching(const Eigen::Matrix2d& L);
+  CSM_VECTOR_CLONES void collect_touching(const Eigen::Matrix2d& L);
   /// The contact law of every touching pair, its forces, torques and stress, in sorted order.
-  void apply_contact_law();
+  CSM_VECTOR_CLONES void apply_contact_law();
 
   VolumeElement& ve_;
   BondedContactLaw law_;

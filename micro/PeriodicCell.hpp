@@ -6,10 +6,9 @@
 
 namespace csm::micro {
 
-/// Nearest integer of a moderate |x| (< 2⁶³) by truncation, inlined (no libm call).
-inline double nearest_integer(double x) {
-  return static_cast<double>(static_cast<long long>(x + (x >= 0.0 ? 0.5 : -0.5)));
-}
+/// Nearest integer of x, halves away from zero, by truncation of x ± ½ (inlined: no libm call;
+/// one rounding instruction where SSE4.1 is there, so loops over pairs vectorise).
+inline double nearest_integer(double x) { return std::trunc(x + (x >= 0.0 ? 0.5 : -0.5)); }
 
 /// Reduced difference s_j − s_i folded to its nearest periodic image, each component in [−½, ½].
 inline void nearest_image(double& dsx, double& dsy) {
