@@ -32,6 +32,8 @@ enum class TangentKind { numerical, contact };
 enum class DifferenceScheme { forward, central };
 /// PETSc SNES line search type (SNESLineSearchType names).
 enum class LineSearch { bt, basic, l2 };
+/// What the Newton correction is measured against (macro::CorrectionReference).
+enum class CorrectionReference { displacement, step };
 /// First Newton iterate of a load step.
 enum class StepPredictor { axial, secant };
 
@@ -44,6 +46,7 @@ constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_tr
 constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contact"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
+constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacement", "step"};
 constexpr std::array<std::string_view, 2> kPredictorNames{"axial", "secant"};
 
 constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
@@ -54,6 +57,9 @@ constexpr std::span<const std::string_view> choices(TrialStart) { return kTrialS
 constexpr std::span<const std::string_view> choices(TangentKind) { return kTangentKindNames; }
 constexpr std::span<const std::string_view> choices(DifferenceScheme) { return kSchemeNames; }
 constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSearchNames; }
+constexpr std::span<const std::string_view> choices(CorrectionReference) {
+  return kCorrectionReferenceNames;
+}
 constexpr std::span<const std::string_view> choices(StepPredictor) { return kPredictorNames; }
 
 /// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
@@ -176,7 +182,10 @@ struct SolverParams {
   /// 5-10 N/m on the smoke scene. Tighter tolerances make Newton stagnate, not converge further.
   double residual_rtol = 1.0e-3;
   double residual_atol = 20.0;        ///< N/m
-  double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖
+  double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖ (or ‖du‖/‖u − u_n‖, see below)
+  /// displacement: ‖du‖ < correction_rtol ‖u‖; step: ‖du‖ < correction_rtol ‖u − u_n‖, the
+  /// displacement of the load step so far (YADE FEMxDEM's test).
+  CorrectionReference correction_reference = CorrectionReference::displacement;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;

@@ -132,6 +132,7 @@ void declare(Keys& k, SolverParams& p) {
   k("residual_rtol", p.residual_rtol, open(0.0, 1.0), kOptional);
   k("residual_atol", p.residual_atol, positive(), kOptional);
   k("correction_rtol", p.correction_rtol, open(0.0, 1.0), kOptional);
+  k("correction_reference", p.correction_reference, any(), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
 }

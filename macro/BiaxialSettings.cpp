@@ -45,6 +45,12 @@ LineSearch line_search_from_name(const std::string& name) {
                                                   {"l2", LineSearch::l2}});
 }
 
+CorrectionReference correction_reference_from_name(const std::string& name) {
+  return choose<CorrectionReference>("correction reference", name,
+                                     {{"displacement", CorrectionReference::displacement},
+                                      {"step", CorrectionReference::step}});
+}
+
 StepPredictor predictor_from_name(const std::string& name) {
   return choose<StepPredictor>("predictor", name, {{"axial", StepPredictor::axial},
                                                    {"secant", StepPredictor::secant}});

@@ -17,6 +17,7 @@ enum class PlatenFriction { smooth, rough };
 BiaxialLoading loading_from_name(const std::string& name);
 PlatenFriction platen_from_name(const std::string& name);
 LineSearch line_search_from_name(const std::string& name);
+CorrectionReference correction_reference_from_name(const std::string& name);
 
 /// The first Newton iterate of a load step: the last field plus a uniform axial strain
 /// increment, or plus the last step's displacement increment scaled to the new step (secant).
@@ -55,13 +56,14 @@ struct LoadStepping {
   double residual_atol = 1e-6;  ///< N/m
   double correction_rtol = 1e-10;
   LineSearch line_search = LineSearch::bt;
+  CorrectionReference correction_reference = CorrectionReference::displacement;
   StepPredictor predictor = StepPredictor::axial;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
   [[nodiscard]] NewtonSettings newton() const {
     return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search,
-            tangent_every};
+            tangent_every, correction_reference};
   }
 };
 

@@ -150,7 +150,7 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     attempt.u = secant ? secant_predictor(state, u, sign() * (attempt.level - level))
                        : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
-    attempt.report = newton.solve(bc, attempt.u);
+    attempt.report = newton.solve(bc, attempt.u, u);
     if (attempt.report.converged) return attempt;
     points.rollback();
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report)});

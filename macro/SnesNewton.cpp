@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace csm::macro {
 
@@ -25,6 +27,13 @@ Eigen::VectorXd to_eigen(Vec v) {
   Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(a, n);
   petsc_check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
   return out;
+}
+
+void copy_to(const Eigen::VectorXd& values, Vec v) {
+  PetscScalar* a = nullptr;
+  petsc_check(VecGetArray(v, &a), "VecGetArray");
+  Eigen::Map<Eigen::VectorXd>(a, values.size()) = values;
+  petsc_check(VecRestoreArray(v, &a), "VecRestoreArray");
 }
 
 bool finite_response(const PointResponse& r) {
@@ -58,8 +67,16 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscCall(SNESSetType(snes_, SNESNEWTONLS));
   PetscCall(SNESSetFunction(snes_, r_, &SnesNewton::form_function, this));
   PetscCall(SNESSetJacobian(snes_, J_, J_, &SnesNewton::form_jacobian, this));
+  // The step-relative correction test replaces PETSc's own (stol 0 switches that off).
+  const bool step_test = settings.correction_reference == CorrectionReference::step;
+  correction_rtol_ = settings.correction_rtol;
   PetscCall(SNESSetTolerances(snes_, settings.residual_atol, settings.residual_rtol,
-                              settings.correction_rtol, settings.max_iterations, 1000000));
+                              step_test ? 0.0 : settings.correction_rtol,
+                              settings.max_iterations, 1000000));
+  PetscCall(VecDuplicate(x_, &step_start_));
+  PetscCall(VecDuplicate(x_, &step_so_far_));
+  if (step_test)
+    PetscCall(SNESSetConvergenceTest(snes_, &SnesNewton::step_converged, this, nullptr));
   // PETSc rebuilds the Jacobian at iterations i with i % lag == 0 of each solve: a lag beyond
   // the iteration limit builds it once per solve.
   const PetscInt lag = settings.tangent_every > 0 ? settings.tangent_every
@@ -88,6 +105,8 @@ SnesNewton::~SnesNewton() {
   (void)MatDestroy(&J_);
   (void)VecDestroy(&x_);
   (void)VecDestroy(&r_);
+  (void)VecDestroy(&step_start_);
+  (void)VecDestroy(&step_so_far_);
 }
 
 bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
@@ -127,6 +146,24 @@ PetscErrorCode SnesNewton::form_function(SNES snes, Vec x, Vec f, void* ctx) {
 
 PetscErrorCode SnesNewton::form_jacobian(SNES snes, Vec x, Mat J, Mat /*P*/, void* ctx) {
   return static_cast<SnesNewton*>(ctx)->jacobian(snes, x, J);
+}
+
+// PETSc's tests on the residual and the iteration count, then ‖du‖ < rtol·‖u − u_n‖ after the
+// first iteration (snorm is ‖du‖ of the iteration just taken, after its line search).
+PetscErrorCode SnesNewton::step_converged(SNES snes, PetscInt it, PetscReal xnorm,
+                                          PetscReal snorm, PetscReal fnorm,
+                                          SNESConvergedReason* reason, void* ctx) {
+  PetscFunctionBeginUser;
+  PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
+  if (*reason != SNES_CONVERGED_ITERATING || it == 0) PetscFunctionReturn(0);
+  auto* self = static_cast<SnesNewton*>(ctx);
+  Vec x = nullptr;
+  PetscCall(SNESGetSolution(snes, &x));
+  PetscCall(VecWAXPY(self->step_so_far_, -1.0, self->step_start_, x));
+  PetscReal step_norm = 0.0;
+  PetscCall(VecNorm(self->step_so_far_, NORM_2, &step_norm));
+  if (snorm < self->correction_rtol_ * step_norm) *reason = SNES_CONVERGED_SNORM_RELATIVE;
+  PetscFunctionReturn(0);
 }
 
 // PETSc's traceback, except while an exception of the material points unwinds the solve: that
@@ -188,14 +225,17 @@ PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
   PetscFunctionReturn(0);
 }
 
-NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u) {
+NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u,
+                               const Eigen::VectorXd& step_start) {
+  if (step_start.size() != u.size())
+    throw std::invalid_argument("SnesNewton::solve: step start has " +
+                                std::to_string(step_start.size()) + " entries for " +
+                                std::to_string(u.size()) + " dofs");
   bc_ = &bc;
   failure_.clear();
   pending_ = nullptr;
-  PetscScalar* a = nullptr;
-  petsc_check(VecGetArray(x_, &a), "VecGetArray");
-  Eigen::Map<Eigen::VectorXd>(a, u.size()) = u;
-  petsc_check(VecRestoreArray(x_, &a), "VecRestoreArray");
+  copy_to(u, x_);
+  copy_to(step_start, step_start_);
   petsc_check(PetscPushErrorHandler(&SnesNewton::error_handler, this), "PetscPushErrorHandler");
   const PetscErrorCode ierr = SNESSolve(snes_, nullptr, x_);
   petsc_check(PetscPopErrorHandler(), "PetscPopErrorHandler");

@@ -11,7 +11,10 @@
 /// solve (modified Newton), 0 meaning once per solve. A failed gp or a non-finite number is
 /// reported to SNES as a domain error, so the solve diverges.
 /// Dirichlet dofs: residual rows u_d - value_d, rows and columns of the tangent eliminated
-/// symmetrically (MatZeroRowsColumns, unit diagonal). Options prefix "macro_".
+/// symmetrically (MatZeroRowsColumns, unit diagonal). The correction test is PETSc's
+/// ‖du‖ < rtol·‖u‖ or, with CorrectionReference::step, ‖du‖ < rtol·‖u − u_n‖ against the
+/// displacement of the load step so far (u_n: where the step started), the test of YADE's
+/// FEMxDEM; ‖u‖ grows with every step, ‖u − u_n‖ does not. Options prefix "macro_".
 #include "macro/EquilibriumProblem.hpp"
 #include "macro/MaterialPoints.hpp"
 
@@ -24,15 +27,19 @@
 namespace csm::macro {
 
 enum class LineSearch { bt, basic, l2 };
+/// What the Newton correction du is measured against: the whole displacement u, or the load
+/// step's displacement u − u_n.
+enum class CorrectionReference { displacement, step };
 
 /// Convergence and line search of one Newton solve.
 struct NewtonSettings {
   double residual_rtol = 1e-8;    ///< |R| < rtol |R_0|
   double residual_atol = 1e-6;    ///< |R| < atol (N/m)
-  double correction_rtol = 1e-10; ///< |du| < rtol |u|
+  double correction_rtol = 1e-10; ///< |du| < rtol |u| (or rtol |u - u_n|, see reference)
   int max_iterations = 12;
   LineSearch line_search = LineSearch::bt;
   int tangent_every = 1;          ///< rebuild the tangent every k iterations; 0: once per solve
+  CorrectionReference correction_reference = CorrectionReference::displacement;
 };
 
 /// Prescribed displacement values on a set of dofs.
@@ -58,9 +65,17 @@ class SnesNewton {
   SnesNewton(const SnesNewton&) = delete;
   SnesNewton& operator=(const SnesNewton&) = delete;
 
-  /// Solves R(u) = 0 from the initial guess u, which must already carry the Dirichlet values.
-  /// On return u holds the last iterate. Exceptions of the material points are rethrown.
-  NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u);
+  /// Solves R(u) = 0 from the initial guess u, which must already carry the Dirichlet values;
+  /// `step_start` is u_n, the converged field the load step started from (the reference of
+  /// CorrectionReference::step). On return u holds the last iterate. Exceptions of the material
+  /// points are rethrown.
+  NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u,
+                     const Eigen::VectorXd& step_start);
+  /// The same, the step starting at the initial guess.
+  NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u) {
+    const Eigen::VectorXd start = u;
+    return solve(bc, u, start);
+  }
 
   /// F, responses and full residual (the reactions on Dirichlet dofs) of the last evaluation;
   /// after a converged solve, at the solution.
@@ -83,6 +98,8 @@ class SnesNewton {
  private:
   static PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* ctx);
+  static PetscErrorCode step_converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                       PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
   static PetscErrorCode error_handler(MPI_Comm comm, int line, const char* function,
                                       const char* file, PetscErrorCode n, PetscErrorType p,
                                       const char* message, void* ctx);
@@ -97,6 +114,9 @@ class SnesNewton {
   Mat J_ = nullptr;
   Vec x_ = nullptr;
   Vec r_ = nullptr;
+  Vec step_start_ = nullptr;  ///< u_n of the solve under way
+  Vec step_so_far_ = nullptr;  ///< work vector u − u_n
+  double correction_rtol_ = 0.0;
   std::vector<PetscReal> history_;
   std::vector<PetscInt> history_its_;
 

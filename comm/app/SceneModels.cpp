@@ -33,6 +33,8 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.residual_atol = p.residual_atol;
   s.correction_rtol = p.correction_rtol;
   s.line_search = macro::line_search_from_name(std::string(config::name_of(p.line_search)));
+  s.correction_reference = macro::correction_reference_from_name(
+      std::string(config::name_of(p.correction_reference)));
   s.predictor = macro::predictor_from_name(std::string(config::name_of(p.predictor)));
   return s;
 }

@@ -127,6 +127,46 @@ TEST(SnesNewton, ModifiedNewtonBuildsOneTangentPerSolve) {
   EXPECT_NEAR((full_setup.u - modified_setup.u).norm(), 0.0, 1e-8 * full_setup.u.norm());
 }
 
+// A small load step from a converged field u_n: the whole displacement |u| is ~100 times the
+// step's |u - u_n|, so the displacement test stops modified Newton (linear convergence) while
+// the step is still far from converged; the step test runs on until the correction is 1e-3 of
+// the step's displacement, and the iterate is then within 1 % of the step's exact increment.
+TEST(SnesNewton, StepCorrectionTestMeasuresTheCorrectionAgainstTheStep) {
+  SingleSolve s;
+  NeoHookeanPoints points(s.points(), kElastic, -2e7 * Tensor2::Identity());
+  SnesNewton tight(s.problem, points, NewtonSettings{1e-13, 1e-9, 0.0, 40, LineSearch::basic});
+  ASSERT_TRUE(tight.solve(s.bc, s.u).converged);
+  const Eigen::VectorXd u_n = s.u;
+  const DirichletConditions next = s.test.boundary_conditions(0.0505);
+  const auto start = [&] {
+    Eigen::VectorXd u = u_n;
+    for (std::size_t d = 0; d < next.dofs.size(); ++d) u(next.dofs[d]) = next.values[d];
+    return u;
+  };
+  Eigen::VectorXd exact = start();
+  ASSERT_TRUE(tight.solve(next, exact).converged);
+  const double step = (exact - u_n).norm();
+
+  const auto solve_with = [&](CorrectionReference reference, Eigen::VectorXd& u) {
+    SnesNewton newton(s.problem, points,
+                      NewtonSettings{1e-14, 1e-12, 1e-6, 60, LineSearch::basic, 0, reference});
+    u = start();
+    const NewtonReport report = newton.solve(next, u, u_n);
+    EXPECT_TRUE(report.converged) << report.reason;
+    EXPECT_EQ(report.reason, "CONVERGED_SNORM_RELATIVE");
+    return report.iterations;
+  };
+  Eigen::VectorXd by_displacement, by_step;
+  const int displacement_its = solve_with(CorrectionReference::displacement, by_displacement);
+  const int step_its = solve_with(CorrectionReference::step, by_step);
+  std::printf("  iterations %d (displacement) %d (step); error / step %.2e %.2e\n",
+              displacement_its, step_its, (by_displacement - exact).norm() / step,
+              (by_step - exact).norm() / step);
+  EXPECT_GT(step_its, displacement_its);
+  EXPECT_LT((by_step - exact).norm(), 1e-6 * step);
+  EXPECT_GT((by_displacement - exact).norm(), 10.0 * (by_step - exact).norm());
+}
+
 /// Material points that poison one gp's stress with a NaN, or throw.
 class BrokenPoints : public MaterialPoints {
  public:

@@ -109,6 +109,9 @@ TEST(Settings, ChoicesFromTheirSceneNames) {
   EXPECT_EQ(line_search_from_name("l2"), LineSearch::l2);
   EXPECT_EQ(error_of([] { line_search_from_name("cp"); }),
             "unknown line search 'cp' (expected bt | basic | l2)");
+  EXPECT_EQ(correction_reference_from_name("step"), CorrectionReference::step);
+  EXPECT_EQ(error_of([] { correction_reference_from_name("increment"); }),
+            "unknown correction reference 'increment' (expected displacement | step)");
   EXPECT_NE(error_of([] { platen_from_name("Smooth"); }).find("smooth | rough"), std::string::npos);
 }
 
