@@ -32,7 +32,7 @@ def read_time(path):
 def lammps_runs(dem):
     """Per log: (loop wall s, loop CPU s, steps, atoms, mean contacts per atom at the end)."""
     runs = []
-    for log in sorted(dem.glob("log.*.lammps")):
+    for log in sorted((dem / "lammps").glob("log.*.lammps")):
         text = log.read_text()
         loop = re.search(r"Loop time of (\S+) on 1 procs for (\d+) steps with (\d+) atoms", text)
         cpu = re.search(r"(\S+)% CPU use", text)
@@ -49,8 +49,15 @@ def lammps_runs(dem):
 
 def kernel_rows(out):
     dem = out / "dem"
-    with open(dem / "csm.csv") as f:
-        csm = {row["variant"]: row for row in csv.DictReader(f)}
+    csm = {}  # variant -> its fastest row (by CPU time) over the rounds
+    for path in sorted(dem.glob("round.*/csm.csv")):
+        with open(path) as f:
+            for row in csv.DictReader(f):
+                best = csm.get(row["variant"])
+                if best is None or float(row["cpu_s"]) < float(best["cpu_s"]):
+                    csm[row["variant"]] = row
+    if not csm:
+        fail(f"no csm kernel timing in {dem}/round.*")
     lammps = min(lammps_runs(dem), key=lambda run: run[1])
     wall, cpu, steps, atoms, contacts = lammps
     per = 1e9 / (steps * atoms)

@@ -50,14 +50,19 @@ timed() {  # timed NAME COMMAND...: wall and CPU of the whole process tree to NA
 
 lscpu | head -20 > "$out/lscpu.txt"
 
-echo "== DEM kernel: csm, then LAMMPS ($dem_steps steps, fastest of $repeats)"
-note_load csm_kernel
-"$build/bench/peers/csm_peer_dem" --out "$out/dem" --steps "$dem_steps" --repeats "$repeats"
-cp "$here/gran2d-ve400.in" "$out/dem/"
-note_load lammps_kernel
+# Rounds of one csm run and one LAMMPS run, so that both see the same spells of a shared
+# machine's speed; the fastest of each is reported. csm writes the LAMMPS input in every round
+# (the same packing each time); LAMMPS reads the first round's.
+echo "== DEM kernel: $repeats rounds of csm then LAMMPS ($dem_steps steps each, fastest of each)"
+mkdir -p "$out/dem/lammps"
 for r in $(seq "$repeats"); do
-  (cd "$out/dem" && lmp -in gran2d-ve400.in -log "log.$r.lammps" -screen none) ||
-    fail "lmp failed, see $out/dem/log.$r.lammps"
+  note_load "csm_kernel_$r"
+  "$build/bench/peers/csm_peer_dem" --out "$out/dem/round.$r" --steps "$dem_steps" --repeats 1
+  [ "$r" -gt 1 ] || cp "$out/dem/round.1/ve400.data" "$out/dem/round.1/params.in" \
+    "$here/gran2d-ve400.in" "$out/dem/lammps/"
+  note_load "lammps_kernel_$r"
+  (cd "$out/dem/lammps" && lmp -in gran2d-ve400.in -log "log.$r.lammps" -screen none) ||
+    fail "lmp failed, see $out/dem/lammps/log.$r.lammps"
 done
 
 echo "== FEM×DEM: YADE, then csm ($load_steps load steps, 2 processes each)"
