@@ -86,12 +86,21 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
   fn_.resize(pi_.size());
-  collect_touching(L);
-  touching_.kinematics(0.5 * (L(1, 0) - L(0, 1)), dt);
-  apply_contact_law();
+  // Block after block of touching pairs; the sums run on across the blocks in the sorted
+  // order, so the blocking changes no bit.
+  PairSums sums;
+  for (std::size_t next = 0; next < pi_.size();) {
+    next = collect_touching(L, next);
+    touching_->kinematics(0.5 * (L(1, 0) - L(0, 1)), dt);
+    apply_contact_law(sums);
+  }
+  const double inv_area = 1.0 / ve_.area();
+  stress_ << sums.s00 * inv_area, sums.s01 * inv_area, sums.s10 * inv_area, sums.s11 * inv_area;
+  active_ = sums.count;
+  ve_.broken_bonds += sums.broken;
 }
 
-void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
+std::size_t ContactForces::collect_touching(const Eigen::Matrix2d& L, std::size_t begin) {
   const auto& g = ve_.grains;
   const double H00 = ve_.cell(0, 0), H01 = ve_.cell(0, 1), H10 = ve_.cell(1, 0),
                H11 = ve_.cell(1, 1);
@@ -100,15 +109,9 @@ void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
                *omega = g.omega.data(), *ux = ux_.data(), *uy = uy_.data();
   const std::uint8_t* active = active_flag_.data();
   const std::int32_t *pi = pi_.data(), *pj = pj_.data();
-  TouchingPairs& t = touching_;
-  t.resize(pi_.size() + 1);  // + 1: the last candidate is written even when it is not kept
-  // Local pointers: through the vectors' own members every store would reload them.
-  std::int32_t* pair = t.pair.data();
-  double *tlx = t.lx.data(), *tly = t.ly.data(), *td2 = t.d2.data(), *tri = t.ri.data(),
-         *trj = t.rj.data(), *tvx = t.vx.data(), *tvy = t.vy.data(), *twi = t.omega_i.data(),
-         *twj = t.omega_j.data();
-  std::size_t m = 0;
-  for (std::size_t p = 0; p < pi_.size(); ++p) {
+  TouchingPairs& t = *touching_;
+  std::size_t m = 0, p = begin;
+  for (; p < pi_.size() && m < TouchingPairs::kCapacity; ++p) {
     const int i = pi[p], j = pj[p];
     double dsx = sx[j] - sx[i], dsy = sy[j] - sy[i];
     nearest_image(dsx, dsy);
@@ -118,42 +121,40 @@ void ContactForces::collect_touching(const Eigen::Matrix2d& L) {
     // Written at m whether or not the pair touches, kept by advancing m: no branch to
     // mispredict on pairs that come and go in the skin.
     const bool touching = active[p] || d2 < (ri + rj) * (ri + rj);
-    pair[m] = static_cast<std::int32_t>(p);
-    tlx[m] = lx;
-    tly[m] = ly;
-    td2[m] = d2;
-    tri[m] = ri;
-    trj[m] = rj;
+    t.pair[m] = static_cast<std::int32_t>(p);
+    t.lx[m] = lx;
+    t.ly[m] = ly;
+    t.d2[m] = d2;
+    t.ri[m] = ri;
+    t.rj[m] = rj;
     // Relative velocity of j's centre: affine L·l plus fluctuations.
-    tvx[m] = L00 * lx + L01 * ly + ux[j] - ux[i];
-    tvy[m] = L10 * lx + L11 * ly + uy[j] - uy[i];
-    twi[m] = omega[i];
-    twj[m] = omega[j];
+    t.vx[m] = L00 * lx + L01 * ly + ux[j] - ux[i];
+    t.vy[m] = L10 * lx + L11 * ly + uy[j] - uy[i];
+    t.omega_i[m] = omega[i];
+    t.omega_j[m] = omega[j];
     m += touching ? 1 : 0;
   }
   t.count = m;
+  return p;
 }
 
-void ContactForces::apply_contact_law() {
-  const TouchingPairs& t = touching_;
+void ContactForces::apply_contact_law(PairSums& sums) {
+  const TouchingPairs& t = *touching_;
   const BondedContactLaw law = law_;  // a local copy: stores below cannot change its constants
   const double damping = damping_coefficient_;
   const double* radius = ve_.grains.radius.data();
-  const std::int32_t *pi = pi_.data(), *pj = pj_.data(), *pair = t.pair.data();
-  const double *overlap = t.overlap.data(), *dut = t.dut.data(), *dtheta = t.dtheta.data(),
-               *vn = t.vn.data(), *tnx = t.nx.data(), *tny = t.ny.data(), *tlx = t.lx.data(),
-               *tly = t.ly.data();
+  const std::int32_t *pi = pi_.data(), *pj = pj_.data();
   double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
   double *ft_state = ft_.data(), *moment_state = moment_.data(), *fn_state = fn_.data();
   std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
-  double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;
+  double s00 = sums.s00, s01 = sums.s01, s10 = sums.s10, s11 = sums.s11;
   std::int64_t count = 0, broken = 0;
   for (std::size_t k = 0; k < t.count; ++k) {
-    const std::size_t p = static_cast<std::size_t>(pair[k]);
+    const std::size_t p = static_cast<std::size_t>(t.pair[k]);
     const int i = pi[p], j = pj[p];
     double fn = 0.0;
     bool broke = false;
-    const auto outcome = law.update(overlap[k], dut[k], dtheta[k], bonded[p], ft_state[p],
+    const auto outcome = law.update(t.overlap[k], t.dut[k], t.dtheta[k], bonded[p], ft_state[p],
                                     moment_state[p], fn, broke);
     broken += broke ? 1 : 0;
     if (outcome == ContactOutcome::lost) {
@@ -164,12 +165,12 @@ void ContactForces::apply_contact_law() {
     ++count;
     if (damping > 0.0) {
       const double mi = ve_.mass(i), mj = ve_.mass(j);
-      const double dashpot = -damping * std::sqrt(mi * mj / (mi + mj)) * vn[k];
+      const double dashpot = -damping * std::sqrt(mi * mj / (mi + mj)) * t.vn[k];
       fn = bonded[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
     }
     fn_state[p] = fn;
     const double ft = ft_state[p], M = moment_state[p];
-    const double nx = tnx[k], ny = tny[k], tx = -ny, ty = nx;
+    const double nx = t.nx[k], ny = t.ny[k], tx = -ny, ty = nx;
     const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
     fx[j] += fjx;
     fy[j] += fjy;
@@ -178,16 +179,18 @@ void ContactForces::apply_contact_law() {
     torque[i] -= radius[i] * ft + M;
     torque[j] += M - radius[j] * ft;
     // Love–Weber with the force on i (by j) and the branch from i to j: tension positive.
-    const double lx = tlx[k], ly = tly[k];
+    const double lx = t.lx[k], ly = t.ly[k];
     s00 -= fjx * lx;
     s01 -= fjx * ly;
     s10 -= fjy * lx;
     s11 -= fjy * ly;
   }
-  const double inv_area = 1.0 / ve_.area();
-  stress_ << s00 * inv_area, s01 * inv_area, s10 * inv_area, s11 * inv_area;
-  active_ = count;
-  ve_.broken_bonds += broken;
+  sums.s00 = s00;
+  sums.s01 = s01;
+  sums.s10 = s10;
+  sums.s11 = s11;
+  sums.count += count;
+  sums.broken += broken;
 }
 
 double ContactForces::unbalanced_force_ratio(double force_floor) const {

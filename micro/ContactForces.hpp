@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "micro/BondedContact.hpp"
@@ -56,10 +57,16 @@ class ContactForces {
 
  private:
   void refresh_list();
-  /// Gathers the candidate pairs that touch or are bonded into touching_ (sorted order).
-  CSM_VECTOR_CLONES void collect_touching(const Eigen::Matrix2d& L);
-  /// The contact law of every touching pair, its forces, torques and stress, in sorted order.
-  CSM_VECTOR_CLONES void apply_contact_law();
+  /// Running sums of the pair loop: the Love–Weber sum Σ f ⊗ l, contacts, broken bonds.
+  struct PairSums {
+    double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;
+    std::int64_t count = 0, broken = 0;
+  };
+  /// Gathers the next block of candidate pairs that touch or are bonded, from candidate
+  /// `begin` on, into touching_ (sorted order); returns the candidate after the block.
+  CSM_VECTOR_CLONES std::size_t collect_touching(const Eigen::Matrix2d& L, std::size_t begin);
+  /// The contact law of the block's pairs, their forces, torques and stress, in sorted order.
+  CSM_VECTOR_CLONES void apply_contact_law(PairSums& sums);
 
   VolumeElement& ve_;
   BondedContactLaw law_;
@@ -72,7 +79,7 @@ class ContactForces {
   std::vector<double> fn_;  ///< normal force of each active pair at the last compute()
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
-  TouchingPairs touching_;
+  std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();
   Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
   std::int64_t active_ = 0;
 };

@@ -33,18 +33,9 @@ CSM_VECTOR_CLONES void contact_kinematics(std::size_t m, double w, double dt, co
 
 }  // namespace
 
-void TouchingPairs::resize(std::size_t capacity) {
-  if (pair.size() >= capacity) return;
-  pair.resize(capacity);
-  for (auto* a : {&lx, &ly, &d2, &ri, &rj, &vx, &vy, &omega_i, &omega_j, &nx, &ny, &overlap,
-                  &dut, &dtheta, &vn})
-    a->resize(capacity);
-}
-
 void TouchingPairs::kinematics(double w, double dt) {
-  contact_kinematics(count, w, dt, lx.data(), ly.data(), d2.data(), ri.data(), rj.data(),
-                     vx.data(), vy.data(), omega_i.data(), omega_j.data(), nx.data(), ny.data(),
-                     overlap.data(), dut.data(), dtheta.data(), vn.data());
+  contact_kinematics(count, w, dt, lx, ly, d2, ri, rj, vx, vy, omega_i, omega_j, nx, ny, overlap,
+                     dut, dtheta, vn);
 }
 
 }  // namespace csm::micro

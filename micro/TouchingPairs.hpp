@@ -1,7 +1,7 @@
 #pragma once
-/// The touching (or bonded) pairs of one force evaluation, structure of arrays (owned by
-/// ContactForces, refilled at every step): what the pair loop gathered per pair, and the contact
-/// kinematics computed from it in one branch-free pass.
+/// A block of the touching (or bonded) pairs of one force evaluation, structure of arrays (owned
+/// by ContactForces, refilled block after block at every step): what the pair loop gathered per
+/// pair, and the contact kinematics computed from it in one branch-free pass.
 ///
 /// The pass is separate from the gathering and from the contact law so that its square root and
 /// three divisions per pair run as vector instructions, independent pair after pair, instead of
@@ -10,13 +10,13 @@
 /// multiply-adds: the micro library is compiled with -ffp-contract=off).
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace csm::micro {
 
 struct TouchingPairs {
-  /// Room for `capacity` pairs (the candidate count bounds the touching count).
-  void resize(std::size_t capacity);
+  /// Pairs per block: the arrays of a block take 16 kB, in the first-level cache, and being
+  /// members of fixed size they are all addressed from one pointer (no register per array).
+  static constexpr std::size_t kCapacity = 128;
 
   /// Contact frame and increments of the first `count` pairs: d = |l|, n = l/d, t = ẑ × n,
   /// overlap r_i + r_j − d, ω_n = (v·t)/d, Δu_t = [ω_n (r_i + r_j) − (ω_i + w) r_i −
@@ -24,12 +24,16 @@ struct TouchingPairs {
   void kinematics(double w, double dt);
 
   std::size_t count = 0;
-  std::vector<std::int32_t> pair;  ///< index into the candidate list
+  // One slot more than kCapacity: the gather writes a candidate before it knows it is kept.
+  std::int32_t pair[kCapacity + 1];  ///< index into the candidate list
   // Gathered: branch l = x_j − x_i (nearest image), |l|², radii, relative velocity of j's
   // centre, spins.
-  std::vector<double> lx, ly, d2, ri, rj, vx, vy, omega_i, omega_j;
+  double lx[kCapacity + 1], ly[kCapacity + 1], d2[kCapacity + 1], ri[kCapacity + 1],
+      rj[kCapacity + 1], vx[kCapacity + 1], vy[kCapacity + 1], omega_i[kCapacity + 1],
+      omega_j[kCapacity + 1];
   // Computed by kinematics().
-  std::vector<double> nx, ny, overlap, dut, dtheta, vn;
+  double nx[kCapacity + 1], ny[kCapacity + 1], overlap[kCapacity + 1], dut[kCapacity + 1],
+      dtheta[kCapacity + 1], vn[kCapacity + 1];
 };
 
 }  // namespace csm::micro
