@@ -79,7 +79,7 @@ class ContactForces {
   std::vector<double> fn_;  ///< normal force of each active pair at the last compute()
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
-  std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();
+  std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();  ///< 16 kB block
   Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
   std::int64_t active_ = 0;
 };

@@ -24,16 +24,14 @@ struct TouchingPairs {
   void kinematics(double w, double dt);
 
   std::size_t count = 0;
-  // One slot more than kCapacity: the gather writes a candidate before it knows it is kept.
-  std::int32_t pair[kCapacity + 1];  ///< index into the candidate list
+  std::int32_t pair[kCapacity];  ///< index into the candidate list
   // Gathered: branch l = x_j − x_i (nearest image), |l|², radii, relative velocity of j's
   // centre, spins.
-  double lx[kCapacity + 1], ly[kCapacity + 1], d2[kCapacity + 1], ri[kCapacity + 1],
-      rj[kCapacity + 1], vx[kCapacity + 1], vy[kCapacity + 1], omega_i[kCapacity + 1],
-      omega_j[kCapacity + 1];
+  double lx[kCapacity], ly[kCapacity], d2[kCapacity], ri[kCapacity], rj[kCapacity],
+      vx[kCapacity], vy[kCapacity], omega_i[kCapacity], omega_j[kCapacity];
   // Computed by kinematics().
-  double nx[kCapacity + 1], ny[kCapacity + 1], overlap[kCapacity + 1], dut[kCapacity + 1],
-      dtheta[kCapacity + 1], vn[kCapacity + 1];
+  double nx[kCapacity], ny[kCapacity], overlap[kCapacity], dut[kCapacity], dtheta[kCapacity],
+      vn[kCapacity];
 };
 
 }  // namespace csm::micro
