@@ -11,11 +11,10 @@
 # YADE has no bonds (here every bond of the preparation is ~1e-6 of the contact forces and breaks
 # at the first tangential load). YADE's Newton stops on |du|/|u| < 1e-2 of the load step's u
 # alone: so does this scene (solver.correction_reference: step, residual tests out of reach).
-# The loose dem tests below also end this
-# scene's own preparation early; run_peers.sh therefore prepares the VE with tight ones
-# (csm prepare --set dem.hold_window=10 --set dem.stress_tolerance=1e-4 --set
-# dem.force_tolerance=1e-3) and passes it as preparation.cache. Every key is in
-# docs/scene-reference.md.
+# The loose dem tests below also end this scene's own preparation early; run_peers.sh
+# therefore prepares the VE with tight ones (csm prepare --set dem.hold_window=10 --set
+# dem.stress_tolerance=1e-4 --set dem.force_tolerance=1e-3) and passes it as
+# preparation.cache. Every key is in docs/scene-reference.md.
 name: yade-biaxial
 
 specimen:
