@@ -21,7 +21,8 @@ double damped(double force, double velocity, double c) {
 }
 
 /// The Taylor predictor of one degree of freedom over n grains.
-CSM_VECTOR_CLONES void predict_values(std::size_t n, double h, double* __restrict r, double* __restrict v,
+CSM_VECTOR_CLONES
+void predict_values(std::size_t n, double h, double* __restrict r, double* __restrict v,
                     double* __restrict a, const double* __restrict b) {
   const double h2 = 0.5 * h * h, h3 = h * h * h / 6.0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -32,7 +33,8 @@ CSM_VECTOR_CLONES void predict_values(std::size_t n, double h, double* __restric
 }
 
 /// The corrector of one degree of freedom: Δa = a(F) − a_p spread over r, v, a and b.
-CSM_VECTOR_CLONES void correct_values(std::size_t n, double dt, double* __restrict r, double* __restrict v,
+CSM_VECTOR_CLONES
+void correct_values(std::size_t n, double dt, double* __restrict r, double* __restrict v,
                     double* __restrict a, double* __restrict b,
                     const double* __restrict acceleration) {
   const double c0 = dt * dt / 12.0, c1 = 5.0 * dt / 12.0, c3 = 1.0 / dt;
@@ -47,7 +49,8 @@ CSM_VECTOR_CLONES void correct_values(std::size_t n, double dt, double* __restri
 
 /// Reduced accelerations H⁻¹F/m of the damped forces (damping against the real-space
 /// fluctuating velocity u = H·ṡ).
-CSM_VECTOR_CLONES void translational_accelerations(std::size_t n, const Eigen::Matrix2d& H, double c,
+CSM_VECTOR_CLONES
+void translational_accelerations(std::size_t n, const Eigen::Matrix2d& H, double c,
                                  const double* __restrict vx, const double* __restrict vy,
                                  const double* __restrict fx, const double* __restrict fy,
                                  const double* __restrict inv_mass, double* __restrict accel_x,
@@ -64,7 +67,8 @@ CSM_VECTOR_CLONES void translational_accelerations(std::size_t n, const Eigen::M
 }
 
 /// Angular accelerations T/I of the damped torques.
-CSM_VECTOR_CLONES void angular_accelerations(std::size_t n, double c, const double* __restrict omega,
+CSM_VECTOR_CLONES
+void angular_accelerations(std::size_t n, double c, const double* __restrict omega,
                            const double* __restrict torque, const double* __restrict inv_inertia,
                            double* __restrict accel) {
   for (std::size_t k = 0; k < n; ++k) accel[k] = damped(torque[k], omega[k], c) * inv_inertia[k];

@@ -9,7 +9,8 @@ namespace {
 
 /// The kinematics of TouchingPairs::kinematics over raw arrays: __restrict parameters tell GCC
 /// the arrays are distinct, so it vectorises the loop without run-time alias checks.
-CSM_VECTOR_CLONES void contact_kinematics(std::size_t m, double w, double dt, const double* __restrict lx,
+CSM_VECTOR_CLONES
+void contact_kinematics(std::size_t m, double w, double dt, const double* __restrict lx,
                         const double* __restrict ly, const double* __restrict d2,
                         const double* __restrict ri, const double* __restrict rj,
                         const double* __restrict vx, const double* __restrict vy,
