@@ -88,10 +88,11 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   fn_.resize(pi_.size());
   // Block after block of touching pairs; the sums run on across the blocks in the sorted
   // order, so the blocking changes no bit.
+  const double affine_spin = 0.5 * (L(1, 0) - L(0, 1));
   PairSums sums;
   for (std::size_t next = 0; next < pi_.size();) {
     next = collect_touching(L, next);
-    touching_->kinematics(0.5 * (L(1, 0) - L(0, 1)), dt);
+    touching_->kinematics(affine_spin, dt);
     apply_contact_law(sums);
   }
   const double inv_area = 1.0 / ve_.area();

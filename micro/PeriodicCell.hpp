@@ -7,7 +7,8 @@
 namespace csm::micro {
 
 /// Nearest integer of x, halves away from zero, by truncation of x ± ½ (inlined: no libm call;
-/// one rounding instruction where SSE4.1 is there, so loops over pairs vectorise).
+/// one rounding instruction in the AVX2 clones, where SSE4.1 is there). The same value as the
+/// round trip through a 64-bit integer for every |x| < 2⁶³.
 inline double nearest_integer(double x) { return std::trunc(x + (x >= 0.0 ? 0.5 : -0.5)); }
 
 /// Reduced difference s_j − s_i folded to its nearest periodic image, each component in [−½, ½].
