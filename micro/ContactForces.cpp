@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 #include "micro/PeriodicCell.hpp"
 
@@ -17,9 +18,15 @@ constexpr double kSkinFraction = 0.1;
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping)
+    : ContactForces(ve, parameters, viscous_damping, NeighbourList(kSkinFraction * ve.mean_radius())) {}
+
+ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
+                             double viscous_damping, NeighbourList list)
     : ve_(ve), law_(parameters),
       damping_coefficient_(2.0 * viscous_damping * std::sqrt(parameters.kn)),
-      list_(kSkinFraction * ve.mean_radius()) {
+      list_(std::move(list)) {
+  if (list_.skin() != kSkinFraction * ve.mean_radius())
+    list_ = NeighbourList(kSkinFraction * ve.mean_radius());
   const std::size_t n = ve.grain_count();
   for (auto* a : {&ux_, &uy_, &fx_, &fy_, &torque_}) a->assign(n, 0.0);
   const auto& c = ve.contacts;
@@ -29,11 +36,16 @@ ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& paramet
   bonded_ = c.bonded;
   ft_ = c.ft;
   moment_ = c.moment;
+  if (!list_.needs_rebuild(ve.cell, ve.grains)) merge_candidates();
 }
 
 void ContactForces::refresh_list() {
   if (!list_.needs_rebuild(ve_.cell, ve_.grains)) return;
   list_.build(ve_.cell, ve_.grains);
+  merge_candidates();
+}
+
+void ContactForces::merge_candidates() {
   // Merge the sorted new candidates with the sorted old pairs: states carry over, and active
   // pairs that left the candidate set (stretched bonds) stay in it; inactive old pairs go.
   const auto& fresh = list_.pairs();

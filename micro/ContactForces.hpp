@@ -28,6 +28,12 @@ class ContactForces {
  public:
   /// `viscous_damping`: normal dashpot as a fraction of the critical 2·√(m_eff·kn).
   ContactForces(VolumeElement& ve, const ContactParameters& parameters, double viscous_damping);
+  /// The same, starting from `list`, a Verlet list of this VE's grains (the one an earlier run
+  /// ended with): while it is valid for the VE's positions, its candidates are used as they
+  /// are, without a build. A list of another skin is dropped. The forces are the same bits
+  /// either way (the touching pairs and their summation order do not depend on the list).
+  ContactForces(VolumeElement& ve, const ContactParameters& parameters, double viscous_damping,
+                NeighbourList list);
 
   /// Forces at the VE's current cell, positions and reduced velocities; `L` is the cell's
   /// velocity gradient and `dt` the step over which the springs are incremented.
@@ -54,9 +60,13 @@ class ContactForces {
   [[nodiscard]] double unbalanced_force_ratio(double force_floor = 0.0) const;
   [[nodiscard]] std::int64_t contact_count() const { return active_; }
   [[nodiscard]] std::int64_t list_builds() const { return list_.builds(); }
+  /// Hands the Verlet list over (to start a later run from); this object must not compute again.
+  [[nodiscard]] NeighbourList release_list() { return std::move(list_); }
 
  private:
   void refresh_list();
+  /// Merges the list's candidates into the working pairs (states of the pairs kept).
+  void merge_candidates();
   /// Running sums of the pair loop: the Love–Weber sum Σ f ⊗ l, contacts, broken bonds.
   struct PairSums {
     double s00 = 0.0, s01 = 0.0, s10 = 0.0, s11 = 0.0;

@@ -32,6 +32,7 @@ class NeighbourList {
     return pairs_;
   }
   [[nodiscard]] std::int64_t builds() const { return builds_; }
+  [[nodiscard]] double skin() const { return skin_; }
 
  private:
   void collect_binned(const Eigen::Matrix2d& H, const GrainArrays& grains, int n1, int n2);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "micro/ContactForces.hpp"
 #include "micro/DemStepper.hpp"
@@ -173,7 +174,8 @@ VeResponse measure(VolumeElement& ve, const ContactParameters& contact) {
 }
 
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
-                    const DynamicsSettings& s, const StressControl* control) {
+                    const DynamicsSettings& s, const StressControl* control,
+                    NeighbourList* list) {
   const auto start = std::chrono::steady_clock::now();
   VeResponse r;
   const auto finish = [&](VeResponse out) {
@@ -186,7 +188,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     return finish(failed(r, "time_step_factor " + std::to_string(s.time_step_factor) +
                                 " is at or beyond the Gear stability limit " +
                                 std::to_string(max_time_step_factor(contact))));
-  ContactForces forces(ve, contact, s.viscous_damping);
+  ContactForces forces = list ? ContactForces(ve, contact, s.viscous_damping, std::move(*list))
+                              : ContactForces(ve, contact, s.viscous_damping);
   forces.compute(Eigen::Matrix2d::Zero(), 0.0);
   const double dt_unit = time_step(ve, contact, 1.0);
   const double dt = s.time_step_factor * dt_unit;
@@ -218,6 +221,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     r.converged = equilibrium.passed(k, n_ramp, forces);
   }
   forces.store_contacts();
+  if (list) *list = forces.release_list();
   if (s.integrator == Integrator::fire) stop_grains(ve.grains);
   fill_statistics(r, ve, forces);
   r.dem_steps = k;

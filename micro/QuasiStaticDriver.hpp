@@ -15,6 +15,7 @@
 #include <array>
 
 #include "micro/ContactParameters.hpp"
+#include "micro/NeighbourList.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
@@ -48,10 +49,13 @@ bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& curr
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);
 
 /// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
-/// servo instead of F. Never throws on physics: a failure comes back in the response, at once
-/// (no DEM step, `ve` untouched) when the ramp alone would exceed max_steps.
+/// servo instead of F. With `list`, the run starts from that Verlet list of the VE's grains
+/// (ContactForces) and leaves its last one there; a failed run may leave it empty. Never throws
+/// on physics: a failure comes back in the response, at once (no DEM step, `ve` untouched)
+/// when the ramp alone would exceed max_steps.
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
-                    const DynamicsSettings& dynamics, const StressControl* control = nullptr);
+                    const DynamicsSettings& dynamics, const StressControl* control = nullptr,
+                    NeighbourList* list = nullptr);
 
 /// Response of the VE as it stands (forces recomputed without moving anything).
 VeResponse measure(VolumeElement& ve, const ContactParameters& contact);

@@ -35,8 +35,10 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     const bool from_trial = dynamics_.trial_start == TrialStart::last_trial && trial_ &&
                             trial_response_.converged;
     VolumeElement trial = from_trial ? std::move(*trial_) : committed_;
-    r = drive_to(trial, F, contact_, dynamics_);
+    NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
+    r = drive_to(trial, F, contact_, dynamics_, nullptr, &list);
     trial_ = std::move(trial);
+    trial_list_ = std::move(list);
     trial_F_ = F;
   }
   if (r.converged && want_tangent && !r.has_tangent) {
@@ -58,9 +60,10 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
   const bool central = tangent_.scheme == DifferenceScheme::central;
   const auto perturbed_piola = [&](int k, double sign, Eigen::Matrix2d& out) {
     VolumeElement copy = trial;
+    NeighbourList list = trial_list_;
     Eigen::Matrix2d Fp = F;
     Fp(k / 2, k % 2) += sign * h;
-    const VeResponse rp = drive_to(copy, Fp, contact_, dynamics_);
+    const VeResponse rp = drive_to(copy, Fp, contact_, dynamics_, nullptr, &list);
     r.dem_steps += rp.dem_steps;
     if (!rp.converged) {
       r.converged = false;
@@ -82,6 +85,7 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
 void VolumePoint::commit() {
   if (!trial_) throw std::logic_error("VolumePoint::commit: no trial to commit");
   committed_ = std::move(*trial_);
+  committed_list_ = std::move(trial_list_);
   rollback();
 }
 

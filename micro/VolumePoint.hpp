@@ -6,12 +6,16 @@
 /// adopts the trial, `rollback` drops it. Evaluation is deterministic: the same committed
 /// state and F give the same bits, so a second call at the bits of the last trial's F reuses
 /// that trial (a Newton solver asks for the stress first and for the tangent only at the
-/// points it accepts). Serialization carries the committed state and the settings.
+/// points it accepts). Each state keeps the Verlet list its DEM run ended with, and a run
+/// starts from its start state's list: the trials of a load step start from the same
+/// positions, and need no list build while the list holds (the same bits as with one).
+/// Serialization carries the committed state and the settings, not the lists.
 #include <Eigen/Core>
 
 #include <optional>
 
 #include "micro/ContactParameters.hpp"
+#include "micro/NeighbourList.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
@@ -65,6 +69,9 @@ class VolumePoint {
 
   VolumeElement committed_;
   std::optional<VolumeElement> trial_;
+  // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
+  // of another skin than a run's is replaced, see ContactForces).
+  NeighbourList committed_list_{0.0}, trial_list_{0.0};
   Eigen::Matrix2d trial_F_ = Eigen::Matrix2d::Identity();  ///< the F the trial was driven to
   VeResponse trial_response_;                               ///< and its answer
   ContactParameters contact_;

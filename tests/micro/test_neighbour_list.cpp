@@ -3,7 +3,10 @@
 
 #include <random>
 
+#include <cstring>
+
 #include "MicroTestSupport.hpp"
+#include "micro/ContactForces.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/PeriodicCell.hpp"
 
@@ -49,6 +52,44 @@ TEST_P(ShearedCell, BinnedListEqualsBruteForce) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shears, ShearedCell, ::testing::Values(0.0, 0.3, -0.6, 1.2));
+
+/// Bitwise equality of the per-grain forces, torques and stress of two force evaluations.
+bool same_forces(const ContactForces& a, const ContactForces& b) {
+  const auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
+    return x.size() == y.size() && std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) == 0;
+  };
+  return same(a.fx(), b.fx()) && same(a.fy(), b.fy()) && same(a.torque(), b.torque()) &&
+         std::memcmp(a.stress().data(), b.stress().data(), 4 * sizeof(double)) == 0;
+}
+
+// A run may start from the list an earlier run ended with: while that list holds it is used
+// without a build, once the cell has moved beyond the skin it is rebuilt, a list of another
+// skin is replaced; the forces are the bits of a fresh list's every time.
+TEST(ContactForces, ACarriedListGivesTheForcesOfAFreshOne) {
+  const ContactParameters p = testing::table1();
+  VolumeElement start = testing::prepared_ve();
+  ContactForces first(start, p, 0.0);
+  first.compute(Eigen::Matrix2d::Zero(), 0.0);
+  NeighbourList carried = first.release_list();
+  ASSERT_EQ(carried.builds(), 1);
+  for (const double stretch : {1.001, 1.05}) {
+    VolumeElement a = testing::prepared_ve(), b = a;
+    a.cell *= stretch;
+    b.cell *= stretch;
+    ContactForces fresh(a, p, 0.0), reused(b, p, 0.0, std::move(carried));
+    fresh.compute(Eigen::Matrix2d::Zero(), 0.0);
+    reused.compute(Eigen::Matrix2d::Zero(), 0.0);
+    EXPECT_TRUE(same_forces(fresh, reused)) << stretch;
+    EXPECT_EQ(reused.list_builds(), stretch < 1.01 ? 1 : 2) << stretch;  // 5 %: beyond the skin
+    carried = reused.release_list();
+  }
+  VolumeElement c = testing::prepared_ve(), d = c;
+  ContactForces fresh(c, p, 0.0), other_skin(d, p, 0.0, NeighbourList(0.5 * kRadius));
+  fresh.compute(Eigen::Matrix2d::Zero(), 0.0);
+  other_skin.compute(Eigen::Matrix2d::Zero(), 0.0);
+  EXPECT_TRUE(same_forces(fresh, other_skin));
+  EXPECT_EQ(other_skin.list_builds(), 1);
+}
 
 TEST(NeighbourList, RefusesACellTooSmallForAUniqueImage) {
   VolumeElement ve = testing::disks(3.0 * kRadius * Eigen::Matrix2d::Identity(),

@@ -74,6 +74,27 @@ TEST(VolumePoint, SameCommittedStateAndFGiveTheSameBitsAndCommitAdoptsTheTrial) 
   EXPECT_LT(a.cauchy(1, 1), -testing::kSigma0);  // axial compression adds to the pressure
 }
 
+// Each trial starts from its start state's Verlet list (the committed one, kept from the run
+// that made it) instead of building one: the answers are the bits of a point that has none.
+TEST(VolumePoint, TrialsFromACarriedListGiveTheBitsOfAFreshPoint) {
+  VolumePoint point = relaxed_point();
+  ASSERT_TRUE(point.evaluate(axial(5e-4), false).converged);
+  const VeResponse second = point.evaluate(axial(1e-3), false);
+  VolumePoint fresh(point.committed(), testing::table1(), testing::quasi_static(), {});
+  const VeResponse direct = fresh.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(second.converged && direct.converged);
+  EXPECT_EQ(std::memcmp(second.cauchy.data(), direct.cauchy.data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(second.dem_steps, direct.dem_steps);
+  point.commit();
+  fresh.commit();
+  const VeResponse next = point.evaluate(axial(2e-3), false);
+  VolumePoint restarted(point.committed(), testing::table1(), testing::quasi_static(), {});
+  const VeResponse again = restarted.evaluate(axial(2e-3), false);
+  ASSERT_TRUE(next.converged && again.converged);
+  EXPECT_EQ(std::memcmp(next.cauchy.data(), again.cauchy.data(), sizeof(double) * 4), 0);
+  EXPECT_TRUE(same_bits(point.trial()->flatten(), restarted.trial()->flatten()));
+}
+
 // Newton asks for the stress at a trial, then for the tangent at the same F: the second call
 // answers from the trial (no DEM steps for the stress) and gives the bits of a one-call tangent.
 TEST(VolumePoint, TangentAskedAtTheLastTrialReusesItAndMatchesAOneCallTangent) {
