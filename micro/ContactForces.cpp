@@ -29,13 +29,15 @@ ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& paramet
     list_ = NeighbourList(kSkinFraction * ve.mean_radius());
   const std::size_t n = ve.grain_count();
   for (auto* a : {&ux_, &uy_, &fx_, &fy_, &torque_}) a->assign(n, 0.0);
+  mass_.resize(n);
+  for (std::size_t g = 0; g < n; ++g) mass_[g] = ve.mass(g);
   const auto& c = ve.contacts;
-  pi_ = c.i;
-  pj_ = c.j;
-  active_flag_.assign(c.size(), 1);
-  bonded_ = c.bonded;
-  ft_ = c.ft;
-  moment_ = c.moment;
+  pairs_.resize(c.size());
+  state_.resize(c.size());
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    pairs_[p] = GrainPair(c.i[p], c.j[p]);
+    state_[p] = PairState{c.ft[p], c.moment[p], 0.0, 1, c.bonded[p]};
+  }
   if (!list_.needs_rebuild(ve.cell, ve.grains)) merge_candidates();
 }
 
@@ -49,39 +51,28 @@ void ContactForces::merge_candidates() {
   // Merge the sorted new candidates with the sorted old pairs: states carry over, and active
   // pairs that left the candidate set (stretched bonds) stay in it; inactive old pairs go.
   const auto& fresh = list_.pairs();
-  std::vector<std::int32_t> pi, pj;
-  std::vector<std::uint8_t> active, bonded;
-  std::vector<double> ft, moment;
-  const auto append = [&](std::pair<std::int32_t, std::int32_t> key, std::uint8_t is_active,
-                          std::uint8_t is_bonded, double f_t, double m) {
-    pi.push_back(key.first);
-    pj.push_back(key.second);
-    active.push_back(is_active);
-    bonded.push_back(is_bonded);
-    ft.push_back(f_t);
-    moment.push_back(m);
+  std::vector<GrainPair> pairs;
+  std::vector<PairState> state;
+  const auto append = [&](GrainPair key, const PairState& s) {
+    pairs.push_back(key);
+    state.push_back(s);
   };
-  constexpr std::pair<std::int32_t, std::int32_t> kEnd{INT32_MAX, INT32_MAX};
+  constexpr GrainPair kEnd{INT32_MAX, INT32_MAX};
   std::size_t a = 0, b = 0;
-  while (a < fresh.size() || b < pi_.size()) {
+  while (a < fresh.size() || b < pairs_.size()) {
     const auto key_new = a < fresh.size() ? fresh[a] : kEnd;
-    const auto key_old = b < pi_.size() ? std::pair(pi_[b], pj_[b]) : kEnd;
+    const auto key_old = b < pairs_.size() ? pairs_[b] : kEnd;
     if (key_new < key_old) {
-      append(key_new, 0, 0, 0.0, 0.0);
+      append(key_new, PairState{});
       ++a;
       continue;
     }
-    if (key_old == key_new || active_flag_[b])
-      append(key_old, active_flag_[b], bonded_[b], ft_[b], moment_[b]);
+    if (key_old == key_new || state_[b].active) append(key_old, state_[b]);
     if (key_old == key_new) ++a;
     ++b;
   }
-  pi_.swap(pi);
-  pj_.swap(pj);
-  active_flag_.swap(active);
-  bonded_.swap(bonded);
-  ft_.swap(ft);
-  moment_.swap(moment);
+  pairs_.swap(pairs);
+  state_.swap(state);
 }
 
 void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
@@ -97,12 +88,11 @@ void ContactForces::compute(const Eigen::Matrix2d& L, double dt) {
   std::fill(fx_.begin(), fx_.end(), 0.0);
   std::fill(fy_.begin(), fy_.end(), 0.0);
   std::fill(torque_.begin(), torque_.end(), 0.0);
-  fn_.resize(pi_.size());
   // Block after block of touching pairs; the sums run on across the blocks in the sorted
   // order, so the blocking changes no bit.
   const double affine_spin = 0.5 * (L(1, 0) - L(0, 1));
   PairSums sums;
-  for (std::size_t next = 0; next < pi_.size();) {
+  for (std::size_t next = 0; next < pairs_.size();) {
     next = collect_touching(L, next);
     touching_->kinematics(affine_spin, dt);
     apply_contact_law(sums);
@@ -120,12 +110,12 @@ std::size_t ContactForces::collect_touching(const Eigen::Matrix2d& L, std::size_
   const double L00 = L(0, 0), L01 = L(0, 1), L10 = L(1, 0), L11 = L(1, 1);
   const double *sx = g.sx.data(), *sy = g.sy.data(), *radius = g.radius.data(),
                *omega = g.omega.data(), *ux = ux_.data(), *uy = uy_.data();
-  const std::uint8_t* active = active_flag_.data();
-  const std::int32_t *pi = pi_.data(), *pj = pj_.data();
+  const PairState* state = state_.data();
+  const GrainPair* pairs = pairs_.data();
   TouchingPairs& t = *touching_;
   std::size_t m = 0, p = begin;
-  for (; p < pi_.size() && m < TouchingPairs::kCapacity; ++p) {
-    const int i = pi[p], j = pj[p];
+  for (; p < pairs_.size() && m < TouchingPairs::kCapacity; ++p) {
+    const auto [i, j] = pairs[p];
     double dsx = sx[j] - sx[i], dsy = sy[j] - sy[i];
     nearest_image(dsx, dsy);
     const double lx = H00 * dsx + H01 * dsy, ly = H10 * dsx + H11 * dsy;
@@ -133,7 +123,7 @@ std::size_t ContactForces::collect_touching(const Eigen::Matrix2d& L, std::size_
     const double d2 = lx * lx + ly * ly;
     // Written at m whether or not the pair touches, kept by advancing m: no branch to
     // mispredict on pairs that come and go in the skin.
-    const bool touching = active[p] || d2 < (ri + rj) * (ri + rj);
+    const bool touching = state[p].active || d2 < (ri + rj) * (ri + rj);
     t.pair[m] = static_cast<std::int32_t>(p);
     t.lx[m] = lx;
     t.ly[m] = ly;
@@ -156,33 +146,33 @@ void ContactForces::apply_contact_law(PairSums& sums) {
   const BondedContactLaw law = law_;  // a local copy: stores below cannot change its constants
   const double damping = damping_coefficient_;
   const double* radius = ve_.grains.radius.data();
-  const std::int32_t *pi = pi_.data(), *pj = pj_.data();
+  const GrainPair* pairs = pairs_.data();
   double *fx = fx_.data(), *fy = fy_.data(), *torque = torque_.data();
-  double *ft_state = ft_.data(), *moment_state = moment_.data(), *fn_state = fn_.data();
-  std::uint8_t *active = active_flag_.data(), *bonded = bonded_.data();
+  PairState* state = state_.data();
   double s00 = sums.s00, s01 = sums.s01, s10 = sums.s10, s11 = sums.s11;
   std::int64_t count = 0, broken = 0;
   for (std::size_t k = 0; k < t.count; ++k) {
     const std::size_t p = static_cast<std::size_t>(t.pair[k]);
-    const int i = pi[p], j = pj[p];
+    const auto [i, j] = pairs[p];
     double fn = 0.0;
     bool broke = false;
-    const auto outcome = law.update(t.overlap[k], t.dut[k], t.dtheta[k], bonded[p], ft_state[p],
-                                    moment_state[p], fn, broke);
+    PairState& s = state[p];
+    const auto outcome = law.update(t.overlap[k], t.dut[k], t.dtheta[k], s.bonded, s.ft,
+                                    s.moment, fn, broke);
     broken += broke ? 1 : 0;
     if (outcome == ContactOutcome::lost) {
-      active[p] = 0;
+      s.active = 0;
       continue;
     }
-    active[p] = 1;
+    s.active = 1;
     ++count;
     if (damping > 0.0) {
-      const double mi = ve_.mass(i), mj = ve_.mass(j);
+      const double mi = mass_[i], mj = mass_[j];
       const double dashpot = -damping * std::sqrt(mi * mj / (mi + mj)) * t.vn[k];
-      fn = bonded[p] ? fn + dashpot : std::max(0.0, fn + dashpot);
+      fn = s.bonded ? fn + dashpot : std::max(0.0, fn + dashpot);
     }
-    fn_state[p] = fn;
-    const double ft = ft_state[p], M = moment_state[p];
+    s.fn = fn;
+    const double ft = s.ft, M = s.moment;
     const double nx = t.nx[k], ny = t.ny[k], tx = -ny, ty = nx;
     const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
     fx[j] += fjx;
@@ -211,8 +201,8 @@ double ContactForces::unbalanced_force_ratio(double force_floor) const {
   // ratio is asked once per hold window, the loop runs every step (its square root and
   // loop-carried sum were the hottest instructions of a step).
   double contact_force_sum = 0.0;
-  for (std::size_t p = 0; p < fn_.size(); ++p)
-    if (active_flag_[p]) contact_force_sum += std::sqrt(fn_[p] * fn_[p] + ft_[p] * ft_[p]);
+  for (const PairState& s : state_)
+    if (s.active) contact_force_sum += std::sqrt(s.fn * s.fn + s.ft * s.ft);
   if (active_ == 0 || contact_force_sum == 0.0) return 0.0;
   double resultant = 0.0;
   for (std::size_t k = 0; k < fx_.size(); ++k)
@@ -226,22 +216,24 @@ void ContactForces::bond_touching(double gap_tolerance) {
   refresh_list();
   const auto& g = ve_.grains;
   const Eigen::Matrix2d& H = ve_.cell;
-  for (std::size_t p = 0; p < pi_.size(); ++p) {
-    const int i = pi_[p], j = pj_[p];
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto [i, j] = pairs_[p];
     double dsx = g.sx[j] - g.sx[i], dsy = g.sy[j] - g.sy[i];
     nearest_image(dsx, dsy);
     const double gap = (H * Eigen::Vector2d(dsx, dsy)).norm() - g.radius[i] - g.radius[j];
-    if (!active_flag_[p] && gap >= gap_tolerance) continue;
-    active_flag_[p] = 1;
-    bonded_[p] = 1;
+    if (!state_[p].active && gap >= gap_tolerance) continue;
+    state_[p].active = 1;
+    state_[p].bonded = 1;
   }
 }
 
 void ContactForces::store_contacts() const {
   auto& c = ve_.contacts;
   c.clear();
-  for (std::size_t p = 0; p < pi_.size(); ++p)
-    if (active_flag_[p]) c.push_back(pi_[p], pj_[p], bonded_[p] == 1, ft_[p], moment_[p]);
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    if (state_[p].active)
+      c.push_back(pairs_[p].first, pairs_[p].second, state_[p].bonded == 1, state_[p].ft,
+                  state_[p].moment);
 }
 
 }  // namespace csm::micro

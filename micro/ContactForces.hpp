@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "micro/BondedContact.hpp"
@@ -82,11 +83,17 @@ class ContactForces {
   BondedContactLaw law_;
   double damping_coefficient_;  ///< fraction of critical × 2√kn, times √m_eff per pair
   NeighbourList list_;
-  // Candidate pairs with the contact state inline: active = touching or bonded.
-  std::vector<std::int32_t> pi_, pj_;
-  std::vector<std::uint8_t> active_flag_, bonded_;
-  std::vector<double> ft_, moment_;
-  std::vector<double> fn_;  ///< normal force of each active pair at the last compute()
+  /// The contact state of a candidate pair, in one record so that the contact law reaches it
+  /// through one pointer: active = touching or bonded; fn is the normal force at the last
+  /// compute() (of active pairs).
+  struct PairState {
+    double ft = 0.0, moment = 0.0, fn = 0.0;
+    std::uint8_t active = 0, bonded = 0;
+  };
+  using GrainPair = std::pair<std::int32_t, std::int32_t>;  ///< (i, j), i < j
+  std::vector<GrainPair> pairs_;  ///< candidate pairs, sorted
+  std::vector<PairState> state_;  ///< and their states
+  std::vector<double> mass_;  ///< of each grain, for the dashpot's effective mass
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
   std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();  ///< 16 kB block
