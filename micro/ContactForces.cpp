@@ -127,7 +127,6 @@ std::size_t ContactForces::collect_touching(const Eigen::Matrix2d& L, std::size_
     t.pair[m] = static_cast<std::int32_t>(p);
     t.lx[m] = lx;
     t.ly[m] = ly;
-    t.d2[m] = d2;
     t.ri[m] = ri;
     t.rj[m] = rj;
     // Relative velocity of j's centre: affine L·l plus fluctuations.

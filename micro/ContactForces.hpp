@@ -96,7 +96,7 @@ class ContactForces {
   std::vector<double> mass_;  ///< of each grain, for the dashpot's effective mass
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;
-  std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();  ///< 16 kB block
+  std::unique_ptr<TouchingPairs> touching_ = std::make_unique<TouchingPairs>();  ///< 14 kB block
   Eigen::Matrix2d stress_ = Eigen::Matrix2d::Zero();
   std::int64_t active_ = 0;
 };

@@ -11,7 +11,7 @@ namespace {
 /// the arrays are distinct, so it vectorises the loop without run-time alias checks.
 CSM_VECTOR_CLONES
 void contact_kinematics(std::size_t m, double w, double dt, const double* __restrict lx,
-                        const double* __restrict ly, const double* __restrict d2,
+                        const double* __restrict ly,
                         const double* __restrict ri, const double* __restrict rj,
                         const double* __restrict vx, const double* __restrict vy,
                         const double* __restrict omega_i, const double* __restrict omega_j,
@@ -19,7 +19,7 @@ void contact_kinematics(std::size_t m, double w, double dt, const double* __rest
                         double* __restrict overlap, double* __restrict dut,
                         double* __restrict dtheta, double* __restrict vn) {
   for (std::size_t k = 0; k < m; ++k) {
-    const double d = std::sqrt(d2[k]);
+    const double d = std::sqrt(lx[k] * lx[k] + ly[k] * ly[k]);
     const double n_x = lx[k] / d, n_y = ly[k] / d, t_x = -n_y, t_y = n_x;
     const double omega_n = (vx[k] * t_x + vy[k] * t_y) / d;
     const double wi = omega_i[k] + w, wj = omega_j[k] + w;
@@ -35,7 +35,7 @@ void contact_kinematics(std::size_t m, double w, double dt, const double* __rest
 }  // namespace
 
 void TouchingPairs::kinematics(double w, double dt) {
-  contact_kinematics(count, w, dt, lx, ly, d2, ri, rj, vx, vy, omega_i, omega_j, nx, ny, overlap,
+  contact_kinematics(count, w, dt, lx, ly, ri, rj, vx, vy, omega_i, omega_j, nx, ny, overlap,
                      dut, dtheta, vn);
 }
 

@@ -14,7 +14,7 @@
 namespace csm::micro {
 
 struct TouchingPairs {
-  /// Pairs per block: the arrays of a block take 16 kB, in the first-level cache, and being
+  /// Pairs per block: the arrays of a block take 14 kB, in the first-level cache, and being
   /// members of fixed size they are all addressed from one pointer (no register per array).
   static constexpr std::size_t kCapacity = 128;
 
@@ -25,10 +25,11 @@ struct TouchingPairs {
 
   std::size_t count = 0;
   std::int32_t pair[kCapacity];  ///< index into the candidate list
-  // Gathered: branch l = x_j − x_i (nearest image), |l|², radii, relative velocity of j's
-  // centre, spins.
-  double lx[kCapacity], ly[kCapacity], d2[kCapacity], ri[kCapacity], rj[kCapacity],
-      vx[kCapacity], vy[kCapacity], omega_i[kCapacity], omega_j[kCapacity];
+  // Gathered: branch l = x_j − x_i (nearest image), radii, relative velocity of j's centre,
+  // spins. |l|² is computed again by kinematics(): a store less per candidate in the scalar
+  // gathering costs more than two products in the vector pass (measured).
+  double lx[kCapacity], ly[kCapacity], ri[kCapacity], rj[kCapacity], vx[kCapacity],
+      vy[kCapacity], omega_i[kCapacity], omega_j[kCapacity];
   // Computed by kinematics().
   double nx[kCapacity], ny[kCapacity], overlap[kCapacity], dut[kCapacity], dtheta[kCapacity],
       vn[kCapacity];
