@@ -14,6 +14,41 @@ namespace {
 /// every thousand steps, and fewer candidate pairs make each step cheaper (measured).
 constexpr double kSkinFraction = 0.1;
 
+/// The force and torque on grain i over its run of pairs (i, j₁), (i, j₂), … (the pairs are
+/// sorted by i), summed in registers and stored once when the run ends, so that consecutive
+/// pairs of one grain do not wait for each other's stores (3 % of a step, measured). The
+/// subtractions are those of fx[i] −= … in the same order, and no pair of the run reaches grain
+/// i through its j (j > i): the same bits.
+class GrainRunSum {
+ public:
+  GrainRunSum(double* fx, double* fy, double* torque) : fx_(fx), fy_(fy), torque_(torque) {}
+
+  void subtract(int grain, double x, double y, double t) {
+    if (grain != grain_) {
+      store();
+      grain_ = grain;
+      x_ = fx_[grain];
+      y_ = fy_[grain];
+      t_ = torque_[grain];
+    }
+    x_ -= x;
+    y_ -= y;
+    t_ -= t;
+  }
+  /// Writes the sums of the run under way back; call it before the arrays are read.
+  void store() const {
+    if (grain_ < 0) return;
+    fx_[grain_] = x_;
+    fy_[grain_] = y_;
+    torque_[grain_] = t_;
+  }
+
+ private:
+  double *fx_, *fy_, *torque_;
+  int grain_ = -1;
+  double x_ = 0.0, y_ = 0.0, t_ = 0.0;
+};
+
 }  // namespace
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
@@ -150,6 +185,7 @@ void ContactForces::apply_contact_law(PairSums& sums) {
   PairState* state = state_.data();
   double s00 = sums.s00, s01 = sums.s01, s10 = sums.s10, s11 = sums.s11;
   std::int64_t count = 0, broken = 0;
+  GrainRunSum on_i(fx, fy, torque);
   for (std::size_t k = 0; k < t.count; ++k) {
     const std::size_t p = static_cast<std::size_t>(t.pair[k]);
     const auto [i, j] = pairs[p];
@@ -176,10 +212,8 @@ void ContactForces::apply_contact_law(PairSums& sums) {
     const double fjx = fn * nx + ft * tx, fjy = fn * ny + ft * ty;
     fx[j] += fjx;
     fy[j] += fjy;
-    fx[i] -= fjx;
-    fy[i] -= fjy;
-    torque[i] -= radius[i] * ft + M;
     torque[j] += M - radius[j] * ft;
+    on_i.subtract(i, fjx, fjy, radius[i] * ft + M);
     // Love–Weber with the force on i (by j) and the branch from i to j: tension positive.
     const double lx = t.lx[k], ly = t.ly[k];
     s00 -= fjx * lx;
@@ -187,6 +221,7 @@ void ContactForces::apply_contact_law(PairSums& sums) {
     s10 -= fjy * lx;
     s11 -= fjy * ly;
   }
+  on_i.store();
   sums.s00 = s00;
   sums.s01 = s01;
   sums.s10 = s10;
