@@ -3,14 +3,35 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "micro/PeriodicCell.hpp"
 #include "micro/Require.hpp"
+#include "micro/VectorClones.hpp"
 
 namespace csm::micro {
 namespace {
+
+/// max_g |H (s_g − s_g^build)|² over n grains. The maximum is taken over the squares' bits as
+/// integers, which order like the squares themselves (non-negative doubles): GCC vectorises an
+/// integer maximum, not a floating-point one (it may not reorder the comparisons of NaNs).
+CSM_VECTOR_CLONES
+double max_squared_displacement(std::size_t n, const Eigen::Matrix2d& H,
+                                const double* __restrict sx, const double* __restrict sy,
+                                const double* __restrict sx_build,
+                                const double* __restrict sy_build) {
+  const double H00 = H(0, 0), H01 = H(0, 1), H10 = H(1, 0), H11 = H(1, 1);
+  std::int64_t max_bits = 0;
+  for (std::size_t g = 0; g < n; ++g) {
+    const double dsx = sx[g] - sx_build[g], dsy = sy[g] - sy_build[g];
+    const double dx = H00 * dsx + H01 * dsy, dy = H10 * dsx + H11 * dsy;
+    max_bits = std::max(max_bits, std::bit_cast<std::int64_t>(dx * dx + dy * dy));
+  }
+  return std::bit_cast<double>(max_bits);
+}
 
 /// Bin index of reduced coordinate s among n bins of [0, 1), periodic.
 int bin_of(double s, int n) {
@@ -22,12 +43,9 @@ int bin_of(double s, int n) {
 
 bool NeighbourList::needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& grains) const {
   if (builds_ == 0 || sx_build_.size() != grains.size()) return true;
-  double max_sq = 0.0;
-  for (std::size_t g = 0; g < grains.size(); ++g) {
-    const double dsx = grains.sx[g] - sx_build_[g], dsy = grains.sy[g] - sy_build_[g];
-    const double dx = H(0, 0) * dsx + H(0, 1) * dsy, dy = H(1, 0) * dsx + H(1, 1) * dsy;
-    max_sq = std::max(max_sq, dx * dx + dy * dy);
-  }
+  const double max_sq = max_squared_displacement(grains.size(), H, grains.sx.data(),
+                                                 grains.sy.data(), sx_build_.data(),
+                                                 sy_build_.data());
   const double cell_change = (H * H_build_inverse_ - Eigen::Matrix2d::Identity()).norm();
   return 2.0 * std::sqrt(max_sq) + cell_change * cutoff_ > skin_;
 }
