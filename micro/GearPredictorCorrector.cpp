@@ -32,54 +32,62 @@ void predict_values(std::size_t n, double h, double* __restrict r, double* __res
   }
 }
 
-/// The corrector of one degree of freedom: Δa = a(F) − a_p spread over r, v, a and b.
-CSM_VECTOR_CLONES
-void correct_values(std::size_t n, double dt, double* __restrict r, double* __restrict v,
-                    double* __restrict a, double* __restrict b,
-                    const double* __restrict acceleration) {
-  const double c0 = dt * dt / 12.0, c1 = 5.0 * dt / 12.0, c3 = 1.0 / dt;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double delta = acceleration[k] - a[k];
-    r[k] += c0 * delta;
-    v[k] += c1 * delta;
-    a[k] = acceleration[k];
-    b[k] += c3 * delta;
-  }
+/// The corrector's coefficients for Δa = a(F) − a_p: r += c0·Δa, v += c1·Δa, b += c3·Δa.
+struct CorrectorCoefficients {
+  explicit CorrectorCoefficients(double dt)
+      : c0(dt * dt / 12.0), c1(5.0 * dt / 12.0), c3(1.0 / dt) {}
+  double c0, c1, c3;
+};
+
+/// The corrector of one degree of freedom of one grain, from its acceleration a(F).
+inline void correct_value(const CorrectorCoefficients& c, double acceleration, double& r,
+                          double& v, double& a, double& b) {
+  const double delta = acceleration - a;
+  r += c.c0 * delta;
+  v += c.c1 * delta;
+  a = acceleration;
+  b += c.c3 * delta;
 }
 
-/// Reduced accelerations H⁻¹F/m of the damped forces (damping against the real-space
-/// fluctuating velocity u = H·ṡ).
+/// The corrector of the translations at the reduced accelerations H⁻¹F/m of the damped forces
+/// (damping against the real-space fluctuating velocity u = H·ṡ of the prediction), in one
+/// pass: each grain's acceleration is used where it is computed.
 CSM_VECTOR_CLONES
-void translational_accelerations(std::size_t n, const Eigen::Matrix2d& H, double c,
-                                 const double* __restrict vx, const double* __restrict vy,
-                                 const double* __restrict fx, const double* __restrict fy,
-                                 const double* __restrict inv_mass, double* __restrict accel_x,
-                                 double* __restrict accel_y) {
+void correct_translations(std::size_t n, const Eigen::Matrix2d& H, double c, double dt,
+                          double* __restrict sx, double* __restrict vx, double* __restrict ax,
+                          double* __restrict bx, double* __restrict sy, double* __restrict vy,
+                          double* __restrict ay, double* __restrict by,
+                          const double* __restrict fx, const double* __restrict fy,
+                          const double* __restrict inv_mass) {
   const Eigen::Matrix2d G = H.inverse();
   const double H00 = H(0, 0), H01 = H(0, 1), H10 = H(1, 0), H11 = H(1, 1);
   const double G00 = G(0, 0), G01 = G(0, 1), G10 = G(1, 0), G11 = G(1, 1);
+  const CorrectorCoefficients coefficients(dt);
   for (std::size_t k = 0; k < n; ++k) {
     const double Fx = damped(fx[k], H00 * vx[k] + H01 * vy[k], c);
     const double Fy = damped(fy[k], H10 * vx[k] + H11 * vy[k], c);
-    accel_x[k] = (G00 * Fx + G01 * Fy) * inv_mass[k];
-    accel_y[k] = (G10 * Fx + G11 * Fy) * inv_mass[k];
+    correct_value(coefficients, (G00 * Fx + G01 * Fy) * inv_mass[k], sx[k], vx[k], ax[k], bx[k]);
+    correct_value(coefficients, (G10 * Fx + G11 * Fy) * inv_mass[k], sy[k], vy[k], ay[k], by[k]);
   }
 }
 
-/// Angular accelerations T/I of the damped torques.
+/// The corrector of the rotations at the angular accelerations T/I of the damped torques.
 CSM_VECTOR_CLONES
-void angular_accelerations(std::size_t n, double c, const double* __restrict omega,
-                           const double* __restrict torque, const double* __restrict inv_inertia,
-                           double* __restrict accel) {
-  for (std::size_t k = 0; k < n; ++k) accel[k] = damped(torque[k], omega[k], c) * inv_inertia[k];
+void correct_rotations(std::size_t n, double c, double dt, double* __restrict theta,
+                       double* __restrict omega, double* __restrict alpha,
+                       double* __restrict beta, const double* __restrict torque,
+                       const double* __restrict inv_inertia) {
+  const CorrectorCoefficients coefficients(dt);
+  for (std::size_t k = 0; k < n; ++k)
+    correct_value(coefficients, damped(torque[k], omega[k], c) * inv_inertia[k], theta[k],
+                  omega[k], alpha[k], beta[k]);
 }
 
 }  // namespace
 
 GearPredictorCorrector::GearPredictorCorrector(const VolumeElement& ve, double dt,
                                                double local_damping)
-    : dt_(dt), damping_(local_damping), inverse_(ve), accel_x_(ve.grain_count()),
-      accel_y_(ve.grain_count()), accel_theta_(ve.grain_count()) {}
+    : dt_(dt), damping_(local_damping), inverse_(ve) {}
 
 void GearPredictorCorrector::predict(GrainArrays& g) const {
   const std::size_t n = g.size();
@@ -92,14 +100,11 @@ void GearPredictorCorrector::correct(GrainArrays& g, const Eigen::Matrix2d& H,
                                      const std::vector<double>& fx, const std::vector<double>& fy,
                                      const std::vector<double>& torque) {
   const std::size_t n = g.size();
-  translational_accelerations(n, H, damping_, g.vx.data(), g.vy.data(), fx.data(), fy.data(),
-                              inverse_.mass.data(), accel_x_.data(), accel_y_.data());
-  angular_accelerations(n, damping_, g.omega.data(), torque.data(), inverse_.inertia.data(),
-                        accel_theta_.data());
-  correct_values(n, dt_, g.sx.data(), g.vx.data(), g.ax.data(), g.bx.data(), accel_x_.data());
-  correct_values(n, dt_, g.sy.data(), g.vy.data(), g.ay.data(), g.by.data(), accel_y_.data());
-  correct_values(n, dt_, g.theta.data(), g.omega.data(), g.alpha.data(), g.beta.data(),
-                 accel_theta_.data());
+  correct_translations(n, H, damping_, dt_, g.sx.data(), g.vx.data(), g.ax.data(), g.bx.data(),
+                       g.sy.data(), g.vy.data(), g.ay.data(), g.by.data(), fx.data(), fy.data(),
+                       inverse_.mass.data());
+  correct_rotations(n, damping_, dt_, g.theta.data(), g.omega.data(), g.alpha.data(),
+                    g.beta.data(), torque.data(), inverse_.inertia.data());
 }
 
 }  // namespace csm::micro

@@ -1,7 +1,7 @@
 #pragma once
 /// The third-order (4-value) Gear predictor-corrector for the grains' reduced positions and
-/// rotations (Allen & Tildesley); holds its constants and per-grain scratch accelerations, the
-/// VE owns the values.
+/// rotations (Allen & Tildesley); holds its constants and the grains' inverse masses, the VE
+/// owns the values.
 ///
 /// Predictor (Taylor series): r += v dt + a dt²/2 + b dt³/6, v += a dt + b dt²/2, a += b dt.
 /// Corrector with Δa = a(F) − a_p and the scaled coefficients (1/6, 5/6, 1, 1/3):
@@ -36,7 +36,6 @@ class GearPredictorCorrector {
  private:
   double dt_, damping_;
   InverseMasses inverse_;
-  std::vector<double> accel_x_, accel_y_, accel_theta_;  ///< a(F) of the corrector, per grain
 };
 
 }  // namespace csm::micro
