@@ -4,12 +4,23 @@
 
 #include <cmath>
 
+// nearest_integer() below rounds by an addition that reassociating compilers would fold away.
+#if defined(__FAST_MATH__)
+#error "micro/PeriodicCell.hpp: csm's micro library must not be compiled with -ffast-math"
+#endif
+
 namespace csm::micro {
 
-/// Nearest integer of x, halves away from zero, by truncation of x ± ½ (inlined: no libm call;
-/// one rounding instruction in the AVX2 clones, where SSE4.1 is there). The same value as the
-/// round trip through a 64-bit integer for every |x| < 2⁶³.
-inline double nearest_integer(double x) { return std::trunc(x + (x >= 0.0 ? 0.5 : -0.5)); }
+/// Nearest integer of x, halves to even, for |x| < 2⁵¹: x + 1.5·2⁵² has no fraction bits, so
+/// the addition rounds x to an integer in the default rounding mode, and the subtraction is
+/// exact. Two additions on every x86-64 (std::nearbyint is a libm call without SSE4.1,
+/// std::trunc(x ± ½) four instructions). A choice between halves is a choice between two images
+/// equally far, which no pair within a list's cutoff ever meets. The compiler must not
+/// reassociate floating point (no -ffast-math), which would fold the two additions away.
+inline double nearest_integer(double x) {
+  constexpr double kShifter = 6755399441055744.0;  // 1.5·2⁵²
+  return (x + kShifter) - kShifter;
+}
 
 /// Reduced difference s_j − s_i folded to its nearest periodic image, each component in [−½, ½].
 inline void nearest_image(double& dsx, double& dsy) {

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include <cmath>
 #include <cstring>
 
 #include "MicroTestSupport.hpp"
@@ -28,6 +29,25 @@ std::vector<std::pair<std::int32_t, std::int32_t>> brute_force(const VolumeEleme
         pairs.emplace_back(a, b);
     }
   return pairs;
+}
+
+// The nearest image's rounding: halves to even, the value of std::nearbyint in the default
+// rounding mode over the whole range the cell needs (and far beyond it).
+TEST(PeriodicCell, NearestIntegerIsNearbyint) {
+  EXPECT_EQ(nearest_integer(0.7), 1.0);
+  EXPECT_EQ(nearest_integer(-0.7), -1.0);
+  EXPECT_EQ(nearest_integer(0.49999999999999994), 0.0);
+  EXPECT_EQ(nearest_integer(2.5), 2.0);
+  EXPECT_EQ(nearest_integer(-1.5), -2.0);
+  EXPECT_EQ(nearest_integer(1e15 + 0.25), 1e15);
+  std::mt19937_64 random(7);
+  for (const double range : {3.0, 1e6, 1e15}) {
+    std::uniform_real_distribution<double> x(-range, range);
+    for (int k = 0; k < 100000; ++k) {
+      const double v = x(random);
+      ASSERT_EQ(nearest_integer(v), std::nearbyint(v)) << v;
+    }
+  }
 }
 
 class ShearedCell : public ::testing::TestWithParam<double> {};
