@@ -53,7 +53,8 @@ class GrainRunSum {
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping)
-    : ContactForces(ve, parameters, viscous_damping, NeighbourList(kSkinFraction * ve.mean_radius())) {}
+    : ContactForces(ve, parameters, viscous_damping,
+                    NeighbourList(kSkinFraction * ve.mean_radius())) {}
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping, NeighbourList list)
