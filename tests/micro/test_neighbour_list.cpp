@@ -1,10 +1,9 @@
 // The Verlet list in sheared and stretched periodic cells, and VEs read from packings.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include "MicroTestSupport.hpp"
 #include "micro/ContactForces.hpp"

@@ -86,7 +86,6 @@ TEST(VolumePoint, TrialsFromACarriedListGiveTheBitsOfAFreshPoint) {
   EXPECT_EQ(std::memcmp(second.cauchy.data(), direct.cauchy.data(), sizeof(double) * 4), 0);
   EXPECT_EQ(second.dem_steps, direct.dem_steps);
   point.commit();
-  fresh.commit();
   const VeResponse next = point.evaluate(axial(2e-3), false);
   VolumePoint restarted(point.committed(), testing::table1(), testing::quasi_static(), {});
   const VeResponse again = restarted.evaluate(axial(2e-3), false);
