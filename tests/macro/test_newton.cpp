@@ -129,8 +129,8 @@ TEST(SnesNewton, ModifiedNewtonBuildsOneTangentPerSolve) {
 
 // A small load step from a converged field u_n: the whole displacement |u| is ~100 times the
 // step's |u - u_n|, so the displacement test stops modified Newton (linear convergence) while
-// the step is still far from converged; the step test runs on until the correction is 1e-3 of
-// the step's displacement, and the iterate is then within 1 % of the step's exact increment.
+// the step is still far from converged; the step test runs on until the correction is 1e-6 of
+// the step's displacement, and the iterate is then within 1e-6 of the step's exact increment.
 TEST(SnesNewton, StepCorrectionTestMeasuresTheCorrectionAgainstTheStep) {
   SingleSolve s;
   NeoHookeanPoints points(s.points(), kElastic, -2e7 * Tensor2::Identity());
