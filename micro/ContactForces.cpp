@@ -157,8 +157,9 @@ std::size_t ContactForces::collect_touching(const Eigen::Matrix2d& L, std::size_
     const double lx = H00 * dsx + H01 * dsy, ly = H10 * dsx + H11 * dsy;
     const double ri = radius[i], rj = radius[j];
     const double d2 = lx * lx + ly * ly;
-    // Written at m whether or not the pair touches, kept by advancing m: no branch to
-    // mispredict on pairs that come and go in the skin.
+    // Written at m whether or not the pair touches, kept by advancing m: the stores take no
+    // branch on pairs that come and go in the skin (GCC branches only on the active flag,
+    // which an active pair keeps from step to step).
     const bool touching = state[p].active || d2 < (ri + rj) * (ri + rj);
     t.pair[m] = static_cast<std::int32_t>(p);
     t.lx[m] = lx;
