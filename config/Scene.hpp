@@ -26,8 +26,9 @@ enum class LocalisationTrigger { none, weak_element, distinct_seeds };
 enum class Integrator { gear, fire };
 /// Where a VE trial of a load step starts: the committed state, or the step's last trial.
 enum class TrialStart { committed, last_trial };
-/// Tangent operator of a VE: finite differences of the VE response, or the contact stiffness sum.
-enum class TangentKind { numerical, contact };
+/// Tangent operator of a VE: finite differences of the VE response, the contact stiffness sum,
+/// or the consistent tangent by static condensation of the grains' fluctuations.
+enum class TangentKind { numerical, contact, condensed };
 /// Finite-difference scheme of the numerical tangent.
 enum class DifferenceScheme { forward, central };
 /// PETSc SNES line search type (SNESLineSearchType names).
@@ -43,7 +44,8 @@ constexpr std::array<std::string_view, 2> kPlatenNames{"smooth", "rough"};
 constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", "distinct_seeds"};
 constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
 constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_trial"};
-constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contact"};
+constexpr std::array<std::string_view, 3> kTangentKindNames{"numerical", "contact",
+                                                            "condensed"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
 constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacement", "step"};

@@ -2,7 +2,10 @@
 add_library(csm_micro
   ContactForces.cpp
   ContactParameters.cpp
+  CondensedTangent.cpp
+  ContactLinearisation.cpp
   ContactTangent.cpp
+  GrainStiffness.cpp
   DemStepper.cpp
   FireRelaxation.cpp
   GearPredictorCorrector.cpp

@@ -36,8 +36,10 @@ struct DynamicsSettings {
   }
 };
 
-/// Which tangent operator A = ∂P/∂F an evaluation returns.
-enum class TangentKind : int { numerical = 0, contact = 1 };
+/// Which tangent operator A = ∂P/∂F an evaluation returns: finite differences of the VE, the
+/// contact-stiffness operator (ContactTangent.hpp) or the condensed consistent tangent
+/// (CondensedTangent.hpp).
+enum class TangentKind : int { numerical = 0, contact = 1, condensed = 2 };
 /// Finite-difference scheme of the numerical tangent.
 enum class DifferenceScheme : int { forward = 0, central = 1 };
 

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
@@ -42,16 +43,23 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     trial_F_ = F;
   }
   if (r.converged && want_tangent && !r.has_tangent) {
-    if (tangent_.kind == TangentKind::contact) {
-      r.tangent = contact_tangent(*trial_, contact_);
-      r.has_tangent = true;
-    } else {
+    if (tangent_.kind == TangentKind::numerical) {
       r.has_tangent = numerical_tangent(*trial_, F, r.piola, r);
+    } else {
+      r.tangent = analytical_tangent(*trial_);
+      r.has_tangent = true;
     }
   }
   trial_response_ = r;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+Eigen::Matrix4d VolumePoint::analytical_tangent(const VolumeElement& trial) const {
+  if (tangent_.kind == TangentKind::condensed) {
+    if (const auto A = condensed_tangent(trial, contact_)) return *A;
+  }
+  return contact_tangent(trial, contact_);
 }
 
 bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,

@@ -60,6 +60,9 @@ class VolumePoint {
   template <class Point>
   static auto real_settings(Point& p);
 
+  /// The condensed tangent of the trial state, or the contact tangent: when its kind is
+  /// contact, or where the condensed one does not exist (the grains' stiffness is singular).
+  [[nodiscard]] Eigen::Matrix4d analytical_tangent(const VolumeElement& trial) const;
   /// A = ∂P/∂F by perturbing each component of F from the converged trial state.
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;

@@ -72,8 +72,11 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
 
 micro::TangentSettings tangent_settings(const config::Scene& scene) {
   micro::TangentSettings s;
-  s.kind = scene.tangent.kind == config::TangentKind::numerical ? micro::TangentKind::numerical
-                                                                 : micro::TangentKind::contact;
+  switch (scene.tangent.kind) {
+    case config::TangentKind::numerical: s.kind = micro::TangentKind::numerical; break;
+    case config::TangentKind::contact: s.kind = micro::TangentKind::contact; break;
+    case config::TangentKind::condensed: s.kind = micro::TangentKind::condensed; break;
+  }
   s.scheme = scene.tangent.scheme == config::DifferenceScheme::forward
                  ? micro::DifferenceScheme::forward
                  : micro::DifferenceScheme::central;

@@ -1,6 +1,7 @@
 # Unit tests of the DEM volume element (GoogleTest, one executable, discovered by ctest).
 add_executable(csm_micro_tests
   test_bonded_contact.cpp
+  test_condensed_tangent.cpp
   test_consolidation.cpp
   test_gear_oscillator.cpp
   test_lattice.cpp

@@ -1,0 +1,136 @@
+#include "micro/GrainStiffness.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+
+namespace csm::micro {
+namespace {
+
+/// Unknowns whose diagonal is below this fraction of the largest one have no stiffness: the
+/// entries of a stiff unknown are of order kn, those of a free one exactly zero.
+constexpr double kZeroDiagonal = 1.0e-12;
+
+/// The global unknown of local column m (0–2: grain i, 3–5: grain j) of a contact.
+std::size_t unknown_of(const LinearisedContact& c, int m) {
+  const auto grain = static_cast<std::size_t>(m < 3 ? c.i : c.j);
+  return 3 * grain + static_cast<std::size_t>(m % 3);
+}
+
+/// Touching (not open) contacts per grain.
+std::vector<int> contact_counts(const std::vector<LinearisedContact>& contacts,
+                                std::size_t grain_count) {
+  std::vector<int> count(grain_count, 0);
+  for (const LinearisedContact& c : contacts) {
+    if (c.status == ContactStatus::open) continue;
+    ++count[static_cast<std::size_t>(c.i)];
+    ++count[static_cast<std::size_t>(c.j)];
+  }
+  return count;
+}
+
+}  // namespace
+
+int exclude_rattlers(std::vector<LinearisedContact>& contacts, std::size_t grain_count) {
+  std::vector<bool> rattler(grain_count, false);
+  int rattlers = 0;
+  for (bool changed = true; changed;) {
+    changed = false;
+    const std::vector<int> count = contact_counts(contacts, grain_count);
+    std::vector<bool> bonded(grain_count, false);
+    for (const LinearisedContact& c : contacts) {
+      if (c.status != ContactStatus::bonded) continue;
+      bonded[static_cast<std::size_t>(c.i)] = bonded[static_cast<std::size_t>(c.j)] = true;
+    }
+    for (std::size_t g = 0; g < grain_count; ++g) {
+      if (rattler[g] || bonded[g] || count[g] >= 2 || count[g] == 0) continue;
+      rattler[g] = true;
+      ++rattlers;
+      changed = true;
+    }
+    for (LinearisedContact& c : contacts)
+      if (rattler[static_cast<std::size_t>(c.i)] || rattler[static_cast<std::size_t>(c.j)])
+        c.status = ContactStatus::open;
+  }
+  return rattlers;
+}
+
+GrainStiffness::GrainStiffness(const VolumeElement& ve,
+                               const std::vector<LinearisedContact>& contacts)
+    : grains_(ve.grain_count()), rotation_scale_(ve.mean_radius()),
+      F_inverse_(ve.deformation_gradient().inverse()) {
+  B_.setZero();
+  B_(0, 0) = B_(1, 1) = -1.0;
+  B_(0, 3) = B_(1, 4) = 1.0;
+  B_(2, 2) = B_(3, 5) = 1.0 / rotation_scale_;
+  const std::size_t n = 3 * grains_;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 4);
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  for (const LinearisedContact& c : contacts) {
+    if (c.status == ContactStatus::open) continue;
+    const Eigen::Matrix<double, 6, 4> BtC = B_.transpose() * c.response;
+    const Eigen::Matrix<double, 6, 6> local = -BtC * B_;
+    const Eigen::Matrix<double, 6, 4> local_coupling = -BtC * cell_kinematics(c);
+    for (int a = 0; a < 6; ++a) {
+      const auto row = static_cast<Eigen::Index>(unknown_of(c, a));
+      coupling.row(row) += local_coupling.row(a);
+      diagonal(row) += local(a, a);
+      for (int b = 0; b < 6; ++b)
+        entries.emplace_back(static_cast<int>(row), static_cast<int>(unknown_of(c, b)),
+                             local(a, b));
+    }
+  }
+  choose_free_unknowns(contacts, diagonal);
+  std::vector<Eigen::Triplet<double>> free_entries;
+  free_entries.reserve(entries.size());
+  for (const auto& e : entries) {
+    const int r = free_index_[static_cast<std::size_t>(e.row())];
+    const int col = free_index_[static_cast<std::size_t>(e.col())];
+    if (r >= 0 && col >= 0) free_entries.emplace_back(r, col, e.value());
+  }
+  K_.resize(free_count_, free_count_);
+  K_.setFromTriplets(free_entries.begin(), free_entries.end());
+  K_F_ = Eigen::MatrixXd::Zero(free_count_, 4);
+  for (std::size_t u = 0; u < n; ++u)
+    if (free_index_[u] >= 0) K_F_.row(free_index_[u]) = coupling.row(static_cast<Eigen::Index>(u));
+}
+
+void GrainStiffness::choose_free_unknowns(const std::vector<LinearisedContact>& contacts,
+                                          const Eigen::VectorXd& diagonal) {
+  const std::vector<int> count = contact_counts(contacts, grains_);
+  const auto pinned = static_cast<std::size_t>(
+      std::max_element(count.begin(), count.end()) - count.begin());
+  const double floor = kZeroDiagonal * (diagonal.size() ? diagonal.cwiseAbs().maxCoeff() : 0.0);
+  free_index_.assign(3 * grains_, -1);
+  free_count_ = 0;
+  for (std::size_t u = 0; u < 3 * grains_; ++u) {
+    const bool pinned_translation = u / 3 == pinned && u % 3 < 2;
+    if (pinned_translation || !(std::fabs(diagonal(static_cast<Eigen::Index>(u))) > floor))
+      continue;
+    free_index_[u] = free_count_++;
+  }
+}
+
+Eigen::Matrix4d GrainStiffness::cell_kinematics(const LinearisedContact& c) const {
+  Eigen::Matrix4d B_F = Eigen::Matrix4d::Zero();
+  for (int a = 0; a < 2; ++a)
+    for (int s = 0; s < 2; ++s) B_F(a, 2 * a + s) = c.reference_branch(s);
+  // ∂Ω/∂F_rs with Ω = ½(G₂₁ − G₁₂), G = dF·F⁻¹: ½(δ_r1 F⁻¹_s0 − δ_r0 F⁻¹_s1).
+  for (int s = 0; s < 2; ++s) {
+    B_F(2, 2 + s) = 0.5 * F_inverse_(s, 0);
+    B_F(2, s) = -0.5 * F_inverse_(s, 1);
+  }
+  B_F.row(3) = B_F.row(2);
+  return B_F;
+}
+
+bool GrainStiffness::factorise() {
+  if (free_count_ == 0) return true;
+  lu_.analyzePattern(K_);
+  lu_.factorize(K_);
+  return lu_.info() == Eigen::Success;
+}
+
+}  // namespace csm::micro

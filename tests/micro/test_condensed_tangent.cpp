@@ -1,0 +1,197 @@
+// The condensed (consistent) VE tangent against closed forms and differences of the relaxed VE.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "MicroTestSupport.hpp"
+#include "micro/CondensedTangent.hpp"
+#include "micro/ContactTangent.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+#include "micro/VolumePoint.hpp"
+
+namespace csm::micro {
+namespace {
+
+using testing::kRadius;
+
+Eigen::Matrix2d unit(int k) {
+  Eigen::Matrix2d E = Eigen::Matrix2d::Zero();
+  E(k / 2, k % 2) = 1.0;
+  return E;
+}
+
+Eigen::Vector4d flat(const Eigen::Matrix2d& m) { return {m(0, 0), m(0, 1), m(1, 0), m(1, 1)}; }
+
+Eigen::Matrix2d rotation(double phi) {
+  Eigen::Matrix2d R;
+  R << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
+  return R;
+}
+
+/// The honeycomb lattice of touching equal disks (bond length d = 2r) as a k × k supercell of its
+/// rhombic primitive cell a₁ = d(−√3/2, 3/2), a₂ = d(√3/2, 3/2), two grains per cell: A, and B
+/// at A + d·n₁. The bonds from A point along n₁ = (0, 1), n₂ = (√3/2, −½), n₃ = (−√3/2, −½).
+VolumeElement honeycomb(int k) {
+  const double d = 2.0 * kRadius, s3 = std::sqrt(3.0);
+  const Eigen::Vector2d a1(-0.5 * s3 * d, 1.5 * d), a2(0.5 * s3 * d, 1.5 * d);
+  Eigen::Matrix2d H;
+  H.col(0) = k * a2;  // (a₂, a₁): a right-handed cell, det H > 0
+  H.col(1) = k * a1;
+  std::vector<Eigen::Vector3d> xyr;
+  for (int m = 0; m < k; ++m)
+    for (int n = 0; n < k; ++n) {
+      const Eigen::Vector2d A = (m + 0.25) * a1 + (n + 0.25) * a2;
+      xyr.emplace_back(A.x(), A.y(), kRadius);
+      xyr.emplace_back(A.x(), A.y() + d, kRadius);
+    }
+  return testing::disks(H, xyr);
+}
+
+/// Relaxed moduli of the unstressed honeycomb, in closed form. Under a small displacement
+/// gradient G (ε its symmetric part, Ω its spin) sublattice B moves by an inner displacement u
+/// relative to the affine field, and each grain turns with the cell (the fluctuation rotations
+/// vanish: Σ_k t_k·ε·n_k = 0 for a symmetric ε over three bonds 120° apart). Bond k then
+/// stretches by a_k = n_k·(d ε n_k + u) and slips by s_k = t_k·(d ε n_k + u), the force on B is
+/// f_k = −kn a_k n_k − kt s_k t_k, and B's balance Σ_k f_k = 0 with Σ_k n_k n_kᵀ = Σ_k t_k t_kᵀ = 3I/2
+/// gives
+///   u = −(2d/3) Σ_k (kn (n_k·ε n_k) n_k + kt (t_k·ε n_k) t_k) / (kn + kt).
+/// The stress is σ = −(1/A_c) Σ_k f_k ⊗ d n_k with A_c = (3√3/2) d², and at zero stress
+/// A = ∂P/∂F = ∂σ/∂G. The affine answer (u = 0) is the contact operator's on sym(G).
+Eigen::Matrix4d honeycomb_moduli(const ContactParameters& p) {
+  const double d = 2.0 * kRadius, s3 = std::sqrt(3.0), area = 1.5 * s3 * d * d;
+  const std::array<Eigen::Vector2d, 3> normals{Eigen::Vector2d(0.0, 1.0),
+                                              Eigen::Vector2d(0.5 * s3, -0.5),
+                                              Eigen::Vector2d(-0.5 * s3, -0.5)};
+  Eigen::Matrix4d A;
+  for (int col = 0; col < 4; ++col) {
+    const Eigen::Matrix2d G = unit(col), eps = 0.5 * (G + G.transpose());
+    Eigen::Vector2d u = Eigen::Vector2d::Zero();
+    for (const auto& n : normals) {
+      const Eigen::Vector2d t(-n.y(), n.x());
+      u += p.kn * n.dot(eps * n) * n + p.kt * t.dot(eps * n) * t;
+    }
+    u *= -2.0 * d / 3.0 / (p.kn + p.kt);
+    Eigen::Matrix2d sigma = Eigen::Matrix2d::Zero();
+    for (const auto& n : normals) {
+      const Eigen::Vector2d t(-n.y(), n.x()), dl = d * eps * n + u;
+      const Eigen::Vector2d f = -p.kn * n.dot(dl) * n - p.kt * t.dot(dl) * t;
+      sigma -= f * (d * n).transpose() / area;
+    }
+    A.col(col) = flat(sigma);
+  }
+  return A;
+}
+
+TEST(CondensedTangent, HoneycombGivesTheRelaxedClosedFormAndTheContactOperatorDoesNot) {
+  // kn ≠ kt: with kn = kt each bond is an isotropic spring, Σ_k ε·n_k = 0, and B does not move.
+  const ContactParameters p = ContactParameters::from_dimensionless(
+      750.0, 2.0, 0.5, 6.0, 6.0, 0.1, 2.0, testing::kSigma0, kRadius);
+  VolumeElement ve = honeycomb(3);
+  testing::bond_touching(ve, p);
+  ASSERT_EQ(ve.contacts.size(), 27u);
+  ASSERT_EQ(ve.bonded_count(), 27);
+  const Eigen::Matrix4d closed = honeycomb_moduli(p);
+  const auto A = condensed_tangent(ve, p);
+  ASSERT_TRUE(A.has_value());
+  EXPECT_LT((*A - closed).norm(), 1e-10 * closed.norm()) << *A << "\nexpected\n" << closed;
+  // The inner displacement softens the shear, which the affine contact operator misses.
+  const Eigen::Matrix4d contact = contact_tangent(ve, p);
+  const Eigen::Vector4d shear = flat(unit(1) + unit(2));
+  std::printf("honeycomb: shear modulus relaxed %.6g, affine (contact) %.6g Pa\n",
+              0.5 * (closed * shear)(1), 0.5 * (contact * shear)(1));
+  EXPECT_GT((contact * shear - closed * shear).norm(), 0.1 * (closed * shear).norm());
+}
+
+/// Tight quasi-static dynamics: the relaxation error of a DEM answer well below the stress
+/// change of a perturbation h = 1e-5 (about 2e-3 of σ per 1e-5 of strain).
+DynamicsSettings tight_hold() {
+  DynamicsSettings s = testing::quasi_static();
+  s.stress_tolerance = 1.0e-11;
+  s.force_tolerance = 1.0e-9;
+  s.max_steps = 2000000;
+  return s;
+}
+
+/// `ve` driven to F and relaxed under `dynamics`.
+VolumeElement relaxed_at(VolumeElement ve, const Eigen::Matrix2d& F, const ContactParameters& p,
+                         const DynamicsSettings& dynamics) {
+  const VeResponse r = drive_to(ve, F, p, dynamics);
+  EXPECT_TRUE(r.converged) << r.failure;
+  return ve;
+}
+
+/// Central differences of the relaxed VE's P at its F, each perturbation ±h of one component
+/// driven from `ve` under `dynamics`; fails the test if a bond breaks or a contact comes or goes.
+Eigen::Matrix4d central_differences(const VolumeElement& ve, const ContactParameters& p,
+                                    const DynamicsSettings& dynamics, double h) {
+  const Eigen::Matrix2d F = ve.deformation_gradient();
+  Eigen::Matrix4d A;
+  for (int k = 0; k < 4; ++k) {
+    std::array<Eigen::Matrix2d, 2> P;
+    for (int side = 0; side < 2; ++side) {
+      VolumeElement copy = ve;
+      const VeResponse r = drive_to(copy, F + (side ? -h : h) * unit(k), p, dynamics);
+      EXPECT_TRUE(r.converged) << r.failure;
+      EXPECT_EQ(copy.broken_bonds, ve.broken_bonds);
+      EXPECT_EQ(copy.contacts.size(), ve.contacts.size());
+      P[side] = r.piola;
+    }
+    A.col(k) = flat(P[0] - P[1]) / (2.0 * h);
+  }
+  return A;
+}
+
+TEST(CondensedTangent, MatchesCentralDifferencesOfTheRelaxedVeAtFrozenStatus) {
+  const ContactParameters p = testing::table1();
+  const DynamicsSettings hold = tight_hold();
+  const VolumeElement ve = relaxed_at(testing::prepared_ve(), Eigen::Matrix2d::Identity(), p, hold);
+  ASSERT_EQ(ve.bonded_count(), static_cast<std::int64_t>(ve.contacts.size()));
+  const auto A = condensed_tangent(ve, p);
+  ASSERT_TRUE(A.has_value());
+  const Eigen::Matrix4d reference = central_differences(ve, p, hold, 1e-5);
+  const double misfit = (*A - reference).cwiseAbs().maxCoeff() / reference.norm();
+  const double contact = (contact_tangent(ve, p) - reference).cwiseAbs().maxCoeff() /
+                         reference.norm();
+  std::printf("100-grain bonded VE at 7 MPa: condensed vs central differences %.3g of |A|, "
+              "contact operator %.3g\n", misfit, contact);
+  EXPECT_LT(misfit, 1e-4) << *A << "\nreference\n" << reference;
+  EXPECT_GT(contact, 0.1);
+}
+
+/// ‖A:(W·F) − W·P‖/‖P‖ for the unit spin W = e₁⊗e₂ − e₂⊗e₁: the linearised P(QF) = Q·P(F).
+double spin_misfit(const Eigen::Matrix4d& A, const VolumeElement& ve, const Eigen::Matrix2d& P) {
+  Eigen::Matrix2d W;
+  W << 0.0, 1.0, -1.0, 0.0;
+  return (A * flat(W * ve.deformation_gradient()) - flat(W * P)).norm() / P.norm();
+}
+
+TEST(CondensedTangent, IsObjectiveAtRestAndAfterShearWhereTheContactOperatorIsNot) {
+  const ContactParameters p = testing::table1();
+  const DynamicsSettings hold = testing::quasi_static();
+  Eigen::Matrix2d shear = Eigen::Matrix2d::Identity();
+  shear(0, 1) = 0.02;
+  for (const Eigen::Matrix2d& F : {Eigen::Matrix2d(Eigen::Matrix2d::Identity()), shear}) {
+    VolumeElement ve = testing::prepared_ve();
+    const VeResponse r = drive_to(ve, F, p, hold);
+    ASSERT_TRUE(r.converged) << r.failure;
+    const auto A = condensed_tangent(ve, p);
+    ASSERT_TRUE(A.has_value());
+    const double condensed = spin_misfit(*A, ve, r.piola);
+    const double contact = spin_misfit(contact_tangent(ve, p), ve, r.piola);
+    std::printf("F12 = %.2f (%lld bonds broken): |A:(WF) - WP|/|P| condensed %.3g, contact %.3g\n",
+                F(0, 1), static_cast<long long>(ve.broken_bonds), condensed, contact);
+    EXPECT_LT(condensed, 1e-2);
+    EXPECT_GT(contact, 1e-2);
+    // The VE itself: P(QF) = Q·P(F) at Q = 30°.
+    VolumeElement turned = ve;
+    const Eigen::Matrix2d Q = rotation(M_PI / 6.0);
+    const VeResponse rq = drive_to(turned, Q * F, p, hold);
+    ASSERT_TRUE(rq.converged) << rq.failure;
+    EXPECT_LT((rq.piola - Q * r.piola).norm(), 1e-6 * r.piola.norm());
+  }
+}
+
+}  // namespace
+}  // namespace csm::micro
