@@ -64,6 +64,8 @@ void add_ve(CLI::App& app, VeOptions& options) {
   ve->add_flag("--bond-touching", options.bond_touching,
                "with --packing: bond every pair whose gap is below 1e-6 <a>")
       ->needs(packing);
+  ve->add_flag("--tangent", options.tangent,
+               "also write tangent.csv: A = dP/dF of the scene's tangent.kind at every row");
 }
 
 }  // namespace

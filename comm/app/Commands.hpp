@@ -47,6 +47,7 @@ struct VeOptions {
   std::string ve_file;      ///< a prepared VE (csm prepare output), "" = from the scene
   std::string packing_csv;  ///< a packing used as given, "" = from the scene
   bool bond_touching = false;  ///< with --packing: bond every pair closer than 1e-6 <a>
+  bool tangent = false;        ///< also write tangent.csv: A = ∂P/∂F of tangent.kind per row
 };
 
 int check_command(const CheckOptions& options);

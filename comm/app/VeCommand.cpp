@@ -23,6 +23,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -109,39 +110,90 @@ std::vector<micro::PathRow> read_path_file(const std::string& path) {
   }
 }
 
-/// ve.csv, a row per path row, full precision, flushed row by row so a crash loses nothing
-/// already driven. Owns the open file; refuses to overwrite one.
-class VeCsv {
+/// A CSV file csm ve writes: created new (never overwriting one), its header first, each line
+/// flushed as it is written so a crash loses nothing already driven. Owns the open file.
+class CsvFile {
  public:
-  static constexpr const char* kHeader =
-      "step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,cohesive_coordination,"
-      "broken_bonds,dem_steps,converged";
-
-  explicit VeCsv(const fs::path& path) : file_(std::fopen(path.c_str(), "wx")) {
+  CsvFile(const fs::path& path, const std::string& header)
+      : file_(std::fopen(path.c_str(), "wx")) {
     if (!file_)
       throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
-    std::fprintf(file_, "%s\n", kHeader);
+    line(header);
   }
-  ~VeCsv() { std::fclose(file_); }
-  VeCsv(const VeCsv&) = delete;
-  VeCsv& operator=(const VeCsv&) = delete;
+  ~CsvFile() { std::fclose(file_); }
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
 
-  void write(std::size_t step, const micro::VeResponse& r) {
-    const Eigen::Matrix2d& F = r.deformation_gradient;
-    const Eigen::Matrix2d& s = r.cauchy;
-    std::fprintf(file_,
-                 "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,"
-                 "%lld,%d\n",
-                 step, F(0, 0), F(0, 1), F(1, 0), F(1, 1), s(0, 0), s(0, 1), s(1, 0), s(1, 1),
-                 r.void_ratio, r.coordination, r.cohesive_coordination,
-                 static_cast<long long>(r.broken_bonds), static_cast<long long>(r.dem_steps),
-                 r.converged ? 1 : 0);
+  void line(const std::string& text) {
+    std::fprintf(file_, "%s\n", text.c_str());
     std::fflush(file_);
   }
 
  private:
   std::FILE* file_;
 };
+
+/// ve.csv: a row per path row, full precision.
+class VeCsv {
+ public:
+  explicit VeCsv(const fs::path& path)
+      : file_(path, "step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,"
+                    "cohesive_coordination,broken_bonds,dem_steps,converged") {}
+
+  void write(std::size_t step, const micro::VeResponse& r) {
+    const Eigen::Matrix2d& F = r.deformation_gradient;
+    const Eigen::Matrix2d& s = r.cauchy;
+    char row[512];
+    std::snprintf(row, sizeof row,
+                  "%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld,"
+                  "%lld,%d",
+                  step, F(0, 0), F(0, 1), F(1, 0), F(1, 1), s(0, 0), s(0, 1), s(1, 0), s(1, 1),
+                  r.void_ratio, r.coordination, r.cohesive_coordination,
+                  static_cast<long long>(r.broken_bonds), static_cast<long long>(r.dem_steps),
+                  r.converged ? 1 : 0);
+    file_.line(row);
+  }
+
+ private:
+  CsvFile file_;
+};
+
+/// tangent.csv: a row per path row, step then A_ijkl = ∂P_ij/∂F_kl (1-based indices, ij-major:
+/// A1111, A1112, A1121, A1122, A1211, ..., A2222), full precision.
+class TangentCsv {
+ public:
+  explicit TangentCsv(const fs::path& path) : file_(path, header()) {}
+
+  void write(std::size_t step, const Eigen::Matrix4d& A) {
+    std::string row = std::to_string(step);
+    char value[32];
+    for (int ij = 0; ij < 4; ++ij)
+      for (int kl = 0; kl < 4; ++kl) {
+        std::snprintf(value, sizeof value, ",%.17g", A(ij, kl));
+        row += value;
+      }
+    file_.line(row);
+  }
+
+ private:
+  static std::string header() {
+    std::string h = "step";
+    for (int ij = 0; ij < 4; ++ij)
+      for (int kl = 0; kl < 4; ++kl)
+        h += ",A" + std::to_string(ij / 2 + 1) + std::to_string(ij % 2 + 1) +
+             std::to_string(kl / 2 + 1) + std::to_string(kl % 2 + 1);
+    return h;
+  }
+  CsvFile file_;
+};
+
+/// A = ∂P/∂F of `ve` at the F it stands at, by the scene's tangent settings (a numerical tangent
+/// drives copies of it); the tangent's own failure is the row's failure.
+micro::VeResponse tangent_at(const micro::VolumeElement& ve, const micro::ContactParameters& contact,
+                             const config::Scene& scene) {
+  micro::VolumePoint point(ve, contact, dynamics_settings(scene), tangent_settings(scene));
+  return point.evaluate(ve.deformation_gradient(), true);
+}
 
 /// The screen line of one row; q = s11 − s22 is the deviator of axial compression along 2.
 std::string progress_line(std::size_t step, const micro::VeResponse& r) {
@@ -166,12 +218,19 @@ int drive_and_write(const VeOptions& options, const config::Scene& scene) {
              std::to_string(rows.size()) + " path rows\n");
   fs::create_directories(options.out_dir);
   VeCsv csv(fs::path(options.out_dir) / "ve.csv");
+  std::optional<TangentCsv> tangents;
+  if (options.tangent) tangents.emplace(fs::path(options.out_dir) / "tangent.csv");
   const micro::DynamicsSettings dynamics = dynamics_settings(scene);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics)
-                                    .front();
+    micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics)
+                              .front();
     csv.write(k + 1, r);
     print_root(progress_line(k + 1, r));
+    if (r.converged && tangents) {
+      const micro::VeResponse t = tangent_at(driven.ve, driven.contact, scene);
+      if (t.has_tangent) tangents->write(k + 1, t.tangent);
+      else r = t;
+    }
     if (!r.converged) {
       report_error("ve", "row " + std::to_string(k + 1) + " of " + options.path_csv +
                              " did not converge: " + r.failure + " (ve.csv holds rows 1.." +
