@@ -1,5 +1,6 @@
 // Google Benchmark of the DEM volume element: DEM throughput under slow shear, cost of one
-// evaluation for axial increments with Gear and FIRE, size of a serialized VE.
+// evaluation for axial increments with Gear and FIRE, of its tangent operators, size of a
+// serialized VE.
 #include <benchmark/benchmark.h>
 
 #include <boost/archive/binary_oarchive.hpp>
@@ -7,7 +8,9 @@
 #include <sstream>
 
 #include "PreparedVe.hpp"
+#include "micro/CondensedTangent.hpp"
 #include "micro/ContactForces.hpp"
+#include "micro/ContactTangent.hpp"
 #include "micro/DemStepper.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
@@ -65,7 +68,7 @@ BENCHMARK(BM_Evaluation)
     ->Iterations(1);
 
 /// An evaluation at 1e-4 axial strain with its tangent: contact (0), forward (1) or central (2)
-/// differences; `vs_central` is ‖A − A_central‖/‖A_central‖, perturbation 1e-5 for both.
+/// differences, condensed (3); `vs_central` is ‖A − A_central‖/‖A_central‖, perturbation 1e-5.
 void BM_EvaluationWithTangent(benchmark::State& state) {
   DynamicsSettings s;
   s.integrator = Integrator::fire;
@@ -76,7 +79,9 @@ void BM_EvaluationWithTangent(benchmark::State& state) {
   F(1, 1) -= 1e-4;
   const auto tangent_settings = [](int kind) {
     micro::TangentSettings t;
-    t.kind = kind == 0 ? micro::TangentKind::contact : micro::TangentKind::numerical;
+    t.kind = kind == 0   ? micro::TangentKind::contact
+             : kind == 3 ? micro::TangentKind::condensed
+                         : micro::TangentKind::numerical;
     t.scheme = kind == 2 ? micro::DifferenceScheme::central : micro::DifferenceScheme::forward;
     t.perturbation = 1e-5;
     return t;
@@ -93,9 +98,33 @@ void BM_EvaluationWithTangent(benchmark::State& state) {
   state.counters["has_tangent"] = r.has_tangent ? 1.0 : 0.0;
   state.counters["vs_central"] = (r.tangent - reference).norm() / reference.norm();
   state.counters["A2222_GPa"] = r.tangent(3, 3) * 1e-9;
-  state.SetLabel(kind == 0 ? "contact" : kind == 1 ? "forward" : "central");
+  static constexpr const char* kNames[] = {"contact", "forward", "central", "condensed"};
+  state.SetLabel(kNames[kind]);
 }
-BENCHMARK(BM_EvaluationWithTangent)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_EvaluationWithTangent)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+/// The tangent alone of the prepared 400-grain VE relaxed at 1e-4 axial strain: the contact
+/// operator (0, the baseline) or the condensed tangent (1, its assembly, LU and condensation).
+void BM_TangentOperator(benchmark::State& state) {
+  static const micro::VolumeElement ve = [] {
+    micro::VolumeElement copy = paper_ve();
+    Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+    F(1, 1) -= 1e-4;
+    micro::drive_to(copy, F, paper_contacts(), DynamicsSettings{});
+    return copy;
+  }();
+  const bool condensed = state.range(0) == 1;
+  Eigen::Matrix4d A;
+  for (auto _ : state) {
+    A = condensed ? *micro::condensed_tangent(ve, paper_contacts())
+                  : micro::contact_tangent(ve, paper_contacts());
+    benchmark::DoNotOptimize(A);
+  }
+  state.counters["A2222_GPa"] = A(3, 3) * 1e-9;
+  state.counters["contacts"] = static_cast<double>(ve.contacts.size());
+  state.SetLabel(condensed ? "condensed" : "contact");
+}
+BENCHMARK(BM_TangentOperator)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 /// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
 void BM_SerializedSize(benchmark::State& state) {

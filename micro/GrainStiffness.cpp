@@ -128,8 +128,7 @@ Eigen::Matrix4d GrainStiffness::cell_kinematics(const LinearisedContact& c) cons
 
 bool GrainStiffness::factorise() {
   if (free_count_ == 0) return true;
-  lu_.analyzePattern(K_);
-  lu_.factorize(K_);
+  lu_.compute(K_);
   return lu_.info() == Eigen::Success;
 }
 

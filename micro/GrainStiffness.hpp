@@ -18,7 +18,7 @@
 /// when all its contacts slide on both caps). Fixed unknowns stay zero.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
+#include <Eigen/UmfPackSupport>
 
 #include <vector>
 
@@ -52,7 +52,8 @@ class GrainStiffness {
   /// B_F of contact c: rows as ContactKinematics, columns dF_kl at 2k+l.
   [[nodiscard]] Eigen::Matrix4d cell_kinematics(const LinearisedContact& c) const;
 
-  /// LU-factorises K; false when it is singular.
+  /// LU-factorises K (UMFPACK: a sparse LU with partial pivoting, deterministic: single-threaded
+  /// over the reference BLAS); false when it is singular.
   bool factorise();
   /// Solves K·X = rhs (after factorise()).
   [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const { return lu_.solve(rhs); }
@@ -69,7 +70,7 @@ class GrainStiffness {
   int free_count_ = 0;
   Eigen::SparseMatrix<double> K_;
   Eigen::MatrixXd K_F_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
 };
 
 }  // namespace csm::micro

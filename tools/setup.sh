@@ -11,7 +11,7 @@ build=${CSM_BUILD_DIR:-$top/build}
 
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
   libhdf5-openmpi-dev libeigen3-dev libmetis-dev libboost-serialization-dev libyaml-cpp-dev
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py)
+  libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -8,6 +8,7 @@
 #include "MicroTestSupport.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
+#include "micro/Preparation.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
 
@@ -191,6 +192,40 @@ TEST(CondensedTangent, IsObjectiveAtRestAndAfterShearWhereTheContactOperatorIsNo
     ASSERT_TRUE(rq.converged) << rq.failure;
     EXPECT_LT((rq.piola - Q * r.piola).norm(), 1e-6 * r.piola.norm());
   }
+}
+
+/// The prepared VE of the paper scene fbs02-compression.yaml: 400 grains, seed 1, Table 1 as
+/// calibrated there (normal strength 3, shear strength 12, rolling lever 2), at 7 MPa.
+struct PaperVolume {
+  ContactParameters contact = ContactParameters::from_dimensionless(
+      750.0, 1.0, 0.5, 3.0, 12.0, 2.0, 2.0, testing::kSigma0, 1.3e-4);
+  VolumeElement ve = prepare_volume_element(PackingSettings{}, PreparationSettings{}, contact,
+                                            DynamicsSettings{});
+};
+
+TEST(CondensedTangent, MatchesPlainCentralDifferencesOnThePreparedPaperVe) {
+  const PaperVolume paper;
+  ASSERT_EQ(paper.ve.grain_count(), 400u);
+  ASSERT_EQ(paper.ve.bonded_count(), static_cast<std::int64_t>(paper.ve.contacts.size()));
+  DynamicsSettings hold;
+  hold.stress_tolerance = 1.0e-8;
+  hold.force_tolerance = 1.0e-7;
+  hold.max_steps = 2000000;
+  TangentSettings central;
+  central.kind = TangentKind::numerical;
+  central.scheme = DifferenceScheme::central;
+  central.perturbation = 1.0e-5;
+  VolumePoint numerical(paper.ve, paper.contact, hold, central);
+  const VeResponse reference = numerical.evaluate(Eigen::Matrix2d::Identity(), true);
+  ASSERT_TRUE(reference.converged && reference.has_tangent) << reference.failure;
+  const VolumeElement& relaxed = *numerical.trial();
+  const auto A = condensed_tangent(relaxed, paper.contact);
+  ASSERT_TRUE(A.has_value());
+  const double misfit = (*A - reference.tangent).cwiseAbs().maxCoeff() / reference.tangent.norm();
+  std::printf("paper VE (%zu contacts, all bonded): condensed vs central differences %.3g of |A|, "
+              "A2222 %.4g against %.4g GPa\n", relaxed.contacts.size(), misfit, (*A)(3, 3) * 1e-9,
+              reference.tangent(3, 3) * 1e-9);
+  EXPECT_LT(misfit, 1e-2) << *A << "\nreference\n" << reference.tangent;
 }
 
 }  // namespace
