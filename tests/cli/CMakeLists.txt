@@ -105,7 +105,7 @@ csm_cli_test(ve_packing_malformed STATUS 2
 # prepare and ve computing: outputs checked against independent numbers (ve_cases.py).
 string(REPLACE ";" " " mpiexec "${CSM_MPIEXEC}")
 foreach(case prepare_layout prepare_mpi2 prepare_distinct_seeds drained_biaxial
-             ve_from_prepared ve_at_confinement packing_lattice not_converged)
+             ve_from_prepared ve_at_confinement packing_lattice not_converged tangent_csv)
   add_test(NAME cli.${case}
            COMMAND ${CSM_PYTHON} ${here}/ve_cases.py ${case} --csm ${csm_bin}
                    --scene ${scenes}/smoke.yaml --mpiexec ${mpiexec})

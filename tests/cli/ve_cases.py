@@ -230,6 +230,29 @@ def case_not_converged(args, work):
     check(rows.shape[0] == 1 and rows[0, 14] == 0 and rows[0, 13] == 0, f"rows {rows}")
 
 
+def case_tangent_csv(args, work):
+    """--tangent: tangent.csv has a row per path row, A_ijkl in ij-major order; the condensed
+    tangent of each row matches central differences of the same VE under a tight hold."""
+    write_path(work / "path.csv", "F11,F12,F21,F22", [(1, 0, 0, 0.999), (1, 0, 0, 0.998)])
+    tight = ["--set", "dem.stress_tolerance=1e-9", "--set", "dem.force_tolerance=1e-7",
+             "--set", "dem.max_steps=500000"]
+    tangents = {}
+    for kind in ("condensed", "numerical"):
+        run([args.csm, "ve", args.scene, "--path", work / "path.csv", "--out", work / kind,
+             "--tangent", "--set", f"tangent.kind={kind}", "--set", "tangent.scheme=central",
+             *tight])
+        lines = (work / kind / "tangent.csv").read_text().splitlines()
+        names = [f"A{i}{j}{k}{l}" for i in (1, 2) for j in (1, 2) for k in (1, 2) for l in (1, 2)]
+        check(lines[0] == "step," + ",".join(names), f"{kind}: header '{lines[0]}'")
+        tangents[kind] = np.loadtxt(work / kind / "tangent.csv", delimiter=",", skiprows=1)
+        check(tangents[kind].shape == (2, 17), f"{kind}: shape {tangents[kind].shape}")
+    A, reference = tangents["condensed"][:, 1:], tangents["numerical"][:, 1:]
+    misfit = np.abs(A - reference).max(axis=1) / np.linalg.norm(reference, axis=1)
+    check(np.all(misfit < 1e-4), f"condensed against central differences: {misfit}")
+    check(np.all(A[:, 15] > 1e8), f"A2222 {A[:, 15]}")
+    print(f"condensed against central differences per row: {misfit}")
+
+
 def main():
     cases = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
     parser = argparse.ArgumentParser(description=__doc__)
