@@ -1,12 +1,15 @@
 // The condensed (consistent) VE tangent against closed forms and differences of the relaxed VE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "MicroTestSupport.hpp"
 #include "micro/CondensedTangent.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/ContactLinearisation.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/Preparation.hpp"
 #include "micro/QuasiStaticDriver.hpp"
@@ -83,6 +86,75 @@ Eigen::Matrix4d honeycomb_moduli(const ContactParameters& p) {
     A.col(col) = flat(sigma);
   }
   return A;
+}
+
+/// The force on j and the torques on i and j of one contact after one ContactForces step that
+/// moves grain j by dl and turns the grains by dθ_i, dθ_j (κ), from the state of `ve`.
+Eigen::Vector4d stepped_response(VolumeElement ve, const ContactParameters& p,
+                                 const Eigen::Vector4d& kappa) {
+  const Eigen::Vector2d ds = ve.cell.inverse() * kappa.head<2>();
+  ve.grains.sx[1] += ds.x();
+  ve.grains.sy[1] += ds.y();
+  ve.grains.vx[1] = ds.x();  // over dt = 1
+  ve.grains.vy[1] = ds.y();
+  ve.grains.omega[0] = kappa(2);
+  ve.grains.omega[1] = kappa(3);
+  ContactForces forces(ve, p, 0.0);
+  forces.compute(Eigen::Matrix2d::Zero(), 1.0);
+  return {forces.fx()[1], forces.fy()[1], forces.torque()[0], forces.torque()[1]};
+}
+
+/// C of ContactLinearisation against central differences of one DEM step around the motion
+/// `carrier` (which keeps a sliding contact sliding on both sides), column by column.
+double response_misfit(const VolumeElement& ve, const ContactParameters& p,
+                       const Eigen::Vector4d& carrier) {
+  const std::vector<LinearisedContact> c = linearise_contacts(ve, p);
+  double worst = 0.0;
+  for (int m = 0; m < 4; ++m) {
+    const double h = m < 2 ? 1e-9 * kRadius : 1e-9;
+    Eigen::Vector4d step = Eigen::Vector4d::Zero();
+    step(m) = h;
+    const Eigen::Vector4d column =
+        (stepped_response(ve, p, carrier + step) - stepped_response(ve, p, carrier - step)) /
+        (2.0 * h);
+    worst = std::max(worst, (column - c[0].response.col(m)).norm() / column.norm());
+  }
+  return worst;
+}
+
+TEST(ContactLinearisation, IsTheDerivativeOfTheDemContactLawInEveryStatus) {
+  const ContactParameters p = testing::table1();
+  const double d = 1.9 * kRadius, fn = p.kn * 0.1 * kRadius;
+  struct Case {
+    const char* name;
+    bool bonded;
+    double ft, M;
+    ContactStatus status;
+    bool capped;
+  };
+  const Case cases[] = {{"bonded", true, 0.4 * p.ftc, -0.3 * p.Mc, ContactStatus::bonded, false},
+                        {"sticking", false, -0.3 * p.mu * fn, 0.3 * p.lr * fn,
+                         ContactStatus::sticking, false},
+                        {"sliding on both caps", false, p.mu * fn, p.lr * fn,
+                         ContactStatus::sliding, true}};
+  for (const Case& k : cases) {
+    VolumeElement ve = testing::two_disks(d);
+    ve.grains.sy[1] += 0.3 * kRadius / ve.cell(1, 1);  // a tilted contact: n has both components
+    const double tilted = (ve.cell * Eigen::Vector2d(ve.grains.sx[1] - ve.grains.sx[0],
+                                                     ve.grains.sy[1] - ve.grains.sy[0])).norm();
+    const double k_fn = p.kn * (2 * kRadius - tilted);
+    ve.contacts.push_back(0, 1, k.bonded, k.ft * k_fn / fn, k.M * k_fn / fn);
+    const std::vector<LinearisedContact> c = linearise_contacts(ve, p);
+    ASSERT_EQ(c[0].status, k.status) << k.name;
+    ASSERT_EQ(c[0].rolling_capped, k.capped) << k.name;
+    // Turning grain i by s/r_i slips the contact by −s and unloads the rolling spring's j side:
+    // ft and M grow, so a contact on its caps keeps sliding on both of them.
+    Eigen::Vector4d carrier = Eigen::Vector4d::Zero();
+    if (k.capped) carrier(2) = 1e-7;
+    const double misfit = response_misfit(ve, p, carrier);
+    std::printf("%s: C against one DEM step, worst column %.3g\n", k.name, misfit);
+    EXPECT_LT(misfit, 1e-5) << k.name;
+  }
 }
 
 TEST(CondensedTangent, HoneycombGivesTheRelaxedClosedFormAndTheContactOperatorDoesNot) {
