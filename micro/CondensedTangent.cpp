@@ -29,6 +29,7 @@ std::optional<Eigen::Matrix4d> condensed_tangent(const VolumeElement& ve,
                                                  const ContactParameters& contact) {
   std::vector<LinearisedContact> contacts = linearise_contacts(ve, contact);
   exclude_rattlers(contacts, ve.grain_count());
+  exclude_floating_clusters(contacts, ve.grain_count());
   GrainStiffness K(ve, contacts);
   if (!K.factorise()) return std::nullopt;
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(K.free_count(), 4);

@@ -56,6 +56,33 @@ int exclude_rattlers(std::vector<LinearisedContact>& contacts, std::size_t grain
   return rattlers;
 }
 
+int exclude_floating_clusters(std::vector<LinearisedContact>& contacts,
+                              std::size_t grain_count) {
+  // Union–find of the grains over the touching contacts, roots the lowest grain of a cluster.
+  std::vector<std::size_t> root(grain_count);
+  for (std::size_t g = 0; g < grain_count; ++g) root[g] = g;
+  const auto find = [&root](std::size_t g) {
+    while (root[g] != g) g = root[g] = root[root[g]];
+    return g;
+  };
+  for (const LinearisedContact& c : contacts) {
+    if (c.status == ContactStatus::open) continue;
+    const std::size_t a = find(static_cast<std::size_t>(c.i));
+    const std::size_t b = find(static_cast<std::size_t>(c.j));
+    root[std::max(a, b)] = std::min(a, b);
+  }
+  std::vector<int> size(grain_count, 0);
+  for (std::size_t g = 0; g < grain_count; ++g) ++size[find(g)];
+  const auto largest = static_cast<std::size_t>(
+      std::max_element(size.begin(), size.end()) - size.begin());
+  for (LinearisedContact& c : contacts)
+    if (find(static_cast<std::size_t>(c.i)) != largest) c.status = ContactStatus::open;
+  int floating = 0;
+  for (std::size_t g = 0; g < grain_count; ++g)
+    floating += find(g) != largest && size[find(g)] > 1 ? 1 : 0;
+  return floating;
+}
+
 GrainStiffness::GrainStiffness(const VolumeElement& ve,
                                const std::vector<LinearisedContact>& contacts)
     : grains_(ve.grain_count()), rotation_scale_(ve.mean_radius()),

@@ -13,9 +13,10 @@
 ///
 /// Zero-stiffness modes are taken out before the factorisation: the two rigid translations of
 /// the periodic cell by fixing the translation of one load-carrying grain (the one with the most
-/// contacts, the first on a tie), rattlers (ContactLinearisation's open status is given to their
-/// contacts by exclude_rattlers) and any unknown whose diagonal vanishes (a grain's rotation
-/// when all its contacts slide on both caps). Fixed unknowns stay zero.
+/// contacts, the first on a tie), rattlers and floating clusters (their contacts are given the
+/// open status by exclude_rattlers and exclude_floating_clusters) and any unknown whose diagonal
+/// vanishes (a grain's rotation when all its contacts slide on both caps). Fixed unknowns stay
+/// zero.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 #include <Eigen/UmfPackSupport>
@@ -30,6 +31,12 @@ namespace csm::micro {
 /// Marks as open every contact of a rattler, a grain with no bond and fewer than two touching
 /// contacts, repeatedly (removing one can make another a rattler). Returns the rattler count.
 int exclude_rattlers(std::vector<LinearisedContact>& contacts, std::size_t grain_count);
+
+/// Marks as open every contact outside the largest cluster of grains joined by touching
+/// contacts (the first on a tie, by lowest grain): the other clusters, bonded dimers and chains
+/// cut off by ruptures, float in the cell's pores, carry no load in equilibrium and would give
+/// K their rigid-body modes. Returns the number of grains so cut off.
+int exclude_floating_clusters(std::vector<LinearisedContact>& contacts, std::size_t grain_count);
 
 /// The kinematics of contact c in the grains' unknowns: rows (dl_x, dl_y, dθ_i, dθ_j), columns
 /// (w_i, ⟨a⟩φ_i, w_j, ⟨a⟩φ_j) of the two grains.
