@@ -10,6 +10,7 @@
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactForces.hpp"
 #include "micro/ContactLinearisation.hpp"
+#include "micro/GrainStiffness.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/Preparation.hpp"
 #include "micro/QuasiStaticDriver.hpp"
@@ -155,6 +156,31 @@ TEST(ContactLinearisation, IsTheDerivativeOfTheDemContactLawInEveryStatus) {
     std::printf("%s: C against one DEM step, worst column %.3g\n", k.name, misfit);
     EXPECT_LT(misfit, 1e-5) << k.name;
   }
+}
+
+/// A linearised contact between grains i and j with the given status (only the graph matters).
+LinearisedContact graph_edge(int i, int j, ContactStatus status) {
+  LinearisedContact c;
+  c.i = i;
+  c.j = j;
+  c.status = status;
+  return c;
+}
+
+TEST(GrainStiffness, RattlersGoRepeatedlyAndFloatingClustersGoWhole) {
+  using S = ContactStatus;
+  // A triangle 0-1-2 carries the load; grain 3 touches it once (a rattler), grain 4 touches only
+  // 3 (a rattler once 3 is gone); 5-6-7 is a bonded chain floating in a pore; 8 is bonded to 0.
+  std::vector<LinearisedContact> contacts{
+      graph_edge(0, 1, S::sticking), graph_edge(1, 2, S::sliding), graph_edge(0, 2, S::sticking),
+      graph_edge(2, 3, S::sticking), graph_edge(3, 4, S::sticking), graph_edge(5, 6, S::bonded),
+      graph_edge(6, 7, S::bonded), graph_edge(0, 8, S::bonded)};
+  EXPECT_EQ(exclude_rattlers(contacts, 9), 2);
+  EXPECT_EQ(exclude_floating_clusters(contacts, 9), 3);
+  const std::vector<S> expected{S::sticking, S::sliding, S::sticking, S::open, S::open,
+                                S::open,     S::open,    S::bonded};
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    EXPECT_EQ(contacts[k].status, expected[k]) << "contact " << k;
 }
 
 TEST(CondensedTangent, HoneycombGivesTheRelaxedClosedFormAndTheContactOperatorDoesNot) {
