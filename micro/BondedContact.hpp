@@ -41,7 +41,8 @@ struct BondedContactLaw {
   /// Advances one contact by a step: `overlap` is r_i + r_j − d, `dut` the objective tangential
   /// relative displacement of j's contact point over the step, `dtheta` the relative rotation
   /// θ_j − θ_i over the step. Returns the elastic normal force in `fn`; sets `broke` when an
-  /// intact bond failed in this step.
+  /// intact bond failed in this step. With `hold_bonds` set, an intact bond never breaks here,
+  /// whatever ζ: the macro side then decides the ruptures between its solves (VolumePoint).
   ContactOutcome update(double overlap, double dut, double dtheta, std::uint8_t& bonded,
                         double& ft, double& M, double& fn, bool& broke) const {
     fn = kn * overlap;
@@ -49,7 +50,7 @@ struct BondedContactLaw {
     M -= kr * dtheta;
     broke = false;
     if (bonded) {
-      if (rupture_index(fn, ft, M) <= 1.0) return ContactOutcome::active;
+      if (hold_bonds || rupture_index(fn, ft, M) <= 1.0) return ContactOutcome::active;
       bonded = 0;
       broke = true;
     }
@@ -67,6 +68,7 @@ struct BondedContactLaw {
 
   double kn, kt, kr, mu, lr, nf;
   double inv_fnc, inv_ftc, inv_Mc;
+  bool hold_bonds = false;
 };
 
 }  // namespace csm::micro

@@ -45,6 +45,8 @@ class ContactForces {
 
   /// Replaces the friction coefficient (preparation compacts with its own friction).
   void set_friction(double mu) { law_.mu = mu; }
+  /// Holds every intact bond intact whatever its rupture index (BondedContactLaw::update).
+  void hold_bonds(bool hold) { law_.hold_bonds = hold; }
   /// Bonds every contact and every pair whose gap is below `gap_tolerance` (m): the end of
   /// preparation (tolerance 0), or a packing file's touching pairs.
   void bond_touching(double gap_tolerance);

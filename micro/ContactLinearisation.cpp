@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "micro/PeriodicCell.hpp"
 
 namespace csm::micro {
 namespace {
@@ -53,9 +52,7 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
     LinearisedContact& c = out[k];
     c.i = stored.i[k];
     c.j = stored.j[k];
-    double dsx = g.sx[c.j] - g.sx[c.i], dsy = g.sy[c.j] - g.sy[c.i];
-    nearest_image(dsx, dsy);
-    c.branch = ve.cell * Eigen::Vector2d(dsx, dsy);
+    c.branch = ve.branch(static_cast<std::size_t>(c.i), static_cast<std::size_t>(c.j));
     c.reference_branch = F_inverse * c.branch;
     const double ri = g.radius[c.i], rj = g.radius[c.j], d = c.branch.norm();
     const double fn = contact.kn * (ri + rj - d), ft = stored.ft[k], M = stored.moment[k];

@@ -2,20 +2,15 @@
 
 #include <Eigen/LU>
 
-#include "micro/PeriodicCell.hpp"
-
 namespace csm::micro {
 
 Eigen::Matrix4d contact_tangent(const VolumeElement& ve, const ContactParameters& contact) {
   const Eigen::Matrix2d F_inverse = ve.deformation_gradient().inverse();
-  const auto& g = ve.grains;
   const auto& c = ve.contacts;
   Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
   for (std::size_t p = 0; p < c.size(); ++p) {
-    const int i = c.i[p], j = c.j[p];
-    double dsx = g.sx[j] - g.sx[i], dsy = g.sy[j] - g.sy[i];
-    nearest_image(dsx, dsy);
-    const Eigen::Vector2d l = ve.cell * Eigen::Vector2d(dsx, dsy);
+    const Eigen::Vector2d l =
+        ve.branch(static_cast<std::size_t>(c.i[p]), static_cast<std::size_t>(c.j[p]));
     const Eigen::Vector2d n = l.normalized(), t(-n.y(), n.x());
     const Eigen::Vector2d L = F_inverse * l;
     const Eigen::Matrix2d K = contact.kn * n * n.transpose() + contact.kt * t * t.transpose();

@@ -190,6 +190,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
                                 std::to_string(max_time_step_factor(contact))));
   ContactForces forces = list ? ContactForces(ve, contact, s.viscous_damping, std::move(*list))
                               : ContactForces(ve, contact, s.viscous_damping);
+  forces.hold_bonds(s.hold_ruptures);
   forces.compute(Eigen::Matrix2d::Zero(), 0.0);
   const double dt_unit = time_step(ve, contact, 1.0);
   const double dt = s.time_step_factor * dt_unit;

@@ -24,6 +24,9 @@ struct DynamicsSettings {
   double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
   std::int64_t max_steps = 20000;     ///< DEM step budget of one evaluation (ramp + hold)
   TrialStart trial_start = TrialStart::committed;
+  /// Whether the bonds a trial overloads stay intact (the macro side breaks them between its
+  /// solves, VolumePoint::break_overloaded_bonds) instead of breaking within the DEM run.
+  bool hold_ruptures = false;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
@@ -32,7 +35,7 @@ struct DynamicsSettings {
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & integrator & time_step_factor & local_damping & viscous_damping & inertial_number;
     ar & min_steps_per_increment & hold_window & stress_tolerance & force_tolerance & max_steps;
-    ar & trial_start;
+    ar & trial_start & hold_ruptures;
   }
 };
 

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string>
 
+#include "micro/PeriodicCell.hpp"
 #include "micro/Require.hpp"
 
 namespace csm::micro {
@@ -69,6 +70,12 @@ std::int64_t VolumeElement::bonded_count() const {
 
 double VolumeElement::cohesive_coordination() const {
   return 2.0 * static_cast<double>(bonded_count()) / static_cast<double>(grain_count());
+}
+
+Eigen::Vector2d VolumeElement::branch(std::size_t i, std::size_t j) const {
+  double dsx = grains.sx[j] - grains.sx[i], dsy = grains.sy[j] - grains.sy[i];
+  nearest_image(dsx, dsy);
+  return cell * Eigen::Vector2d(dsx, dsy);
 }
 
 Eigen::Matrix2d VolumeElement::deformation_gradient() const {

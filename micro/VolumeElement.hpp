@@ -78,6 +78,8 @@ class VolumeElement {
   /// Zc = 2·bonded contacts/N.
   [[nodiscard]] double cohesive_coordination() const;
   [[nodiscard]] std::int64_t bonded_count() const;
+  /// The branch vector from grain i to grain j's nearest periodic image (m).
+  [[nodiscard]] Eigen::Vector2d branch(std::size_t i, std::size_t j) const;
   /// Deformation gradient of the cell relative to the reference cell, F = H·H0⁻¹.
   [[nodiscard]] Eigen::Matrix2d deformation_gradient() const;
   /// Adopts the current cell as the reference cell (F = I from now on).

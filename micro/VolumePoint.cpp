@@ -1,11 +1,13 @@
 #include "micro/VolumePoint.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
 
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
+#include "micro/BondedContact.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
@@ -35,7 +37,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial = dynamics_.trial_start == TrialStart::last_trial && trial_ &&
                             trial_response_.converged;
-    VolumeElement trial = from_trial ? std::move(*trial_) : committed_;
+    VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : committed_);
     NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
     r = drive_to(trial, F, contact_, dynamics_, nullptr, &list);
     trial_ = std::move(trial);
@@ -88,6 +90,37 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
     for (int m = 0; m < 4; ++m) r.tangent(m, k) = column(m / 2, m % 2);
   }
   return true;
+}
+
+VolumeElement VolumePoint::with_step_ruptures(VolumeElement from) const {
+  auto& c = from.contacts;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.bonded[k]) continue;
+    const std::pair<std::int32_t, std::int32_t> pair(c.i[k], c.j[k]);
+    if (!std::binary_search(step_ruptures_.begin(), step_ruptures_.end(), pair)) continue;
+    c.bonded[k] = 0;
+    ++from.broken_bonds;
+  }
+  return from;
+}
+
+std::int64_t VolumePoint::break_overloaded_bonds() {
+  if (!trial_ || !trial_response_.converged) return 0;
+  const BondedContactLaw law(contact_);
+  const VolumeElement& ve = *trial_;
+  const auto& c = ve.contacts;
+  std::int64_t added = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.bonded[k]) continue;
+    const auto i = static_cast<std::size_t>(c.i[k]), j = static_cast<std::size_t>(c.j[k]);
+    const double overlap = ve.grains.radius[i] + ve.grains.radius[j] - ve.branch(i, j).norm();
+    if (law.rupture_index(contact_.kn * overlap, c.ft[k], c.moment[k]) <= 1.0) continue;
+    step_ruptures_.emplace_back(c.i[k], c.j[k]);
+    ++added;
+  }
+  std::sort(step_ruptures_.begin(), step_ruptures_.end());
+  if (added > 0) trial_response_.converged = false;  // the trial no longer answers
+  return added;
 }
 
 void VolumePoint::commit() {

@@ -10,9 +10,18 @@
 /// starts from its start state's list: the trials of a load step start from the same
 /// positions, and need no list build while the list holds (the same bits as with one).
 /// Serialization carries the committed state and the settings, not the lists.
+///
+/// With `dynamics.hold_ruptures` the rupture set of a load step is the macro side's: a trial
+/// keeps every bond intact whatever its ζ (an evaluation is a function of the committed state,
+/// F and the step's ruptures), `break_overloaded_bonds` adds the bonds with ζ > 1 at the last
+/// trial to the step's ruptures, which every later trial of the step breaks before it is
+/// driven; `commit` adopts them with the trial, `rollback` forgets them (a cut step finds its own).
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "micro/ContactParameters.hpp"
 #include "micro/NeighbourList.hpp"
@@ -34,7 +43,18 @@ class VolumePoint {
   VeResponse evaluate(const Eigen::Matrix2d& F, bool want_tangent);
   /// Adopts the last trial; throws std::logic_error when there is none.
   void commit();
-  void rollback() { trial_.reset(); }
+  void rollback() {
+    trial_.reset();
+    step_ruptures_.clear();
+  }
+  /// Adds the intact bonds whose rupture index exceeds 1 at the last converged trial to the
+  /// step's ruptures and returns how many; the next evaluation drives a new trial with them
+  /// broken. 0 without a converged trial.
+  std::int64_t break_overloaded_bonds();
+  /// The bonds broken by the macro side in this step so far, as (i, j) grain pairs.
+  [[nodiscard]] std::int64_t step_rupture_count() const {
+    return static_cast<std::int64_t>(step_ruptures_.size());
+  }
 
   [[nodiscard]] const VolumeElement& committed() const { return committed_; }
   [[nodiscard]] const VolumeElement* trial() const { return trial_ ? &*trial_ : nullptr; }
@@ -70,8 +90,12 @@ class VolumePoint {
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).
   [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
 
+  /// A copy of `from` with the step's ruptures broken (and counted in broken_bonds).
+  [[nodiscard]] VolumeElement with_step_ruptures(VolumeElement from) const;
+
   VolumeElement committed_;
   std::optional<VolumeElement> trial_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> step_ruptures_;  ///< sorted (i, j)
   // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};

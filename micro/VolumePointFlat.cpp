@@ -41,6 +41,7 @@ FlatState VolumePoint::flatten() const {
   add_int("dynamics_hold_window", dynamics_.hold_window);
   add_int("dynamics_max_steps", dynamics_.max_steps);
   add_int("dynamics_trial_start", static_cast<std::int64_t>(dynamics_.trial_start));
+  add_int("dynamics_hold_ruptures", dynamics_.hold_ruptures ? 1 : 0);
   add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
   add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
   return flat;
@@ -65,6 +66,8 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
   p.dynamics_.hold_window = static_cast<int>(get("dynamics_hold_window"));
   p.dynamics_.max_steps = get("dynamics_max_steps");
   p.dynamics_.trial_start = static_cast<TrialStart>(trial_start);
+  p.dynamics_.hold_ruptures = has_column(flat.ints, StateTable::ve, "dynamics_hold_ruptures") &&
+                              get("dynamics_hold_ruptures") == 1;
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
   p.contact_.validate();

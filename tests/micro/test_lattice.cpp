@@ -86,14 +86,16 @@ TEST(HexagonalLattice, ContactAndNumericalTangentsMatchClosedFormModuli) {
 /// A chain of three bonded disks spanning the periodic cell along x, stretched by F11.
 /// Each bond carries fn = −kn·d·e (d = 2r), so σ11 = 3·kn·d²e(1+e)/A = kn·e/3 with A = 9d²(1+e),
 /// until e reaches fnc/(kn·d).
-VolumePoint chain() {
+VolumePoint chain(bool hold_ruptures = false) {
   const ContactParameters p = testing::table1();
+  DynamicsSettings dynamics = testing::quasi_static();
+  dynamics.hold_ruptures = hold_ruptures;
   Eigen::Matrix2d H = 6.0 * kRadius * Eigen::Matrix2d::Identity();
   VolumeElement ve = testing::disks(H, {{kRadius, 3 * kRadius, kRadius},
                                         {3 * kRadius, 3 * kRadius, kRadius},
                                         {5 * kRadius, 3 * kRadius, kRadius}});
   testing::bond_touching(ve, p);
-  return VolumePoint(std::move(ve), p, testing::quasi_static(), TangentSettings{});
+  return VolumePoint(std::move(ve), p, dynamics, TangentSettings{});
 }
 
 TEST(BondedChain, TensionFollowsTheBondStiffnessThenBreaks) {
@@ -110,6 +112,36 @@ TEST(BondedChain, TensionFollowsTheBondStiffnessThenBreaks) {
   const VeResponse beyond = point.evaluate(F, false);
   EXPECT_GE(beyond.broken_bonds, 1);
   EXPECT_NEAR(beyond.cauchy(0, 0), 0.0, 1e-6 * p.kn * e_break);
+}
+
+TEST(BondedChain, HeldRupturesBreakOnlyWhenTheMacroSideSaysSo) {
+  const ContactParameters p = testing::table1();
+  const double e_break = p.fnc / (p.kn * 2.0 * kRadius);
+  VolumePoint point = chain(true);
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(0, 0) = 1.0 + 1.05 * e_break;
+  // Held: the overloaded bonds stay intact and the chain answers elastically, σ11 = kn·e/3.
+  const VeResponse held = point.evaluate(F, false);
+  ASSERT_TRUE(held.converged) << held.failure;
+  EXPECT_EQ(held.broken_bonds, 0);
+  EXPECT_NEAR(held.cauchy(0, 0), p.kn * 1.05 * e_break / 3.0, 1e-6 * p.kn * e_break);
+  // A rupture pass breaks the three equally loaded bonds; the trial at the same F then carries
+  // nothing, and a second pass finds no bond left to break.
+  EXPECT_EQ(point.break_overloaded_bonds(), 3);
+  const VeResponse broken = point.evaluate(F, false);
+  ASSERT_TRUE(broken.converged) << broken.failure;
+  EXPECT_EQ(broken.broken_bonds, 3);
+  EXPECT_NEAR(broken.cauchy(0, 0), 0.0, 1e-6 * p.kn * e_break);
+  EXPECT_EQ(point.break_overloaded_bonds(), 0);
+  // A rollback forgets the step's ruptures; a commit keeps them in the committed state.
+  point.rollback();
+  EXPECT_EQ(point.evaluate(F, false).broken_bonds, 0);
+  EXPECT_EQ(point.break_overloaded_bonds(), 3);
+  EXPECT_EQ(point.evaluate(F, false).broken_bonds, 3);
+  point.commit();
+  EXPECT_EQ(point.committed().broken_bonds, 3);
+  EXPECT_EQ(point.committed().bonded_count(), 0);
+  EXPECT_EQ(point.step_rupture_count(), 0);
 }
 
 }  // namespace
