@@ -34,6 +34,8 @@ enum class DifferenceScheme { forward, central };
 enum class LineSearch { bt, basic, l2 };
 /// What the Newton correction is measured against (macro::CorrectionReference).
 enum class CorrectionReference { displacement, step };
+/// When a Newton iterate is accepted as a load step's solution (macro::Acceptance).
+enum class Acceptance { equilibrium, correction };
 /// First Newton iterate of a load step.
 enum class StepPredictor { axial, secant };
 
@@ -47,6 +49,7 @@ constexpr std::array<std::string_view, 2> kTangentKindNames{"numerical", "contac
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
 constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacement", "step"};
+constexpr std::array<std::string_view, 2> kAcceptanceNames{"equilibrium", "correction"};
 constexpr std::array<std::string_view, 2> kPredictorNames{"axial", "secant"};
 
 constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
@@ -60,6 +63,7 @@ constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSe
 constexpr std::span<const std::string_view> choices(CorrectionReference) {
   return kCorrectionReferenceNames;
 }
+constexpr std::span<const std::string_view> choices(Acceptance) { return kAcceptanceNames; }
 constexpr std::span<const std::string_view> choices(StepPredictor) { return kPredictorNames; }
 
 /// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
@@ -177,15 +181,21 @@ struct SolverParams {
   /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
   /// (modified Newton), 1: every iteration (full Newton).
   int tangent_every = 1;
-  /// The force residual cannot fall below the noise of the VEs' equilibrium (dem.stress_tolerance
-  /// times the stress, over a gp's area): measured at about 1e-3 of a step's first residual and
-  /// 5-10 N/m on the smoke scene. Tighter tolerances make Newton stagnate, not converge further.
+  /// A load step is accepted when ‖R_free‖ ≤ max(residual_rtol ‖f_boundary‖, residual_atol):
+  /// the out-of-balance force on the dofs without a Dirichlet condition against the boundary
+  /// forces (pressure and reactions). The force residual cannot fall below the noise of the
+  /// VEs' equilibrium (5-10 N/m measured on the smoke scene).
   double residual_rtol = 1.0e-3;
   double residual_atol = 20.0;        ///< N/m
-  double correction_rtol = 1.0e-8;    ///< on ‖du‖/‖u‖ (or ‖du‖/‖u − u_n‖, see below)
+  /// With the equilibrium acceptance, a further requirement when > 0: ‖du‖ < correction_rtol
+  /// ‖u‖ (or ‖u − u_n‖, see below); with the correction acceptance, enough on its own.
+  double correction_rtol = 0.0;
   /// displacement: ‖du‖ < correction_rtol ‖u‖; step: ‖du‖ < correction_rtol ‖u − u_n‖, the
   /// displacement of the load step so far (YADE FEMxDEM's test).
   CorrectionReference correction_reference = CorrectionReference::displacement;
+  /// equilibrium: a step is a solution only in equilibrium; correction: also on a small
+  /// correction alone (the peers' test; curve.csv marks such rows equilibrium 0).
+  Acceptance acceptance = Acceptance::equilibrium;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;

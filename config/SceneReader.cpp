@@ -261,6 +261,11 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);
+  // The correction acceptance with no correction test would be the equilibrium one in disguise.
+  if (s.solver.acceptance == Acceptance::correction && s.solver.correction_rtol == 0.0)
+    ctx.fail_given(ctx.given("solver.correction_rtol") ? "solver.correction_rtol"
+                                                       : "solver.acceptance",
+                   "the correction acceptance needs solver.correction_rtol > 0 (got 0)");
 
   const auto& [ix, iy] = s.localisation.element;
   if (ix >= s.specimen.nx || iy >= s.specimen.ny)

@@ -131,8 +131,9 @@ void declare(Keys& k, SolverParams& p) {
   k("tangent_every", p.tangent_every, at_least(0), kOptional);
   k("residual_rtol", p.residual_rtol, open(0.0, 1.0), kOptional);
   k("residual_atol", p.residual_atol, positive(), kOptional);
-  k("correction_rtol", p.correction_rtol, open(0.0, 1.0), kOptional);
+  k("correction_rtol", p.correction_rtol, closed_open(0.0, 1.0), kOptional);
   k("correction_reference", p.correction_reference, any(), kOptional);
+  k("acceptance", p.acceptance, any(), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
 }

@@ -53,7 +53,8 @@ may_stop() {
 # peak (exit 1: the brittle drop, where no load step converges to the scene's tolerance however
 # small, as bonds keep breaking), continue from its last checkpoint into OUT-post-peak, accepting
 # a step on the correction alone, ||du|| < POST_PEAK_RTOL ||u|| (default 1e-2, the test of YADE's
-# FEMxDEM), so the softening and the band can be followed. Sets RUNS to the run folders made.
+# FEMxDEM; solver.acceptance=correction), so the softening and the band can be followed; those
+# rows that are not in equilibrium say so in curve.csv (equilibrium 0). Sets RUNS to the run folders made.
 run_through_softening() {
   local scene=$1 out=$2 checkpoint
   shift 2
@@ -63,8 +64,9 @@ run_through_softening() {
   may_stop mpi_launch "$CSM_BIN" run "$scene" --out "$out" "$@" && return 0
   checkpoint=$(latest_checkpoint "$out")
   [ -n "$checkpoint" ] || { echo "job: $out stopped without a checkpoint" >&2; exit 1; }
-  echo "job: continuing from $checkpoint with solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"
+  echo "job: continuing from $checkpoint with solver.acceptance=correction," \
+    "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2} (rows not in equilibrium: equilibrium 0)"
   mpi_launch "$CSM_BIN" run "$scene" --out "$out-post-peak" --restart "$checkpoint" "$@" \
-    --set "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"
+    --set solver.acceptance=correction --set "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"
   RUNS+=("$out-post-peak")
 }

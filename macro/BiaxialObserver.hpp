@@ -43,6 +43,7 @@ struct FailedAttempt {
   int step = 0;              ///< the step being attempted (state.step + 1)
   double increment = 0.0;    ///< the increment that failed
   std::string reason;        ///< SNES's reason and the failed gp, if any
+  std::vector<NewtonIterate> iterates;  ///< what Newton did before giving up
 };
 
 class BiaxialObserver {

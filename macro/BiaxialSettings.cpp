@@ -51,6 +51,11 @@ CorrectionReference correction_reference_from_name(const std::string& name) {
                                       {"step", CorrectionReference::step}});
 }
 
+Acceptance acceptance_from_name(const std::string& name) {
+  return choose<Acceptance>("acceptance", name, {{"equilibrium", Acceptance::equilibrium},
+                                                 {"correction", Acceptance::correction}});
+}
+
 StepPredictor predictor_from_name(const std::string& name) {
   return choose<StepPredictor>("predictor", name, {{"axial", StepPredictor::axial},
                                                    {"secant", StepPredictor::secant}});
@@ -82,8 +87,10 @@ void LoadStepping::validate() const {
   require(residual_rtol >= 0.0, s, "residual_rtol", ">= 0", residual_rtol);
   require(residual_atol >= 0.0, s, "residual_atol", ">= 0", residual_atol);
   require(correction_rtol >= 0.0, s, "correction_rtol", ">= 0", correction_rtol);
-  require(residual_rtol > 0.0 || residual_atol > 0.0 || correction_rtol > 0.0, s,
-          "residual_rtol, residual_atol or correction_rtol", "> 0 for one of them at least", 0.0);
+  require(residual_rtol > 0.0 || residual_atol > 0.0, s, "residual_rtol or residual_atol",
+          "> 0 for one of them at least", 0.0);
+  require(acceptance == Acceptance::equilibrium || correction_rtol > 0.0, s, "correction_rtol",
+          "> 0 with the correction acceptance", correction_rtol);
 }
 
 }  // namespace csm::macro

@@ -18,6 +18,7 @@ BiaxialLoading loading_from_name(const std::string& name);
 PlatenFriction platen_from_name(const std::string& name);
 LineSearch line_search_from_name(const std::string& name);
 CorrectionReference correction_reference_from_name(const std::string& name);
+Acceptance acceptance_from_name(const std::string& name);
 
 /// The first Newton iterate of a load step: the last field plus a uniform axial strain
 /// increment, or plus the last step's displacement increment scaled to the new step (secant).
@@ -52,18 +53,19 @@ struct LoadStepping {
   int easy_iterations = 4;
   int max_iterations = 12;
   int tangent_every = 1;        ///< see NewtonSettings
-  double residual_rtol = 1e-8;
+  double residual_rtol = 1e-8;  ///< of ‖f_boundary‖ (see NewtonSettings)
   double residual_atol = 1e-6;  ///< N/m
-  double correction_rtol = 1e-10;
+  double correction_rtol = 0.0;
   LineSearch line_search = LineSearch::bt;
   CorrectionReference correction_reference = CorrectionReference::displacement;
   StepPredictor predictor = StepPredictor::axial;
+  Acceptance acceptance = Acceptance::equilibrium;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
   [[nodiscard]] NewtonSettings newton() const {
     return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search,
-            tangent_every, correction_reference};
+            tangent_every, correction_reference, acceptance};
   }
 };
 

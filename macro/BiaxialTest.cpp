@@ -153,7 +153,8 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     attempt.report = newton.solve(bc, attempt.u, u);
     if (attempt.report.converged) return attempt;
     points.rollback();
-    observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report)});
+    observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
+                                attempt.report.iterates});
     state.increment *= stepping_.cut_factor;
   }
   return attempt;
@@ -167,6 +168,8 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.wall_s = cost.wall_s;
   row.dem_steps = cost.dem_steps;
   row.dem_evaluations = cost.dem_evaluations;
+  row.residual_ratio = attempt.report.residual_ratio;
+  row.equilibrium = attempt.report.equilibrium ? 1 : 0;
   state.axial_strain = row.axial_strain;
   state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());

@@ -9,6 +9,7 @@ add_library(csm_macro
   FollowerPressure.cpp
   LinearElasticPoints.cpp
   NeoHookeanPoints.cpp
+  OutOfBalance.cpp
   ProgressLine.cpp
   Q8Element.cpp
   SnesNewton.cpp

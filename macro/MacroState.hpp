@@ -24,6 +24,11 @@ struct CurveRow {
   /// evaluations that ran any (answers from a cached trial or a linearisation cost none).
   std::int64_t dem_steps = 0;
   std::int64_t dem_evaluations = 0;
+  /// ‖R_free‖/‖f_boundary‖ of the accepted state (macro/OutOfBalance.hpp), and 1 when it met
+  /// the equilibrium test (0 for a step accepted on its correction alone, and for the rows of
+  /// a checkpoint written before csm measured it, whose ratio is NaN).
+  double residual_ratio = 0.0;
+  int equilibrium = 0;
 };
 
 struct MacroState {

@@ -14,13 +14,31 @@ std::string progress_line(const CurveRow& row, const MacroState& state,
   const double left = done > 0.0 ? elapsed * (final_axial_strain - done) / done : 0.0;
   char line[256];
   std::snprintf(line, sizeof line,
-                "step %d  axial %.4e  q %.4e Pa  Newton %d  wall %.3g s  elapsed %.4g s  left ~%.3g s",
-                row.step, row.axial_strain, row.q, row.newton_iterations, row.wall_s, elapsed,
+                "step %d  axial %.4e  q %.4e Pa  Newton %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "
+                "%.4g s  left ~%.3g s",
+                row.step, row.axial_strain, row.q, row.newton_iterations, row.residual_ratio,
+                row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s, elapsed,
                 std::max(left, 0.0));
   return line;
 }
 
+std::string newton_table(const std::vector<NewtonIterate>& iterates) {
+  std::string table = "  Newton  |R_free|/|f_bnd|  |du|/|u-u_n|  lambda\n";
+  for (const NewtonIterate& it : iterates) {
+    char line[96];
+    if (it.iteration == 0)
+      std::snprintf(line, sizeof line, "  %6d  %15.4e  %12s  %6s\n", it.iteration,
+                    it.residual_ratio, "-", "-");
+    else
+      std::snprintf(line, sizeof line, "  %6d  %15.4e  %12.4e  %6.3g\n", it.iteration,
+                    it.residual_ratio, it.correction_ratio, it.step_length);
+    table += line;
+  }
+  return table;
+}
+
 void ProgressReporter::on_step(const StepSnapshot& s) {
+  if (iteration_tables_) out_ << newton_table(s.newton.iterates);
   out_ << progress_line(s.row, s.state, final_axial_strain_) << std::endl;
 }
 
@@ -28,6 +46,7 @@ void ProgressReporter::on_failed_attempt(const FailedAttempt& a) {
   char line[96];
   std::snprintf(line, sizeof line, "step %d  increment %.4e failed, cutting back: ", a.step,
                 a.increment);
+  if (iteration_tables_) out_ << newton_table(a.iterates);
   out_ << line << a.reason << std::endl;
 }
 

@@ -5,20 +5,29 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace csm::macro {
 
-/// "step 12  axial 1.2000e-02  q 3.210e+07 Pa  Newton 4  wall 1.23 s  elapsed 45.6 s  left ~80 s".
+/// "step 12  axial 1.2000e-02  q 3.210e+07 Pa  Newton 4  |R|/|f| 3.1e-04  wall 1.23 s  elapsed
+/// 45.6 s  left ~80 s", "(not in equilibrium)" after the ratio of a row accepted on its
+/// correction alone.
 /// Elapsed is the sum of the rows' wall times of `state`; the time left extrapolates it
 /// linearly in axial strain to final_axial_strain (a magnitude).
 std::string progress_line(const CurveRow& row, const MacroState& state, double final_axial_strain);
 
+/// The convergence table of one solve, a line per Newton iterate, as deal.II's step-44 prints
+/// it: iteration, ‖R_free‖/‖f_boundary‖, ‖du‖/‖u − u_n‖ and the line-search length λ
+/// ("-" at iteration 0, which has no correction). Each line ends with a newline.
+std::string newton_table(const std::vector<NewtonIterate>& iterates);
+
 /// An observer printing a progress line per step, a line per failed attempt and the stop
-/// message to a borrowed stream (the terminal or the log).
+/// message to a borrowed stream (the terminal or the log); with `iteration_tables`, each step
+/// and each failed attempt is preceded by its Newton convergence table.
 class ProgressReporter : public BiaxialObserver {
  public:
-  ProgressReporter(std::ostream& out, double final_axial_strain)
-      : out_(out), final_axial_strain_(final_axial_strain) {}
+  ProgressReporter(std::ostream& out, double final_axial_strain, bool iteration_tables = false)
+      : out_(out), final_axial_strain_(final_axial_strain), iteration_tables_(iteration_tables) {}
   void on_step(const StepSnapshot& s) override;
   void on_failed_attempt(const FailedAttempt& attempt) override;
   void on_stop(const RunStatus& status) override;
@@ -26,6 +35,7 @@ class ProgressReporter : public BiaxialObserver {
  private:
   std::ostream& out_;
   double final_axial_strain_;
+  bool iteration_tables_;
 };
 
 }  // namespace csm::macro

@@ -67,16 +67,15 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscCall(SNESSetType(snes_, SNESNEWTONLS));
   PetscCall(SNESSetFunction(snes_, r_, &SnesNewton::form_function, this));
   PetscCall(SNESSetJacobian(snes_, J_, J_, &SnesNewton::form_jacobian, this));
-  // The step-relative correction test replaces PETSc's own (stol 0 switches that off).
-  const bool step_test = settings.correction_reference == CorrectionReference::step;
-  correction_rtol_ = settings.correction_rtol;
-  PetscCall(SNESSetTolerances(snes_, settings.residual_atol, settings.residual_rtol,
-                              step_test ? 0.0 : settings.correction_rtol,
-                              settings.max_iterations, 1000000));
+  // PETSc's own tests are all replaced by converged(): its snorm test (stol, 1e-8 by default)
+  // would otherwise also fire inside newtonls when a line search fails, a correction test
+  // alone. The residual tolerances are SnesNewton's, not PETSc's (they are load-relative).
+  settings_ = settings;
+  PetscCall(SNESSetTolerances(snes_, PETSC_DEFAULT, PETSC_DEFAULT, 0.0, settings.max_iterations,
+                              1000000));
   PetscCall(VecDuplicate(x_, &step_start_));
   PetscCall(VecDuplicate(x_, &step_so_far_));
-  if (step_test)
-    PetscCall(SNESSetConvergenceTest(snes_, &SnesNewton::step_converged, this, nullptr));
+  PetscCall(SNESSetConvergenceTest(snes_, &SnesNewton::converged, this, nullptr));
   // PETSc rebuilds the Jacobian at iterations i with i % lag == 0 of each solve: a lag beyond
   // the iteration limit builds it once per solve.
   const PetscInt lag = settings.tangent_every > 0 ? settings.tangent_every
@@ -133,7 +132,9 @@ bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
     }
   }
   if (cache_ok_) {
-    residual_ = problem_.residual(u, responses_);
+    internal_ = problem_.internal_force(responses_);
+    external_ = problem_.external_force(u);
+    residual_ = internal_ - external_;
     cache_ok_ = residual_.allFinite();
     if (!cache_ok_) failure_ = "non-finite residual";
   }
@@ -148,21 +149,67 @@ PetscErrorCode SnesNewton::form_jacobian(SNES snes, Vec x, Mat J, Mat /*P*/, voi
   return static_cast<SnesNewton*>(ctx)->jacobian(snes, x, J);
 }
 
-// PETSc's tests on the residual and the iteration count, then ‖du‖ < rtol·‖u − u_n‖ after the
-// first iteration (snorm is ‖du‖ of the iteration just taken, after its line search).
-PetscErrorCode SnesNewton::step_converged(SNES snes, PetscInt it, PetscReal xnorm,
-                                          PetscReal snorm, PetscReal fnorm,
-                                          SNESConvergedReason* reason, void* ctx) {
+OutOfBalance SnesNewton::out_of_balance(const DirichletConditions& bc) const {
+  return macro::out_of_balance(internal_, external_, bc.dofs);
+}
+
+PetscErrorCode SnesNewton::converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                     PetscReal fnorm, SNESConvergedReason* reason, void* ctx) {
   PetscFunctionBeginUser;
-  PetscCall(SNESConvergedDefault(snes, it, xnorm, snorm, fnorm, reason, nullptr));
-  if (*reason != SNES_CONVERGED_ITERATING || it == 0) PetscFunctionReturn(0);
-  auto* self = static_cast<SnesNewton*>(ctx);
+  *reason = SNES_CONVERGED_ITERATING;
+  if (PetscIsInfOrNanReal(fnorm)) {
+    *reason = SNES_DIVERGED_FNORM_NAN;
+    PetscFunctionReturn(0);
+  }
+  PetscCall(static_cast<SnesNewton*>(ctx)->test_iterate(snes, it, xnorm, snorm, reason));
+  PetscFunctionReturn(0);
+}
+
+// The iterate is SNES's current solution, whose residual the line search has just evaluated
+// (the cache holds it; with l2 it may not, and it is evaluated again). snorm is ‖du‖ of the
+// iteration that led here, after its line search; xnorm is ‖u‖.
+PetscErrorCode SnesNewton::test_iterate(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                        SNESConvergedReason* reason) {
+  PetscFunctionBeginUser;
   Vec x = nullptr;
   PetscCall(SNESGetSolution(snes, &x));
-  PetscCall(VecWAXPY(self->step_so_far_, -1.0, self->step_start_, x));
+  bool ok = false;
+  try {
+    ok = evaluate_at(to_eigen(x));
+  } catch (...) {
+    pending_ = std::current_exception();
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "material point evaluation threw");
+  }
+  if (!ok) {
+    *reason = SNES_DIVERGED_FUNCTION_DOMAIN;
+    PetscFunctionReturn(0);
+  }
+  PetscCall(VecWAXPY(step_so_far_, -1.0, step_start_, x));
   PetscReal step_norm = 0.0;
-  PetscCall(VecNorm(self->step_so_far_, NORM_2, &step_norm));
-  if (snorm < self->correction_rtol_ * step_norm) *reason = SNES_CONVERGED_SNORM_RELATIVE;
+  PetscCall(VecNorm(step_so_far_, NORM_2, &step_norm));
+  PetscReal lambda = 0.0;
+  if (it > 0) {
+    SNESLineSearch ls = nullptr;
+    PetscCall(SNESGetLineSearch(snes, &ls));
+    PetscCall(SNESLineSearchGetLambda(ls, &lambda));
+  }
+  const OutOfBalance balance = out_of_balance(*bc_);
+  iterates_.push_back({static_cast<int>(it), balance.ratio(),
+                       it > 0 && step_norm > 0.0 ? snorm / step_norm : 0.0, lambda});
+
+  const bool in_equilibrium = balance.within(settings_.residual_rtol, settings_.residual_atol);
+  const double reference =
+      settings_.correction_reference == CorrectionReference::step ? step_norm : xnorm;
+  const bool small_correction = it > 0 && snorm < settings_.correction_rtol * reference;
+  const SNESConvergedReason equilibrium_reason =
+      balance.free_norm <= settings_.residual_atol ? SNES_CONVERGED_FNORM_ABS
+                                                   : SNES_CONVERGED_FNORM_RELATIVE;
+  if (settings_.acceptance == Acceptance::correction) {
+    if (in_equilibrium) *reason = equilibrium_reason;
+    else if (small_correction) *reason = SNES_CONVERGED_SNORM_RELATIVE;
+  } else if (in_equilibrium && (settings_.correction_rtol == 0.0 || small_correction)) {
+    *reason = equilibrium_reason;
+  }
   PetscFunctionReturn(0);
 }
 
@@ -232,6 +279,7 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
                                 std::to_string(step_start.size()) + " entries for " +
                                 std::to_string(u.size()) + " dofs");
   bc_ = &bc;
+  iterates_.clear();
   failure_.clear();
   pending_ = nullptr;
   copy_to(u, x_);
@@ -256,9 +304,10 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
   report.converged = reason > 0;
   report.reason = SNESConvergedReasons[reason];
   report.failure = failure_;
-  // newtonls declares CONVERGED_SNORM_RELATIVE when a line search fails with a Newton step
-  // below correction_rtol·|u|, even if the line search never found an evaluable point (a VE
-  // out of budget): a step that did not reduce the residual is not a solution.
+  report.iterates = iterates_;
+  // A failed line search is never a solution, whatever the reason says: newtonls calls it
+  // CONVERGED_SNORM_RELATIVE when the Newton step is below stol·‖u‖, which only a
+  // -macro_snes_stol option can switch on again (configure() sets stol to 0).
   SNESLineSearch ls = nullptr;
   SNESLineSearchReason ls_reason = SNES_LINESEARCH_SUCCEEDED;
   petsc_check(SNESGetLineSearch(snes_, &ls), "SNESGetLineSearch");
@@ -271,6 +320,18 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
   if (report.converged && !evaluate_at(u)) {
     report.converged = false;
     report.failure = "re-evaluation at the converged point failed: " + failure_;
+  }
+  // The acceptance test proper, on the state the caller gets: the residual evaluated at the
+  // accepted displacement (the same bits as the convergence test saw, unless a PETSc option
+  // changed the test).
+  if (report.converged) {
+    const OutOfBalance balance = out_of_balance(bc);
+    report.residual_ratio = balance.ratio();
+    report.equilibrium = balance.within(settings_.residual_rtol, settings_.residual_atol);
+    if (settings_.acceptance == Acceptance::equilibrium && !report.equilibrium) {
+      report.converged = false;
+      report.reason = "NOT_IN_EQUILIBRIUM";
+    }
   }
   return report;
 }

@@ -11,12 +11,19 @@
 /// solve (modified Newton), 0 meaning once per solve. A failed gp or a non-finite number is
 /// reported to SNES as a domain error, so the solve diverges.
 /// Dirichlet dofs: residual rows u_d - value_d, rows and columns of the tangent eliminated
-/// symmetrically (MatZeroRowsColumns, unit diagonal). The correction test is PETSc's
-/// ‖du‖ < rtol·‖u‖ or, with CorrectionReference::step, ‖du‖ < rtol·‖u − u_n‖ against the
-/// displacement of the load step so far (u_n: where the step started), the test of YADE's
-/// FEMxDEM; ‖u‖ grows with every step, ‖u − u_n‖ does not. Options prefix "macro_".
+/// symmetrically (MatZeroRowsColumns, unit diagonal).
+/// Convergence is SnesNewton's own test (SNESSetConvergenceTest), not PETSc's: an iterate is a
+/// solution when its out-of-balance force is small against the boundary forces,
+/// ‖R_free‖ ≤ max(residual_rtol·‖f_boundary‖, residual_atol) (macro/OutOfBalance.hpp), AND,
+/// when correction_rtol > 0, its Newton correction is small too: ‖du‖ < correction_rtol·‖u‖,
+/// or with CorrectionReference::step ‖du‖ < correction_rtol·‖u − u_n‖ against the
+/// displacement of the load step so far (u_n: where the step started; ‖u‖ grows with every
+/// step, ‖u − u_n‖ does not). A small correction alone is never a solution, except under
+/// Acceptance::correction, the explicit looser option of YADE's FEMxDEM (the correction test
+/// OR the equilibrium test). Options prefix "macro_".
 #include "macro/EquilibriumProblem.hpp"
 #include "macro/MaterialPoints.hpp"
+#include "macro/OutOfBalance.hpp"
 
 #include <petscsnes.h>
 
@@ -30,16 +37,21 @@ enum class LineSearch { bt, basic, l2 };
 /// What the Newton correction du is measured against: the whole displacement u, or the load
 /// step's displacement u − u_n.
 enum class CorrectionReference { displacement, step };
+/// When a Newton iterate is a solution: in equilibrium (and, if asked, with a small
+/// correction), or on a small correction alone (not a solution in the mechanical sense: the
+/// report says whether it also met the equilibrium test).
+enum class Acceptance { equilibrium, correction };
 
 /// Convergence and line search of one Newton solve.
 struct NewtonSettings {
-  double residual_rtol = 1e-8;    ///< |R| < rtol |R_0|
-  double residual_atol = 1e-6;    ///< |R| < atol (N/m)
-  double correction_rtol = 1e-10; ///< |du| < rtol |u| (or rtol |u - u_n|, see reference)
+  double residual_rtol = 1e-8;    ///< |R_free| <= rtol |f_boundary| ...
+  double residual_atol = 1e-6;    ///< ... or <= atol (N/m)
+  double correction_rtol = 0.0;   ///< and |du| < rtol |u| (or rtol |u - u_n|); 0: no such test
   int max_iterations = 12;
   LineSearch line_search = LineSearch::bt;
   int tangent_every = 1;          ///< rebuild the tangent every k iterations; 0: once per solve
   CorrectionReference correction_reference = CorrectionReference::displacement;
+  Acceptance acceptance = Acceptance::equilibrium;
 };
 
 /// Prescribed displacement values on a set of dofs.
@@ -48,13 +60,26 @@ struct DirichletConditions {
   std::vector<double> values;
 };
 
+/// One Newton iterate as the convergence test saw it (a row of the log's table).
+struct NewtonIterate {
+  int iteration = 0;
+  double residual_ratio = 0.0;    ///< ‖R_free‖/‖f_boundary‖
+  double correction_ratio = 0.0;  ///< ‖du‖/‖u − u_n‖ of the iteration that led here (0 at 0)
+  double step_length = 0.0;       ///< its line-search length λ (0 at iteration 0)
+};
+
 /// What one solve did.
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;
   std::vector<double> residual_norms;  ///< |R| at iterations 0..iterations
-  std::string reason;                  ///< PETSc's converged/diverged reason
+  std::vector<NewtonIterate> iterates; ///< iterations 0..iterations
+  std::string reason;                  ///< the converged/diverged reason (PETSc's names)
   std::string failure;                 ///< the first failed gp's message, if any
+  /// Of a converged solve: ‖R_free‖/‖f_boundary‖ at the accepted iterate, evaluated again
+  /// there, and whether it met the equilibrium test (always, under Acceptance::equilibrium).
+  double residual_ratio = 0.0;
+  bool equilibrium = false;
 };
 
 class SnesNewton {
@@ -82,6 +107,8 @@ class SnesNewton {
   [[nodiscard]] const std::vector<Tensor2>& deformation_gradients() const { return F_; }
   [[nodiscard]] const std::vector<PointResponse>& responses() const { return responses_; }
   [[nodiscard]] const Eigen::VectorXd& full_residual() const { return residual_; }
+  /// The out-of-balance force of the last evaluation against the Dirichlet dofs of `bc`.
+  [[nodiscard]] OutOfBalance out_of_balance(const DirichletConditions& bc) const;
   /// Evaluates the material points at u (with their tangents if asked) unless the cache
   /// already holds that; false on failure.
   bool evaluate_at(const Eigen::VectorXd& u, bool want_tangent = false);
@@ -98,13 +125,15 @@ class SnesNewton {
  private:
   static PetscErrorCode form_function(SNES snes, Vec x, Vec f, void* ctx);
   static PetscErrorCode form_jacobian(SNES snes, Vec x, Mat J, Mat P, void* ctx);
-  static PetscErrorCode step_converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
-                                       PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
+  static PetscErrorCode converged(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                                  PetscReal fnorm, SNESConvergedReason* reason, void* ctx);
   static PetscErrorCode error_handler(MPI_Comm comm, int line, const char* function,
                                       const char* file, PetscErrorCode n, PetscErrorType p,
                                       const char* message, void* ctx);
   PetscErrorCode function(SNES snes, Vec x, Vec f);
   PetscErrorCode jacobian(SNES snes, Vec x, Mat J);
+  PetscErrorCode test_iterate(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
+                              SNESConvergedReason* reason);
   PetscErrorCode configure(const NewtonSettings& settings);
 
   const EquilibriumProblem& problem_;
@@ -116,7 +145,8 @@ class SnesNewton {
   Vec r_ = nullptr;
   Vec step_start_ = nullptr;  ///< u_n of the solve under way
   Vec step_so_far_ = nullptr;  ///< work vector u − u_n
-  double correction_rtol_ = 0.0;
+  NewtonSettings settings_;
+  std::vector<NewtonIterate> iterates_;  ///< of the solve under way
   std::vector<PetscReal> history_;
   std::vector<PetscInt> history_its_;
 
@@ -126,6 +156,8 @@ class SnesNewton {
   Eigen::VectorXd cached_u_;
   std::vector<Tensor2> F_;
   std::vector<PointResponse> responses_;
+  Eigen::VectorXd internal_;
+  Eigen::VectorXd external_;
   Eigen::VectorXd residual_;
   std::string failure_;
   std::exception_ptr pending_;

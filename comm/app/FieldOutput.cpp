@@ -71,8 +71,10 @@ output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s) {
 }
 
 FieldOutput::FieldOutput(const std::filesystem::path& dir, const macro::StructuredMesh& mesh,
-                         int every, bool vtk, std::int64_t resume_after)
-    : every_(every), fields_(dir / "fields.h5", mesh_view(mesh), mode_of(resume_after), resume_after) {
+                         const output::LoadingView& loading, int every, bool vtk,
+                         std::int64_t resume_after)
+    : every_(every),
+      fields_(dir / "fields.h5", mesh_view(mesh), mode_of(resume_after), resume_after, loading) {
   if (vtk) vtu_.emplace(dir, mesh_view(mesh), mode_of(resume_after), resume_after);
 }
 

@@ -21,8 +21,8 @@ output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s);
 class FieldOutput : public macro::BiaxialObserver {
  public:
   /// `resume_after` >= 0: a restart from the checkpoint of that step (later steps set aside).
-  FieldOutput(const std::filesystem::path& dir, const macro::StructuredMesh& mesh, int every,
-              bool vtk, std::int64_t resume_after);
+  FieldOutput(const std::filesystem::path& dir, const macro::StructuredMesh& mesh,
+              const output::LoadingView& loading, int every, bool vtk, std::int64_t resume_after);
   void on_step(const macro::StepSnapshot& s) override;
 
  private:

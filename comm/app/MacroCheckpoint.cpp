@@ -1,6 +1,7 @@
 #include "comm/app/MacroCheckpoint.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <type_traits>
 
@@ -24,6 +25,14 @@ constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 2> kCurveIn
 constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 2> kCurveCounts{{
     {"curve_dem_steps", &macro::CurveRow::dem_steps},
     {"curve_dem_evaluations", &macro::CurveRow::dem_evaluations},
+}};
+
+/// The equilibrium columns, which checkpoints written before csm measured equilibrium lack.
+constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 1> kRatioColumn{{
+    {"curve_residual_ratio", &macro::CurveRow::residual_ratio},
+}};
+constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kEquilibriumColumn{{
+    {"curve_equilibrium", &macro::CurveRow::equilibrium},
 }};
 
 template <class T>
@@ -72,10 +81,12 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.reals, kCurveReals, state.curve);
   store_columns(s.ints, kCurveInts, state.curve);
   store_columns(s.ints, kCurveCounts, state.curve);
+  store_columns(s.reals, kRatioColumn, state.curve);
+  store_columns(s.ints, kEquilibriumColumn, state.curve);
   return s;
 }
 
-macro::MacroState from_macro_section(const comm::MacroSection& section) {
+macro::MacroState from_macro_section(const comm::MacroSection& section, std::string* warning) {
   macro::MacroState state;
   state.displacements = require(section.reals, "displacements", 0);
   state.previous_displacements = require(section.reals, "previous_displacements", 0);
@@ -88,6 +99,16 @@ macro::MacroState from_macro_section(const comm::MacroSection& section) {
   load_columns(section.reals, kCurveReals, state.curve);
   load_columns(section.ints, kCurveInts, state.curve);
   load_columns(section.ints, kCurveCounts, state.curve);
+  if (section.reals.count(kRatioColumn[0].first) != 0) {
+    load_columns(section.reals, kRatioColumn, state.curve);
+    load_columns(section.ints, kEquilibriumColumn, state.curve);
+  } else {
+    for (macro::CurveRow& row : state.curve) row.residual_ratio = std::nan("");
+    if (warning != nullptr && rows > 0)
+      *warning = "the checkpoint's " + std::to_string(rows) +
+                 " curve rows predate the equilibrium test: their residual_ratio is nan and "
+                 "equilibrium 0 in curve.csv";
+  }
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

@@ -6,11 +6,16 @@
 #include "comm/Checkpoint.hpp"
 #include "macro/MacroState.hpp"
 
+#include <string>
+
 namespace csm::app {
 
 comm::MacroSection to_macro_section(const macro::MacroState& state);
 
-/// Throws comm::CheckpointError naming a missing or inconsistent array.
-macro::MacroState from_macro_section(const comm::MacroSection& section);
+/// Throws comm::CheckpointError naming a missing or inconsistent array. A checkpoint without
+/// the curve's equilibrium columns (older csm) loads with residual_ratio NaN and equilibrium 0;
+/// `warning`, if given, then says so.
+macro::MacroState from_macro_section(const comm::MacroSection& section,
+                                     std::string* warning = nullptr);
 
 }  // namespace csm::app

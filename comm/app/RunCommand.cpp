@@ -64,7 +64,9 @@ RestartPoint open_restart(const std::string& path, const config::Scene& scene, s
     throw comm::CheckpointError("checkpoint " + path + ": its scene does not load: " + e.what());
   }
   check_restart_scene(written, scene);
-  r.state = from_macro_section(r.reader->macro());
+  std::string warning;
+  r.state = from_macro_section(r.reader->macro(), &warning);
+  if (!warning.empty()) print_root("csm run: warning: " + warning + "\n");
   return r;
 }
 
@@ -97,13 +99,16 @@ int run_master(comm::MpiFarm<VePoint>& farm, const config::Scene& scene, const f
   macro::CurveCsvWriter curve((out / "curve.csv").string(),
                               start ? start->curve : std::vector<macro::CurveRow>{});
   macro::ProgressReporter screen(std::cout, scene.loading.final_axial_strain);
-  macro::ProgressReporter logged(log, scene.loading.final_axial_strain);
+  macro::ProgressReporter logged(log, scene.loading.final_axial_strain, true);
   CheckpointOutput checkpoints(farm, out, scene.checkpoint.every,
                                {config::to_yaml(scene), kGitHash}, start_step);
   std::vector<macro::BiaxialObserver*> observers{&curve, &screen, &logged, &checkpoints};
   std::optional<FieldOutput> fields;
   if (scene.output.fields_every > 0) {
-    fields.emplace(out, test.mesh(), scene.output.fields_every, scene.output.vtk,
+    const output::LoadingView loading{std::string(config::name_of(scene.loading.test)),
+                                      std::string(config::name_of(scene.loading.platen)),
+                                      scene.loading.confining_pressure};
+    fields.emplace(out, test.mesh(), loading, scene.output.fields_every, scene.output.vtk,
                    start ? std::int64_t{start_step} : std::int64_t{-1});
     observers.insert(observers.begin() + 1, &*fields);
   }

@@ -35,6 +35,7 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.line_search = macro::line_search_from_name(std::string(config::name_of(p.line_search)));
   s.correction_reference = macro::correction_reference_from_name(
       std::string(config::name_of(p.correction_reference)));
+  s.acceptance = macro::acceptance_from_name(std::string(config::name_of(p.acceptance)));
   s.predictor = macro::predictor_from_name(std::string(config::name_of(p.predictor)));
   return s;
 }

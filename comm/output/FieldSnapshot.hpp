@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace csm::output {
@@ -34,6 +35,14 @@ struct MeshView {
   [[nodiscard]] Eigen::Index node_count() const { return nodes.rows(); }
   [[nodiscard]] Eigen::Index element_count() const { return elements.rows(); }
   [[nodiscard]] Eigen::Index gp_count() const { return gauss_points.rows(); }
+};
+
+/// The boundary conditions of the biaxial test that the fields alone do not tell, written once
+/// per fields file so that a reader can recompute the nodal force balance of each step.
+struct LoadingView {
+  std::string test;                 ///< "compression" | "extension"
+  std::string platen;               ///< "smooth" | "rough"
+  double confining_pressure = 0.0;  ///< σ3 on the lateral faces (follower load), Pa
 };
 
 /// The per-gp state of one output step, in gp-id order.

@@ -29,6 +29,14 @@ void write_mesh(hid_t file, const MeshView& mesh) {
   h5::write_attribute(group.get(), "ny", std::int64_t{mesh.ny});
 }
 
+void write_loading(hid_t file, const LoadingView& loading) {
+  h5::H5Id group(H5Gcreate2(file, "loading", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "creation of /loading");
+  h5::write_attribute(group.get(), "test", loading.test);
+  h5::write_attribute(group.get(), "platen", loading.platen);
+  h5::write_attribute(group.get(), "confining_pressure", loading.confining_pressure);
+}
+
 void write_scalars(hid_t group, const std::string& name, const GpScalars& values) {
   h5::write_doubles(group, name, values.data(), {rows(values.size())});
 }
@@ -56,8 +64,8 @@ void write_step(hid_t group, const FieldSnapshot& s) {
 }  // namespace
 
 FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode,
-                           std::int64_t resume_after)
-    : path_(std::move(path)), mesh_(std::move(mesh)) {
+                           std::int64_t resume_after, std::optional<LoadingView> loading)
+    : path_(std::move(path)), mesh_(std::move(mesh)), loading_(std::move(loading)) {
   check_consistent(mesh_);
   const bool exists = std::filesystem::exists(path_);
   if (exists && mode == FieldsFileMode::create)
@@ -77,6 +85,7 @@ void FieldsWriter::create_file() {
   h5::write_attribute(file_.get(), "format", std::string(format_name));
   h5::write_attribute(file_.get(), "version", format_version);
   write_mesh(file_.get(), mesh_);
+  if (loading_) write_loading(file_.get(), *loading_);
   h5::H5Id steps(H5Gcreate2(file_.get(), "steps", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                  "creation of /steps");
   h5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush of " + path_.string());

@@ -6,12 +6,14 @@
 /// reference) and attributes `nx`, `ny`; `/steps/NNNNNN` (6-digit step) with attributes step,
 /// axial_strain, q, p and datasets displacement, gp_coordinates, F, green_lagrange (E11, E22,
 /// E12), von_mises_strain, cauchy, void_ratio, coordination, cohesive_coordination,
-/// broken_bonds (int64), ve_cost. The writer owns the open file; the caller keeps its data.
+/// broken_bonds (int64), ve_cost; `/loading` (when given) with attributes test, platen,
+/// confining_pressure. The writer owns the open file; the caller keeps its data.
 /// Serial HDF5 use from rank 0 only: the file is created with the default access list.
 #include "comm/output/FieldSnapshot.hpp"
 #include "comm/output/Hdf5Io.hpp"
 
 #include <filesystem>
+#include <optional>
 
 namespace csm::output {
 
@@ -30,8 +32,9 @@ class FieldsWriter {
   /// steps stored after it (written before the interruption, about to be written again) are
   /// moved under `/superseded/after_NNNNNN[_k]/`, kept but out of `/steps`. A negative value
   /// moves nothing, and a repeated step is then refused.
+  /// `loading`, if given, is written into a new file (an existing one keeps what it has).
   FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFileMode mode,
-               std::int64_t resume_after = -1);
+               std::int64_t resume_after = -1, std::optional<LoadingView> loading = {});
 
   /// Writes `/steps/NNNNNN` and flushes the file, so a crash later keeps this step.
   /// A step already in the file is refused (std::runtime_error), never overwritten.
@@ -46,6 +49,7 @@ class FieldsWriter {
 
   std::filesystem::path path_;
   MeshView mesh_;
+  std::optional<LoadingView> loading_;
   h5::H5Id file_;
 };
 

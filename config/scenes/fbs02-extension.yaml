@@ -80,10 +80,14 @@ solver:
   initial_increment: 1.0e-3
   min_increment: 1.0e-6
   max_increment: 2.5e-3
-  # The VEs answer with the noise of their hold tolerance: 100 N/m is 1.3e-3 of sigma3 times
-  # the width; a step also converges when the correction is below 1e-3 of the displacement.
-  residual_atol: 100.0
+  # A step is accepted in equilibrium only: the out-of-balance force on the free dofs below
+  # 1e-3 of the boundary forces (confining pressure and platen reactions, ~7e4 N/m at the
+  # start), 25 N/m at the least (above the VEs' noise), AND a correction below 1e-3 of the
+  # displacement (docs/VALIDATION.md, "Equilibrium of the accepted steps").
+  residual_rtol: 1.0e-3
+  residual_atol: 25.0
   correction_rtol: 1.0e-3
+  acceptance: equilibrium
   line_search: basic
   max_iterations: 30
 

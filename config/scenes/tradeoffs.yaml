@@ -66,8 +66,10 @@ solver:
   initial_increment: 1.0e-3
   min_increment: 1.0e-6
   max_increment: 2.5e-3
-  residual_atol: 100.0
-  correction_rtol: 1.0e-3
+  residual_rtol: 1.0e-3       # the acceptance of fbs02-compression.yaml since issue 16: in
+  residual_atol: 25.0         # equilibrium only (the study of docs/TRADEOFFS.md was made with
+  correction_rtol: 1.0e-3     # atol 100 N/m OR a correction below 1e-3)
+  acceptance: equilibrium
   line_search: basic
   max_iterations: 30
 

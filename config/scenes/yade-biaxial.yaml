@@ -10,7 +10,8 @@
 # Not representable here: YADE's kn grows with the radii (here one kn, its mean-pair value) and
 # YADE has no bonds (here every bond of the preparation is ~1e-6 of the contact forces and breaks
 # at the first tangential load). YADE's Newton stops on |du|/|u| < 1e-2 of the load step's u
-# alone: so does this scene (solver.correction_reference: step, residual tests out of reach).
+# alone: so does this scene (solver.acceptance: correction, correction_reference: step, residual
+# tests out of reach).
 # The loose dem tests below also end this scene's own preparation early; run_peers.sh
 # therefore prepares the VE with tight ones (csm prepare --set dem.hold_window=10 --set
 # dem.stress_tolerance=1e-4 --set dem.force_tolerance=1e-3) and passes it as
@@ -75,6 +76,8 @@ solver:
   max_iterations: 100        # prob.solve(iter_max=100)
   correction_rtol: 1.0e-2    # MultiScale(rtol=1e-2) on |du|/|u|, u the load step's displacement
   correction_reference: step
+  acceptance: correction     # on the correction alone: curve.csv says which rows are not in
+                             # equilibrium
   residual_rtol: 1.0e-12     # YADE tests no force residual
   residual_atol: 1.0e-9
   line_search: basic        # YADE takes full Newton steps

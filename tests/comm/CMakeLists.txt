@@ -1,7 +1,7 @@
 # comm tests: unit tests (one process) and MPI runs of the farm driver on 1, 2 and 3 ranks.
 add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitionTest.cpp CheckpointTest.cpp
-                               LocalFarmTest.cpp MpiFarmSelfTest.cpp)
-target_link_libraries(comm_unit_tests PRIVATE csm_comm GTest::gtest)
+                               LocalFarmTest.cpp MpiFarmSelfTest.cpp MacroCheckpointTest.cpp)
+target_link_libraries(comm_unit_tests PRIVATE csm_comm csm_app GTest::gtest)
 gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)
 
 add_executable(comm_farm_driver FarmDriver.cpp)

@@ -79,8 +79,9 @@ TEST_F(SceneDefaults, SolverParallelOutputCheckpoint) {
   EXPECT_EQ(s.solver.max_iterations, 15);
   EXPECT_EQ(s.solver.residual_rtol, 1.0e-3);
   EXPECT_EQ(s.solver.residual_atol, 20.0);
-  EXPECT_EQ(s.solver.correction_rtol, 1.0e-8);
+  EXPECT_EQ(s.solver.correction_rtol, 0.0);
   EXPECT_EQ(s.solver.correction_reference, CorrectionReference::displacement);
+  EXPECT_EQ(s.solver.acceptance, Acceptance::equilibrium);
   EXPECT_EQ(s.solver.line_search, LineSearch::bt);
   EXPECT_EQ(s.parallel.rebalance_threshold, 1.2);
   EXPECT_EQ(s.parallel.watchdog_s, 3600.0);

@@ -9,6 +9,7 @@ add_executable(csm_macro_tests
   test_newton.cpp
   test_load_stepping.cpp
   test_outputs.cpp
+  test_acceptance.cpp
 )
 target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)
 gtest_discover_tests(csm_macro_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS macro)

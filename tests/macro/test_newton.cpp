@@ -131,6 +131,8 @@ TEST(SnesNewton, ModifiedNewtonBuildsOneTangentPerSolve) {
 // step's |u - u_n|, so the displacement test stops modified Newton (linear convergence) while
 // the step is still far from converged; the step test runs on until the correction is 1e-6 of
 // the step's displacement, and the iterate is then within 1e-6 of the step's exact increment.
+// Both under the correction acceptance, with residual tolerances out of reach: the correction
+// test alone stops them, and neither is reported in equilibrium.
 TEST(SnesNewton, StepCorrectionTestMeasuresTheCorrectionAgainstTheStep) {
   SingleSolve s;
   NeoHookeanPoints points(s.points(), kElastic, -2e7 * Tensor2::Identity());
@@ -149,11 +151,14 @@ TEST(SnesNewton, StepCorrectionTestMeasuresTheCorrectionAgainstTheStep) {
 
   const auto solve_with = [&](CorrectionReference reference, Eigen::VectorXd& u) {
     SnesNewton newton(s.problem, points,
-                      NewtonSettings{1e-14, 1e-12, 1e-6, 60, LineSearch::basic, 0, reference});
+                      NewtonSettings{1e-20, 1e-15, 1e-6, 60, LineSearch::basic, 0, reference,
+                                     Acceptance::correction});
     u = start();
     const NewtonReport report = newton.solve(next, u, u_n);
     EXPECT_TRUE(report.converged) << report.reason;
     EXPECT_EQ(report.reason, "CONVERGED_SNORM_RELATIVE");
+    EXPECT_FALSE(report.equilibrium);
+    EXPECT_GT(report.residual_ratio, 1e-20);
     return report.iterations;
   };
   Eigen::VectorXd by_displacement, by_step;

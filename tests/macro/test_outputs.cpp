@@ -29,10 +29,10 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "curve.csv").string();
-  const CurveRow previous{1, 0.1, 2.0, 3.0, 4.0, 5.0, 6.0, 3, 0.5, 12345678901, 800};
+  const CurveRow previous{1, 0.1, 2.0, 3.0, 4.0, 5.0, 6.0, 3, 0.5, 12345678901, 800, 2.5e-4, 1};
   {
     CurveCsvWriter writer(path, {previous});
-    const CurveRow row{2, 1.0 / 3.0, -1e7, 2e6, 7e6 + 0.125, 7e6, -2e-3, 4, 1.25, 0, 0};
+    const CurveRow row{2, 1.0 / 3.0, -1e7, 2e6, 7e6 + 0.125, 7e6, -2e-3, 4, 1.25, 0, 0, 0.25, 0};
     MacroState state;
     const StructuredMesh mesh(1.0, 1.0, 1, 1);
     const Eigen::VectorXd u;
@@ -46,9 +46,10 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   std::getline(in, second);
   EXPECT_EQ(header,
             "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,"
-            "dem_steps,dem_evaluations");
-  EXPECT_EQ(first, "1,0.10000000000000001,2,3,4,5,6,3,0.5,12345678901,800");
-  EXPECT_EQ(second, "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0");
+            "dem_steps,dem_evaluations,residual_ratio,equilibrium");
+  EXPECT_EQ(first, "1,0.10000000000000001,2,3,4,5,6,3,0.5,12345678901,800,0.00025000000000000001,1");
+  EXPECT_EQ(second,
+            "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0,0.25,0");
   const std::string message = error_of([&] { CurveCsvWriter again(path); });
   EXPECT_NE(message.find("refusing to overwrite"), std::string::npos) << message;
   std::filesystem::remove_all(dir);
@@ -56,8 +57,12 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
 
 TEST(ProgressLine, ExtrapolatesTheTimeLeft) {
   MacroState state;
-  state.curve = {CurveRow{1, 0.01, 1e6, 0, 0, 0, 0, 3, 2.0}, CurveRow{2, 0.02, 2e6, 0, 0, 0, 0, 4, 2.0}};
+  state.curve = {CurveRow{1, 0.01, 1e6, 0, 0, 0, 0, 3, 2.0},
+                 CurveRow{2, 0.02, 2e6, 0, 0, 0, 0, 4, 2.0, 0, 0, 2.5e-4, 1}};
   const std::string line = progress_line(state.curve.back(), state, 0.08);
+  EXPECT_NE(line.find("Newton 4  |R|/|f| 2.50e-04  wall"), std::string::npos) << line;
+  EXPECT_NE(progress_line(state.curve.front(), state, 0.08).find("(not in equilibrium)"),
+            std::string::npos);
   EXPECT_NE(line.find("step 2"), std::string::npos) << line;
   EXPECT_NE(line.find("Newton 4"), std::string::npos) << line;
   EXPECT_NE(line.find("elapsed 4 s"), std::string::npos) << line;
@@ -72,7 +77,7 @@ TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
   const StructuredMesh mesh(1.0, 1.0, 1, 1);
   const Eigen::VectorXd u;
   const NewtonReport report;
-  reporter.on_failed_attempt({1, 0.04, "DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget"});
+  reporter.on_failed_attempt({1, 0.04, "DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget", {}});
   reporter.on_step({state.curve[0], state, mesh, u, {}, {}, report});
   RunStatus status;
   status.message = "reached the end";
@@ -81,6 +86,31 @@ TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
             "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget\n" +
                 progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
   EXPECT_NE(out.str().find("left ~2 s"), std::string::npos) << out.str();
+}
+
+// The log's table: a header, then iteration, residual ratio, correction ratio and λ per
+// iterate, iteration 0 without a correction; it precedes the step's progress line.
+TEST(ProgressReporter, WritesTheNewtonTableOfEachStepAndFailedAttempt) {
+  std::ostringstream out;
+  ProgressReporter reporter(out, 0.04, true);
+  MacroState state;
+  state.curve = {CurveRow{1, 0.02, 1e6, 0, 0, 0, 0, 1, 2.0}};
+  const StructuredMesh mesh(1.0, 1.0, 1, 1);
+  const Eigen::VectorXd u;
+  NewtonReport report;
+  report.iterates = {{0, 0.25, 0.0, 0.0}, {1, 3.5e-4, 0.125, 1.0}};
+  reporter.on_failed_attempt({1, 0.04, "DIVERGED_MAX_IT", {{0, 0.5, 0.0, 0.0}, {1, 0.75, 2.0, 0.5}}});
+  reporter.on_step({state.curve[0], state, mesh, u, {}, {}, report});
+  const std::string header = "  Newton  |R_free|/|f_bnd|  |du|/|u-u_n|  lambda\n";
+  EXPECT_EQ(out.str(),
+            header +
+                "       0       5.0000e-01             -       -\n"
+                "       1       7.5000e-01    2.0000e+00     0.5\n"
+                "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_MAX_IT\n" +
+                header +
+                "       0       2.5000e-01             -       -\n"
+                "       1       3.5000e-04    1.2500e-01       1\n" +
+                progress_line(state.curve[0], state, 0.04) + "\n");
 }
 
 TEST(Settings, ValidationNamesTheField) {
@@ -101,6 +131,11 @@ TEST(Settings, ValidationNamesTheField) {
   l.initial_increment = 1.0;
   EXPECT_NE(error_of([&] { l.validate(); }).find("initial_increment"), std::string::npos);
   EXPECT_EQ(error_of([] { LoadStepping{}.validate(); }), "");
+  l = LoadStepping{};
+  l.acceptance = Acceptance::correction;  // with correction_rtol 0: no test at all
+  EXPECT_NE(error_of([&] { l.validate(); }).find("correction_rtol"), std::string::npos);
+  l.correction_rtol = 1e-2;
+  EXPECT_EQ(error_of([&] { l.validate(); }), "");
 }
 
 TEST(Settings, ChoicesFromTheirSceneNames) {
@@ -113,6 +148,9 @@ TEST(Settings, ChoicesFromTheirSceneNames) {
   EXPECT_EQ(error_of([] { correction_reference_from_name("increment"); }),
             "unknown correction reference 'increment' (expected displacement | step)");
   EXPECT_NE(error_of([] { platen_from_name("Smooth"); }).find("smooth | rough"), std::string::npos);
+  EXPECT_EQ(acceptance_from_name("correction"), Acceptance::correction);
+  EXPECT_EQ(error_of([] { acceptance_from_name("residual"); }),
+            "unknown acceptance 'residual' (expected equilibrium | correction)");
 }
 
 }  // namespace
