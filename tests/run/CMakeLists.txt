@@ -35,3 +35,13 @@ add_test(NAME run.sigkill_then_restart
                  ${out}/killed ${out}/np1/curve.csv)
 set_tests_properties(run.sigkill_then_restart PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 300
                      PROCESSORS 2)
+
+# The independent check of the acceptance test: tools/check_equilibrium recomputes every step's
+# residual ratio of the 2-rank run from its fields.h5 (no C++ involved) and requires curve.csv's
+# to agree within 1e-8 and every row to meet the smoke scene's tolerance (residual_rtol 1e-3,
+# residual_atol 20 N/m, the defaults).
+add_test(NAME run.smoke_np2_in_equilibrium
+         COMMAND ${CSM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_equilibrium ${out}/np2
+                 --rtol 1e-3 --atol 20 --out ${out}/np2_check)
+set_tests_properties(run.smoke_np2_in_equilibrium PROPERTIES FIXTURES_REQUIRED smoke_np2
+                     TIMEOUT 120)

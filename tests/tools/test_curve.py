@@ -4,8 +4,10 @@ import os
 import tempfile
 import unittest
 
+import numpy as np
+
 import toolsupport
-from csmtools.curve import CurveError, read_curve, summarize_curve
+from csmtools.curve import CurveError, equilibrium_summary, read_curve, summarize_curve
 
 
 class CurveSummaryTest(unittest.TestCase):
@@ -50,6 +52,23 @@ class CurveSummaryTest(unittest.TestCase):
             summary = json.load(stream)
         self.assertAlmostEqual(summary["runs"][0]["peak_q_mpa"], 38.0, places=9)
         self.assertEqual(summary["paper"]["peak_q_pa"], 38e6)
+
+    def test_rows_not_in_equilibrium_are_counted_and_drawn_hollow(self):
+        eps, q = toolsupport.peak_plateau_curve()
+        equilibrium = np.where(eps > 0.05, 0, 1)  # the last rows accepted on their correction
+        toolsupport.write_curve(self.path, eps, q, equilibrium=equilibrium)
+        out = os.path.join(self.folder.name, "post")
+        done = toolsupport.run_tool("plot_curve", self.folder.name, "--out", out)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(out, "curve_summary.json"), encoding="utf-8") as stream:
+            run = json.load(stream)["runs"][0]
+        self.assertEqual(run["rows_not_in_equilibrium"], int(np.sum(eps > 0.05)))
+        self.assertEqual(run["steps_not_in_equilibrium"][0], int(np.argmax(eps > 0.05)))
+        self.assertEqual(run["largest_residual_ratio"], 1e-2)
+
+    def test_a_curve_without_the_equilibrium_columns_has_no_count(self):
+        toolsupport.write_curve(self.path, *toolsupport.peak_plateau_curve())
+        self.assertIsNone(equilibrium_summary(read_curve(self.path)))
 
     def test_script_rejects_a_folder_without_curve(self):
         toolsupport.assert_refused(self, "no curve.csv", "plot_curve", self.folder.name)

@@ -35,18 +35,23 @@ def assert_refused(test, message, name, *args):
     return done
 
 
-def write_curve(path, eps, q, sigma3=7e6, dem_steps=None):
+def write_curve(path, eps, q, sigma3=7e6, dem_steps=None, equilibrium=None):
     """A curve.csv with the header of DESIGN.md from axial strain and q arrays; with
-    `dem_steps` (per row) also the work columns, each row's DEM evaluations dem_steps // 100."""
+    `dem_steps` (per row) also the work columns, each row's DEM evaluations dem_steps // 100;
+    with `equilibrium` (0 or 1 per row) also the equilibrium columns, the residual ratio 1e-4
+    where 1 and 1e-2 where 0."""
     work = ["dem_steps", "dem_evaluations"] if dem_steps is not None else []
+    balance = ["residual_ratio", "equilibrium"] if equilibrium is not None else []
     with open(path, "w", newline="", encoding="utf-8") as stream:
         writer = csv.writer(stream)
         writer.writerow(["step", "axial_strain", "q", "p", "sigma1", "sigma3",
-                         "volumetric_strain", "newton_iterations", "wall_s"] + work)
+                         "volumetric_strain", "newton_iterations", "wall_s"] + work + balance)
         for step, (e, v) in enumerate(zip(eps, q)):
             row = [step, e, v, sigma3 + v / 2, sigma3 + v, sigma3, -0.3 * e, 3, 1.0]
             if work:
                 row += [dem_steps[step], dem_steps[step] // 100]
+            if balance:
+                row += [1e-4 if equilibrium[step] else 1e-2, equilibrium[step]]
             writer.writerow(row)
 
 

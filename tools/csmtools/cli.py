@@ -46,7 +46,8 @@ def requested_step(fields, args):
 
 
 def tool_main(name, build_parser, run, argv=None):
-    """Parses argv, runs the tool, prints what it wrote; exit 2 with one message on bad input."""
+    """Parses argv, runs the tool, prints what it wrote; exit 2 with one message on bad input,
+    1 when the tool's summary says its check failed (`failed`)."""
     args = build_parser().parse_args(argv)
     try:
         summary = run(args)
@@ -55,7 +56,7 @@ def tool_main(name, build_parser, run, argv=None):
         return 2
     for path in summary.get("files", []):
         print(path)
-    return 0
+    return 1 if summary.get("failed") else 0
 
 
 def assert_hdf5(path):

@@ -2,7 +2,9 @@
 
 Columns (DESIGN.md): step, axial_strain, q, p, sigma1, sigma3, volumetric_strain,
 newton_iterations, wall_s, dem_steps, dem_evaluations (the last three: the step's cost; the
-DEM work is optional, so curves written before it was added still load). Stresses in
+DEM work is optional, so curves written before it was added still load), residual_ratio
+(|R_free| / |f_boundary| of the accepted state) and equilibrium (1 when the row met the
+acceptance test; both optional likewise). Stresses in
 Pa, compression positive; q = sigma1 - sigma3 < 0 and axial_strain < 0 in extension; strains
 as fractions.
 """
@@ -14,6 +16,8 @@ COLUMNS = ("step", "axial_strain", "q", "p", "sigma1", "sigma3", "volumetric_str
            "newton_iterations", "wall_s")
 # The VE work of each step, read when present (curves of older csm versions lack it).
 WORK_COLUMNS = ("dem_steps", "dem_evaluations")
+# The equilibrium of each accepted step, read when present (older curves lack it).
+EQUILIBRIUM_COLUMNS = ("residual_ratio", "equilibrium")
 
 # The paper's biaxial compression at sigma3 = 7 MPa (Fig. 5a): peak and residual plateau.
 PAPER = {
@@ -28,13 +32,14 @@ class CurveError(ValueError):
 
 def read_curve(path):
     """Returns a dict of numpy arrays, one per column of curve.csv (COLUMNS, and WORK_COLUMNS
-    when the file has them), in row order."""
+    and EQUILIBRIUM_COLUMNS when the file has them), in row order."""
     with open(path, newline="", encoding="utf-8") as stream:
         reader = csv.DictReader(stream)
         missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
             raise CurveError(f"{path}: not a csm curve.csv, missing column(s) {', '.join(missing)}")
-        columns = COLUMNS + tuple(c for c in WORK_COLUMNS if c in reader.fieldnames)
+        columns = COLUMNS + tuple(c for c in WORK_COLUMNS + EQUILIBRIUM_COLUMNS
+                                  if c in reader.fieldnames)
         rows = list(reader)
     if not rows:
         raise CurveError(f"{path}: curve.csv has no data row")
@@ -42,6 +47,18 @@ def read_curve(path):
         return {c: np.array([float(r[c]) for r in rows]) for c in columns}
     except ValueError as error:
         raise CurveError(f"{path}: non-numeric value in curve.csv ({error})") from None
+
+
+def equilibrium_summary(curve):
+    """How many rows were not in equilibrium (accepted on their correction alone, or from a
+    checkpoint older than the test) and the largest residual ratio; None without the columns."""
+    if "equilibrium" not in curve:
+        return None
+    out_of_balance = curve["equilibrium"] != 1
+    ratios = curve["residual_ratio"][np.isfinite(curve["residual_ratio"])]
+    return {"rows_not_in_equilibrium": int(np.count_nonzero(out_of_balance)),
+            "steps_not_in_equilibrium": curve["step"][out_of_balance].astype(int).tolist(),
+            "largest_residual_ratio": float(np.max(ratios)) if ratios.size else float("nan")}
 
 
 def summarize_curve(curve, residual_fraction=0.2, modulus_fraction=0.3):

@@ -47,6 +47,15 @@ class FieldsFile:
     def __exit__(self, *exc):
         self.close()
 
+    def loading(self):
+        """The /loading attributes: test, platen, confining_pressure (Pa)."""
+        if "loading" not in self._file:
+            raise FieldsError(f"{self.path}: no /loading group (written before csm stored the "
+                              f"boundary conditions)")
+        attrs = self._file["loading"].attrs
+        return {"test": _text(attrs["test"]), "platen": _text(attrs["platen"]),
+                "confining_pressure": float(attrs["confining_pressure"])}
+
     def step_attributes(self):
         """(name, step, axial_strain, q, p) of every stored step, in step order."""
         out = []

@@ -2,8 +2,11 @@
 
 Each run is a run folder (its curve.csv) or a curve.csv path. Optional overlays: the paper's
 reference (`--paper compression`: peak 38 MPa at 2.2 %, plateau 20 MPa) and any CSV with
-columns axial_strain and q (fraction, Pa) given by `--reference`. Writes curve.png and
-curve_summary.json (peak q, strain at peak, residual, initial modulus per run).
+columns axial_strain and q (fraction, Pa) given by `--reference`. Each row of a curve is a
+marker: filled when the step was accepted in equilibrium, hollow (legend "not in equilibrium")
+when it was accepted on its Newton correction alone (curve.csv's column equilibrium = 0).
+Writes curve.png and curve_summary.json (peak q, strain at peak, residual, initial modulus, the
+rows not in equilibrium and the largest residual ratio per run).
 """
 import argparse
 import csv
@@ -13,7 +16,7 @@ import numpy as np
 
 from . import plotting
 from .cli import default_out, locate
-from .curve import PAPER, CurveError, read_curve, summarize_curve
+from .curve import PAPER, CurveError, equilibrium_summary, read_curve, summarize_curve
 from .summary import output_folder, write_summary
 
 
@@ -43,6 +46,17 @@ def _draw_paper(axis, reference):
     axis.axhline(reference["plateau_q_pa"] / 1e6, color="k", linestyle=":", label="paper: plateau")
 
 
+def _draw_rows(axis, line, eps, values, curve):
+    """The rows of one curve as markers in its line's colour, hollow where not in equilibrium;
+    returns whether any was hollow."""
+    balanced = curve["equilibrium"] == 1 if "equilibrium" in curve else np.ones(eps.size, bool)
+    colour = line.get_color()
+    axis.plot(eps[balanced], values[balanced], "o", color=colour, markersize=3)
+    axis.plot(eps[~balanced], values[~balanced], "o", markerfacecolor="none",
+              markeredgecolor=colour, markersize=5)
+    return bool(np.any(~balanced))
+
+
 def run(args):
     paths = [locate(r, "curve.csv") for r in args.runs]
     labels = list(args.label or [])
@@ -52,11 +66,19 @@ def run(args):
     figure, axes = plotting.new_figure(columns=2)
     q_axis, v_axis = axes[0]
     runs = []
+    hollow = False
     for path, label in zip(paths, labels):
         curve = read_curve(path)
-        q_axis.plot(100 * curve["axial_strain"], curve["q"] / 1e6, label=label)
-        v_axis.plot(100 * curve["axial_strain"], 100 * curve["volumetric_strain"], label=label)
-        runs.append({"label": label, "curve": path, **summarize_curve(curve)})
+        eps = 100 * curve["axial_strain"]
+        for axis, values in ((q_axis, curve["q"] / 1e6), (v_axis, 100 * curve["volumetric_strain"])):
+            line, = axis.plot(eps, values, label=label)
+            hollow = _draw_rows(axis, line, eps, values, curve) or hollow
+        runs.append({"label": label, "curve": path, **summarize_curve(curve),
+                     **(equilibrium_summary(curve) or {})})
+    if hollow:
+        for axis in (q_axis, v_axis):
+            axis.plot([], [], "o", markerfacecolor="none", markeredgecolor="grey",
+                      label="not in equilibrium")
     if args.paper:
         _draw_paper(q_axis, PAPER[args.paper])
     if args.reference:

@@ -1,7 +1,9 @@
 """report: one self-contained HTML page of a run, or of a study of several runs.
 
 For each run folder: the q-eps11 curve (plot_curve, with the paper's reference for
-compression runs when `--paper compression`), von Mises strain maps (fields), the band
+compression runs when `--paper compression`; how many of its rows are not in equilibrium, i.e.
+were accepted on their Newton correction alone, and the largest residual ratio), von Mises
+strain maps (fields), the band
 analysis (shear_band), the void ratio and Zc sections across the band (band_sections) when
 the run has a localised band, and a VE snapshot (ve_snapshot) from the latest checkpoint_*.h5
 when there is one. With several runs: their curves together and, when they span two confining
@@ -22,7 +24,8 @@ from .cli import KNOWN_ERRORS, default_out
 from .summary import output_folder
 
 RUN_KEYS = {
-    "plot_curve": ("peak_q_mpa", "axial_strain_at_peak", "residual_q_mpa", "initial_modulus_pa"),
+    "plot_curve": ("peak_q_mpa", "axial_strain_at_peak", "residual_q_mpa", "initial_modulus_pa",
+                   "rows", "rows_not_in_equilibrium", "largest_residual_ratio"),
     "shear_band": ("step", "axial_strain", "localised", "inclination_deg", "angle_deg",
                    "thickness_m", "length_m", "detection_criterion", "zone_criterion"),
     "band_sections": ("step", "axial_strain", "core_max_void_ratio", "paper_core_max_void_ratio",
@@ -109,8 +112,16 @@ class Page:
 def _run_section(page, run, out, args):
     page.heading(f"Run {run}")
     paper = ["--paper", args.paper] if args.paper else []
-    page.tool("Stress-strain curve", tool_plot_curve, [run, "--out", out] + paper,
-              table_of=lambda s: s["runs"])
+    curve = page.tool("Stress-strain curve", tool_plot_curve, [run, "--out", out] + paper,
+                      table_of=lambda s: s["runs"])
+    if curve and "rows_not_in_equilibrium" not in curve["runs"][0]:
+        page.note("curve.csv has no equilibrium columns (written before csm measured them)")
+    elif curve and curve["runs"][0]["rows_not_in_equilibrium"]:
+        summary = curve["runs"][0]
+        page.note(f"{summary['rows_not_in_equilibrium']} of {summary['rows']} rows are not in "
+                  f"equilibrium (accepted on their Newton correction alone): steps "
+                  f"{', '.join(map(str, summary['steps_not_in_equilibrium']))}; the largest "
+                  f"residual ratio |R_free|/|f_boundary| is {summary['largest_residual_ratio']:.3g}")
     page.tool("Von Mises strain maps", tool_fields,
               [run, "--out", out, "--strains"] + [str(s) for s in args.strains],
               keys=("step", "axial_strain", "von_mises_min", "von_mises_max"),
