@@ -33,15 +33,8 @@ class StiffTangentPoints : public MaterialPoints {
 };
 
 BiaxialSettings specimen(BiaxialLoading loading, double final_strain) {
-  BiaxialSettings s;
-  s.width = 0.01;
-  s.height = 0.02;
-  s.nx = 2;
-  s.ny = 2;
-  s.loading = loading;
-  s.confining_pressure = kSigma3;
-  s.final_axial_strain = final_strain;
-  return s;
+  return {.width = 0.01, .height = 0.02, .nx = 2, .ny = 2, .loading = loading,
+          .confining_pressure = kSigma3, .final_axial_strain = final_strain};
 }
 
 /// One 1 % compression step of the specimen, the step's Dirichlet values in the first iterate.
@@ -154,7 +147,26 @@ LoadStepping stepping(double increment) {
   return l;
 }
 
-void expect_every_row_in_equilibrium(const BalanceRecorder& r, double rtol) {
+/// A run of the linear elastic specimen with a tangent 3 times too stiff, in steps of
+/// `increment`: Newton converges linearly, so each step takes several iterations.
+struct StiffRun {
+  StiffRun(BiaxialLoading loading, double increment)
+      : test(specimen(loading, 0.03), stepping(increment)),
+        elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                -kSigma3 * Tensor2::Identity()),
+        points(elastic, 3.0),
+        recorder(test),
+        status(test.run(points, recorder)) {}
+  BiaxialTest test;
+  LinearElasticPoints elastic;
+  StiffTangentPoints points;
+  BalanceRecorder recorder;
+  RunStatus status;
+};
+
+void expect_every_row_in_equilibrium(const StiffRun& run, double rtol) {
+  ASSERT_EQ(run.status.outcome, RunOutcome::completed) << run.status.message;
+  const BalanceRecorder& r = run.recorder;
   for (std::size_t k = 0; k < r.rows.size(); ++k) {
     EXPECT_EQ(r.rows[k].equilibrium, 1) << "step " << r.rows[k].step;
     EXPECT_LE(r.rows[k].residual_ratio, rtol) << "step " << r.rows[k].step;
@@ -165,16 +177,9 @@ void expect_every_row_in_equilibrium(const BalanceRecorder& r, double rtol) {
 }
 
 TEST(Acceptance, EveryAcceptedRowOfARunIsInEquilibrium) {
-  const BiaxialSettings settings = specimen(BiaxialLoading::compression, 0.03);
-  BiaxialTest test(settings, stepping(0.005));
-  LinearElasticPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
-                              -kSigma3 * Tensor2::Identity());
-  StiffTangentPoints points(elastic, 3.0);
-  BalanceRecorder recorder(test);
-  const RunStatus status = test.run(points, recorder);
-  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
-  ASSERT_EQ(recorder.rows.size(), 6u);
-  expect_every_row_in_equilibrium(recorder, 1e-6);
+  const StiffRun run(BiaxialLoading::compression, 0.005);
+  EXPECT_EQ(run.recorder.rows.size(), 6u);
+  expect_every_row_in_equilibrium(run, 1e-6);
 }
 
 // In extension the axial stress goes from sigma3 (compression) through zero into tension,
@@ -182,16 +187,9 @@ TEST(Acceptance, EveryAcceptedRowOfARunIsInEquilibrium) {
 // still hold the confining pressure's nodal forces, so the test stays load-relative and every
 // step, the one beside the zero crossing included, is solved to 1e-6 of them.
 TEST(Acceptance, TheTestHoldsWhereTheAxialReactionPassesThroughZero) {
-  const BiaxialSettings settings = specimen(BiaxialLoading::extension, 0.03);
-  BiaxialTest test(settings, stepping(0.002));
-  LinearElasticPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
-                              -kSigma3 * Tensor2::Identity());
-  StiffTangentPoints points(elastic, 3.0);
-  BalanceRecorder recorder(test);
-  const RunStatus status = test.run(points, recorder);
-  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
-  expect_every_row_in_equilibrium(recorder, 1e-6);
-  const auto& rows = recorder.rows;
+  const StiffRun run(BiaxialLoading::extension, 0.002);
+  expect_every_row_in_equilibrium(run, 1e-6);
+  const auto& rows = run.recorder.rows;
   const auto nearest = static_cast<std::size_t>(
       std::min_element(rows.begin(), rows.end(), [](const CurveRow& a, const CurveRow& b) {
         return std::abs(a.sigma1) < std::abs(b.sigma1);
@@ -201,7 +199,7 @@ TEST(Acceptance, TheTestHoldsWhereTheAxialReactionPassesThroughZero) {
   EXPECT_LT(std::abs(rows[nearest].sigma1), 0.05 * kSigma3);
   EXPECT_GT(rows.front().sigma1, 0.5 * kSigma3);  // compressive at the start ...
   EXPECT_LT(rows.back().sigma1, -0.2 * kSigma3);  // ... tensile at the end
-  EXPECT_GE(recorder.boundary_norms[nearest], recorder.pressure_norms[nearest]);
+  EXPECT_GE(run.recorder.boundary_norms[nearest], run.recorder.pressure_norms[nearest]);
 }
 
 }  // namespace
