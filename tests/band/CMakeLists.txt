@@ -31,3 +31,11 @@ add_test(NAME band.report_has_band
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_report.sh ${tools} ${out}/np2)
 set_tests_properties(band.report_has_band PROPERTIES FIXTURES_REQUIRED band_run
                      ENVIRONMENT MPLBACKEND=Agg TIMEOUT 180)
+
+# The band run in equilibrium, checked independently: tools/check_equilibrium recomputes the
+# residual ratio of every step from fields.h5 (through the peak and the drop, bonds breaking)
+# and holds each row to the scene's tolerance (residual_rtol 1e-3, residual_atol 400 N/m).
+add_test(NAME band.in_equilibrium
+         COMMAND ${CSM_PYTHON} ${tools}/check_equilibrium ${out}/np2 --rtol 1e-3 --atol 400
+                 --out ${out}/np2_check)
+set_tests_properties(band.in_equilibrium PROPERTIES FIXTURES_REQUIRED band_run TIMEOUT 120)

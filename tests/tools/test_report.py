@@ -41,6 +41,19 @@ class ReportTest(unittest.TestCase):
                      "core_max_void_ratio", "core_width_m"):
             self.assertIn(text, page)
 
+    def test_report_counts_the_rows_not_in_equilibrium(self):
+        eps, q = toolsupport.peak_plateau_curve()
+        equilibrium = [0 if e > 0.077 else 1 for e in eps]  # the last three rows
+        toolsupport.write_curve(os.path.join(self.run_dir, "curve.csv"), eps, q,
+                                equilibrium=equilibrium)
+        done = toolsupport.run_tool("report", self.run_dir)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        with open(os.path.join(self.run_dir, "post", "report.html"), encoding="utf-8") as stream:
+            page = stream.read()
+        self.assertIn(f"3 of {len(eps)} rows are not in equilibrium", page)
+        self.assertIn("steps 78, 79, 80", page)
+        self.assertIn("largest residual ratio |R_free|/|f_boundary| is 0.01", page)
+
     def test_study_report_fits_mohr_coulomb(self):
         second = os.path.join(self.folder.name, "run2")
         os.makedirs(second)
