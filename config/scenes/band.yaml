@@ -42,7 +42,9 @@ solver:
   max_iterations: 20
   easy_iterations: 6
   residual_atol: 400          # N/m: one bond rupture in an 80-grain VE moves a nodal force by
-                              # a few hundred N/m, so tighter tolerances chase rupture noise
+                              # a few hundred N/m, so tighter tolerances chase rupture noise;
+                              # 400 N/m is 2.4e-3 of the boundary forces at most here (not a
+                              # paper scene: ctest band.in_equilibrium checks every row)
   predictor: axial            # the settings below were chosen with it (docs/band-scene.md); the
                               # secant predictor takes 49 steps instead of 37 here (113 s vs 65 s)
 
