@@ -102,6 +102,22 @@ TEST_F(FieldsWriterTest, MeshAndStepReadBackWithShapesAndValues) {
         << name;
 }
 
+// The boundary conditions a reader needs to recompute the force balance (check_equilibrium):
+// written into a new file, kept as they are by a restart that appends.
+TEST_F(FieldsWriterTest, LoadingIsWrittenOnceIntoANewFile) {
+  FieldsWriter(path, mesh, FieldsFileMode::create, -1, LoadingView{"extension", "rough", 7e6});
+  FieldsWriter(path, mesh, FieldsFileMode::append, 0, LoadingView{"compression", "smooth", 2e6});
+  h5::H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+  h5::H5Id loading(H5Gopen2(file.get(), "loading", H5P_DEFAULT), "open of /loading");
+  EXPECT_EQ(h5::read_string_attribute(loading.get(), "test"), "extension");
+  EXPECT_EQ(h5::read_string_attribute(loading.get(), "platen"), "rough");
+  EXPECT_EQ(read_double_attribute(loading.get(), "confining_pressure"), 7e6);
+  const std::filesystem::path bare = directory.path() / "bare.h5";
+  FieldsWriter(bare, mesh, FieldsFileMode::create);
+  h5::H5Id without(H5Fopen(bare.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+  EXPECT_FALSE(h5::has_link(without.get(), "loading"));
+}
+
 TEST_F(FieldsWriterTest, RefusesToOverwriteAnExistingFile) {
   std::ofstream(path) << "earlier results";
   EXPECT_THROW(FieldsWriter(path, mesh, FieldsFileMode::create), std::runtime_error);
