@@ -66,7 +66,7 @@ RestartPoint open_restart(const std::string& path, const config::Scene& scene, s
   check_restart_scene(written, scene);
   std::string warning;
   r.state = from_macro_section(r.reader->macro(), &warning);
-  if (!warning.empty()) print_root("csm run: warning: " + warning + "\n");
+  if (!warning.empty()) report_error("run", "warning: " + warning);
   return r;
 }
 

@@ -45,3 +45,10 @@ add_test(NAME run.smoke_np2_in_equilibrium
                  --rtol 1e-3 --atol 20 --out ${out}/np2_check)
 set_tests_properties(run.smoke_np2_in_equilibrium PROPERTIES FIXTURES_REQUIRED smoke_np2
                      TIMEOUT 120)
+
+# A checkpoint of an older csm (no equilibrium columns in its curve) still loads.
+add_test(NAME run.restart_from_an_older_checkpoint
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/older_checkpoint.sh ${CSM_PYTHON} ${CSM_MPIEXEC} --
+                 ${csm} ${smoke} ${out}/older ${out}/np2/checkpoint_0002.h5 ${out}/np2/curve.csv)
+set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_REQUIRED smoke_np2
+                     TIMEOUT 300 PROCESSORS 2)

@@ -142,6 +142,15 @@ class CheckEquilibrium(unittest.TestCase):
         done = run_tool("check_equilibrium", self.run_dir, "--rtol", "1e-3")
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
 
+    def test_a_row_without_a_stored_ratio_is_unmeasured_not_mismatched(self):
+        write_run(self.run_dir, 1, 1, no_displacement, np.eye(2), HALF, float("nan"),
+                  equilibrium=0)
+        done = run_tool("check_equilibrium", self.run_dir)
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        summary = summary_of(self.run_dir)
+        self.assertEqual(summary["unmeasured_steps"], [1])
+        self.assertEqual(summary["mismatched_steps"], [])
+
     def test_fields_without_the_loading_are_refused(self):
         write_run(self.run_dir, 1, 1, no_displacement, np.eye(2), HALF, SMOOTH_RATIO,
                   loading=False)

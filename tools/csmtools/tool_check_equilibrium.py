@@ -6,8 +6,10 @@ pressure's nodal forces on the deformed lateral faces (3-point Gauss per quadrat
 Dirichlet dofs of the biaxial test (csmtools/equilibrium.py), and compares
 |R_free| / |f_boundary| with the row of RUN/curve.csv (column residual_ratio). With --rtol (and
 --atol, N/m) it also checks every row marked equilibrium 1 against the acceptance test
-|R_free| <= max(rtol |f_boundary|, atol). Writes check_equilibrium.json; exit status 1 when a
-stored ratio differs by more than --tolerance or a row fails the test, 2 on bad input.
+|R_free| <= max(rtol |f_boundary|, atol). Rows whose stored ratio is nan (restored from a
+checkpoint written before csm measured it) are listed as unmeasured. Writes
+check_equilibrium.json; exit status 1 when a stored ratio differs by more than --tolerance or a
+row fails the test, 2 on bad input.
 It shares no code with csm: it is the independent check of csm's claim.
 """
 import argparse
@@ -66,7 +68,10 @@ def run(args):
                           "stored": stored, "difference": abs(recomputed - stored),
                           "equilibrium": int(in_equilibrium), "passes_test": passes,
                           "F_difference": float(np.max(np.abs(F.reshape(-1, 4) - data["F"])))})
-    mismatched = [s["step"] for s in steps if not s["difference"] <= args.tolerance]
+    # A row restored from a checkpoint older than the test has no ratio (nan): nothing to check.
+    unmeasured = [s["step"] for s in steps if np.isnan(s["stored"])]
+    mismatched = [s["step"] for s in steps
+                  if not s["difference"] <= args.tolerance and s["step"] not in unmeasured]
     failing = [s["step"] for s in steps if not s["passes_test"]]
     print(f"{'step':>6} {'|R_free| N/m':>13} {'|f_bnd| N/m':>12} {'recomputed':>11} "
           f"{'curve.csv':>11} {'eq':>3}")
@@ -76,7 +81,9 @@ def run(args):
     summary = {
         "steps": steps, "tolerance": args.tolerance, "rtol": args.rtol, "atol": args.atol,
         "mismatched_steps": mismatched, "steps_failing_the_test": failing,
-        "largest_difference": max(s["difference"] for s in steps),
+        "unmeasured_steps": unmeasured,
+        "largest_difference": max((s["difference"] for s in steps
+                                   if s["step"] not in unmeasured), default=float("nan")),
         "largest_F_difference": max(s["F_difference"] for s in steps),
         "failed": bool(mismatched or failing),
     }
@@ -84,5 +91,5 @@ def run(args):
     summary["files"] = [write_summary(os.path.join(out, "check_equilibrium.json"), summary)]
     print(f"check_equilibrium: {len(steps)} steps, largest |recomputed - stored| "
           f"{summary['largest_difference']:.2e}; {len(mismatched)} mismatched, "
-          f"{len(failing)} failing the test")
+          f"{len(failing)} failing the test, {len(unmeasured)} without a stored ratio")
     return summary
