@@ -16,7 +16,15 @@
 namespace csm::comm {
 
 /// What the master asks of the workers.
-enum class FarmCommand : int { evaluate = 1, commit = 2, rollback = 3, migrate = 4, checkpoint = 5, stop = 6 };
+enum class FarmCommand : int {
+  evaluate = 1,
+  commit = 2,
+  rollback = 3,
+  migrate = 4,
+  checkpoint = 5,
+  stop = 6,
+  rupture_pass = 7
+};
 
 /// Message tags of the farm (kept apart from anything else on the communicator).
 inline constexpr int kCommandTag = 7101;

@@ -43,6 +43,12 @@ class LocalFarm final : public macro::MaterialPoints {
     for (P& p : points_) p.rollback();
   }
 
+  std::int64_t break_overloaded_bonds() override {
+    std::int64_t broken = 0;
+    for (P& p : points_) broken += p.break_overloaded_bonds();
+    return broken;
+  }
+
   /// The load step reported in FarmError messages.
   void setLoadStep(std::int64_t step) { step_ = step; }
 

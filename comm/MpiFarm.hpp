@@ -157,6 +157,12 @@ class MpiFarm final : public macro::MaterialPoints {
     for (auto& [gp, point] : points_) point.rollback();
   }
 
+  /// Master: the rupture pass of every point; the count is an integer sum over the ranks.
+  std::int64_t break_overloaded_bonds() override {
+    broadcastCommand(FarmCommand::rupture_pass);
+    return sumOverRanks(residentRuptures());
+  }
+
   /// Master, between load steps: moves committed states so that gp is owned by target[gp];
   /// returns the number of gps moved.
   std::size_t migrate(const std::vector<int>& target) {
@@ -279,6 +285,20 @@ class MpiFarm final : public macro::MaterialPoints {
       if (status[i] == PointStatus::raised) raised[batch.gps[i]] = out[batch.gps[i]].failure;
   }
 
+  /// The rupture pass of the points resident on this rank; the bonds they broke.
+  std::int64_t residentRuptures() {
+    std::int64_t broken = 0;
+    for (auto& [gp, point] : points_) broken += point.break_overloaded_bonds();
+    return broken;
+  }
+
+  /// The sum of `count` over all ranks, at the master (0 elsewhere).
+  std::int64_t sumOverRanks(std::int64_t count) {
+    std::int64_t total = 0;
+    checkMpi(MPI_Reduce(&count, &total, 1, MPI_INT64_T, MPI_SUM, 0, comm_), "MPI_Reduce");
+    return total;
+  }
+
   /// Worker: runs one command; false once told to stop.
   bool serveOne(const std::vector<double>& message) {
     const auto command = static_cast<FarmCommand>(static_cast<int>(message.at(0)));
@@ -303,6 +323,9 @@ class MpiFarm final : public macro::MaterialPoints {
           collectiveCheckpoint({}, {}, {});
         } catch (const CheckpointError&) {  // the master reports it; the workers carry on
         }
+        return true;
+      case FarmCommand::rupture_pass:
+        sumOverRanks(residentRuptures());
         return true;
       case FarmCommand::stop:
         return false;

@@ -198,6 +198,10 @@ struct SolverParams {
   /// equilibrium: a step is a solution only in equilibrium; correction: also on a small
   /// correction alone (the peers' test; curve.csv marks such rows equilibrium 0).
   Acceptance acceptance = Acceptance::equilibrium;
+  /// 0: bonds break inside the VEs' DEM runs, iterate by iterate. N > 0: the VEs hold their
+  /// bonds during a step's Newton iterations; after convergence every bond with ζ > 1 breaks in
+  /// all gps at once and the step is solved again, at most N times before it is cut.
+  int max_rupture_passes = 0;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;

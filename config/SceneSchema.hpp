@@ -134,6 +134,7 @@ void declare(Keys& k, SolverParams& p) {
   k("correction_rtol", p.correction_rtol, closed_open(0.0, 1.0), kOptional);
   k("correction_reference", p.correction_reference, any(), kOptional);
   k("acceptance", p.acceptance, any(), kOptional);
+  k("max_rupture_passes", p.max_rupture_passes, at_least(0), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
 }

@@ -91,6 +91,7 @@ void LoadStepping::validate() const {
           "> 0 for one of them at least", 0.0);
   require(acceptance == Acceptance::equilibrium || correction_rtol > 0.0, s, "correction_rtol",
           "> 0 with the correction acceptance", correction_rtol);
+  require(max_rupture_passes >= 0, s, "max_rupture_passes", ">= 0", max_rupture_passes);
 }
 
 }  // namespace csm::macro

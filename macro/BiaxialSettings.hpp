@@ -60,6 +60,9 @@ struct LoadStepping {
   CorrectionReference correction_reference = CorrectionReference::displacement;
   StepPredictor predictor = StepPredictor::axial;
   Acceptance acceptance = Acceptance::equilibrium;
+  /// Rupture passes after a converged solve (MaterialPoints::break_overloaded_bonds), at most
+  /// this many per attempt; 0: none (the points break their bonds inside their trials).
+  int max_rupture_passes = 0;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

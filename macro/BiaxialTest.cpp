@@ -135,6 +135,33 @@ void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& st
   }
 }
 
+// The material-point contract's rupture passes: the bonds overloaded at the converged solution
+// break in all gps at once and the step is solved again from that solution, until no bond is
+// overloaded. A failed solve, or bonds still overloaded after max_rupture_passes, fails the
+// attempt, which solve_step then cuts like any other.
+void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points,
+                                  const DirichletConditions& bc, const Eigen::VectorXd& u_n,
+                                  StepAttempt& attempt) const {
+  if (stepping_.max_rupture_passes == 0) return;
+  for (;;) {
+    const std::int64_t broken = points.break_overloaded_bonds();
+    if (broken == 0) return;
+    if (attempt.rupture_passes == stepping_.max_rupture_passes) {
+      attempt.report.converged = false;
+      attempt.report.reason = "RUPTURE_PASSES_EXHAUSTED";
+      attempt.report.failure = std::to_string(broken) + " bonds still overloaded after " +
+                               std::to_string(attempt.rupture_passes) + " rupture passes";
+      return;
+    }
+    ++attempt.rupture_passes;
+    newton.invalidate_cache();
+    const int iterations = attempt.report.iterations;
+    attempt.report = newton.solve(bc, attempt.u, u_n);
+    attempt.report.iterations += iterations;
+    if (!attempt.report.converged) return;
+  }
+}
+
 // Tries state.increment, cutting it after each failure, until a step converges or the
 // increment falls below min_increment. The last step is trimmed to land on the final strain.
 StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
@@ -151,6 +178,8 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
                        : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
     attempt.report = newton.solve(bc, attempt.u, u);
+    attempt.rupture_passes = 0;
+    if (attempt.report.converged) settle_ruptures(newton, points, bc, u, attempt);
     if (attempt.report.converged) return attempt;
     points.rollback();
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
@@ -170,6 +199,7 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.dem_evaluations = cost.dem_evaluations;
   row.residual_ratio = attempt.report.residual_ratio;
   row.equilibrium = attempt.report.equilibrium ? 1 : 0;
+  row.rupture_passes = attempt.rupture_passes;
   state.axial_strain = row.axial_strain;
   state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());

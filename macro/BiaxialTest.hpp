@@ -25,7 +25,8 @@ namespace csm::macro {
 struct StepAttempt {
   double level = 0.0;
   Eigen::VectorXd u;
-  NewtonReport report;
+  NewtonReport report;     ///< of the last solve; its iterations count every pass's
+  int rupture_passes = 0;  ///< solves after the first, each after a rupture pass
 };
 
 class BiaxialTest {
@@ -58,6 +59,9 @@ class BiaxialTest {
   [[nodiscard]] CurveRow measure(const SnesNewton& newton, const Eigen::VectorXd& u,
                                  double level) const;
   void check_start(const MaterialPoints& points, const MacroState& state) const;
+  /// The rupture passes of a converged attempt (see LoadStepping::max_rupture_passes).
+  void settle_ruptures(SnesNewton& newton, MaterialPoints& points, const DirichletConditions& bc,
+                       const Eigen::VectorXd& u_n, StepAttempt& attempt) const;
   StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
                          MacroState& state, const Eigen::VectorXd& u, double level) const;
   /// What a load step cost, failed attempts included (CurveRow's last three columns).

@@ -17,6 +17,7 @@ class FailingPointWrapper : public MaterialPoints {
                 std::vector<PointResponse>& out) override;
   void commit() override;
   void rollback() override;
+  std::int64_t break_overloaded_bonds() override { return inner_.break_overloaded_bonds(); }
 
   /// How many trials of the chosen gp were failed on purpose.
   [[nodiscard]] int failures() const { return failures_; }

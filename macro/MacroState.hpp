@@ -18,7 +18,7 @@ struct CurveRow {
   double sigma1 = 0.0;        ///< axial stress: -(platen reaction)/(current top width), Pa
   double sigma3 = 0.0;        ///< the confining pressure, Pa
   double volumetric_strain = 0.0;  ///< -(A - A0)/A0 from the deformed boundary
-  int newton_iterations = 0;       ///< of the converged attempt
+  int newton_iterations = 0;       ///< of the converged attempt, its rupture passes included
   double wall_s = 0.0;             ///< wall time of the step, failed attempts included
   /// The VE work of the step, failed attempts included: DEM steps over all gps, and the gp
   /// evaluations that ran any (answers from a cached trial or a linearisation cost none).
@@ -29,6 +29,9 @@ struct CurveRow {
   /// a checkpoint written before csm measured it, whose ratio is NaN).
   double residual_ratio = 0.0;
   int equilibrium = 0;
+  /// Rupture passes of the converged attempt (solver.max_rupture_passes): solves after the
+  /// first that broke the bonds overloaded at the solution before solving again.
+  int rupture_passes = 0;
 };
 
 struct MacroState {

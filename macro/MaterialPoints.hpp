@@ -63,6 +63,13 @@ class MaterialPoints {
 
   /// Discard every trial (after a failed load step); committed states are untouched.
   virtual void rollback() = 0;
+
+  /// The rupture pass of a load step, for points whose trials hold their bonds intact
+  /// (`dem.hold_ruptures`, set by `solver.max_rupture_passes` > 0): every bond whose rupture
+  /// index exceeds 1 at the last trial breaks, in all gps at once, and later trials of the step
+  /// start with it broken. Returns the number of bonds broken; materials without bonds break
+  /// none. A `rollback` forgets the step's ruptures, a `commit` keeps them.
+  virtual std::int64_t break_overloaded_bonds() { return 0; }
 };
 
 }  // namespace csm::macro

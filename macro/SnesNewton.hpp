@@ -112,6 +112,9 @@ class SnesNewton {
   /// Evaluates the material points at u (with their tangents if asked) unless the cache
   /// already holds that; false on failure.
   bool evaluate_at(const Eigen::VectorXd& u, bool want_tangent = false);
+  /// Forgets the cached evaluation: the material points changed under it (a rupture pass), so
+  /// the next evaluation at the same u must ask them again.
+  void invalidate_cache() { cache_valid_ = false; }
   /// Material-point evaluations asked for by this solver so far, and those with tangents.
   [[nodiscard]] int evaluations() const { return evaluations_; }
   [[nodiscard]] int tangent_evaluations() const { return tangent_evaluations_; }

@@ -34,6 +34,10 @@ constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 1> kRati
 constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kEquilibriumColumn{{
     {"curve_equilibrium", &macro::CurveRow::equilibrium},
 }};
+/// The rupture passes, which checkpoints written before csm had them lack (read as 0).
+constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kPassesColumn{{
+    {"curve_rupture_passes", &macro::CurveRow::rupture_passes},
+}};
 
 template <class T>
 const std::vector<T>& require(const std::map<std::string, std::vector<T>>& arrays,
@@ -83,6 +87,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.ints, kCurveCounts, state.curve);
   store_columns(s.reals, kRatioColumn, state.curve);
   store_columns(s.ints, kEquilibriumColumn, state.curve);
+  store_columns(s.ints, kPassesColumn, state.curve);
   return s;
 }
 
@@ -109,6 +114,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
                  " curve rows predate the equilibrium test: their residual_ratio is nan and "
                  "equilibrium 0 in curve.csv";
   }
+  if (section.ints.count(kPassesColumn[0].first) != 0)
+    load_columns(section.ints, kPassesColumn, state.curve);
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

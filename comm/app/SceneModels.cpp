@@ -36,6 +36,7 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.correction_reference = macro::correction_reference_from_name(
       std::string(config::name_of(p.correction_reference)));
   s.acceptance = macro::acceptance_from_name(std::string(config::name_of(p.acceptance)));
+  s.max_rupture_passes = p.max_rupture_passes;
   s.predictor = macro::predictor_from_name(std::string(config::name_of(p.predictor)));
   return s;
 }
@@ -68,6 +69,7 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   s.max_steps = d.max_steps;
   s.trial_start = d.trial_start == config::TrialStart::committed ? micro::TrialStart::committed
                                                                  : micro::TrialStart::last_trial;
+  s.hold_ruptures = scene.solver.max_rupture_passes > 0;
   return s;
 }
 

@@ -17,6 +17,7 @@ class VePoint {
   macro::PointResponse evaluate(const macro::Tensor2& F, bool want_tangent);
   void commit() { point_.commit(); }
   void rollback() { point_.rollback(); }
+  std::int64_t break_overloaded_bonds() { return point_.break_overloaded_bonds(); }
 
   [[nodiscard]] micro::FlatState flatten() const { return point_.flatten(); }
   static VePoint unflatten(const micro::FlatState& flat) {

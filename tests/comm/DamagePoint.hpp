@@ -81,9 +81,21 @@ class DamagePoint {
     kappa_ = trial_kappa_;
     history_.push_back(kappa_);
     has_trial_ = false;
+    bond_reported_ = false;
   }
 
-  void rollback() { has_trial_ = false; }
+  void rollback() {
+    has_trial_ = false;
+    bond_reported_ = false;
+  }
+
+  /// One "bond" per gp, reported broken by the first rupture pass of a step whose trial
+  /// damages the point further (κ_trial > max(κ, κ0)); 0 after that within the step.
+  std::int64_t break_overloaded_bonds() {
+    if (!has_trial_ || bond_reported_ || trial_kappa_ <= std::max(kappa_, s_.kappa0)) return 0;
+    bond_reported_ = true;
+    return 1;
+  }
 
   [[nodiscard]] double kappa() const { return kappa_; }
   [[nodiscard]] const std::vector<double>& history() const { return history_; }
@@ -187,6 +199,7 @@ class DamagePoint {
   double kappa_ = 0.0;
   double trial_kappa_ = 0.0;
   bool has_trial_ = false;
+  bool bond_reported_ = false;  ///< this step's rupture pass has reported the bond
   std::vector<double> grain_x_, grain_r_;
   std::vector<double> history_;
 };

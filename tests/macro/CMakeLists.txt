@@ -8,6 +8,7 @@ add_executable(csm_macro_tests
   test_biaxial_closed_form.cpp
   test_newton.cpp
   test_load_stepping.cpp
+  test_rupture_passes.cpp
   test_outputs.cpp
   test_acceptance.cpp
 )

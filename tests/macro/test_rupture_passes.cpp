@@ -1,0 +1,131 @@
+// The rupture passes of a load step: re-solves after bonds break at the converged state, never
+// a step accepted with bonds still overloaded.
+#include "macro/BiaxialTest.hpp"
+#include "macro/NeoHookeanPoints.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace csm::macro {
+namespace {
+
+const IsotropicElasticity kElastic = IsotropicElasticity::from_young_poisson(1e9, 0.3);
+
+/// Material points with bonds: each bond broken leaves 95 % of the stiffness and stress of the
+/// material before it. A step's converged trial overloads `bonds_per_step` bonds, which the
+/// rupture passes break one per pass; a rollback forgets them, a commit keeps them.
+class RupturingPoints : public MaterialPoints {
+ public:
+  RupturingPoints(MaterialPoints& inner, int bonds_per_step)
+      : inner_(inner), bonds_per_step_(bonds_per_step) {}
+  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
+  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                std::vector<PointResponse>& out) override {
+    inner_.evaluate(F_trial, want_tangent, out);
+    const double intact = std::pow(0.95, committed_broken_ + step_broken_);
+    for (PointResponse& r : out) {
+      r.cauchy *= intact;
+      r.piola *= intact;
+      r.tangent *= intact;
+    }
+    ++evaluations_since_pass_;
+  }
+  void commit() override {
+    inner_.commit();
+    committed_broken_ += step_broken_;
+    step_broken_ = 0;
+  }
+  void rollback() override {
+    inner_.rollback();
+    step_broken_ = 0;
+  }
+  std::int64_t break_overloaded_bonds() override {
+    EXPECT_GT(evaluations_since_pass_, 0) << "a pass without a solve since the last one";
+    evaluations_since_pass_ = 0;
+    if (step_broken_ == bonds_per_step_) return 0;
+    ++step_broken_;
+    return 1;
+  }
+  [[nodiscard]] int committed_broken() const { return committed_broken_; }
+
+ private:
+  MaterialPoints& inner_;
+  int bonds_per_step_;
+  int committed_broken_ = 0, step_broken_ = 0, evaluations_since_pass_ = 0;
+};
+
+struct Rows : BiaxialObserver {
+  std::vector<CurveRow> rows;
+  std::vector<std::string> failures;
+  void on_step(const StepSnapshot& s) override { rows.push_back(s.row); }
+  void on_failed_attempt(const FailedAttempt& a) override { failures.push_back(a.reason); }
+  void on_stop(const RunStatus&) override {}
+};
+
+BiaxialSettings small_specimen() {
+  BiaxialSettings s;
+  s.width = 0.01;
+  s.height = 0.02;
+  s.nx = 1;
+  s.ny = 2;
+  s.confining_pressure = 0.0;
+  s.final_axial_strain = 0.003;
+  return s;
+}
+
+LoadStepping stepping(int max_rupture_passes) {
+  LoadStepping s;
+  s.initial_increment = 1e-3;
+  s.max_increment = 1e-3;
+  s.min_increment = 2.5e-4;
+  s.residual_rtol = 1e-10;
+  s.residual_atol = 1e-6;
+  s.max_rupture_passes = max_rupture_passes;
+  return s;
+}
+
+TEST(RupturePasses, EachStepIsSolvedAgainUntilNoBondIsOverloaded) {
+  BiaxialTest test(small_specimen(), stepping(5));
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+  RupturingPoints points(inner, 2);
+  Rows observed;
+  const RunStatus status = test.run(points, observed);
+  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
+  ASSERT_EQ(observed.rows.size(), 3u);
+  EXPECT_TRUE(observed.failures.empty());
+  for (const CurveRow& row : observed.rows) {
+    EXPECT_EQ(row.rupture_passes, 2);
+    // A uniform loss of stiffness leaves the displacement-controlled, unconfined specimen in
+    // equilibrium: the solves after the passes take no iteration, but they do evaluate the
+    // points again (the stresses below are those after the ruptures).
+    EXPECT_GE(row.newton_iterations, 1);
+    EXPECT_EQ(row.equilibrium, 1);
+  }
+  EXPECT_EQ(points.committed_broken(), 6);
+  // Unconfined plane strain, uniform: the axial stress is E/(1 − ν²)·ε of the material left
+  // after the ruptures, 0.95^(2k) of it at step k (finite strain, so to 1 %).
+  for (int k = 1; k <= 3; ++k) {
+    const double expected = 1e9 / (1.0 - 0.09) * 1e-3 * k * std::pow(0.95, 2 * k);
+    EXPECT_NEAR(observed.rows[k - 1].sigma1, expected, 1e-2 * expected) << "step " << k;
+  }
+}
+
+TEST(RupturePasses, AStepWithBondsStillOverloadedIsNeverAccepted) {
+  BiaxialTest test(small_specimen(), stepping(1));
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+  RupturingPoints points(inner, 2);
+  Rows observed;
+  const RunStatus status = test.run(points, observed);
+  EXPECT_EQ(status.outcome, RunOutcome::step_too_small);
+  EXPECT_TRUE(observed.rows.empty());
+  ASSERT_EQ(observed.failures.size(), 3u);  // 1e-3, 5e-4, 2.5e-4, then below the minimum
+  for (const std::string& reason : observed.failures)
+    EXPECT_NE(reason.find("RUPTURE_PASSES_EXHAUSTED"), std::string::npos) << reason;
+  EXPECT_EQ(points.committed_broken(), 0);
+}
+
+}  // namespace
+}  // namespace csm::macro
