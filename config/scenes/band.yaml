@@ -29,11 +29,12 @@ grains:
 dem:
   integrator: gear            # FIRE (seed 1) stalled at the first peak, 0.45 %
   max_steps: 5000
+  trial_start: committed      # every Newton iterate from the committed state (the contract)
 
 tangent:
-  kind: numerical             # the contact tangent converges at a rate of ~0.92 near the peak
-  scheme: forward
-  perturbation: 1.0e-4        # with 1e-5 this scene stalls at its peak (0.74 %)
+  # The consistent VE tangent: 1 Newton iteration per step before the first ruptures, no extra
+  # DEM run (the forward-difference tangent it replaced needed a perturbation of 1e-4 here).
+  kind: condensed
 
 solver:
   line_search: basic          # bt stagnates at the onset of bond breakage (DIVERGED_LINE_SEARCH)
@@ -47,10 +48,13 @@ solver:
                               # paper scene: ctest band.in_equilibrium checks every row)
   predictor: axial            # the settings below were chosen with it (docs/band-scene.md); the
                               # secant predictor takes 49 steps instead of 37 here (113 s vs 65 s)
+  # The rupture set of a step is the solver's: bonds held during the iterations, then broken
+  # where zeta > 1 and the step solved again (18 steps to 0.9 %, up to 17 passes a step).
+  max_rupture_passes: 20
 
 output:
   fields_every: 1
   vtk: true
 
 checkpoint:
-  every: 10                   # step 20, after the peak (step 14), is where the restart test starts
+  every: 5                    # step 15, after the peak (step 14), is where the restart test starts
