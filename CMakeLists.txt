@@ -1,7 +1,7 @@
 # csm — cross-scale FEM×DEM solver for cemented granular materials.
 # Libraries per layer (one-way dependencies):
 #   csm_config  scene files (yaml-cpp)
-#   csm_micro   DEM volume element (Eigen, UMFPACK, Boost.Serialization only)
+#   csm_micro   DEM volume element (Eigen, KLU, Boost.Serialization only)
 #   csm_macro   plane-strain Q8 FEM (Eigen, PETSc)
 #   csm_comm    MPI farm, HDF5 checkpoint, the csm executable (everything)
 cmake_minimum_required(VERSION 3.25)

@@ -24,13 +24,14 @@ add_library(csm::metis INTERFACE IMPORTED)
 target_include_directories(csm::metis INTERFACE ${METIS_INCLUDE_DIR})
 target_link_libraries(csm::metis INTERFACE ${METIS_LIBRARY})
 
-# UMFPACK (SuiteSparse, libsuitesparse-dev): the sparse LU of the VEs' grain stiffness, through
-# Eigen's UmfPackLU; 2-3 times faster than Eigen's own SparseLU on a 400-grain VE (measured).
-find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(UMFPACK_LIBRARY umfpack REQUIRED)
-add_library(csm::umfpack INTERFACE IMPORTED)
-target_include_directories(csm::umfpack INTERFACE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(csm::umfpack INTERFACE ${UMFPACK_LIBRARY})
+# KLU (SuiteSparse, libsuitesparse-dev): the sparse LU of the VEs' grain stiffness, through
+# Eigen's KLU; on a 400-grain VE 2.3 times faster than UMFPACK and 3 times faster than Eigen's
+# own SparseLU (docs/PERFORMANCE.md), pure C without BLAS, so deterministic.
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+add_library(csm::klu INTERFACE IMPORTED)
+target_include_directories(csm::klu INTERFACE ${KLU_INCLUDE_DIR})
+target_link_libraries(csm::klu INTERFACE ${KLU_LIBRARY})
 
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization)
 find_package(yaml-cpp REQUIRED)

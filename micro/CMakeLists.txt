@@ -1,5 +1,5 @@
-# csm_micro: the DEM volume element. Eigen, UMFPACK and Boost.Serialization only: no MPI, PETSc
-# or HDF5.
+# csm_micro: the DEM volume element. Eigen, KLU (SuiteSparse) and Boost.Serialization only: no
+# MPI, PETSc or HDF5.
 add_library(csm_micro
   ContactForces.cpp
   ContactParameters.cpp
@@ -28,4 +28,4 @@ target_include_directories(csm_micro PUBLIC ${PROJECT_SOURCE_DIR})
 # sqrt: a libm call kept only to set errno stops GCC from vectorising a loop with a square root;
 # sqrt itself is correctly rounded either way.
 target_compile_options(csm_micro PRIVATE -ffp-contract=off -fno-math-errno)
-target_link_libraries(csm_micro PUBLIC Eigen3::Eigen csm::umfpack Boost::serialization)
+target_link_libraries(csm_micro PUBLIC Eigen3::Eigen csm::klu Boost::serialization)

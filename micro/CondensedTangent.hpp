@@ -10,7 +10,7 @@
 /// affine stiffness minus the relaxation of the fluctuations, with the geometric terms of each
 /// contact (fn/d, ft/d) and of the branch vectors' change. It is objective: a rigid spin of the
 /// cell turns every force with it, so A:(W·F) = W·P. Deterministic: the same VE gives the same
-/// bits (UMFPACK's LU on a matrix assembled in stored contact order).
+/// bits (KLU's LU on a matrix assembled in stored contact order).
 #include <Eigen/Core>
 
 #include <optional>

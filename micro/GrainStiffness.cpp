@@ -91,37 +91,43 @@ GrainStiffness::GrainStiffness(const VolumeElement& ve,
   B_(0, 0) = B_(1, 1) = -1.0;
   B_(0, 3) = B_(1, 4) = 1.0;
   B_(2, 2) = B_(3, 5) = 1.0 / rotation_scale_;
-  const std::size_t n = 3 * grains_;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 4);
-  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  // Two passes over the contacts, the first for the diagonal (which says which unknowns are
+  // free), the second inserting into columns reserved from the contact graph: no triplet list,
+  // whose fresh megabyte of pages cost more than the assembly on this VM (measured).
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(3 * grains_));
   for (const LinearisedContact& c : contacts) {
     if (c.status == ContactStatus::open) continue;
-    const Eigen::Matrix<double, 6, 4> BtC = B_.transpose() * c.response;
-    const Eigen::Matrix<double, 6, 6> local = -BtC * B_;
-    const Eigen::Matrix<double, 6, 4> local_coupling = -BtC * cell_kinematics(c);
-    for (int a = 0; a < 6; ++a) {
-      const auto row = static_cast<Eigen::Index>(unknown_of(c, a));
-      coupling.row(row) += local_coupling.row(a);
-      diagonal(row) += local(a, a);
-      for (int b = 0; b < 6; ++b)
-        entries.emplace_back(static_cast<int>(row), static_cast<int>(unknown_of(c, b)),
-                             local(a, b));
-    }
+    const Eigen::Matrix<double, 6, 6> local = grain_block(c);
+    for (int a = 0; a < 6; ++a) diagonal(static_cast<Eigen::Index>(unknown_of(c, a))) += local(a, a);
   }
   choose_free_unknowns(contacts, diagonal);
-  std::vector<Eigen::Triplet<double>> free_entries;
-  free_entries.reserve(entries.size());
-  for (const auto& e : entries) {
-    const int r = free_index_[static_cast<std::size_t>(e.row())];
-    const int col = free_index_[static_cast<std::size_t>(e.col())];
-    if (r >= 0 && col >= 0) free_entries.emplace_back(r, col, e.value());
-  }
+  const std::vector<int> count = contact_counts(contacts, grains_);
+  Eigen::VectorXi column_sizes(free_count_);
+  for (std::size_t u = 0; u < 3 * grains_; ++u)
+    if (free_index_[u] >= 0) column_sizes(free_index_[u]) = 3 * (1 + count[u / 3]);
   K_.resize(free_count_, free_count_);
-  K_.setFromTriplets(free_entries.begin(), free_entries.end());
+  K_.reserve(column_sizes);
   K_F_ = Eigen::MatrixXd::Zero(free_count_, 4);
-  for (std::size_t u = 0; u < n; ++u)
-    if (free_index_[u] >= 0) K_F_.row(free_index_[u]) = coupling.row(static_cast<Eigen::Index>(u));
+  for (const LinearisedContact& c : contacts) {
+    if (c.status == ContactStatus::open) continue;
+    const Eigen::Matrix<double, 6, 6> local = grain_block(c);
+    const Eigen::Matrix<double, 6, 4> local_coupling =
+        -(B_.transpose() * c.response) * cell_kinematics(c);
+    for (int a = 0; a < 6; ++a) {
+      const int row = free_index_[unknown_of(c, a)];
+      if (row < 0) continue;
+      K_F_.row(row) += local_coupling.row(a);
+      for (int b = 0; b < 6; ++b) {
+        const int col = free_index_[unknown_of(c, b)];
+        if (col >= 0) K_.coeffRef(row, col) += local(a, b);
+      }
+    }
+  }
+  K_.makeCompressed();
+}
+
+Eigen::Matrix<double, 6, 6> GrainStiffness::grain_block(const LinearisedContact& c) const {
+  return -(B_.transpose() * c.response) * B_;
 }
 
 void GrainStiffness::choose_free_unknowns(const std::vector<LinearisedContact>& contacts,

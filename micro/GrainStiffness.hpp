@@ -19,7 +19,7 @@
 /// zero.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <Eigen/UmfPackSupport>
+#include <Eigen/KLUSupport>
 
 #include <vector>
 
@@ -59,8 +59,8 @@ class GrainStiffness {
   /// B_F of contact c: rows as ContactKinematics, columns dF_kl at 2k+l.
   [[nodiscard]] Eigen::Matrix4d cell_kinematics(const LinearisedContact& c) const;
 
-  /// LU-factorises K (UMFPACK: a sparse LU with partial pivoting, deterministic: single-threaded
-  /// over the reference BLAS); false when it is singular.
+  /// LU-factorises K (SuiteSparse's KLU: AMD ordering, partial pivoting, no BLAS, so the same
+  /// bits on every machine and rank); false when it is singular.
   bool factorise();
   /// Solves K·X = rhs (after factorise()).
   [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const { return lu_.solve(rhs); }
@@ -68,6 +68,8 @@ class GrainStiffness {
  private:
   void choose_free_unknowns(const std::vector<LinearisedContact>& contacts,
                             const Eigen::VectorXd& diagonal);
+  /// −B_cᵀ C_c B_c: contact c's block of K over the unknowns of its two grains.
+  [[nodiscard]] Eigen::Matrix<double, 6, 6> grain_block(const LinearisedContact& c) const;
 
   std::size_t grains_ = 0;
   double rotation_scale_ = 1.0;            ///< ⟨a⟩
@@ -77,7 +79,7 @@ class GrainStiffness {
   int free_count_ = 0;
   Eigen::SparseMatrix<double> K_;
   Eigen::MatrixXd K_F_;
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+  Eigen::KLU<Eigen::SparseMatrix<double>> lu_;
 };
 
 }  // namespace csm::micro
