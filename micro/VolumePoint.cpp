@@ -5,9 +5,9 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
-#include "micro/BondedContact.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {

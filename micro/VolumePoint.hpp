@@ -51,7 +51,7 @@ class VolumePoint {
   /// step's ruptures and returns how many; the next evaluation drives a new trial with them
   /// broken. 0 without a converged trial.
   std::int64_t break_overloaded_bonds();
-  /// The bonds broken by the macro side in this step so far, as (i, j) grain pairs.
+  /// How many bonds the macro side has broken in this step so far.
   [[nodiscard]] std::int64_t step_rupture_count() const {
     return static_cast<std::int64_t>(step_ruptures_.size());
   }

@@ -69,11 +69,10 @@ dem:
   trial_start: last_trial
 
 tangent:
-  # The contact-stiffness operator: no extra DEM runs, stiffer than the VE, so Newton steps
-  # fall short instead of overshooting into the rupture of the next bonds (docs/TRADEOFFS.md).
-  kind: contact
-  scheme: forward
-  perturbation: 1.0e-5
+  # The consistent tangent of the relaxed VE by static condensation: 2-3 Newton iterations per
+  # step before the ruptures where the contact operator took 10-20, and the run gets further in
+  # equilibrium (docs/VALIDATION.md, "With the condensed tangent, and with the rupture passes").
+  kind: condensed
 
 solver:
   initial_increment: 1.0e-3
