@@ -5,6 +5,7 @@ add_library(csm_comm
   CheckpointLayout.cpp
   CheckpointReader.cpp
   CheckpointWriter.cpp
+  DurableFile.cpp
   FarmTransport.cpp
   GentleWait.cpp
   GpPartition.cpp

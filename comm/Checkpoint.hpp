@@ -1,7 +1,7 @@
 #pragma once
 /// The checkpoint file: every committed point state and the macro state in one HDF5 file.
 ///
-/// Layout (format version kCheckpointFormat):
+/// Layout (format version kCheckpointFormat; version 2 is the same without checksums):
 ///   attributes of /       format_version, git_hash, rank_count (of the writer), gp_count
 ///   /scene                the resolved scene text (uint8)
 ///   /points/<table>/<col> one dataset per FlatState column (float64 or int64), rows of all gps
@@ -9,6 +9,9 @@
 ///                         columns in order as "real|int table name" lines
 ///   /points/<table>/row_offset, row_count   int64[gp_count]: where each gp's rows are
 ///   /macro/real/<name>, /macro/int/<name>   the caller's named arrays (the MacroState)
+/// Every non-empty dataset is chunked (kChunkElements) with HDF5's Fletcher32 filter, and the
+/// file uses the 1.8+ object headers, which carry checksums too: a flipped bit anywhere in the
+/// data or the metadata is refused on reading, naming the dataset (and the gp being read).
 /// The layout depends only on gp order, never on the rank count, so a file written on N ranks
 /// is read on any other number. The point type's internals stay in its FlatState.
 #include "micro/FlatState.hpp"
@@ -31,8 +34,12 @@
 
 namespace csm::comm {
 
-/// The layout version written and the only one read.
-inline constexpr std::int64_t kCheckpointFormat = 2;
+/// The layout version written: every dataset chunked with a Fletcher32 checksum per chunk.
+inline constexpr std::int64_t kCheckpointFormat = 3;
+/// The previous version, the same layout without checksums: still read, with a warning.
+inline constexpr std::int64_t kUncheckedCheckpointFormat = 2;
+
+class H5Handle;
 
 /// A checkpoint that cannot be written, or a file refused as damaged or mismatched.
 class CheckpointError : public std::runtime_error {
@@ -77,7 +84,8 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
 class CheckpointReader {
  public:
   /// Throws CheckpointError if the file is unreadable, truncated, of another format version,
-  /// has missing datasets or inconsistent offsets, or holds other than `expected_gp` gps
+  /// has missing datasets, unchecksummed datasets (version 3), a failed checksum (in the
+  /// datasets read whole here: scene, index, macro) or inconsistent offsets, or holds other than `expected_gp` gps
   /// (no expectation: any count, e.g. a file of prepared VEs read on MPI_COMM_SELF).
   CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::optional<std::size_t> expected_gp);
   ~CheckpointReader();
@@ -89,7 +97,8 @@ class CheckpointReader {
   [[nodiscard]] std::size_t gpCount() const { return n_gp_; }
   [[nodiscard]] int writerRanks() const { return writer_ranks_; }
 
-  /// The committed state of `gp`, bit-exact as written.
+  /// The committed state of `gp`, bit-exact as written; throws CheckpointError naming the
+  /// dataset and the gp if a checksum of its rows fails.
   [[nodiscard]] micro::FlatState state(std::size_t gp) const;
 
  private:
@@ -109,11 +118,15 @@ class CheckpointReader {
   void readHeader(std::optional<std::size_t> expected_gp);
   void readColumns();
   void readMacro();
+  /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
+  [[nodiscard]] H5Handle openVerified(std::int64_t parent, const std::string& name,
+                                      const std::string& prefix = "") const;
 
   std::filesystem::path path_;
   std::int64_t file_ = -1;  // hid_t (an int64_t), so that this header needs no HDF5
   std::size_t n_gp_ = 0;
   int writer_ranks_ = 0;
+  bool checksummed_ = true;
   CheckpointHeader header_;
   MacroSection macro_;
   std::vector<Column> columns_;

@@ -1,5 +1,6 @@
 #include "comm/CheckpointLayout.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace csm::comm {
@@ -98,6 +99,26 @@ H5Handle openDataset(hid_t parent, const std::string& path, const std::string& w
   if (H5Lexists(parent, path.c_str(), H5P_DEFAULT) <= 0)
     throw CheckpointError(where + ": missing dataset '" + path + "'");
   return H5Handle(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose, where + ": cannot open dataset " + path);
+}
+
+H5Handle checksummedLayout(std::int64_t length) {
+  H5Handle layout(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate (dataset layout)");
+  if (length == 0) return layout;
+  const hsize_t chunk = std::min<hsize_t>(static_cast<hsize_t>(length), kChunkElements);
+  h5Check(H5Pset_chunk(layout.get(), 1, &chunk), "H5Pset_chunk");
+  h5Check(H5Pset_fletcher32(layout.get()), "H5Pset_fletcher32");
+  return layout;
+}
+
+void requireChecksum(hid_t dataset, const std::string& what) {
+  if (extentOf(dataset, what) == 0) return;
+  H5Handle layout(H5Dget_create_plist(dataset), H5Pclose, what + ": no creation properties");
+  unsigned flags = 0;
+  std::size_t values = 0;
+  unsigned config = 0;
+  if (H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0, nullptr, &config) < 0)
+    throw CheckpointError(what + " carries no checksum (a version-" + std::to_string(kCheckpointFormat) +
+                          " checkpoint checksums every dataset)");
 }
 
 std::int64_t extentOf(hid_t dataset, const std::string& what) {

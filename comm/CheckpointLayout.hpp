@@ -38,6 +38,18 @@ void writeIntAttribute(hid_t object, const char* name, std::int64_t value);
 [[nodiscard]] H5Handle openGroup(hid_t parent, const std::string& path, const std::string& where);
 [[nodiscard]] H5Handle openDataset(hid_t parent, const std::string& path, const std::string& where);
 
+/// Elements per chunk of a checkpoint dataset: the unit of its Fletcher32 checksum. Small
+/// enough that a restart reading one gp's rows decodes little besides them.
+inline constexpr hsize_t kChunkElements = 8192;
+
+/// The creation properties of a 1D dataset of `length` elements: chunked with a Fletcher32
+/// checksum per chunk (HDF5 verifies it on every read), contiguous when empty (no data, no
+/// checksum needed).
+[[nodiscard]] H5Handle checksummedLayout(std::int64_t length);
+
+/// Throws CheckpointError naming `what` unless a non-empty dataset carries Fletcher32 checksums.
+void requireChecksum(hid_t dataset, const std::string& what);
+
 /// Number of elements of a 1D dataset.
 [[nodiscard]] std::int64_t extentOf(hid_t dataset, const std::string& what);
 

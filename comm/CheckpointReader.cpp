@@ -1,5 +1,8 @@
 // Opening, validation and per-gp reading of the checkpoint layout described in Checkpoint.hpp.
 #include "comm/CheckpointLayout.hpp"
+#include "comm/MpiCheck.hpp"
+
+#include <iostream>
 
 namespace csm::comm {
 
@@ -28,6 +31,9 @@ CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& p
   if (file_ < 0) throw CheckpointError(where + " cannot be opened: not an HDF5 file, or truncated");
   try {
     readHeader(expected_gp);
+    if (!checksummed_ && rankOf(comm) == 0)
+      std::cerr << "csm: warning: " << where << " has format version " << kUncheckedCheckpointFormat
+                << ", which carries no checksums: damage in it cannot be detected\n";
     readColumns();
     readMacro();
   } catch (...) {
@@ -44,12 +50,20 @@ CheckpointReader::~CheckpointReader() {
   H5Fclose(file_);
 }
 
+H5Handle CheckpointReader::openVerified(hid_t parent, const std::string& name, const std::string& prefix) const {
+  const std::string where = "checkpoint " + path_.string();
+  H5Handle dataset = openDataset(parent, name, where);
+  if (checksummed_) requireChecksum(dataset.get(), where + ": " + prefix + name);
+  return dataset;
+}
+
 void CheckpointReader::readHeader(std::optional<std::size_t> expected_gp) {
   const std::string where = "checkpoint " + path_.string();
   const std::int64_t version = readIntAttribute(file_, "format_version", where);
-  if (version != kCheckpointFormat)
-    throw CheckpointError(where + " has format version " + std::to_string(version) + "; this csm reads version " +
-                          std::to_string(kCheckpointFormat));
+  if (version != kCheckpointFormat && version != kUncheckedCheckpointFormat)
+    throw CheckpointError(where + " has format version " + std::to_string(version) + "; this csm reads versions " +
+                          std::to_string(kUncheckedCheckpointFormat) + " and " + std::to_string(kCheckpointFormat));
+  checksummed_ = version == kCheckpointFormat;
   const std::int64_t gp_count = readIntAttribute(file_, "gp_count", where);
   if (gp_count < 0) throw CheckpointError(where + " has a negative gp count");
   if (expected_gp && static_cast<std::size_t>(gp_count) != *expected_gp)
@@ -58,7 +72,7 @@ void CheckpointReader::readHeader(std::optional<std::size_t> expected_gp) {
   n_gp_ = static_cast<std::size_t>(gp_count);
   writer_ranks_ = static_cast<int>(readIntAttribute(file_, "rank_count", where));
   header_.git_hash = readStringAttribute(file_, "git_hash", where);
-  H5Handle scene = openDataset(file_, "scene", where);
+  H5Handle scene = openVerified(file_, "scene");
   const auto bytes = readWhole<unsigned char>(scene.get(), H5T_NATIVE_UCHAR, where + ": scene");
   header_.scene.assign(bytes.begin(), bytes.end());
 }
@@ -69,8 +83,8 @@ void CheckpointReader::readColumns() {
   for (auto table : kTables) {
     const std::string name = std::string("points/") + tableName(table);
     Table& t = tables_[static_cast<std::size_t>(table)];
-    H5Handle offset = openDataset(file_, name + "/row_offset", where);
-    H5Handle count = openDataset(file_, name + "/row_count", where);
+    H5Handle offset = openVerified(file_, name + "/row_offset");
+    H5Handle count = openVerified(file_, name + "/row_count");
     t.offset = readWhole<std::int64_t>(offset.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_offset");
     t.count = readWhole<std::int64_t>(count.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_count");
     if (t.offset.size() != n_gp_ || t.count.size() != n_gp_)
@@ -85,7 +99,7 @@ void CheckpointReader::readColumns() {
   }
   for (const SchemaEntry& entry : parseSchema(readStringAttribute(points.get(), "columns", where), where)) {
     const std::string name = std::string("points/") + tableName(entry.table) + "/" + entry.name;
-    H5Handle dataset = openDataset(file_, name, where);
+    H5Handle dataset = openVerified(file_, name);
     const std::int64_t rows = extentOf(dataset.get(), name);
     if (rows != tables_[static_cast<std::size_t>(entry.table)].rows)
       throw CheckpointError(where + ": " + name + " has " + std::to_string(rows) + " rows, its index says " +
@@ -98,12 +112,12 @@ void CheckpointReader::readMacro() {
   const std::string where = "checkpoint " + path_.string();
   H5Handle reals = openGroup(file_, "macro/real", where);
   for (const std::string& name : memberNames(reals.get(), where)) {
-    H5Handle dataset = openDataset(reals.get(), name, where);
+    H5Handle dataset = openVerified(reals.get(), name, "macro/real/");
     macro_.reals[name] = readWhole<double>(dataset.get(), H5T_NATIVE_DOUBLE, where + ": macro/real/" + name);
   }
   H5Handle ints = openGroup(file_, "macro/int", where);
   for (const std::string& name : memberNames(ints.get(), where)) {
-    H5Handle dataset = openDataset(ints.get(), name, where);
+    H5Handle dataset = openVerified(ints.get(), name, "macro/int/");
     macro_.ints[name] = readWhole<std::int64_t>(dataset.get(), H5T_NATIVE_INT64, where + ": macro/int/" + name);
   }
 }
@@ -131,8 +145,8 @@ micro::FlatState CheckpointReader::state(std::size_t gp) const {
   micro::FlatState state;
   for (const Column& column : columns_) {
     const Table& t = tables_[static_cast<std::size_t>(column.table)];
-    const std::string what = "checkpoint " + path_.string() + ": " + tableName(column.table) + "/" + column.name +
-                             " of gp " + std::to_string(gp);
+    const std::string what = "checkpoint " + path_.string() + ": points/" + tableName(column.table) + "/" +
+                             column.name + " of gp " + std::to_string(gp);
     if (column.real)
       state.reals.push_back({column.table, column.name,
                              readRows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});

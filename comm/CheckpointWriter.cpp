@@ -1,6 +1,7 @@
 // Collective writing of the checkpoint layout described in Checkpoint.hpp.
 #include "comm/ArchiveBytes.hpp"
 #include "comm/CheckpointLayout.hpp"
+#include "comm/DurableFile.hpp"
 #include "comm/MpiCheck.hpp"
 
 #include <algorithm>
@@ -137,7 +138,8 @@ void writeRuns(hid_t dataset, hid_t memory_type, const std::vector<T>& values,
 H5Handle createDataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
   const auto extent = static_cast<hsize_t>(length);
   H5Handle space(H5Screate_simple(1, &extent, nullptr), H5Sclose, name);
-  return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const H5Handle layout = checksummedLayout(length);
+  return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, layout.get(), H5P_DEFAULT),
                   H5Dclose, "cannot create dataset " + name);
 }
 
@@ -236,6 +238,33 @@ micro::FlatState modelOf(const std::string& schema) {
   return model;
 }
 
+/// The raw data of the file in bytes (HDF5's metadata and checksums add a little).
+std::uintmax_t dataBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
+                         const micro::FlatState& model) {
+  std::uintmax_t bytes = header.scene.size() + 6 * 8 * index.count[0].size();
+  for (const auto& [name, values] : macro.reals) bytes += 8 * values.size();
+  for (const auto& [name, values] : macro.ints) bytes += 8 * values.size();
+  std::array<std::uintmax_t, 3> rows{};
+  for (std::size_t t = 0; t < 3; ++t)
+    for (std::int64_t count : index.count[t]) rows[t] += static_cast<std::uintmax_t>(count);
+  for (const auto& column : model.reals) bytes += 8 * rows[static_cast<std::size_t>(column.table)];
+  for (const auto& column : model.ints) bytes += 8 * rows[static_cast<std::size_t>(column.table)];
+  return bytes;
+}
+
+/// Rank 0 refuses to start a checkpoint that cannot fit (or a malformed pause setting).
+std::string roomFor(const std::filesystem::path& path, std::uintmax_t needed) {
+  try {
+    (void)pauseInCheckpoint();
+  } catch (const CheckpointError& e) {
+    return e.what();
+  }
+  const std::uintmax_t free = freeBytesBeside(path);
+  if (free >= needed) return {};
+  return "checkpoint " + path.string() + " needs about " + std::to_string(needed) + " bytes but only " +
+         std::to_string(free) + " are free there; the earlier checkpoints are untouched";
+}
+
 }  // namespace
 
 void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header_in,
@@ -251,12 +280,17 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
   const std::string schema = sharedSchema(comm, states);
   const GlobalIndex index = globalIndex(comm, n_gp, states, schema);
   const micro::FlatState model = modelOf(schema);
+  const std::uintmax_t needed = dataBytes(header, macro, index, model);
+  agree(comm, root ? roomFor(path, needed) : std::string());
 
   const std::filesystem::path tmp = path.string() + ".tmp";
   std::string error;
   try {
     H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
     h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+    // The 1.8+ object headers and superblock carry checksums of their own: the attributes and
+    // the layout are verified on opening, as the chunks are on reading.
+    h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
     H5Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
                   "cannot create checkpoint " + tmp.string());
     writeIntAttribute(file.get(), "format_version", kCheckpointFormat);
@@ -269,14 +303,25 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
     writePoints(file.get(), states, index, model, schema, root);
     if (H5Fclose(file.release()) < 0) throw CheckpointError("cannot close checkpoint " + tmp.string());
   } catch (const CheckpointError& e) {
-    error = e.what();
+    error = std::string(e.what()) + " (the checkpoint needs about " + std::to_string(needed) + " bytes, " +
+            std::to_string(freeBytesBeside(path)) + " are free; the earlier checkpoints are untouched)";
   }
-  agree(comm, error);
-  checkMpi(MPI_Barrier(comm), "MPI_Barrier (checkpoint)");
+  // Every rank learns of a failed write before rank 0 publishes anything; a failed write leaves
+  // no half file behind to fill the disk further.
+  std::error_code ignored;
+  try {
+    agree(comm, error);
+  } catch (const CheckpointError&) {
+    if (root) std::filesystem::remove(tmp, ignored);
+    throw;
+  }
   if (root) {
-    std::error_code failure;
-    std::filesystem::rename(tmp, path, failure);
-    if (failure) error = "cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message();
+    try {
+      publishDurably(tmp, path);
+    } catch (const CheckpointError& e) {
+      error = e.what();
+      std::filesystem::remove(tmp, ignored);
+    }
   }
   agree(comm, error);
 }

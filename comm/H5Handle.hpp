@@ -9,10 +9,25 @@
 
 namespace csm::comm {
 
-/// Throws CheckpointError with `what` when an HDF5 call returned a negative id or status.
+/// The innermost description on HDF5's error stack (where the failure was first detected, e.g.
+/// "data error detected by Fletcher32 checksum"), then clears the stack; empty if none.
+inline std::string hdf5Reason() {
+  std::string reason;
+  auto innermost = [](unsigned, const H5E_error2_t* error, void* data) -> herr_t {
+    if (error->desc && *error->desc) *static_cast<std::string*>(data) = error->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, innermost, &reason);
+  H5Eclear2(H5E_DEFAULT);
+  return reason;
+}
+
+/// Throws CheckpointError with `what` (and HDF5's reason) when an HDF5 call returned a
+/// negative id or status.
 inline hid_t h5Check(hid_t rc, const std::string& what) {
-  if (rc < 0) throw CheckpointError(what);
-  return rc;
+  if (rc >= 0) return rc;
+  const std::string reason = hdf5Reason();
+  throw CheckpointError(reason.empty() ? what : what + " (HDF5: " + reason + ")");
 }
 
 /// Owns one HDF5 identifier and closes it with the matching H5?close.

@@ -57,7 +57,7 @@ def case_prepare_layout(args, work):
     out = work / "ve.h5"
     printed = prepare(args, out)
     with h5py.File(out, "r") as f:
-        check(f.attrs["format_version"] == 2 and f.attrs["gp_count"] == 1, "attributes")
+        check(f.attrs["format_version"] == 3 and f.attrs["gp_count"] == 1, "attributes")
         check(f["/points/grain/radius"].shape == (60,), "60 grain radii")
         contacts = f["/points/contact/i"].shape[0]
         check(int(f["/points/contact/row_count"][0]) == contacts, "contact row_count")

@@ -204,5 +204,137 @@ TEST_F(CheckpointFile, ColumnNamesTheLayoutCannotCarryAreRefused) {
   EXPECT_FALSE(fs::exists(path_));
 }
 
+/// Every dataset of an HDF5 file, by path.
+std::vector<std::string> datasetPaths(hid_t file) {
+  std::vector<std::string> paths;
+  auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect, &paths);
+  return paths;
+}
+
+/// File offset and size of a dataset's first stored bytes: its first chunk, or its contiguous
+/// data; size 0 for a dataset that stores nothing.
+std::pair<haddr_t, hsize_t> rawBytes(hid_t dataset) {
+  const hid_t layout = H5Dget_create_plist(dataset);
+  const bool chunked = H5Pget_layout(layout) == H5D_CHUNKED;
+  H5Pclose(layout);
+  if (!chunked) return {H5Dget_offset(dataset), H5Dget_storage_size(dataset)};
+  const hid_t space = H5Dget_space(dataset);
+  hsize_t start = 0, size = 0;
+  unsigned mask = 0;
+  haddr_t address = HADDR_UNDEF;
+  H5Dget_chunk_info(dataset, space, 0, &start, &mask, &address, &size);
+  H5Sclose(space);
+  return {address, size};
+}
+
+/// Flips three bytes in the middle of the `length` bytes at `offset` of the file.
+void flipBytes(const fs::path& path, haddr_t offset, hsize_t length) {
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  const auto middle = static_cast<std::streamoff>(offset + length / 2);
+  for (std::streamoff k = 0; k < 3; ++k) {
+    file.seekg(middle + k);
+    const char byte = static_cast<char>(file.get() ^ 0x5a);
+    file.seekp(middle + k);
+    file.put(byte);
+  }
+}
+
+/// Opens the file and reads every gp, as a restart does.
+void readEverything(const fs::path& path) {
+  CheckpointReader reader(MPI_COMM_SELF, path, 5);
+  for (std::size_t gp = 0; gp < reader.gpCount(); ++gp) (void)reader.state(gp);
+}
+
+TEST_F(CheckpointFile, EveryDatasetCarriesAChecksum) {
+  write(states());
+  tamper([](hid_t file) {
+    for (const std::string& name : datasetPaths(file)) {
+      const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      const hid_t layout = H5Dget_create_plist(dataset);
+      unsigned flags = 0, config = 0;
+      std::size_t values = 0;
+      const bool checksummed =
+          H5Pget_filter_by_id2(layout, H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0, nullptr, &config) >= 0;
+      EXPECT_TRUE(checksummed || H5Dget_storage_size(dataset) == 0) << name;
+      H5Pclose(layout);
+      H5Dclose(dataset);
+    }
+  });
+}
+
+TEST_F(CheckpointFile, ThreeFlippedBytesInAnyDatasetAreRefusedNamingIt) {
+  write(states());
+  const fs::path pristine = dir_ / "pristine.h5";
+  fs::copy_file(path_, pristine);
+  std::vector<std::pair<std::string, std::pair<haddr_t, hsize_t>>> targets;
+  tamper([&](hid_t file) {
+    for (const std::string& name : datasetPaths(file)) {
+      const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      const auto where = rawBytes(dataset);
+      if (where.second > 0) targets.emplace_back(name, where);
+      H5Dclose(dataset);
+    }
+  });
+  ASSERT_GE(targets.size(), 20u);  // scene, 6 index arrays, 12 columns, the macro arrays
+  for (const auto& [name, where] : targets) {
+    fs::copy_file(pristine, path_, fs::copy_options::overwrite_existing);
+    flipBytes(path_, where.first, where.second);
+    try {
+      readEverything(path_);
+      ADD_FAILURE() << "three flipped bytes in " << name << " were accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("Fletcher32"), std::string::npos) << e.what();
+    }
+  }
+}
+
+/// Rewrites every dataset of the file contiguous and without checksum, as version 2 wrote them.
+void dropChecksums(hid_t file) {
+  for (const std::string& name : datasetPaths(file)) {
+    const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+    const hid_t type = H5Dget_type(dataset), space = H5Dget_space(dataset);
+    std::vector<unsigned char> bytes(H5Tget_size(type) * static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    if (!bytes.empty()) H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    H5Dclose(dataset);
+    H5Ldelete(file, name.c_str(), H5P_DEFAULT);
+    const hid_t plain = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (!bytes.empty()) H5Dwrite(plain, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    H5Dclose(plain);
+    H5Sclose(space);
+    H5Tclose(type);
+  }
+}
+
+void setVersion(hid_t file, std::int64_t version) {
+  const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_INT64, &version);
+  H5Aclose(attribute);
+}
+
+TEST_F(CheckpointFile, VersionTwoWithoutChecksumsIsReadWithAWarning) {
+  const auto flat = states();
+  write(flat);
+  tamper([](hid_t file) {
+    dropChecksums(file);
+    setVersion(file, 2);
+  });
+  ::testing::internal::CaptureStderr();
+  CheckpointReader reader(MPI_COMM_SELF, path_, 5);
+  const std::string warning = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(warning.find("carries no checksums"), std::string::npos) << warning;
+  for (std::size_t gp = 0; gp < 5; ++gp) EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
+}
+
+TEST_F(CheckpointFile, VersionThreeWithoutChecksumsIsRefused) {
+  write(states());
+  tamper(dropChecksums);
+  expectRefused("carries no checksum");
+}
+
 }  // namespace
 }  // namespace csm::comm

@@ -1,0 +1,63 @@
+#include "comm/DurableFile.hpp"
+
+#include "comm/Checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <system_error>
+#include <thread>
+
+namespace csm::comm {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// fsync of a file or folder: data and metadata reach the disk before the call returns.
+void syncPath(const fs::path& target, int flags, const char* what) {
+  const int fd = ::open(target.c_str(), flags);
+  if (fd < 0) throw CheckpointError(std::string("cannot open ") + what + " " + target.string() + " to fsync it: " +
+                                    std::strerror(errno));
+  const int rc = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (rc != 0)
+    throw CheckpointError(std::string("cannot fsync ") + what + " " + target.string() + ": " + std::strerror(error));
+}
+
+fs::path folderOf(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
+
+}  // namespace
+
+double pauseInCheckpoint() {
+  const char* text = std::getenv("CSM_PAUSE_IN_CHECKPOINT");
+  if (!text || !*text) return 0.0;
+  char* end = nullptr;
+  const double seconds = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(seconds >= 0.0))
+    throw CheckpointError(std::string("CSM_PAUSE_IN_CHECKPOINT='") + text + "' is not a number of seconds >= 0");
+  return seconds;
+}
+
+void publishDurably(const fs::path& tmp, const fs::path& path) {
+  syncPath(tmp, O_RDONLY, "checkpoint");
+  std::this_thread::sleep_for(std::chrono::duration<double>(pauseInCheckpoint()));
+  std::error_code failure;
+  fs::rename(tmp, path, failure);
+  if (failure) throw CheckpointError("cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message());
+  syncPath(folderOf(path), O_RDONLY | O_DIRECTORY, "folder");
+}
+
+std::uintmax_t freeBytesBeside(const fs::path& path) {
+  std::error_code failure;
+  const fs::space_info space = fs::space(folderOf(path), failure);
+  return failure ? std::numeric_limits<std::uintmax_t>::max() : space.available;
+}
+
+}  // namespace csm::comm

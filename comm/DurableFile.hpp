@@ -1,0 +1,21 @@
+#pragma once
+/// Puts a finished checkpoint under its final name so that a power cut or a full disk cannot
+/// lose it: fsync of the file, the rename, fsync of its folder (POSIX calls, rank 0 alone).
+#include <cstdint>
+#include <filesystem>
+
+namespace csm::comm {
+
+/// fsyncs `tmp`, waits CSM_PAUSE_IN_CHECKPOINT seconds (a window for the fault tests: a kill
+/// there must leave only a stale .tmp), renames it to `path` and fsyncs the folder. Throws
+/// CheckpointError naming the path and the call that failed.
+void publishDurably(const std::filesystem::path& tmp, const std::filesystem::path& path);
+
+/// The seconds of CSM_PAUSE_IN_CHECKPOINT, 0 when unset; throws CheckpointError on a value
+/// that is not a non-negative number.
+[[nodiscard]] double pauseInCheckpoint();
+
+/// Bytes free for an unprivileged writer in the folder of `path` (UINTMAX_MAX if unknown).
+[[nodiscard]] std::uintmax_t freeBytesBeside(const std::filesystem::path& path);
+
+}  // namespace csm::comm
