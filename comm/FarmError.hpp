@@ -8,7 +8,8 @@
 namespace csm::comm {
 
 /// A material point raised an exception (not a physical non-convergence): which gp, on which
-/// rank, at which load step, and why. The farm has already told its workers to stop when this is thrown.
+/// rank, at which load step, and why. The workers are still serving when it is thrown, so the
+/// master can roll back and checkpoint the committed states before it stops them.
 class FarmError : public std::runtime_error {
  public:
   FarmError(std::size_t gp, std::int64_t step, std::string reason, int rank = 0)

@@ -5,6 +5,7 @@
 /// Use (every rank of `comm` constructs the farm collectively):
 ///   MpiFarm<P> farm(comm, n_gp, make_point, settings);   // make_point(gp) for owned gps only
 ///   if (farm.isMaster()) { ... macro solve with farm as MaterialPoints ...; farm.stop(); }
+///   (after a FarmError the farm still serves: roll back and checkpoint, then stop)
 ///   else farm.serve();                                     // returns when the master stops
 /// Restart: open a CheckpointReader on every rank and make points from it (each rank reads
 /// only the gps it owns), then close it on every rank:
@@ -106,8 +107,9 @@ class MpiFarm final : public macro::MaterialPoints {
   void setLoadStep(std::int64_t step) { step_ = step; }
 
   /// Master: sends each worker its F_trial (one message), evaluates its own gps meanwhile,
-  /// then gathers the workers' records. Throws FarmError (after stopping the workers) if a
-  /// point raised; ok == false responses are returned as they are.
+  /// then gathers the workers' records. Throws FarmError if a point raised, once every worker
+  /// has answered: the workers still serve, so the master can roll back and write a checkpoint
+  /// of the committed states before it stops them. ok == false responses are returned as they are.
   void evaluate(const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
                 std::vector<macro::PointResponse>& out) override {
     requireMaster("evaluate");
@@ -132,7 +134,6 @@ class MpiFarm final : public macro::MaterialPoints {
     }
     for (std::size_t gp = 0; gp < n_gp_; ++gp) costs_[gp] += out[gp].stats.wall_s;
     if (!raised.empty()) {
-      stop();
       const std::size_t gp = raised.begin()->first;
       throw FarmError(gp, step_, raised.begin()->second, owner_[gp]);
     }
@@ -205,11 +206,13 @@ class MpiFarm final : public macro::MaterialPoints {
 
   void createPoints(const Factory& make) {
     std::string error;
+    int damaged_checkpoint = 0;  // a restart's damaged file is bad input, not a crash
     for (std::size_t gp = 0; gp < n_gp_ && error.empty(); ++gp) {
       if (owner_[gp] != rank_) continue;
       try {
         points_.emplace(gp, make(gp));
       } catch (const std::exception& e) {
+        damaged_checkpoint = dynamic_cast<const CheckpointError*>(&e) != nullptr;
         error =
             "rank " + std::to_string(rank_) + " cannot create the point of gp " + std::to_string(gp) + ": " + e.what();
       }
@@ -219,6 +222,8 @@ class MpiFarm final : public macro::MaterialPoints {
     checkMpi(MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm_), "MPI_Allreduce (creation)");
     if (first == ranks_) return;
     broadcastBytes(comm_, error, first);
+    checkMpi(MPI_Bcast(&damaged_checkpoint, 1, MPI_INT, first, comm_), "MPI_Bcast (creation)");
+    if (damaged_checkpoint) throw CheckpointError(error);
     throw std::runtime_error(error);
   }
 

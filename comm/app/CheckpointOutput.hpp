@@ -1,6 +1,7 @@
 #pragma once
-/// Writes checkpoint_NNNN.h5 every K converged steps and when the run stops (rank 0's observer;
-/// the workers take part in the collective write from inside their serve loop).
+/// Writes checkpoint_NNNN.h5 every K converged steps, when the run stops, and after an error
+/// while the ranks are alive (rank 0's observer; the workers take part in the collective write
+/// from inside their serve loop).
 ///
 /// Borrows the farm. Also tells the farm which load step it is working on, so a failure report
 /// names it.
@@ -9,6 +10,8 @@
 #include "macro/BiaxialObserver.hpp"
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace csm::app {
 
@@ -22,6 +25,11 @@ class CheckpointOutput : public macro::BiaxialObserver {
   void on_step(const macro::StepSnapshot& s) override;
   void on_stop(const macro::RunStatus& status) override;
 
+  /// After a run ended by an exception (a VE that threw, a failed solve) with the farm still
+  /// serving: rolls the trials back and checkpoints the last committed step, unless it is
+  /// written already. Returns what it did, for the error report; never throws.
+  std::string save_after_failure();
+
  private:
   void write(const macro::MacroState& state);
 
@@ -30,6 +38,7 @@ class CheckpointOutput : public macro::BiaxialObserver {
   int every_;
   comm::CheckpointHeader header_;
   int last_written_;
+  std::optional<macro::MacroState> last_committed_;
 };
 
 }  // namespace csm::app

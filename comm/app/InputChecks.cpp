@@ -1,10 +1,12 @@
 #include "comm/app/InputChecks.hpp"
 
 #include "comm/app/Console.hpp"
+#include "comm/app/FaultInjection.hpp"
 #include "config/SceneError.hpp"
 #include "config/SceneFile.hpp"
 
 #include <filesystem>
+#include <stdexcept>
 #include <fstream>
 
 namespace csm::app {
@@ -62,6 +64,12 @@ std::optional<config::Scene> load_scene(const SceneOptions& options, const std::
 }
 
 bool check_run_inputs(RunOptions& options, const config::Scene& scene) {
+  try {
+    (void)injected_ve_fault();
+  } catch (const std::invalid_argument& e) {
+    report_error("run", e.what());
+    return false;
+  }
   if (options.out_dir.empty()) options.out_dir = (fs::path("out") / scene.name).string();
   if (!options.restart.empty() && !readable(options.restart, "checkpoint", "run")) return false;
   if (!cache_readable(scene, "run") || !usable_folder(options.out_dir, "run")) return false;

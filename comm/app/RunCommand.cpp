@@ -108,7 +108,17 @@ int run_master(comm::MpiFarm<VePoint>& farm, const config::Scene& scene, const f
     observers.insert(observers.begin() + 1, &*fields);
   }
   macro::ObserverList all(observers);
-  const macro::RunStatus status = test.run(farm, all, start);
+  macro::RunStatus status;
+  try {
+    status = test.run(farm, all, start);
+  } catch (const comm::MpiError&) {
+    throw;  // the ranks may not answer: no collective write
+  } catch (const comm::CheckpointError&) {
+    throw;  // the checkpoint itself failed: another attempt would fail alike
+  } catch (const std::exception& e) {
+    // The ranks are alive (a VE threw, a solve failed): keep the last committed step.
+    throw std::runtime_error(std::string(e.what()) + "; " + checkpoints.save_after_failure());
+  }
   farm.stop();
   if (status.outcome == macro::RunOutcome::completed) return kSuccess;
   report_error("run", status.message + " (restart from the last checkpoint in " + out.string() +

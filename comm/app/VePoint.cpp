@@ -1,5 +1,7 @@
 #include "comm/app/VePoint.hpp"
 
+#include "comm/app/FaultInjection.hpp"
+
 namespace csm::app {
 
 macro::PointResponse to_point_response(const micro::VeResponse& r) {
@@ -22,7 +24,10 @@ macro::PointResponse to_point_response(const micro::VeResponse& r) {
 }
 
 macro::PointResponse VePoint::evaluate(const macro::Tensor2& F, bool want_tangent) {
-  return to_point_response(point_.evaluate(F, want_tangent));
+  macro::PointResponse response = to_point_response(point_.evaluate(F, want_tangent));
+  const auto& fault = injected_ve_fault();
+  if (fault && fault->fires(point_.committed().deformation_gradient())) fault->apply(response);
+  return response;
 }
 
 }  // namespace csm::app

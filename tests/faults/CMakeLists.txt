@@ -1,0 +1,30 @@
+# Faults injected into whole runs of the smoke scene through the csm executable: damaged
+# checkpoints, VEs that fail, a full disk, SIGKILL of the job and of a worker. Each test takes
+# seconds; the campaign about a minute and a half (5 kills; jobs/fault-campaign.sh runs more).
+set(smoke ${PROJECT_SOURCE_DIR}/config/scenes/smoke.yaml)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
+set(csm $<TARGET_FILE:csm>)
+set(reference ${CMAKE_BINARY_DIR}/tests/run/np1)
+
+# Three flipped bytes in each of 8 datasets spread over a checkpoint: every restart refused (exit 2).
+add_test(NAME faults.flipped_bytes_refused
+         COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/flip_datasets.py ${csm} ${smoke}
+                 ${CMAKE_BINARY_DIR}/tests/run/np2/checkpoint_0002.h5 ${out}/flipped --sample 8)
+set_tests_properties(faults.flipped_bytes_refused PROPERTIES FIXTURES_REQUIRED smoke_np2 TIMEOUT 120)
+
+# A VE that throws, or answers NaN, at step 3: the checkpoint of step 2, and a restart from it
+# that ends like the uninterrupted run.
+foreach(kind throw nan)
+  add_test(NAME faults.ve_${kind}_keeps_last_step
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ve_failure.sh ${CSM_MPIEXEC} -- ${kind} 2 ${csm} ${smoke}
+                   ${out}/ve_${kind} ${reference})
+  set_tests_properties(faults.ve_${kind}_keeps_last_step PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120
+                       PROCESSORS 2)
+endforeach()
+
+# SIGKILL of the job at 5 random moments (one inside a checkpoint write) and of one worker,
+# on a 19-step variant of the smoke scene with a checkpoint at every step.
+add_test(NAME faults.kill_campaign
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_campaign.sh ${CSM_MPIEXEC} -- ${csm} ${smoke} ${out}/campaign 5
+                 --set solver.initial_increment=2.5e-4 --set solver.max_increment=2.5e-4 --set checkpoint.every=1)
+set_tests_properties(faults.kill_campaign PROPERTIES TIMEOUT 400 PROCESSORS 2)
