@@ -25,6 +25,23 @@ void agree(MPI_Comm comm, const std::string& local_error) {
   throw CheckpointError(message);
 }
 
+/// How long a rank whose HDF5 call failed may take to reach the agreement on the error before
+/// the fuse ends the job (see h5FailureFuse): the others may be held in a collective call.
+constexpr double kStuckPeersS = 10.0;
+
+/// The longest a healthy collective write may take: 60 s plus 1 s per MB, far above this
+/// machine's 0.1 s for a 271 kB smoke checkpoint.
+double writeDeadline(std::uintmax_t bytes) { return 60.0 + 1e-6 * static_cast<double>(bytes); }
+
+/// Installs a fuse as h5FailureFuse for a scope.
+class FuseScope {
+ public:
+  explicit FuseScope(const FailureFuse& fuse) { h5FailureFuse = &fuse; }
+  ~FuseScope() { h5FailureFuse = nullptr; }
+  FuseScope(const FuseScope&) = delete;
+  FuseScope& operator=(const FuseScope&) = delete;
+};
+
 /// Rows of each table in one state; the columns of a table must agree on it.
 std::array<std::int64_t, 3> rowCounts(const micro::FlatState& state, std::size_t gp) {
   std::array<std::int64_t, 3> rows{-1, -1, -1};
@@ -113,9 +130,10 @@ std::vector<std::array<hsize_t, 2>> runsOf(const LocalStates& states, const Glob
 }
 
 /// A collective write of `values` into the `runs` of a 1D dataset (no runs: this rank writes
-/// nothing but still takes part).
+/// nothing but still takes part). A write that fails on one rank (a full disk) fails on every
+/// rank, or the others would wait for it in the next collective call.
 template <class T>
-void writeRuns(hid_t dataset, hid_t memory_type, const std::vector<T>& values,
+void writeRuns(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vector<T>& values,
                const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
   if (runs.empty()) h5Check(H5Sselect_none(file_space.get()), what);
@@ -130,9 +148,15 @@ void writeRuns(hid_t dataset, hid_t memory_type, const std::vector<T>& values,
   H5Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, what);
   h5Check(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), what);
   static const T dummy{};
-  h5Check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
-                   values.empty() ? &dummy : values.data()),
-          "cannot write " + what);
+  std::string error;
+  try {
+    h5Check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
+                     values.empty() ? &dummy : values.data()),
+            "cannot write " + what);
+  } catch (const CheckpointError& e) {
+    error = e.what();
+  }
+  agree(comm, error);
 }
 
 H5Handle createDataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
@@ -145,13 +169,14 @@ H5Handle createDataset(hid_t parent, const std::string& name, hid_t file_type, s
 
 /// An array known on every rank, written by rank 0 alone.
 template <class T>
-void writeByRoot(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
-                 const std::vector<T>& values, bool root) {
+void writeByRoot(MPI_Comm comm, hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
+                 const std::vector<T>& values) {
   H5Handle dataset = createDataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
   if (values.empty()) return;  // every rank knows the size: nobody writes
+  const bool root = rankOf(comm) == 0;
   std::vector<std::array<hsize_t, 2>> runs;
-  if (root && !values.empty()) runs.push_back({0, values.size()});
-  writeRuns(dataset.get(), memory_type, root ? values : std::vector<T>{}, runs, name);
+  if (root) runs.push_back({0, values.size()});
+  writeRuns(comm, dataset.get(), memory_type, root ? values : std::vector<T>{}, runs, name);
 }
 
 H5Handle createGroup(hid_t parent, const std::string& name) {
@@ -164,17 +189,17 @@ void checkArrayName(const std::string& name) {
     throw CheckpointError("macro array name '" + name + "' is not a valid dataset name");
 }
 
-void writeMacro(hid_t file, const MacroSection& macro, bool root) {
+void writeMacro(MPI_Comm comm, hid_t file, const MacroSection& macro) {
   H5Handle group = createGroup(file, "macro");
   H5Handle reals = createGroup(group.get(), "real");
   H5Handle ints = createGroup(group.get(), "int");
   for (const auto& [name, values] : macro.reals) {
     checkArrayName(name);
-    writeByRoot(reals.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values, root);
+    writeByRoot(comm, reals.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values);
   }
   for (const auto& [name, values] : macro.ints) {
     checkArrayName(name);
-    writeByRoot(ints.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, values, root);
+    writeByRoot(comm, ints.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, values);
   }
 }
 
@@ -191,7 +216,7 @@ std::vector<T> gatherColumn(const LocalStates& states, std::size_t column,
 }
 
 template <class T>
-void writeColumns(hid_t points, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
+void writeColumns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
                   std::vector<micro::StateColumn<T>> micro::FlatState::*columns, hid_t file_type, hid_t memory_type) {
   const auto& list = model.*columns;
   for (std::size_t c = 0; c < list.size(); ++c) {
@@ -200,22 +225,24 @@ void writeColumns(hid_t points, const LocalStates& states, const GlobalIndex& in
     const std::string name = std::string(tableName(list[c].table)) + "/" + list[c].name;
     H5Handle dataset = createDataset(points, name, file_type, rows);
     if (rows == 0) continue;  // no gp has rows in this table
-    writeRuns(dataset.get(), memory_type, gatherColumn(states, c, columns), runsOf(states, index, table), name);
+    writeRuns(comm, dataset.get(), memory_type, gatherColumn(states, c, columns), runsOf(states, index, table),
+              name);
   }
 }
 
-void writePoints(hid_t file, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
-                 const std::string& schema, bool root) {
+void writePoints(MPI_Comm comm, hid_t file, const LocalStates& states, const GlobalIndex& index,
+                 const micro::FlatState& model, const std::string& schema) {
   H5Handle points = createGroup(file, "points");
   writeStringAttribute(points.get(), "columns", schema);
   for (auto table : kTables) {
     H5Handle group = createGroup(points.get(), tableName(table));
     const auto t = static_cast<std::size_t>(table);
-    writeByRoot(group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t], root);
-    writeByRoot(group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t], root);
+    writeByRoot(comm, group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t]);
+    writeByRoot(comm, group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t]);
   }
-  writeColumns(points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
-  writeColumns(points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
+  writeColumns(comm, points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE,
+               H5T_NATIVE_DOUBLE);
+  writeColumns(comm, points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
 }
 
 /// Rank 0 checks that the final name is free; every rank gets the verdict.
@@ -238,10 +265,15 @@ micro::FlatState modelOf(const std::string& schema) {
   return model;
 }
 
-/// The raw data of the file in bytes (HDF5's metadata and checksums add a little).
-std::uintmax_t dataBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
+/// What HDF5 adds per dataset: object header, chunk index, checksum and the aggregators' slack
+/// (a smoke checkpoint: 75 datasets, 84 kB of data, 271 kB of file).
+constexpr std::uintmax_t kBytesPerDataset = 4096;
+
+/// The size of the file in bytes, from above for small datasets.
+std::uintmax_t fileBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
                          const micro::FlatState& model) {
-  std::uintmax_t bytes = header.scene.size() + 6 * 8 * index.count[0].size();
+  const std::uintmax_t datasets = 1 + 6 + macro.reals.size() + macro.ints.size() + model.reals.size() + model.ints.size();
+  std::uintmax_t bytes = kBytesPerDataset * datasets + header.scene.size() + 6 * 8 * index.count[0].size();
   for (const auto& [name, values] : macro.reals) bytes += 8 * values.size();
   for (const auto& [name, values] : macro.ints) bytes += 8 * values.size();
   std::array<std::uintmax_t, 3> rows{};
@@ -252,17 +284,41 @@ std::uintmax_t dataBytes(const CheckpointHeader& header, const MacroSection& mac
   return bytes;
 }
 
-/// Rank 0 refuses to start a checkpoint that cannot fit (or a malformed pause setting).
-std::string roomFor(const std::filesystem::path& path, std::uintmax_t needed) {
+/// Rank 0 refuses to start a checkpoint that cannot fit (or a malformed pause setting): it
+/// reserves the file's bytes under the temporary name first.
+std::string roomFor(const std::filesystem::path& tmp, std::uintmax_t needed) {
   try {
     (void)pauseInCheckpoint();
+    reserveBytes(tmp, needed);
   } catch (const CheckpointError& e) {
-    return e.what();
+    return std::string(e.what()) + "; the earlier checkpoints are untouched";
   }
-  const std::uintmax_t free = freeBytesBeside(path);
-  if (free >= needed) return {};
-  return "checkpoint " + path.string() + " needs about " + std::to_string(needed) + " bytes but only " +
-         std::to_string(free) + " are free there; the earlier checkpoints are untouched";
+  return {};
+}
+
+/// Writes the layout into `tmp`, collectively. On a failure the file is left open, not
+/// closed: HDF5 1.10.8 crashes in MPI_Finalize on a file whose close has failed (on a full
+/// disk the close's final truncate fails too), while an open one is closed there in vain but
+/// safely.
+void writeTemporary(MPI_Comm comm, const std::filesystem::path& tmp, const CheckpointHeader& header,
+                    const MacroSection& macro, std::size_t n_gp, const LocalStates& states, const GlobalIndex& index,
+                    const micro::FlatState& model, const std::string& schema) {
+  H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
+  h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  // The 1.8+ object headers and superblock carry checksums of their own: the attributes and
+  // the layout are verified on opening, as the chunks are on reading.
+  h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+  const hid_t file =
+      h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "cannot create checkpoint " + tmp.string());
+  writeIntAttribute(file, "format_version", kCheckpointFormat);
+  writeStringAttribute(file, "git_hash", header.git_hash);
+  writeIntAttribute(file, "rank_count", sizeOf(comm));
+  writeIntAttribute(file, "gp_count", static_cast<std::int64_t>(n_gp));
+  writeByRoot(comm, file, "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
+              std::vector<unsigned char>(header.scene.begin(), header.scene.end()));
+  writeMacro(comm, file, macro);
+  writePoints(comm, file, states, index, model, schema);
+  h5Check(H5Fclose(file), "cannot close checkpoint " + tmp.string());
 }
 
 }  // namespace
@@ -280,38 +336,31 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
   const std::string schema = sharedSchema(comm, states);
   const GlobalIndex index = globalIndex(comm, n_gp, states, schema);
   const micro::FlatState model = modelOf(schema);
-  const std::uintmax_t needed = dataBytes(header, macro, index, model);
-  agree(comm, root ? roomFor(path, needed) : std::string());
-
+  const std::uintmax_t needed = fileBytes(header, macro, index, model);
   const std::filesystem::path tmp = path.string() + ".tmp";
+  agree(comm, root ? roomFor(tmp, needed) : std::string());
+
   std::string error;
+  const std::string where = "writing checkpoint " + tmp.string() + " (it needs about " + std::to_string(needed) +
+                            " bytes, " + std::to_string(freeBytesBeside(path)) +
+                            " are free; the earlier checkpoints are untouched): ";
+  Watchdog fuse(kStuckPeersS), whole(writeDeadline(needed));
+  const FailureFuse context{fuse, where};
+  const FuseScope armed_on_failure(context);
+  const WatchdogScope guard(whole, where + "no progress (HDF5 can hold ranks that took different paths after an error)");
   try {
-    H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
-    h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
-    // The 1.8+ object headers and superblock carry checksums of their own: the attributes and
-    // the layout are verified on opening, as the chunks are on reading.
-    h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
-    H5Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), H5Fclose,
-                  "cannot create checkpoint " + tmp.string());
-    writeIntAttribute(file.get(), "format_version", kCheckpointFormat);
-    writeStringAttribute(file.get(), "git_hash", header.git_hash);
-    writeIntAttribute(file.get(), "rank_count", sizeOf(comm));
-    writeIntAttribute(file.get(), "gp_count", static_cast<std::int64_t>(n_gp));
-    writeByRoot(file.get(), "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
-                std::vector<unsigned char>(header.scene.begin(), header.scene.end()), root);
-    writeMacro(file.get(), macro, root);
-    writePoints(file.get(), states, index, model, schema, root);
-    if (H5Fclose(file.release()) < 0) throw CheckpointError("cannot close checkpoint " + tmp.string());
+    writeTemporary(comm, tmp, header, macro, n_gp, states, index, model, schema);
   } catch (const CheckpointError& e) {
-    error = std::string(e.what()) + " (the checkpoint needs about " + std::to_string(needed) + " bytes, " +
-            std::to_string(freeBytesBeside(path)) + " are free; the earlier checkpoints are untouched)";
+    error = where + e.what();
   }
   // Every rank learns of a failed write before rank 0 publishes anything; a failed write leaves
   // no half file behind to fill the disk further.
   std::error_code ignored;
   try {
     agree(comm, error);
+    fuse.disarm();  // every rank has come out of the HDF5 calls
   } catch (const CheckpointError&) {
+    fuse.disarm();
     if (root) std::filesystem::remove(tmp, ignored);
     throw;
   }

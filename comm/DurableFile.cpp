@@ -54,6 +54,20 @@ void publishDurably(const fs::path& tmp, const fs::path& path) {
   syncPath(folderOf(path), O_RDONLY | O_DIRECTORY, "folder");
 }
 
+void reserveBytes(const fs::path& file, std::uintmax_t bytes) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw CheckpointError("cannot create " + file.string() + ": " + std::strerror(errno));
+  const int rc = ::posix_fallocate(fd, 0, static_cast<off_t>(bytes));
+  ::close(fd);
+  if (rc != 0) {
+    std::error_code ignored;
+    fs::remove(file, ignored);
+    throw CheckpointError("cannot reserve the " + std::to_string(bytes) + " bytes checkpoint " + file.string() +
+                          " needs: " + std::strerror(rc) + " (" + std::to_string(freeBytesBeside(file)) +
+                          " bytes free there)");
+  }
+}
+
 std::uintmax_t freeBytesBeside(const fs::path& path) {
   std::error_code failure;
   const fs::space_info space = fs::space(folderOf(path), failure);

@@ -15,6 +15,12 @@ void publishDurably(const std::filesystem::path& tmp, const std::filesystem::pat
 /// that is not a non-negative number.
 [[nodiscard]] double pauseInCheckpoint();
 
+/// Creates `file` with `bytes` allocated on disk (posix_fallocate), so that a full disk or a
+/// file-size limit is met here, before any collective write, and not inside HDF5 (where a
+/// failure on one rank can hold the others, and a file whose close failed crashes HDF5 in
+/// MPI_Finalize). Throws CheckpointError naming the file and the bytes.
+void reserveBytes(const std::filesystem::path& file, std::uintmax_t bytes);
+
 /// Bytes free for an unprivileged writer in the folder of `path` (UINTMAX_MAX if unknown).
 [[nodiscard]] std::uintmax_t freeBytesBeside(const std::filesystem::path& path);
 

@@ -1,6 +1,7 @@
 #pragma once
 /// Checked HDF5 calls and an owning handle, for the checkpoint's implementation files only.
 #include "comm/Checkpoint.hpp"
+#include "comm/Watchdog.hpp"
 
 #include <hdf5.h>
 
@@ -22,12 +23,26 @@ inline std::string hdf5Reason() {
   return reason;
 }
 
+/// Installed by the checkpoint writer for the length of a parallel write: armed by h5Check when an
+/// HDF5 call fails, before the exception unwinds. A call that failed on one rank alone (a full
+/// disk met by the rank that flushes the metadata) leaves the other ranks in a collective call
+/// that rank never makes again, and unwinding itself closes handles collectively; the fuse
+/// then ends the job with the failure's message instead of a hang.
+struct FailureFuse {
+  Watchdog& dog;
+  std::string context;  ///< what is being written, for the message
+};
+inline thread_local const FailureFuse* h5FailureFuse = nullptr;
+
 /// Throws CheckpointError with `what` (and HDF5's reason) when an HDF5 call returned a
 /// negative id or status.
 inline hid_t h5Check(hid_t rc, const std::string& what) {
   if (rc >= 0) return rc;
   const std::string reason = hdf5Reason();
-  throw CheckpointError(reason.empty() ? what : what + " (HDF5: " + reason + ")");
+  const std::string message = reason.empty() ? what : what + " (HDF5: " + reason + ")";
+  if (h5FailureFuse)
+    h5FailureFuse->dog.arm(h5FailureFuse->context + message + ", with the other ranks perhaps waiting in HDF5");
+  throw CheckpointError(message);
 }
 
 /// Owns one HDF5 identifier and closes it with the matching H5?close.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <csignal>
 #include <string_view>
 
 namespace {
@@ -45,6 +46,9 @@ int parse_and_run(int argc, char** argv) {
 int main(int argc, char** argv) {
   // The farm's watchdog thread only ever calls MPI_Abort: FUNNELED is enough.
   int provided = 0;
+  // A file-size limit (ulimit -f) reached while writing then fails the write with EFBIG, which
+  // the checkpoint reports naming the file, instead of killing the job with SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
   const int local = parse_and_run(argc, argv);
   int status = local;

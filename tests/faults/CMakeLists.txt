@@ -28,3 +28,12 @@ add_test(NAME faults.kill_campaign
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kill_campaign.sh ${CSM_MPIEXEC} -- ${csm} ${smoke} ${out}/campaign 5
                  --set solver.initial_increment=2.5e-4 --set solver.max_increment=2.5e-4 --set checkpoint.every=1)
 set_tests_properties(faults.kill_campaign PROPERTIES TIMEOUT 400 PROCESSORS 2)
+
+# A file-size limit below a checkpoint's size, on 1 and 2 ranks: a clear error naming the file
+# and the bytes, the previous checkpoint left intact, and a restart from it that completes.
+foreach(np 1 2)
+  add_test(NAME faults.disk_full_np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh ${CSM_MPIEXEC} -- ${np} ${csm} ${smoke}
+                   ${out}/disk_full_np${np} ${reference})
+  set_tests_properties(faults.disk_full_np${np} PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120 PROCESSORS 2)
+endforeach()
