@@ -265,9 +265,9 @@ micro::FlatState modelOf(const std::string& schema) {
   return model;
 }
 
-/// What HDF5 adds per dataset: object header, chunk index, checksum and the aggregators' slack
-/// (a smoke checkpoint: 75 datasets, 84 kB of data, 271 kB of file).
-constexpr std::uintmax_t kBytesPerDataset = 4096;
+/// What HDF5 adds per dataset, from above: object header, chunk index, checksum and the
+/// aggregators' slack (a smoke checkpoint: 75 datasets, 84 kB of data, 114 kB of file).
+constexpr std::uintmax_t kBytesPerDataset = 1024;
 
 /// The size of the file in bytes, from above for small datasets.
 std::uintmax_t fileBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
@@ -305,9 +305,10 @@ void writeTemporary(MPI_Comm comm, const std::filesystem::path& tmp, const Check
                     const micro::FlatState& model, const std::string& schema) {
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
   h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
-  // The 1.8+ object headers and superblock carry checksums of their own: the attributes and
-  // the layout are verified on opening, as the chunks are on reading.
-  h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST), "H5Pset_libver_bounds");
+  // The 1.10 format: its object headers and superblock carry checksums of their own (the
+  // attributes and the layout are verified on opening, as the chunks are on reading), and it
+  // indexes chunks without B-trees (a smoke checkpoint: 271 kB with 1.8's indexes).
+  h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
   const hid_t file =
       h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "cannot create checkpoint " + tmp.string());
   writeIntAttribute(file, "format_version", kCheckpointFormat);

@@ -18,7 +18,9 @@ mkdir -p "$out"
   echo "# jobs/fault-campaign.sh on $(hostname), $(nproc) cores, $(date -u +%FT%TZ), $(git -C "$CSM_TOP" rev-parse --short HEAD)"
   time "$faults/kill_campaign.sh" "${launcher[@]}" -- "$CSM_BIN" "$scene" "$out/kills" "${KILLS:-30}" \
     --set solver.initial_increment=2.5e-4 --set solver.max_increment=2.5e-4 --set checkpoint.every=1
-  time "$faults/flip_datasets.py" "$CSM_BIN" "$scene" "$out/kills/reference/checkpoint_0010.h5" "$out/flips"
+  time "$faults/flip_datasets.py" checkpoint "$CSM_BIN" "$scene" "$out/kills/reference/checkpoint_0010.h5" \
+    "$out/flips"
+  "$faults/flip_datasets.py" fields "$CSM_TOOLS/fields" "$out/kills/reference" "$out/flipped_fields"
   NP=2 mpi_launch "$CSM_BIN" run "$scene" --out "$out/smoke" > "$out/smoke.log" 2>&1
   for kind in throw nan; do
     "$faults/ve_failure.sh" "${launcher[@]}" -- "$kind" 2 "$CSM_BIN" "$scene" "$out/ve_$kind" "$out/smoke" |

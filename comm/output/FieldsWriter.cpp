@@ -1,5 +1,7 @@
 #include "comm/output/FieldsWriter.hpp"
 
+#include <iostream>
+
 #include "comm/output/GpDerivedFields.hpp"
 
 #include <cstdio>
@@ -72,7 +74,11 @@ FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFile
 }
 
 void FieldsWriter::create_file() {
-  file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+  // The 1.10 format indexes a one-chunk dataset without a B-tree: checksummed datasets then
+  // cost little more than contiguous ones (a smoke run's file: 147 kB with 1.8's indexes).
+  const h5::H5Id access(H5Pcreate(H5P_FILE_ACCESS), "file access properties");
+  h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "HDF5 1.10 file format");
+  file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()),
                    "creation of " + path_.string());
   h5::write_attribute(file_.get(), "format", std::string(format_name));
   h5::write_attribute(file_.get(), "version", format_version);
@@ -88,8 +94,12 @@ void FieldsWriter::open_existing() {
   if (!h5::has_link(file_.get(), "mesh") || !h5::has_link(file_.get(), "steps") ||
       h5::read_string_attribute(file_.get(), "format") != format_name)
     throw std::runtime_error(where + " is not a csm-fields file");
-  if (h5::read_int_attribute(file_.get(), "version") != format_version)
-    throw std::runtime_error(where + " has another format version");
+  const std::int64_t version = h5::read_int_attribute(file_.get(), "version");
+  if (version != format_version && version != unchecked_format_version)
+    throw std::runtime_error(where + " has format version " + std::to_string(version) + "; this csm appends to " +
+                             std::to_string(unchecked_format_version) + " and " + std::to_string(format_version));
+  if (version == unchecked_format_version)
+    std::cerr << "csm: warning: " << where << " has format version 1: its earlier steps carry no checksums\n";
   h5::H5Id group(H5Gopen2(file_.get(), "mesh", H5P_DEFAULT), "open of /mesh");
   if (h5::read_int_attribute(group.get(), "nx") != mesh_.nx ||
       h5::read_int_attribute(group.get(), "ny") != mesh_.ny)

@@ -24,7 +24,10 @@ enum class FieldsFileMode {
 class FieldsWriter {
  public:
   inline static const char* const format_name = "csm-fields";
-  static constexpr std::int64_t format_version = 1;
+  /// Version 2: every dataset carries a Fletcher32 checksum. A version-1 file (none) is still
+  /// appended to, with a warning; the steps it gains carry checksums.
+  static constexpr std::int64_t format_version = 2;
+  static constexpr std::int64_t unchecked_format_version = 1;
 
   /// In append mode, `resume_after` is the step of the checkpoint the run restarts from: the
   /// steps stored after it (written before the interruption, about to be written again) are

@@ -1,5 +1,6 @@
 #include "comm/output/Hdf5Io.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -13,13 +14,24 @@ H5Id utf8_string_type() {
   return type;
 }
 
+/// One chunk holding the whole dataset, with a Fletcher32 checksum that HDF5 (and h5py)
+/// verify on every read; an empty dataset stores nothing and stays contiguous.
+H5Id checksummed_layout(const std::vector<hsize_t>& dims) {
+  H5Id layout(H5Pcreate(H5P_DATASET_CREATE), "dataset creation properties");
+  if (std::find(dims.begin(), dims.end(), hsize_t{0}) != dims.end()) return layout;
+  check(H5Pset_chunk(layout.get(), int(dims.size()), dims.data()), "chunked layout");
+  check(H5Pset_fletcher32(layout.get()), "Fletcher32 checksum");
+  return layout;
+}
+
 void write_array(hid_t location, const std::string& name, hid_t file_type, hid_t memory_type,
                  const void* data, const std::vector<hsize_t>& dims) {
   if (has_link(location, name))
     throw std::runtime_error("HDF5: dataset '" + name + "' exists already; refusing to overwrite");
   H5Id space(H5Screate_simple(int(dims.size()), dims.data(), nullptr),
              "dataspace of '" + name + "'");
-  H5Id set(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+  const H5Id layout = checksummed_layout(dims);
+  H5Id set(H5Dcreate2(location, name.c_str(), file_type, space.get(), H5P_DEFAULT, layout.get(),
                       H5P_DEFAULT),
            "creation of dataset '" + name + "'");
   check(H5Dwrite(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""Flips three bytes in the middle of the stored data of each dataset of a checkpoint in turn
-(its first chunk, located with HDF5's chunk index) and asserts that a restart from every damaged
-copy is refused with exit 2 and a message naming the dataset and its failed checksum.
-Usage: flip_datasets.py CSM SCENE CHECKPOINT WORK [--sample N]
+"""Flips three bytes in the middle of the stored data of each dataset of a file in turn (its
+first chunk, located with HDF5's chunk index) and asserts that every damaged copy is refused
+with exit 2 and a message naming the dataset and its failed checksum:
+  flip_datasets.py checkpoint CSM SCENE CHECKPOINT WORK   by csm run --restart
+  flip_datasets.py fields FIELDS_TOOL RUN WORK             by tools/fields on RUN's fields.h5
+                                                           (the mesh and the last step: what it reads)
 --sample N damages N datasets spread over the file's list (all by default)."""
 import argparse
 import os
@@ -33,24 +35,40 @@ def flip(path, offset, size):
         f.write(bytes(b ^ 0x5A for b in data))
 
 
+def damaged_copy(kind, a, k):
+    """(the damaged file's path, the command that must refuse it) of attempt k."""
+    if kind == "checkpoint":
+        damaged = os.path.join(a.work, f"damaged_{k}.h5")
+        return damaged, [a.program, "run", a.input, "--out", os.path.join(a.work, f"run_{k}"), "--restart", damaged]
+    run = os.path.join(a.work, f"run_{k}")
+    os.makedirs(run)
+    return os.path.join(run, "fields.h5"), [a.program, run]
+
+
 def main():
     parser = argparse.ArgumentParser()
-    for name in ("csm", "scene", "checkpoint", "work"):
-        parser.add_argument(name)
+    parser.add_argument("kind", choices=("checkpoint", "fields"))
+    parser.add_argument("program", help="csm, or tools/fields")
+    parser.add_argument("input", help="the scene, or the run folder")
+    parser.add_argument("file", nargs="?", help="the checkpoint (kind checkpoint)")
+    parser.add_argument("work")
     parser.add_argument("--sample", type=int, default=0)
     a = parser.parse_args()
-    targets = stored_datasets(a.checkpoint)
+    source = a.file if a.kind == "checkpoint" else os.path.join(a.input, "fields.h5")
+    targets = stored_datasets(source)
+    if a.kind == "fields":
+        last = max(name.split("/")[1] for name, _, _ in targets if name.startswith("steps/"))
+        targets = [t for t in targets if t[0].startswith(("mesh/", f"steps/{last}/"))]
     if a.sample and a.sample < len(targets):
         targets = [targets[round(k * (len(targets) - 1) / (a.sample - 1))] for k in range(a.sample)]
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
     failures = 0
     for k, (name, offset, size) in enumerate(targets):
-        damaged = os.path.join(a.work, f"damaged_{k}.h5")
-        shutil.copy(a.checkpoint, damaged)
+        damaged, command = damaged_copy(a.kind, a, k)
+        shutil.copy(source, damaged)
         flip(damaged, offset, size)
-        run = subprocess.run([a.csm, "run", a.scene, "--out", os.path.join(a.work, f"run_{k}"),
-                              "--restart", damaged], capture_output=True, text=True, timeout=120)
+        run = subprocess.run(command, capture_output=True, text=True, timeout=120)
         named = name in run.stderr and "Fletcher32" in run.stderr
         if run.returncode != 2 or not named:
             failures += 1

@@ -56,7 +56,7 @@ TEST_F(FieldsWriterTest, MeshAndStepReadBackWithShapesAndValues) {
 
   h5::H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
   EXPECT_EQ(h5::read_string_attribute(file.get(), "format"), "csm-fields");
-  EXPECT_EQ(h5::read_int_attribute(file.get(), "version"), 1);
+  EXPECT_EQ(h5::read_int_attribute(file.get(), "version"), 2);
   h5::H5Id mesh_group(H5Gopen2(file.get(), "mesh", H5P_DEFAULT), "open of /mesh");
   EXPECT_EQ(h5::read_int_attribute(mesh_group.get(), "nx"), 5);
   EXPECT_EQ(h5::read_int_attribute(mesh_group.get(), "ny"), 10);
@@ -100,6 +100,27 @@ TEST_F(FieldsWriterTest, MeshAndStepReadBackWithShapesAndValues) {
                            "cohesive_coordination", "ve_cost"})
     EXPECT_EQ(read_dataset(file.get(), std::string("/steps/000007/") + name).dims.front(), 200u)
         << name;
+}
+
+TEST_F(FieldsWriterTest, EveryDatasetCarriesAChecksum) {
+  FieldsWriter(path, mesh, FieldsFileMode::create).write(test::synthetic_snapshot(band, mesh, 7, 0.02, 0.001));
+  h5::H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
+  std::vector<std::string> names;
+  auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  };
+  H5Ovisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, collect, &names);
+  ASSERT_GE(names.size(), 14u);  // 3 of the mesh, 11 of the step
+  for (const std::string& name : names) {
+    h5::H5Id set(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT), "open of " + name);
+    h5::H5Id layout(H5Dget_create_plist(set.get()), "layout of " + name);
+    unsigned flags = 0, config = 0;
+    std::size_t values = 0;
+    EXPECT_GE(H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0, nullptr, &config),
+              0)
+        << name;
+  }
 }
 
 TEST_F(FieldsWriterTest, RefusesToOverwriteAnExistingFile) {

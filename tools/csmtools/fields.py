@@ -1,4 +1,5 @@
-"""Reader of fields.h5 (format "csm-fields", version 1), written by comm/output/FieldsWriter."""
+"""Reader of fields.h5 (format "csm-fields", version 1 or 2), written by comm/output/FieldsWriter.
+Version 2 checksums every dataset (Fletcher32); h5py verifies it on reading and raises OSError."""
 import h5py
 import numpy as np
 
@@ -26,17 +27,24 @@ class FieldsFile:
             raise FieldsError(f"{path}: cannot open as HDF5 ({error})") from None
         if _text(self._file.attrs.get("format", "")) != "csm-fields":
             raise FieldsError(f"{path}: not a csm-fields file (root attribute 'format')")
-        if int(self._file.attrs.get("version", -1)) != 1:
+        if int(self._file.attrs.get("version", -1)) not in (1, 2):  # 2: Fletcher32 per dataset
             raise FieldsError(f"{path}: unsupported csm-fields version "
                               f"{self._file.attrs.get('version')}")
         mesh = self._file["mesh"]
         self.nx, self.ny = int(mesh.attrs["nx"]), int(mesh.attrs["ny"])
-        self.nodes = mesh["nodes"][()]
-        self.elements = mesh["elements"][()]
-        self.gauss_points = mesh["gauss_points"][()]
+        self.nodes = self._read(mesh, "nodes")
+        self.elements = self._read(mesh, "elements")
+        self.gauss_points = self._read(mesh, "gauss_points")
         self.step_names = sorted(self._file["steps"].keys())
         if not self.step_names:
             raise FieldsError(f"{path}: holds no output step")
+
+    def _read(self, group, name):
+        """A whole dataset; a failed read (a damaged file fails its checksum) names the dataset."""
+        try:
+            return group[name][()]
+        except OSError as error:
+            raise FieldsError(f"{self.path}: {group.name}/{name}: {error}") from None
 
     def close(self):
         self._file.close()
@@ -79,7 +87,7 @@ class FieldsFile:
         missing = [d for d in STEP_DATASETS if d not in group]
         if missing:
             raise FieldsError(f"{self.path}: step {name} lacks {', '.join(missing)}")
-        data = {d: group[d][()] for d in STEP_DATASETS}
+        data = {d: self._read(group, d) for d in STEP_DATASETS}
         data.update({k: group.attrs[k].item() for k in ("step", "axial_strain", "q", "p")})
         data["name"] = name
         return data
