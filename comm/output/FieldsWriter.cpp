@@ -74,10 +74,12 @@ FieldsWriter::FieldsWriter(std::filesystem::path path, MeshView mesh, FieldsFile
 }
 
 void FieldsWriter::create_file() {
-  // The 1.10 format indexes a one-chunk dataset without a B-tree: checksummed datasets then
-  // cost little more than contiguous ones (a smoke run's file: 147 kB with 1.8's indexes).
+  // The 1.8 format, whose object headers carry checksums. Not 1.10's, though its chunk indexes
+  // are smaller (a smoke run's file: 32 kB instead of 147 kB): its superblock marks a file open
+  // for writing, and this file stays open through the run, so after a SIGKILL the restart
+  // could not open it again ("file is already open for write"; the fault campaign found it).
   const h5::H5Id access(H5Pcreate(H5P_FILE_ACCESS), "file access properties");
-  h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "HDF5 1.10 file format");
+  h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "HDF5 1.8 file format");
   file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()),
                    "creation of " + path_.string());
   h5::write_attribute(file_.get(), "format", std::string(format_name));

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -152,23 +153,25 @@ VtuWriter::VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileM
 }
 
 void VtuWriter::supersede_entries_after(std::int64_t step) {
-  std::string folder;
+  // Every step file after `step` moves aside, listed in its series or not: a kill between a
+  // step's .vtu and its .pvd entry leaves the file unlisted, and the restart writes it again
+  // (the fault campaign found it).
+  std::vector<std::filesystem::path> later;
+  const std::regex step_name("(" + mesh_series_.name + "|" + gp_series_.name + R"()_(\d+)\.vtu)");
+  for (const auto& entry : std::filesystem::directory_iterator(directory_ / "vtu")) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, m, step_name) && std::stoll(m[2]) > step) later.push_back(entry.path());
+  }
+  if (!later.empty()) {
+    const std::string folder = superseded_folder(directory_, step);
+    std::filesystem::create_directories(directory_ / folder);
+    for (const auto& file : later) std::filesystem::rename(file, directory_ / folder / file.filename());
+  }
   for (Series* series : {&mesh_series_, &gp_series_}) {
     std::vector<std::string> kept;
-    for (const std::string& entry : series->entries) {
-      const auto [timestep, file] = parse_entry(entry);
-      if (timestep <= step) {
-        kept.push_back(entry);
-        continue;
-      }
-      if (folder.empty()) {
-        folder = superseded_folder(directory_, step);
-        std::filesystem::create_directories(directory_ / folder);
-      }
-      const std::filesystem::path source = directory_ / file;
-      if (std::filesystem::exists(source))
-        std::filesystem::rename(source, directory_ / folder / source.filename());
-    }
+    for (const std::string& entry : series->entries)
+      if (parse_entry(entry).first <= step) kept.push_back(entry);
     if (kept.size() == series->entries.size()) continue;
     series->entries = std::move(kept);
     write_pvd(*series);

@@ -62,6 +62,7 @@ kill_job() {
 # computed again to $lost.
 restart_and_compare() {
   local run=$1 np=$2 done_rows=$3 newest from=0
+  mkdir -p "$run"  # a kill during the start may come before csm made the folder
   "$here/check_checkpoints.py" "$run" > "$run.check" || { cat "$run.check" >&2; exit 1; }
   newest=$(find "$run" -maxdepth 1 -name 'checkpoint_*.h5' | sort -V | tail -n 1)
   if [ -n "$newest" ]; then
