@@ -26,4 +26,4 @@ mkdir -p "$out"
     "$faults/ve_failure.sh" "${launcher[@]}" -- "$kind" 2 "$CSM_BIN" "$scene" "$out/ve_$kind" "$out/smoke" |
       tail -n 2 | sed "s/^/ve_$kind: /"
   done
-} 2>&1 | grep -v ' Killed  *setsid' | tee "$out/campaign.txt"
+} 2>&1 | grep --line-buffered -v ' Killed  *setsid' | tee "$out/campaign.txt"
