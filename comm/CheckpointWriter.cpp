@@ -29,8 +29,8 @@ void agree(MPI_Comm comm, const std::string& local_error) {
 /// the fuse ends the job (see h5FailureFuse): the others may be held in a collective call.
 constexpr double kStuckPeersS = 10.0;
 
-/// The longest a healthy collective write may take: 60 s plus 1 s per MB, far above this
-/// machine's 0.1 s for a 271 kB smoke checkpoint.
+/// The longest a healthy collective write may take: 60 s plus 1 s per MB, far above the 0.1 s
+/// of a 114 kB smoke checkpoint here (10.6 s for 64 ranks oversubscribed on 2 cores).
 double writeDeadline(std::uintmax_t bytes) { return 60.0 + 1e-6 * static_cast<double>(bytes); }
 
 /// Installs a fuse as h5FailureFuse for a scope.
@@ -216,8 +216,9 @@ std::vector<T> gatherColumn(const LocalStates& states, std::size_t column,
 }
 
 template <class T>
-void writeColumns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index, const micro::FlatState& model,
-                  std::vector<micro::StateColumn<T>> micro::FlatState::*columns, hid_t file_type, hid_t memory_type) {
+void writeColumns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index,
+                  const micro::FlatState& model, std::vector<micro::StateColumn<T>> micro::FlatState::*columns,
+                  hid_t file_type, hid_t memory_type) {
   const auto& list = model.*columns;
   for (std::size_t c = 0; c < list.size(); ++c) {
     const auto table = static_cast<std::size_t>(list[c].table);
@@ -272,7 +273,8 @@ constexpr std::uintmax_t kBytesPerDataset = 1024;
 /// The size of the file in bytes, from above for small datasets.
 std::uintmax_t fileBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
                          const micro::FlatState& model) {
-  const std::uintmax_t datasets = 1 + 6 + macro.reals.size() + macro.ints.size() + model.reals.size() + model.ints.size();
+  const std::uintmax_t datasets =
+      1 + 6 + macro.reals.size() + macro.ints.size() + model.reals.size() + model.ints.size();
   std::uintmax_t bytes = kBytesPerDataset * datasets + header.scene.size() + 6 * 8 * index.count[0].size();
   for (const auto& [name, values] : macro.reals) bytes += 8 * values.size();
   for (const auto& [name, values] : macro.ints) bytes += 8 * values.size();
@@ -309,8 +311,8 @@ void writeTemporary(MPI_Comm comm, const std::filesystem::path& tmp, const Check
   // attributes and the layout are verified on opening, as the chunks are on reading), and it
   // indexes chunks without B-trees (a smoke checkpoint: 271 kB with 1.8's indexes).
   h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
-  const hid_t file =
-      h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()), "cannot create checkpoint " + tmp.string());
+  const hid_t file = h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
+                             "cannot create checkpoint " + tmp.string());
   writeIntAttribute(file, "format_version", kCheckpointFormat);
   writeStringAttribute(file, "git_hash", header.git_hash);
   writeIntAttribute(file, "rank_count", sizeOf(comm));
@@ -348,7 +350,8 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
   Watchdog fuse(kStuckPeersS), whole(writeDeadline(needed));
   const FailureFuse context{fuse, where};
   const FuseScope armed_on_failure(context);
-  const WatchdogScope guard(whole, where + "no progress (HDF5 can hold ranks that took different paths after an error)");
+  const WatchdogScope guard(whole,
+                            where + "no progress (HDF5 can hold ranks that took different paths after an error)");
   try {
     writeTemporary(comm, tmp, header, macro, n_gp, states, index, model, schema);
   } catch (const CheckpointError& e) {

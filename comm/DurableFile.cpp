@@ -50,7 +50,8 @@ void publishDurably(const fs::path& tmp, const fs::path& path) {
   std::this_thread::sleep_for(std::chrono::duration<double>(pauseInCheckpoint()));
   std::error_code failure;
   fs::rename(tmp, path, failure);
-  if (failure) throw CheckpointError("cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message());
+  if (failure)
+    throw CheckpointError("cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message());
   syncPath(folderOf(path), O_RDONLY | O_DIRECTORY, "folder");
 }
 

@@ -23,15 +23,17 @@ inline std::string hdf5Reason() {
   return reason;
 }
 
-/// Installed by the checkpoint writer for the length of a parallel write: armed by h5Check when an
-/// HDF5 call fails, before the exception unwinds. A call that failed on one rank alone (a full
-/// disk met by the rank that flushes the metadata) leaves the other ranks in a collective call
-/// that rank never makes again, and unwinding itself closes handles collectively; the fuse
-/// then ends the job with the failure's message instead of a hang.
+/// A watchdog that h5Check arms when an HDF5 call fails, with what was being written.
 struct FailureFuse {
   Watchdog& dog;
   std::string context;  ///< what is being written, for the message
 };
+
+/// Installed by the checkpoint writer for the length of a parallel write, so that the fuse is
+/// armed before the exception unwinds. A call that failed on one rank alone (a full disk met by
+/// the rank that flushes the metadata) leaves the other ranks in a collective call that rank
+/// never makes again, and unwinding itself closes handles collectively; the fuse then ends the
+/// job with the failure's message instead of a hang.
 inline thread_local const FailureFuse* h5FailureFuse = nullptr;
 
 /// Throws CheckpointError with `what` (and HDF5's reason) when an HDF5 call returned a

@@ -5,8 +5,8 @@
 /// Use (every rank of `comm` constructs the farm collectively):
 ///   MpiFarm<P> farm(comm, n_gp, make_point, settings);   // make_point(gp) for owned gps only
 ///   if (farm.isMaster()) { ... macro solve with farm as MaterialPoints ...; farm.stop(); }
-///   (after a FarmError the farm still serves: roll back and checkpoint, then stop)
 ///   else farm.serve();                                     // returns when the master stops
+/// After a FarmError the workers still serve: the master may roll back and checkpoint first.
 /// Restart: open a CheckpointReader on every rank and make points from it (each rank reads
 /// only the gps it owns), then close it on every rank:
 ///   auto ckpt = std::make_unique<CheckpointReader>(comm, path, n_gp);
