@@ -1,6 +1,7 @@
 #pragma once
 /// Checked HDF5 calls and an owning handle, for the checkpoint's implementation files only.
 #include "comm/Checkpoint.hpp"
+#include "comm/Watchdog.hpp"
 
 #include <hdf5.h>
 
@@ -9,10 +10,41 @@
 
 namespace csm::comm {
 
-/// Throws CheckpointError with `what` when an HDF5 call returned a negative id or status.
+/// The innermost description on HDF5's error stack (where the failure was first detected, e.g.
+/// "data error detected by Fletcher32 checksum"), then clears the stack; empty if none.
+inline std::string hdf5Reason() {
+  std::string reason;
+  auto innermost = [](unsigned, const H5E_error2_t* error, void* data) -> herr_t {
+    if (error->desc && *error->desc) *static_cast<std::string*>(data) = error->desc;
+    return 0;
+  };
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, innermost, &reason);
+  H5Eclear2(H5E_DEFAULT);
+  return reason;
+}
+
+/// A watchdog that h5Check arms when an HDF5 call fails, with what was being written.
+struct FailureFuse {
+  Watchdog& dog;
+  std::string context;  ///< what is being written, for the message
+};
+
+/// Installed by the checkpoint writer for the length of a parallel write, so that the fuse is
+/// armed before the exception unwinds. A call that failed on one rank alone (a full disk met by
+/// the rank that flushes the metadata) leaves the other ranks in a collective call that rank
+/// never makes again, and unwinding itself closes handles collectively; the fuse then ends the
+/// job with the failure's message instead of a hang.
+inline thread_local const FailureFuse* h5FailureFuse = nullptr;
+
+/// Throws CheckpointError with `what` (and HDF5's reason) when an HDF5 call returned a
+/// negative id or status.
 inline hid_t h5Check(hid_t rc, const std::string& what) {
-  if (rc < 0) throw CheckpointError(what);
-  return rc;
+  if (rc >= 0) return rc;
+  const std::string reason = hdf5Reason();
+  const std::string message = reason.empty() ? what : what + " (HDF5: " + reason + ")";
+  if (h5FailureFuse)
+    h5FailureFuse->dog.arm(h5FailureFuse->context + message + ", with the other ranks perhaps waiting in HDF5");
+  throw CheckpointError(message);
 }
 
 /// Owns one HDF5 identifier and closes it with the matching H5?close.
