@@ -70,8 +70,10 @@ dem:
   trial_start: last_trial
 
 tangent:
-  # The contact-stiffness operator: no extra DEM runs, stiffer than the VE, so Newton steps
-  # fall short instead of overshooting into the rupture of the next bonds (docs/TRADEOFFS.md).
+  # The contact-stiffness operator: no extra DEM runs, stiffer than the VE. Here it wins over the
+  # condensed tangent of the compression scene: with the equilibrium acceptance both stop at the
+  # same limit (-0.2785 % against -0.2761 %), the contact tangent in 32 s, the condensed one in
+  # 188 s of cut-backs (docs/TRADEOFFS.md).
   kind: contact
   scheme: forward
   perturbation: 1.0e-5

@@ -35,7 +35,9 @@ TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
   EXPECT_EQ(s.localisation.element, (std::array<int, 2>{0, 4}));
 }
 
-TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
+// The tangent differs too: the condensed one wins in compression, the contact operator in
+// extension (the same limit at -0.28 %, in 32 s against 188 s; docs/TRADEOFFS.md).
+TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestStrainAndTangent) {
   Scene extension = load_scene_file(repo_path("config/scenes/fbs02-extension.yaml"));
   const Scene compression = load_scene_file(repo_path("config/scenes/fbs02-compression.yaml"));
   EXPECT_EQ(extension.loading.test, LoadingTest::extension);
@@ -43,6 +45,9 @@ TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
   extension.name = compression.name;
   extension.loading.test = compression.loading.test;
   extension.loading.final_axial_strain = compression.loading.final_axial_strain;
+  EXPECT_EQ(extension.tangent.kind, TangentKind::contact);
+  EXPECT_EQ(compression.tangent.kind, TangentKind::condensed);
+  extension.tangent = compression.tangent;
   EXPECT_EQ(extension, compression);
 }
 
