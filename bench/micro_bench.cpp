@@ -104,7 +104,9 @@ void BM_EvaluationWithTangent(benchmark::State& state) {
 BENCHMARK(BM_EvaluationWithTangent)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// The tangent alone of the prepared 400-grain VE relaxed at 1e-4 axial strain: the contact
-/// operator (0, the baseline) or the condensed tangent (1, its assembly, LU and condensation).
+/// operator (0, the baseline), the condensed tangent (1: assembly, LU and condensation), or the
+/// condensed tangent again with the LU pivots of the last call kept (2: what a VolumePoint pays
+/// for the tangents of a load step after its first, GrainLu.hpp).
 void BM_TangentOperator(benchmark::State& state) {
   static const micro::VolumeElement ve = [] {
     micro::VolumeElement copy = paper_ve();
@@ -113,18 +115,22 @@ void BM_TangentOperator(benchmark::State& state) {
     micro::drive_to(copy, F, paper_contacts(), DynamicsSettings{});
     return copy;
   }();
-  const bool condensed = state.range(0) == 1;
+  const int kind = static_cast<int>(state.range(0));
+  micro::GrainLu kept;
+  if (kind == 2) micro::condensed_tangent(ve, paper_contacts(), &kept);
   Eigen::Matrix4d A;
   for (auto _ : state) {
-    A = condensed ? *micro::condensed_tangent(ve, paper_contacts())
-                  : micro::contact_tangent(ve, paper_contacts());
+    A = kind == 0   ? micro::contact_tangent(ve, paper_contacts())
+        : kind == 1 ? *micro::condensed_tangent(ve, paper_contacts())
+                    : *micro::condensed_tangent(ve, paper_contacts(), &kept);
     benchmark::DoNotOptimize(A);
   }
   state.counters["A2222_GPa"] = A(3, 3) * 1e-9;
   state.counters["contacts"] = static_cast<double>(ve.contacts.size());
-  state.SetLabel(condensed ? "condensed" : "contact");
+  static constexpr const char* kNames[] = {"contact", "condensed", "condensed, pivots kept"};
+  state.SetLabel(kNames[kind]);
 }
-BENCHMARK(BM_TangentOperator)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TangentOperator)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 /// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
 void BM_SerializedSize(benchmark::State& state) {

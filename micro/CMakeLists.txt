@@ -6,6 +6,7 @@ add_library(csm_micro
   CondensedTangent.cpp
   ContactLinearisation.cpp
   ContactTangent.cpp
+  GrainLu.cpp
   GrainStiffness.cpp
   DemStepper.cpp
   FireRelaxation.cpp

@@ -26,17 +26,25 @@ Eigen::Matrix<double, 6, 4> grain_fluctuations(const GrainStiffness& K, const Ei
 }  // namespace
 
 std::optional<Eigen::Matrix4d> condensed_tangent(const VolumeElement& ve,
-                                                 const ContactParameters& contact) {
+                                                 const ContactParameters& contact,
+                                                 GrainLu* factors) {
   std::vector<LinearisedContact> contacts = linearise_contacts(ve, contact);
   exclude_rattlers(contacts, ve.grain_count());
   exclude_floating_clusters(contacts, ve.grain_count());
-  GrainStiffness K(ve, contacts);
-  if (!K.factorise()) return std::nullopt;
+  const GrainStiffness K(ve, contacts);
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(K.free_count(), 4);
   if (K.free_count() > 0) {
-    X = K.solve(-K.coupling());
-    const double misfit = (K.matrix() * X + K.coupling()).norm();
-    if (!X.allFinite() || !(misfit <= kSolveTolerance * K.coupling().norm())) return std::nullopt;
+    GrainLu own;
+    GrainLu& lu = factors != nullptr ? *factors : own;
+    const auto solved = [&] {
+      X = lu.solve(-K.coupling());
+      const double misfit = (K.matrix() * X + K.coupling()).norm();
+      return X.allFinite() && misfit <= kSolveTolerance * K.coupling().norm();
+    };
+    // Kept pivots that no longer suit the matrix show as a misfit: factorise afresh then.
+    const bool ok = lu.factorise(K.matrix(), true) &&
+                    (solved() || (lu.reused() && lu.factorise(K.matrix(), false) && solved()));
+    if (!ok) return std::nullopt;
   }
   const Eigen::Matrix2d F_inverse = ve.deformation_gradient().inverse();
   Eigen::Matrix4d A = Eigen::Matrix4d::Zero();

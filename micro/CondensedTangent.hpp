@@ -16,13 +16,17 @@
 #include <optional>
 
 #include "micro/ContactParameters.hpp"
+#include "micro/GrainLu.hpp"
 #include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 
 /// A, or nothing when the grains' stiffness is singular once its zero modes are taken out (a
-/// mechanism that sliding contacts leave: the VE has no unique linear response there).
+/// mechanism that sliding contacts leave: the VE has no unique linear response there). With
+/// `factors`, the LU reuses the pivots kept there when K has their pattern (GrainLu.hpp), and
+/// keeps its own for the next call.
 std::optional<Eigen::Matrix4d> condensed_tangent(const VolumeElement& ve,
-                                                 const ContactParameters& contact);
+                                                 const ContactParameters& contact,
+                                                 GrainLu* factors = nullptr);
 
 }  // namespace csm::micro

@@ -159,10 +159,5 @@ Eigen::Matrix4d GrainStiffness::cell_kinematics(const LinearisedContact& c) cons
   return B_F;
 }
 
-bool GrainStiffness::factorise() {
-  if (free_count_ == 0) return true;
-  lu_.compute(K_);
-  return lu_.info() == Eigen::Success;
-}
 
 }  // namespace csm::micro

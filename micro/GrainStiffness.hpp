@@ -1,6 +1,6 @@
 #pragma once
 /// The stiffness of a VE's grains against their fluctuations, and its coupling to the cell's
-/// deformation, at the contacts' current status (owns the sparse matrix and its LU factors).
+/// deformation, at the contacts' current status (owns K and K_F; GrainLu factorises K).
 ///
 /// Unknowns per grain: the fluctuation displacement w = H·ds (m) and the fluctuation rotation
 /// scaled by the mean radius, ⟨a⟩·dφ (m), so that every column has the units of a force per
@@ -19,7 +19,6 @@
 /// zero.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-#include <Eigen/KLUSupport>
 
 #include <vector>
 
@@ -59,12 +58,6 @@ class GrainStiffness {
   /// B_F of contact c: rows as ContactKinematics, columns dF_kl at 2k+l.
   [[nodiscard]] Eigen::Matrix4d cell_kinematics(const LinearisedContact& c) const;
 
-  /// LU-factorises K (SuiteSparse's KLU: AMD ordering, partial pivoting, no BLAS, so the same
-  /// bits on every machine and rank); false when it is singular.
-  bool factorise();
-  /// Solves K·X = rhs (after factorise()).
-  [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& rhs) const { return lu_.solve(rhs); }
-
  private:
   void choose_free_unknowns(const std::vector<LinearisedContact>& contacts,
                             const Eigen::VectorXd& diagonal);
@@ -79,7 +72,6 @@ class GrainStiffness {
   int free_count_ = 0;
   Eigen::SparseMatrix<double> K_;
   Eigen::MatrixXd K_F_;
-  Eigen::KLU<Eigen::SparseMatrix<double>> lu_;
 };
 
 }  // namespace csm::micro

@@ -59,7 +59,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
 
 Eigen::Matrix4d VolumePoint::analytical_tangent(const VolumeElement& trial) const {
   if (tangent_.kind == TangentKind::condensed) {
-    if (const auto A = condensed_tangent(trial, contact_)) return *A;
+    if (const auto A = condensed_tangent(trial, contact_, &tangent_factors_)) return *A;
   }
   return contact_tangent(trial, contact_);
 }

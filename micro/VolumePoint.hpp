@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "micro/ContactParameters.hpp"
+#include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
@@ -46,6 +47,7 @@ class VolumePoint {
   void rollback() {
     trial_.reset();
     step_ruptures_.clear();
+    tangent_factors_.clear();
   }
   /// Adds the intact bonds whose rupture index exceeds 1 at the last converged trial to the
   /// step's ruptures and returns how many; the next evaluation drives a new trial with them
@@ -104,6 +106,9 @@ class VolumePoint {
   ContactParameters contact_;
   DynamicsSettings dynamics_;
   TangentSettings tangent_;
+  /// The condensed tangent's LU factors of this load step, cleared at commit and rollback so
+  /// that a tangent depends only on the committed state and the step's iterates (GrainLu.hpp).
+  mutable GrainLu tangent_factors_;
 };
 
 }  // namespace csm::micro

@@ -266,6 +266,28 @@ double spin_misfit(const Eigen::Matrix4d& A, const VolumeElement& ve, const Eige
   return (A * flat(W * ve.deformation_gradient()) - flat(W * P)).norm() / P.norm();
 }
 
+TEST(CondensedTangent, KeptPivotsGiveTheFreshTangentOfTheNextStateOfThePattern) {
+  const ContactParameters p = testing::table1();
+  const DynamicsSettings hold = testing::quasi_static();
+  const VolumeElement rest = relaxed_at(testing::prepared_ve(), Eigen::Matrix2d::Identity(), p, hold);
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= 1e-5;
+  const VolumeElement pressed = relaxed_at(rest, F, p, hold);
+  ASSERT_EQ(pressed.contacts.size(), rest.contacts.size());
+  GrainLu factors;
+  ASSERT_TRUE(condensed_tangent(rest, p, &factors).has_value());
+  EXPECT_FALSE(factors.reused());
+  const auto kept = condensed_tangent(pressed, p, &factors);
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_TRUE(factors.reused());
+  const auto fresh = condensed_tangent(pressed, p);
+  ASSERT_TRUE(fresh.has_value());
+  EXPECT_LT((*kept - *fresh).norm(), 1e-12 * fresh->norm());
+  factors.clear();
+  ASSERT_TRUE(condensed_tangent(pressed, p, &factors).has_value());
+  EXPECT_FALSE(factors.reused());
+}
+
 TEST(CondensedTangent, IsObjectiveAtRestAndAfterShearWhereTheContactOperatorIsNot) {
   const ContactParameters p = testing::table1();
   const DynamicsSettings hold = testing::quasi_static();
