@@ -4,7 +4,6 @@
 
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -134,6 +133,17 @@ std::string step_file(const std::string& series, std::int64_t step) {
   return name;
 }
 
+/// The step of `vtu/<series>_NNNNNN.vtu` from its file name; -1 for any other name.
+std::int64_t step_of_file(const std::string& name, const std::string& series) {
+  const std::string prefix = series + "_", suffix = ".vtu";
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return -1;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stoll(digits);
+}
+
 }  // namespace
 
 VtuWriter::VtuWriter(std::filesystem::path directory, MeshView mesh, FieldsFileMode mode,
@@ -157,11 +167,10 @@ void VtuWriter::supersede_entries_after(std::int64_t step) {
   // step's .vtu and its .pvd entry leaves the file unlisted, and the restart writes it again
   // (the fault campaign found it).
   std::vector<std::filesystem::path> later;
-  const std::regex step_name("(" + mesh_series_.name + "|" + gp_series_.name + R"()_(\d+)\.vtu)");
   for (const auto& entry : std::filesystem::directory_iterator(directory_ / "vtu")) {
-    std::smatch m;
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, m, step_name) && std::stoll(m[2]) > step) later.push_back(entry.path());
+    for (const Series* series : {&mesh_series_, &gp_series_})
+      if (step_of_file(name, series->name) > step) later.push_back(entry.path());
   }
   if (!later.empty()) {
     const std::string folder = superseded_folder(directory_, step);
