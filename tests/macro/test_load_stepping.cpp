@@ -2,6 +2,7 @@
 #include "macro/BiaxialTest.hpp"
 #include "macro/FailingPointWrapper.hpp"
 #include "macro/NeoHookeanPoints.hpp"
+#include "SmallSpecimen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,16 +31,7 @@ struct Attempts : BiaxialObserver {
   void on_stop(const RunStatus&) override { stopped = true; }
 };
 
-BiaxialSettings small_specimen() {
-  BiaxialSettings s;
-  s.width = 0.01;
-  s.height = 0.02;
-  s.nx = 1;
-  s.ny = 2;
-  s.confining_pressure = 7e6;
-  s.final_axial_strain = 0.008;
-  return s;
-}
+using testing::small_specimen;
 
 /// Steps of 0.004 cut by half on failure and doubled after every step (growth 2, every step easy).
 LoadStepping cutback_stepping() {

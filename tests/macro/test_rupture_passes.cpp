@@ -2,6 +2,7 @@
 // a step accepted with bonds still overloaded.
 #include "macro/BiaxialTest.hpp"
 #include "macro/NeoHookeanPoints.hpp"
+#include "SmallSpecimen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,12 +66,9 @@ struct Rows : BiaxialObserver {
   void on_stop(const RunStatus&) override {}
 };
 
-BiaxialSettings small_specimen() {
-  BiaxialSettings s;
-  s.width = 0.01;
-  s.height = 0.02;
-  s.nx = 1;
-  s.ny = 2;
+/// Unconfined, to 0.3 % in steps of 1e-3.
+BiaxialSettings unconfined_specimen() {
+  BiaxialSettings s = testing::small_specimen();
   s.confining_pressure = 0.0;
   s.final_axial_strain = 0.003;
   return s;
@@ -87,12 +85,25 @@ LoadStepping stepping(int max_rupture_passes) {
   return s;
 }
 
-TEST(RupturePasses, EachStepIsSolvedAgainUntilNoBondIsOverloaded) {
-  BiaxialTest test(small_specimen(), stepping(5));
-  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
-  RupturingPoints points(inner, 2);
+/// A run of the unconfined specimen whose steps overload `bonds_per_step` bonds each.
+struct RupturingRun {
+  RupturingRun(int max_rupture_passes, int bonds_per_step)
+      : test(unconfined_specimen(), stepping(max_rupture_passes)),
+        inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic),
+        points(inner, bonds_per_step),
+        status(test.run(points, observed)) {}
+  BiaxialTest test;
+  NeoHookeanPoints inner;
+  RupturingPoints points;
   Rows observed;
-  const RunStatus status = test.run(points, observed);
+  RunStatus status;
+};
+
+TEST(RupturePasses, EachStepIsSolvedAgainUntilNoBondIsOverloaded) {
+  RupturingRun run(5, 2);
+  const RunStatus& status = run.status;
+  const Rows& observed = run.observed;
+  const RupturingPoints& points = run.points;
   ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
   ASSERT_EQ(observed.rows.size(), 3u);
   EXPECT_TRUE(observed.failures.empty());
@@ -114,11 +125,10 @@ TEST(RupturePasses, EachStepIsSolvedAgainUntilNoBondIsOverloaded) {
 }
 
 TEST(RupturePasses, AStepWithBondsStillOverloadedIsNeverAccepted) {
-  BiaxialTest test(small_specimen(), stepping(1));
-  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
-  RupturingPoints points(inner, 2);
-  Rows observed;
-  const RunStatus status = test.run(points, observed);
+  RupturingRun run(1, 2);
+  const RunStatus& status = run.status;
+  const Rows& observed = run.observed;
+  const RupturingPoints& points = run.points;
   EXPECT_EQ(status.outcome, RunOutcome::step_too_small);
   EXPECT_TRUE(observed.rows.empty());
   ASSERT_EQ(observed.failures.size(), 3u);  // 1e-3, 5e-4, 2.5e-4, then below the minimum
