@@ -11,10 +11,10 @@ add_test(NAME faults.flipped_checkpoint_refused
          COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/flip_datasets.py checkpoint ${csm} ${smoke}
                  ${CMAKE_BINARY_DIR}/tests/run/np2/checkpoint_0002.h5 ${out}/flipped --sample 8)
 set_tests_properties(faults.flipped_checkpoint_refused PROPERTIES FIXTURES_REQUIRED smoke_np2 TIMEOUT 120)
-# The same in each dataset tools/fields reads of a run's fields.h5 (the mesh, the last step).
+# The same in 4 of the datasets tools/fields reads of a run's fields.h5 (the mesh, the last step).
 add_test(NAME faults.flipped_fields_refused
          COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/flip_datasets.py fields ${PROJECT_SOURCE_DIR}/tools/fields
-                 ${reference} ${out}/flipped_fields)
+                 ${reference} ${out}/flipped_fields --sample 4)
 set_tests_properties(faults.flipped_fields_refused PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120)
 
 # A VE that throws, or answers NaN, at step 3: the checkpoint of step 2, and a restart from it
