@@ -29,9 +29,10 @@ void agree(MPI_Comm comm, const std::string& local_error) {
 /// the fuse ends the job (see h5FailureFuse): the others may be held in a collective call.
 constexpr double kStuckPeersS = 10.0;
 
-/// The longest a healthy collective write may take: 60 s plus 1 s per MB, far above the 0.1 s
-/// of a 114 kB smoke checkpoint here (10.6 s for 64 ranks oversubscribed on 2 cores).
-double writeDeadline(std::uintmax_t bytes) { return 60.0 + 1e-6 * static_cast<double>(bytes); }
+/// The longest a healthy collective write may take: 600 s plus 1 s per MB, far above the 0.1 s
+/// of a 114 kB smoke checkpoint here (10.6 s for 64 ranks oversubscribed on 2 cores) and above
+/// a slow shared file system's; it only has to end a write that HDF5 will never finish.
+double writeDeadline(std::uintmax_t bytes) { return 600.0 + 1e-6 * static_cast<double>(bytes); }
 
 /// Installs a fuse as h5FailureFuse for a scope.
 class FuseScope {
