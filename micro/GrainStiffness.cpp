@@ -100,8 +100,8 @@ GrainStiffness::GrainStiffness(const VolumeElement& ve,
     const Eigen::Matrix<double, 6, 6> local = grain_block(c);
     for (int a = 0; a < 6; ++a) diagonal(static_cast<Eigen::Index>(unknown_of(c, a))) += local(a, a);
   }
-  choose_free_unknowns(contacts, diagonal);
   const std::vector<int> count = contact_counts(contacts, grains_);
+  choose_free_unknowns(count, diagonal);
   Eigen::VectorXi column_sizes(free_count_);
   for (std::size_t u = 0; u < 3 * grains_; ++u)
     if (free_index_[u] >= 0) column_sizes(free_index_[u]) = 3 * (1 + count[u / 3]);
@@ -130,9 +130,8 @@ Eigen::Matrix<double, 6, 6> GrainStiffness::grain_block(const LinearisedContact&
   return -(B_.transpose() * c.response) * B_;
 }
 
-void GrainStiffness::choose_free_unknowns(const std::vector<LinearisedContact>& contacts,
+void GrainStiffness::choose_free_unknowns(const std::vector<int>& count,
                                           const Eigen::VectorXd& diagonal) {
-  const std::vector<int> count = contact_counts(contacts, grains_);
   const auto pinned = static_cast<std::size_t>(
       std::max_element(count.begin(), count.end()) - count.begin());
   const double floor = kZeroDiagonal * (diagonal.size() ? diagonal.cwiseAbs().maxCoeff() : 0.0);

@@ -59,8 +59,9 @@ class GrainStiffness {
   [[nodiscard]] Eigen::Matrix4d cell_kinematics(const LinearisedContact& c) const;
 
  private:
-  void choose_free_unknowns(const std::vector<LinearisedContact>& contacts,
-                            const Eigen::VectorXd& diagonal);
+  /// Fixes the pinned grain's translation and the unknowns without stiffness; `count` holds
+  /// each grain's touching contacts.
+  void choose_free_unknowns(const std::vector<int>& count, const Eigen::VectorXd& diagonal);
   /// −B_cᵀ C_c B_c: contact c's block of K over the unknowns of its two grains.
   [[nodiscard]] Eigen::Matrix<double, 6, 6> grain_block(const LinearisedContact& c) const;
 
