@@ -39,6 +39,8 @@ enum class CorrectionReference { displacement, step };
 enum class Acceptance { equilibrium, correction };
 /// First Newton iterate of a load step.
 enum class StepPredictor { axial, secant };
+/// What a load step prescribes (macro::PathControl).
+enum class PathControl { platen, lateral, gauge };
 
 /// The names of the choices of each enum, in enumerator order; they are the scene-file spellings.
 constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "extension"};
@@ -53,6 +55,7 @@ constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
 constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacement", "step"};
 constexpr std::array<std::string_view, 2> kAcceptanceNames{"equilibrium", "correction"};
 constexpr std::array<std::string_view, 2> kPredictorNames{"axial", "secant"};
+constexpr std::array<std::string_view, 3> kPathControlNames{"platen", "lateral", "gauge"};
 
 constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
 constexpr std::span<const std::string_view> choices(Platen) { return kPlatenNames; }
@@ -67,6 +70,7 @@ constexpr std::span<const std::string_view> choices(CorrectionReference) {
 }
 constexpr std::span<const std::string_view> choices(Acceptance) { return kAcceptanceNames; }
 constexpr std::span<const std::string_view> choices(StepPredictor) { return kPredictorNames; }
+constexpr std::span<const std::string_view> choices(PathControl) { return kPathControlNames; }
 
 /// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
 template <class Enum>
@@ -207,6 +211,20 @@ struct SolverParams {
   bool operator==(const SolverParams&) const = default;
 };
 
+/// Path following: what each load step after the first prescribes (docs/scene-reference.md).
+struct PathParams {
+  /// platen: the platen displacement (solver.*_increment of axial strain); lateral: the
+  /// specimen's lateral expansion; gauge: the shortening between two node lines. With lateral
+  /// and gauge the platen displacement is found by each solve, so the run follows the
+  /// equilibrium path through the peak and a snap-back.
+  PathControl control = PathControl::platen;
+  double gauge_bottom = 0.0;  ///< m, reference height of the gauge's lower node line
+  double gauge_top = 0.0;     ///< m, of its upper node line
+  double min_increment = 1.0e-7;  ///< control strain; below this the run stops
+  double max_increment = 1.0e-3;
+  bool operator==(const PathParams&) const = default;
+};
+
 /// Load balancing of the VE farm and the guard against hung runs.
 struct ParallelParams {
   double rebalance_threshold = 1.2;  ///< max/mean measured worker load that triggers rebalancing
@@ -239,6 +257,7 @@ struct Scene {
   DemParams dem;
   TangentParams tangent;
   SolverParams solver;
+  PathParams path;
   ParallelParams parallel;
   OutputParams output;
   CheckpointParams checkpoint;

@@ -250,6 +250,31 @@ void order_increments(const SolverParams& solver, const ReadContext& ctx) {
                    "solver.max_increment must not be below solver.initial_increment" + values);
 }
 
+/// The gauge of path.control gauge: two node lines, the upper above the lower, in the specimen.
+void check_gauge(const Scene& s, const ReadContext& ctx) {
+  const PathParams& p = s.path;
+  if (p.min_increment > p.max_increment)
+    ctx.fail_given(ctx.given("path.min_increment") ? "path.min_increment" : "path.max_increment",
+                   "path.min_increment must not exceed path.max_increment (min " +
+                       shortest_text(p.min_increment) + ", max " +
+                       shortest_text(p.max_increment) + ")");
+  if (p.control != PathControl::gauge) return;
+  if (!ctx.given("path.gauge_top") || !(p.gauge_top > p.gauge_bottom))
+    ctx.fail_given(ctx.given("path.gauge_top") ? "path.gauge_top" : "path.control",
+                   "path.control gauge needs path.gauge_top above path.gauge_bottom (got " +
+                       shortest_text(p.gauge_bottom) + " and " + shortest_text(p.gauge_top) +
+                       ")");
+  const double spacing = s.specimen.height / (2.0 * s.specimen.ny);
+  for (const auto& [key, y] : {std::pair{"path.gauge_bottom", p.gauge_bottom},
+                               std::pair{"path.gauge_top", p.gauge_top}}) {
+    const double line = y / spacing;
+    if (y > s.specimen.height || std::abs(line - std::round(line)) > 1e-9 * (2.0 * s.specimen.ny))
+      ctx.fail_given(key, "must lie on a node line of the mesh, a multiple of height / (2 ny) = " +
+                              shortest_text(spacing) + " m up to the height " +
+                              shortest_text(s.specimen.height) + " m, got " + shortest_text(y));
+  }
+}
+
 /// The defaults that depend on other keys, then the constraints that involve several keys.
 void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
   if (!ctx.given("name")) s.name = default_name;
@@ -261,6 +286,7 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);
+  check_gauge(s, ctx);
   // The correction acceptance with no correction test would be the equilibrium one in disguise.
   if (s.solver.acceptance == Acceptance::correction && s.solver.correction_rtol == 0.0)
     ctx.fail_given(ctx.given("solver.correction_rtol") ? "solver.correction_rtol"

@@ -140,6 +140,15 @@ void declare(Keys& k, SolverParams& p) {
 }
 
 template <class Keys>
+void declare(Keys& k, PathParams& p) {
+  k("control", p.control, any(), kOptional);
+  k("gauge_bottom", p.gauge_bottom, at_least(0.0), kOptional);
+  k("gauge_top", p.gauge_top, at_least(0.0), kOptional);
+  k("min_increment", p.min_increment, open_closed(0.0, 0.1), kOptional);
+  k("max_increment", p.max_increment, open_closed(0.0, 0.1), kOptional);
+}
+
+template <class Keys>
 void declare(Keys& k, ParallelParams& p) {
   k("rebalance_threshold", p.rebalance_threshold, closed(1.0, 100.0), kOptional);
   k("watchdog_s", p.watchdog_s, positive(), kOptional);
@@ -169,6 +178,7 @@ void declare(Keys& k, Scene& s) {
   k.section("dem", s.dem);
   k.section("tangent", s.tangent);
   k.section("solver", s.solver);
+  k.section("path", s.path);
   k.section("parallel", s.parallel);
   k.section("output", s.output);
   k.section("checkpoint", s.checkpoint);

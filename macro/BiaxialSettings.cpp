@@ -61,6 +61,22 @@ StepPredictor predictor_from_name(const std::string& name) {
                                                    {"secant", StepPredictor::secant}});
 }
 
+PathControl path_control_from_name(const std::string& name) {
+  return choose<PathControl>("path control", name, {{"platen", PathControl::platen},
+                                                    {"lateral", PathControl::lateral},
+                                                    {"gauge", PathControl::gauge}});
+}
+
+void PathFollowing::validate(const BiaxialSettings& specimen) const {
+  const std::string s = "PathFollowing";
+  require(min_increment > 0.0, s, "min_increment", "> 0", min_increment);
+  require(max_increment >= min_increment, s, "max_increment", ">= min_increment", max_increment);
+  if (control != PathControl::gauge) return;
+  require(gauge_bottom >= 0.0, s, "gauge_bottom", ">= 0", gauge_bottom);
+  require(gauge_top > gauge_bottom, s, "gauge_top", "> gauge_bottom", gauge_top);
+  require(gauge_top <= specimen.height, s, "gauge_top", "<= the specimen's height", gauge_top);
+}
+
 void BiaxialSettings::validate() const {
   const std::string s = "BiaxialSettings";
   require(width > 0.0 && std::isfinite(width), s, "width", "> 0", width);

@@ -42,6 +42,30 @@ struct BiaxialSettings {
   void validate() const;
 };
 
+/// What a load step prescribes: the platen displacement (displacement control), or a measure
+/// of the specimen's deformation that keeps growing through the peak and a snap-back, the
+/// platen displacement being found by the solve (indirect displacement control):
+/// - lateral: the lateral expansion, mean u_x of the right face minus that of the left face
+///   (the circumferential-strain control of laboratory tests on brittle rock);
+/// - gauge: the axial shortening between two node lines (an extensometer across a zone).
+/// Both are reversed in extension, so that the measure grows as the test goes on.
+enum class PathControl { platen, lateral, gauge };
+PathControl path_control_from_name(const std::string& name);
+
+/// The path-following settings of the biaxial test. Increments are of the control strain, the
+/// measure's change over its length (the width for lateral, the gauge length for gauge); the
+/// first step of a run is always displacement controlled, and sets the first increment.
+struct PathFollowing {
+  PathControl control = PathControl::platen;
+  double gauge_bottom = 0.0;  ///< m, reference height of the gauge's lower node line
+  double gauge_top = 0.0;     ///< m, of its upper one
+  double min_increment = 1e-7;
+  double max_increment = 1e-3;
+
+  /// Throws std::invalid_argument naming the first bad field (gauge lines inside the specimen).
+  void validate(const BiaxialSettings& specimen) const;
+};
+
 /// Adaptive load stepping and the Newton tolerances of every step. Increments are in axial
 /// strain (magnitude).
 struct LoadStepping {

@@ -53,14 +53,24 @@ std::string failure_text(const NewtonReport& report) {
 }
 }  // namespace
 
-BiaxialTest::BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping)
+BiaxialTest::BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping,
+                         const PathFollowing& path)
     : settings_(validated(settings)),
       stepping_(stepping),
+      path_(path),
       mesh_(settings.width, settings.height, settings.nx, settings.ny),
       problem_(mesh_),
       reference_area_(enclosed_area(mesh_, mesh_.boundary_loop(),
                                     Eigen::VectorXd::Zero(mesh_.dof_count()))) {
   stepping_.validate();
+  path_.validate(settings_);
+  if (path_following()) measure_ = control_measure(mesh_, path_, sign());
+  // The platen displacement λ (m) moves the top face: value_d(λ) = value_d(0) + rate_d·λ.
+  const DirichletConditions at_zero = boundary_conditions(0.0);
+  const DirichletConditions at_one = boundary_conditions(1.0 / settings_.height);
+  for (std::size_t d = 0; d < at_zero.values.size(); ++d) {
+    rates_.push_back(at_one.values[d] - at_zero.values[d]);
+  }
   problem_.add_pressure({mesh_.left_edges(), settings.confining_pressure});
   problem_.add_pressure({mesh_.right_edges(), settings.confining_pressure});
 }
@@ -135,13 +145,26 @@ void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& st
   }
 }
 
+void BiaxialTest::solve_attempt(SnesNewton& newton, StepAttempt& attempt,
+                                const Eigen::VectorXd& u_n, double level_n) const {
+  if (!path_following()) {
+    attempt.report = newton.solve(boundary_conditions(attempt.level), attempt.u, u_n);
+    return;
+  }
+  double lambda = attempt.level * settings_.height;
+  attempt.report = newton.solve_controlled(boundary_conditions(0.0), attempt.control, attempt.u,
+                                           lambda, u_n, level_n * settings_.height);
+  attempt.level = lambda / settings_.height;
+}
+
 // The material-point contract's rupture passes: the bonds overloaded at the converged solution
 // break in all gps at once and the step is solved again from that solution, until no bond is
-// overloaded. A failed solve, or bonds still overloaded after max_rupture_passes, fails the
-// attempt, which solve_step then cuts like any other.
+// overloaded. Under path following each pass keeps the step's control target, so the platen
+// gives way as the bonds break. A failed solve, or bonds still overloaded after
+// max_rupture_passes, fails the attempt, which the caller then cuts like any other.
 void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points,
-                                  const DirichletConditions& bc, const Eigen::VectorXd& u_n,
-                                  StepAttempt& attempt) const {
+                                  StepAttempt& attempt, const Eigen::VectorXd& u_n,
+                                  double level_n) const {
   if (stepping_.max_rupture_passes == 0) return;
   for (;;) {
     const std::int64_t broken = points.break_overloaded_bonds();
@@ -156,7 +179,7 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points,
     ++attempt.rupture_passes;
     newton.invalidate_cache();
     const int iterations = attempt.report.iterations;
-    attempt.report = newton.solve(bc, attempt.u, u_n);
+    solve_attempt(newton, attempt, u_n, level_n);
     attempt.report.iterations += iterations;
     if (!attempt.report.converged) return;
   }
@@ -164,6 +187,8 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points,
 
 // Tries state.increment, cutting it after each failure, until a step converges or the
 // increment falls below min_increment. The last step is trimmed to land on the final strain.
+// Under path following the step still prescribes the platen, as the control constraint
+// "measure of the platen = its target".
 StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
                                     BiaxialObserver& observer, MacroState& state,
                                     const Eigen::VectorXd& u, double level) const {
@@ -171,15 +196,17 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
   StepAttempt attempt;
   while (state.increment >= stepping_.min_increment) {
     attempt.level = state.increment >= final_level - level ? final_level : level + state.increment;
+    const double target = attempt.level * settings_.height;
     const DirichletConditions bc = boundary_conditions(attempt.level);
     const bool secant = stepping_.predictor == StepPredictor::secant &&
                         state.previous_displacements.size() == static_cast<std::size_t>(u.size());
     attempt.u = secant ? secant_predictor(state, u, sign() * (attempt.level - level))
                        : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
-    attempt.report = newton.solve(bc, attempt.u, u);
+    if (path_following()) attempt.control = {rates_, platen_measure(mesh_, sign()).form, target};
+    solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
-    if (attempt.report.converged) settle_ruptures(newton, points, bc, u, attempt);
+    if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
@@ -187,6 +214,60 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     state.increment *= stepping_.cut_factor;
   }
   return attempt;
+}
+
+// The secant predictor in (u, λ) scaled to the control increment: the measure is linear, so the
+// prediction meets the step's target and the Newton corrections keep it. A measure that did
+// not grow over the last step cannot be extrapolated: the attempt fails, naming it.
+StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& points,
+                                         BiaxialObserver& observer, MacroState& state,
+                                         const Eigen::VectorXd& u, double level) const {
+  const Eigen::Map<const Eigen::VectorXd> previous(state.previous_displacements.data(), u.size());
+  const LinearMeasure& form = measure_->form;
+  const double length = measure_->length;
+  const double measure = form.of(u);
+  const double last_change = measure - form.of(previous);
+  const std::size_t rows = state.curve.size();
+  const double level_previous = rows > 1 ? sign() * state.curve[rows - 2].axial_strain : 0.0;
+  StepAttempt attempt;
+  attempt.path_step = true;
+  if (!(last_change > 0.0)) {
+    attempt.report.reason = "CONTROL_NOT_GROWING";
+    attempt.report.failure = "the control measure changed by " + std::to_string(last_change) +
+                             " m over the last step; it cannot lead the next one";
+    return attempt;
+  }
+  if (!(state.control_increment > 0.0)) {
+    state.control_increment =
+        std::clamp(last_change / length, path_.min_increment, path_.max_increment);
+  }
+  while (state.control_increment >= path_.min_increment) {
+    const double scale = state.control_increment * length / last_change;
+    attempt.u = u + scale * (u - previous);
+    attempt.level = level + scale * (level - level_previous);
+    impose(boundary_conditions(attempt.level), attempt.u);
+    attempt.control = {rates_, form, measure + state.control_increment * length};
+    solve_attempt(newton, attempt, u, level);
+    attempt.rupture_passes = 0;
+    if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
+    if (attempt.report.converged) return attempt;
+    points.rollback();
+    observer.on_failed_attempt({state.step + 1, state.control_increment,
+                                failure_text(attempt.report), attempt.report.iterates});
+    state.control_increment *= stepping_.cut_factor;
+  }
+  return attempt;
+}
+
+std::string BiaxialTest::stop_message(const MacroState& state, const StepAttempt& attempt) const {
+  const std::string what = attempt.path_step ? "control increment " : "increment ";
+  const double increment = attempt.path_step ? state.control_increment : state.increment;
+  const double minimum = attempt.path_step ? path_.min_increment : stepping_.min_increment;
+  return "load step " + std::to_string(state.step + 1) + " failed (" +
+         failure_text(attempt.report) + "); the " + what + std::to_string(increment) +
+         " fell below " + (attempt.path_step ? "path.min_increment " : "min_increment ") +
+         std::to_string(minimum) + ": stopped at axial strain " +
+         std::to_string(state.axial_strain) + " after " + std::to_string(state.step) + " steps";
 }
 
 CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& newton,
@@ -200,11 +281,15 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.residual_ratio = attempt.report.residual_ratio;
   row.equilibrium = attempt.report.equilibrium ? 1 : 0;
   row.rupture_passes = attempt.rupture_passes;
+  row.negative_pivots = attempt.negative_pivots;
   state.axial_strain = row.axial_strain;
   state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());
   state.curve.push_back(row);
-  if (attempt.report.iterations <= stepping_.easy_iterations) {
+  if (attempt.report.iterations <= stepping_.easy_iterations && attempt.path_step) {
+    state.control_increment =
+        std::min(state.control_increment * stepping_.growth_factor, path_.max_increment);
+  } else if (attempt.report.iterations <= stepping_.easy_iterations) {
     state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
   }
   return row;
@@ -217,25 +302,30 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   MacroState& state = status.state;
   check_start(points, state);
   state.increment = std::clamp(state.increment, stepping_.min_increment, stepping_.max_increment);
-  SnesNewton newton(problem_, points, stepping_.newton());
+  if (state.control_increment > 0.0) {
+    state.control_increment =
+        std::clamp(state.control_increment, path_.min_increment, path_.max_increment);
+  }
+  NewtonSettings newton_settings = stepping_.newton();
+  newton_settings.path_following = path_following();
+  SnesNewton newton(problem_, points, newton_settings);
   Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(state.displacements.data(),
                                                         mesh_.dof_count());
   double level = sign() * state.axial_strain;
   while (level < settings_.final_axial_strain) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t dem_steps0 = newton.dem_steps(), dem_evaluations0 = newton.dem_evaluations();
-    const StepAttempt attempt = solve_step(newton, points, observer, state, u, level);
+    const bool path_step = path_following() &&
+                           state.previous_displacements.size() == static_cast<std::size_t>(u.size());
+    StepAttempt attempt = path_step ? solve_path_step(newton, points, observer, state, u, level)
+                                    : solve_step(newton, points, observer, state, u, level);
     if (!attempt.report.converged) {
       status.outcome = RunOutcome::step_too_small;
-      status.message = "load step " + std::to_string(state.step + 1) + " failed (" +
-                       failure_text(attempt.report) + "); the increment " +
-                       std::to_string(state.increment) + " fell below min_increment " +
-                       std::to_string(stepping_.min_increment) + ": stopped at axial strain " +
-                       std::to_string(state.axial_strain) + " after " +
-                       std::to_string(state.step) + " steps";
+      status.message = stop_message(state, attempt);
       observer.on_stop(status);
       return status;
     }
+    attempt.negative_pivots = newton.negative_pivots(boundary_conditions(attempt.level), attempt.u);
     points.commit();
     u = attempt.u;
     level = attempt.level;

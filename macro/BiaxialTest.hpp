@@ -6,33 +6,44 @@
 /// Boundary conditions: bottom u_y = 0 with the bottom-centre node fixed in x (smooth) or the
 /// whole bottom and top fixed in x (rough); top u_y = -/+ strain * height (compression /
 /// extension). The material points must start in equilibrium with sigma = -sigma3 I.
+/// Under path following (PathFollowing::control lateral or gauge) the platen displacement is
+/// an unknown of every solve, and a step prescribes the control measure instead: the first
+/// step prescribes the platen's own displacement, each later one adds an increment of control
+/// strain to the measure, predicted by the secant of the last step in (u, platen).
 ///
 ///   BiaxialTest test(settings, stepping);
 ///   RunStatus status = test.run(points, observer);          // from the unloaded state
 ///   RunStatus again = test.run(points, observer, state);    // restart from a MacroState
 #include "macro/BiaxialObserver.hpp"
 #include "macro/BiaxialSettings.hpp"
+#include "macro/ControlMeasure.hpp"
 #include "macro/EquilibriumProblem.hpp"
 #include "macro/MacroState.hpp"
 #include "macro/SnesNewton.hpp"
 #include "macro/StructuredMesh.hpp"
 
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace csm::macro {
 
 /// One load step's solve: the load level tried, the last iterate and what Newton did.
 struct StepAttempt {
-  double level = 0.0;
+  double level = 0.0;      ///< axial strain magnitude (found by the solve under path following)
   Eigen::VectorXd u;
   NewtonReport report;     ///< of the last solve; its iterations count every pass's
   int rupture_passes = 0;  ///< solves after the first, each after a rupture pass
+  bool path_step = false;  ///< the step prescribed the control measure, not the platen
+  ControlConstraint control;  ///< under path following: what the step prescribes
+  int negative_pivots = 0;    ///< of the accepted state (SnesNewton::negative_pivots)
 };
 
 class BiaxialTest {
  public:
-  /// Validates both settings (std::invalid_argument naming the field).
-  BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping);
+  /// Validates the settings (std::invalid_argument naming the field).
+  BiaxialTest(const BiaxialSettings& settings, const LoadStepping& stepping,
+              const PathFollowing& path = {});
   BiaxialTest(const BiaxialTest&) = delete;
   BiaxialTest& operator=(const BiaxialTest&) = delete;
 
@@ -59,11 +70,22 @@ class BiaxialTest {
   [[nodiscard]] CurveRow measure(const SnesNewton& newton, const Eigen::VectorXd& u,
                                  double level) const;
   void check_start(const MaterialPoints& points, const MacroState& state) const;
+  [[nodiscard]] bool path_following() const { return path_.control != PathControl::platen; }
+  /// One Newton solve of the attempt from its iterate, the step having started at (u_n, level_n).
+  void solve_attempt(SnesNewton& newton, StepAttempt& attempt, const Eigen::VectorXd& u_n,
+                     double level_n) const;
   /// The rupture passes of a converged attempt (see LoadStepping::max_rupture_passes).
-  void settle_ruptures(SnesNewton& newton, MaterialPoints& points, const DirichletConditions& bc,
-                       const Eigen::VectorXd& u_n, StepAttempt& attempt) const;
+  void settle_ruptures(SnesNewton& newton, MaterialPoints& points, StepAttempt& attempt,
+                       const Eigen::VectorXd& u_n, double level_n) const;
+  /// A step that prescribes the platen: state.increment of axial strain, cut on failure.
   StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
                          MacroState& state, const Eigen::VectorXd& u, double level) const;
+  /// A step that prescribes the control measure: state.control_increment of control strain.
+  StepAttempt solve_path_step(SnesNewton& newton, MaterialPoints& points,
+                              BiaxialObserver& observer, MacroState& state,
+                              const Eigen::VectorXd& u, double level) const;
+  [[nodiscard]] std::string stop_message(const MacroState& state,
+                                         const StepAttempt& attempt) const;
   /// What a load step cost, failed attempts included (CurveRow's last three columns).
   struct StepCost {
     double wall_s = 0.0;
@@ -74,9 +96,12 @@ class BiaxialTest {
 
   BiaxialSettings settings_;
   LoadStepping stepping_;
+  PathFollowing path_;
   StructuredMesh mesh_;
   EquilibriumProblem problem_;
   double reference_area_;
+  std::vector<double> rates_;  ///< ∂value/∂λ of boundary_conditions' dofs, λ in m of platen
+  std::optional<ControlMeasure> measure_;  ///< under path following
 };
 
 }  // namespace csm::macro

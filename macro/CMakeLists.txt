@@ -3,6 +3,7 @@ add_library(csm_macro
   AnalyticalPoints.cpp
   BiaxialSettings.cpp
   BiaxialTest.cpp
+  ControlMeasure.cpp
   CurveCsvWriter.cpp
   EquilibriumProblem.cpp
   FailingPointWrapper.cpp

@@ -32,6 +32,12 @@ struct CurveRow {
   /// Rupture passes of the converged attempt (solver.max_rupture_passes): solves after the
   /// first that broke the bonds overloaded at the solution before solving again.
   int rupture_passes = 0;
+  /// Negative eigenvalues of the symmetric part of the macro tangent on the free dofs at the
+  /// accepted state (SnesNewton::negative_pivots; −1: undetermined). 0 while Hill's
+  /// second-order work is positive. Read with the sign of the platen's change: a count that
+  /// rises as the platen reverses is a limit point, one that rises while it goes on a
+  /// bifurcation.
+  int negative_pivots = 0;
 };
 
 struct MacroState {
@@ -41,6 +47,9 @@ struct MacroState {
   std::vector<double> previous_displacements;
   double axial_strain = 0.0;          ///< signed, as in CurveRow
   double increment = 0.0;             ///< next increment to try (axial strain magnitude)
+  /// Under path following: the next control-strain increment to try (0: the last step's
+  /// change of the measure).
+  double control_increment = 0.0;
   int step = 0;                       ///< converged steps so far
   std::vector<CurveRow> curve;        ///< one row per converged step
 };

@@ -2,7 +2,10 @@
 
 #include "macro/PetscCheck.hpp"
 
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -56,10 +59,16 @@ SnesNewton::SnesNewton(const EquilibriumProblem& problem, MaterialPoints& points
 
 PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscFunctionBeginUser;
-  const PetscInt n = problem_.mesh().dof_count();
-  const std::vector<PetscInt> nnz = problem_.nonzeros_per_row();
+  // Path following borders the mesh's tangent with λ's column and the constraint's row, kept
+  // dense so that its pattern never changes. The first assembly of the mesh's tangent squeezes
+  // out the column's preallocated slots, so the first border() allocates them again; every
+  // later tangent reuses that pattern (MatZeroEntries and MatZeroRowsColumns keep it).
+  const PetscInt n = problem_.mesh().dof_count() + (settings.path_following ? 1 : 0);
+  std::vector<PetscInt> nnz = problem_.nonzeros_per_row();
+  if (settings.path_following) nnz.push_back(n);
   PetscCall(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, nnz.data(), &J_));
-  PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+  PetscCall(MatSetOption(J_, MAT_NEW_NONZERO_ALLOCATION_ERR,
+                         settings.path_following ? PETSC_FALSE : PETSC_TRUE));
   PetscCall(VecCreateSeq(PETSC_COMM_SELF, n, &x_));
   PetscCall(VecDuplicate(x_, &r_));
   PetscCall(SNESCreate(PETSC_COMM_SELF, &snes_));
@@ -75,6 +84,8 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
                               1000000));
   PetscCall(VecDuplicate(x_, &step_start_));
   PetscCall(VecDuplicate(x_, &step_so_far_));
+  PetscCall(VecDuplicate(x_, &rates_));
+  PetscCall(VecDuplicate(x_, &platen_column_));
   PetscCall(SNESSetConvergenceTest(snes_, &SnesNewton::converged, this, nullptr));
   // PETSc rebuilds the Jacobian at iterations i with i % lag == 0 of each solve: a lag beyond
   // the iteration limit builds it once per solve.
@@ -90,6 +101,9 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PC pc = nullptr;
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCLU));
+  // λ's diagonal is zero and PETSc's LU does not pivot: λ must be eliminated last, when its
+  // pivot has become the Schur complement −c·K⁻¹·(K·rates), the constraint's response to λ.
+  if (settings.path_following) PetscCall(PCFactorSetMatOrderingType(pc, MATORDERINGNATURAL));
   history_.assign(static_cast<std::size_t>(settings.max_iterations) + 1, 0.0);
   history_its_.assign(history_.size(), 0);
   PetscCall(SNESSetConvergenceHistory(snes_, history_.data(), history_its_.data(),
@@ -106,6 +120,14 @@ SnesNewton::~SnesNewton() {
   (void)VecDestroy(&r_);
   (void)VecDestroy(&step_start_);
   (void)VecDestroy(&step_so_far_);
+  (void)VecDestroy(&rates_);
+  (void)VecDestroy(&platen_column_);
+}
+
+double LinearMeasure::of(const Eigen::VectorXd& u) const {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < dofs.size(); ++i) sum += weights[i] * u(dofs[i]);
+  return sum;
 }
 
 bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
@@ -175,7 +197,7 @@ PetscErrorCode SnesNewton::test_iterate(SNES snes, PetscInt it, PetscReal xnorm,
   PetscCall(SNESGetSolution(snes, &x));
   bool ok = false;
   try {
-    ok = evaluate_at(to_eigen(x));
+    ok = evaluate_at(displacements_of(to_eigen(x)));
   } catch (...) {
     pending_ = std::current_exception();
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "material point evaluation threw");
@@ -197,7 +219,10 @@ PetscErrorCode SnesNewton::test_iterate(SNES snes, PetscInt it, PetscReal xnorm,
   iterates_.push_back({static_cast<int>(it), balance.ratio(),
                        it > 0 && step_norm > 0.0 ? snorm / step_norm : 0.0, lambda});
 
-  const bool in_equilibrium = balance.within(settings_.residual_rtol, settings_.residual_atol);
+  // Under path following an iterate is also a solution only where it meets its constraint
+  // (a state in equilibrium elsewhere on the path is not this step's).
+  const bool in_equilibrium = balance.within(settings_.residual_rtol, settings_.residual_atol) &&
+                              (control_ == nullptr || meets_constraint(to_eigen(x)));
   const double reference =
       settings_.correction_reference == CorrectionReference::step ? step_norm : xnorm;
   const bool small_correction = it > 0 && snorm < settings_.correction_rtol * reference;
@@ -227,9 +252,10 @@ PetscErrorCode SnesNewton::error_handler(MPI_Comm comm, int line, const char* fu
 PetscErrorCode SnesNewton::function(SNES snes, Vec x, Vec f) {
   PetscFunctionBeginUser;
   bool ok = false;
-  Eigen::VectorXd u;
+  Eigen::VectorXd x_values, u;
   try {
-    u = to_eigen(x);
+    x_values = to_eigen(x);
+    u = displacements_of(x_values);
     ok = evaluate_at(u);
   } catch (...) {
     pending_ = std::current_exception();
@@ -239,11 +265,14 @@ PetscErrorCode SnesNewton::function(SNES snes, Vec x, Vec f) {
     PetscCall(SNESSetFunctionDomainError(snes));
     PetscFunctionReturn(0);
   }
-  Eigen::VectorXd r = residual_;
+  Eigen::VectorXd r(x_values.size());
+  r.head(u.size()) = residual_;
+  const double lambda = control_ ? x_values(u.size()) : 0.0;
   for (std::size_t d = 0; d < bc_->dofs.size(); ++d) {
     const auto dof = static_cast<Eigen::Index>(bc_->dofs[d]);
-    r(dof) = u(dof) - bc_->values[d];
+    r(dof) = u(dof) - bc_->values[d] - (control_ ? control_->rates[d] * lambda : 0.0);
   }
+  if (control_) r(u.size()) = control_->measure.of(u) - control_->target;
   PetscScalar* a = nullptr;
   PetscCall(VecGetArray(f, &a));
   Eigen::Map<Eigen::VectorXd>(a, r.size()) = r;
@@ -255,7 +284,7 @@ PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
   PetscFunctionBeginUser;
   bool ok = false;
   try {
-    const Eigen::VectorXd u = to_eigen(x);
+    const Eigen::VectorXd u = displacements_of(to_eigen(x));
     if (!cache_valid_ || !same_bits(u, cached_u_)) ++stale_jacobians_;
     ok = evaluate_at(u, true);
   } catch (...) {
@@ -267,22 +296,112 @@ PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
     PetscFunctionReturn(0);
   }
   PetscCall(problem_.assemble_tangent(responses_, J));
+  if (control_) PetscCall(MatMult(J, rates_, platen_column_));
   PetscCall(MatZeroRowsColumns(J, static_cast<PetscInt>(bc_->dofs.size()), bc_->dofs.data(), 1.0,
                                nullptr, nullptr));
+  if (control_) PetscCall(border(J, platen_column_));
+  PetscFunctionReturn(0);
+}
+
+// The bordered Newton system of the controlled solve, with δu_d = rate_d·δλ on the Dirichlet
+// dofs: a free row i gains Σ_d K_id·rate_d in λ's column (what the eliminated columns carried),
+// a Dirichlet row reads δu_d − rate_d·δλ, and the constraint's row is its weights on the free
+// dofs, its weights on the Dirichlet dofs folding into λ's diagonal as Σ_d weight_d·rate_d.
+// Every entry of the border is set, zeros included, so the pattern stays that of configure().
+PetscErrorCode SnesNewton::border(Mat J, Vec platen_column) {
+  PetscFunctionBeginUser;
+  const PetscInt n = problem_.mesh().dof_count();
+  std::vector<double> rate_of(static_cast<std::size_t>(n), 0.0);
+  std::vector<char> fixed(static_cast<std::size_t>(n), 0);
+  for (std::size_t d = 0; d < bc_->dofs.size(); ++d) {
+    fixed[static_cast<std::size_t>(bc_->dofs[d])] = 1;
+    rate_of[static_cast<std::size_t>(bc_->dofs[d])] = control_->rates[d];
+  }
+  const PetscScalar* column = nullptr;
+  PetscCall(VecGetArrayRead(platen_column, &column));
+  for (PetscInt i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    PetscCall(MatSetValue(J, i, n, fixed[k] ? -rate_of[k] : column[i], INSERT_VALUES));
+  }
+  PetscCall(VecRestoreArrayRead(platen_column, &column));
+  std::vector<PetscScalar> row(static_cast<std::size_t>(n) + 1, 0.0);
+  const LinearMeasure& measure = control_->measure;
+  for (std::size_t i = 0; i < measure.dofs.size(); ++i) {
+    const auto k = static_cast<std::size_t>(measure.dofs[i]);
+    if (fixed[k]) row.back() += measure.weights[i] * rate_of[k];
+    else row[k] += measure.weights[i];
+  }
+  std::vector<PetscInt> columns(row.size());
+  for (std::size_t j = 0; j < columns.size(); ++j) columns[j] = static_cast<PetscInt>(j);
+  PetscCall(MatSetValues(J, 1, &n, n + 1, columns.data(), row.data(), INSERT_VALUES));
+  PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
+  PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
   PetscFunctionReturn(0);
 }
 
 NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u,
                                const Eigen::VectorXd& step_start) {
-  if (step_start.size() != u.size())
+  if (settings_.path_following)
+    throw std::logic_error("SnesNewton::solve: a path-following solver needs a ControlConstraint");
+  control_ = nullptr;
+  return run_snes(bc, u, step_start);
+}
+
+NewtonReport SnesNewton::solve_controlled(const DirichletConditions& bc,
+                                          const ControlConstraint& control, Eigen::VectorXd& u,
+                                          double& lambda, const Eigen::VectorXd& step_start,
+                                          double lambda_start) {
+  if (!settings_.path_following)
+    throw std::logic_error("SnesNewton::solve_controlled: the solver was set up without "
+                           "path_following");
+  if (control.rates.size() != bc.dofs.size() || control.measure.weights.size() != control.measure.dofs.size())
+    throw std::invalid_argument("SnesNewton::solve_controlled: " +
+                                std::to_string(control.rates.size()) + " rates for " +
+                                std::to_string(bc.dofs.size()) + " Dirichlet dofs, " +
+                                std::to_string(control.measure.weights.size()) + " weights for " +
+                                std::to_string(control.measure.dofs.size()) + " dofs");
+  const Eigen::Index n = problem_.mesh().dof_count();
+  if (u.size() != n || step_start.size() != n)
+    throw std::invalid_argument("SnesNewton::solve_controlled: " + std::to_string(u.size()) +
+                                " and " + std::to_string(step_start.size()) +
+                                " displacements for " + std::to_string(n) + " dofs");
+  control_ = &control;
+  Eigen::VectorXd rates = Eigen::VectorXd::Zero(n + 1);
+  for (std::size_t d = 0; d < bc.dofs.size(); ++d) rates(bc.dofs[d]) = control.rates[d];
+  copy_to(rates, rates_);
+  Eigen::VectorXd x(n + 1), start(n + 1);
+  x << u, lambda;
+  start << step_start, lambda_start;
+  NewtonReport report = run_snes(bc, x, start);
+  u = x.head(n);
+  lambda = x(n);
+  if (report.converged && !meets_constraint(x)) {
+    report.converged = false;
+    report.reason = "CONSTRAINT_NOT_MET";
+    report.failure = "the control measure misses its target by " +
+                     std::to_string(std::abs(control.measure.of(u) - control.target)) + " m";
+  }
+  control_ = nullptr;
+  return report;
+}
+
+bool SnesNewton::meets_constraint(const Eigen::VectorXd& x) const {
+  const Eigen::VectorXd u = displacements_of(x);
+  return std::abs(control_->measure.of(u) - control_->target) <=
+         1e-9 * (u.norm() + std::abs(control_->target));
+}
+
+NewtonReport SnesNewton::run_snes(const DirichletConditions& bc, Eigen::VectorXd& x,
+                                  const Eigen::VectorXd& step_start) {
+  if (step_start.size() != x.size())
     throw std::invalid_argument("SnesNewton::solve: step start has " +
                                 std::to_string(step_start.size()) + " entries for " +
-                                std::to_string(u.size()) + " dofs");
+                                std::to_string(x.size()) + " dofs");
   bc_ = &bc;
   iterates_.clear();
   failure_.clear();
   pending_ = nullptr;
-  copy_to(u, x_);
+  copy_to(x, x_);
   copy_to(step_start, step_start_);
   petsc_check(PetscPushErrorHandler(&SnesNewton::error_handler, this), "PetscPushErrorHandler");
   const PetscErrorCode ierr = SNESSolve(snes_, nullptr, x_);
@@ -316,8 +435,8 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
     report.converged = false;
     report.reason = "DIVERGED_LINE_SEARCH";
   }
-  u = to_eigen(x_);
-  if (report.converged && !evaluate_at(u)) {
+  x = to_eigen(x_);
+  if (report.converged && !evaluate_at(displacements_of(x))) {
     report.converged = false;
     report.failure = "re-evaluation at the converged point failed: " + failure_;
   }
@@ -334,6 +453,37 @@ NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u
     }
   }
   return report;
+}
+
+int SnesNewton::negative_pivots(const DirichletConditions& bc, const Eigen::VectorXd& u) {
+  if (!evaluate_at(u, true)) return -1;
+  petsc_check(problem_.assemble_tangent(responses_, J_), "assemble_tangent");
+  const auto n = static_cast<Eigen::Index>(u.size());
+  std::vector<Eigen::Index> free_index(static_cast<std::size_t>(n), 0);
+  for (const PetscInt d : bc.dofs) free_index[static_cast<std::size_t>(d)] = -1;
+  Eigen::Index free_count = 0;
+  for (Eigen::Index& i : free_index) i = i < 0 ? -1 : free_count++;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (PetscInt i = 0; i < n; ++i) {
+    const Eigen::Index fi = free_index[static_cast<std::size_t>(i)];
+    PetscInt count = 0;
+    const PetscInt* columns = nullptr;
+    const PetscScalar* values = nullptr;
+    petsc_check(MatGetRow(J_, i, &count, &columns, &values), "MatGetRow");
+    for (PetscInt k = 0; k < count && fi >= 0; ++k) {
+      if (columns[k] >= n) continue;
+      const Eigen::Index fj = free_index[static_cast<std::size_t>(columns[k])];
+      if (fj < 0) continue;
+      entries.emplace_back(fi, fj, 0.5 * values[k]);
+      entries.emplace_back(fj, fi, 0.5 * values[k]);
+    }
+    petsc_check(MatRestoreRow(J_, i, &count, &columns, &values), "MatRestoreRow");
+  }
+  Eigen::SparseMatrix<double> symmetric(free_count, free_count);
+  symmetric.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(symmetric);
+  if (ldlt.info() != Eigen::Success || !ldlt.vectorD().allFinite()) return -1;
+  return static_cast<int>((ldlt.vectorD().array() < 0.0).count());
 }
 
 }  // namespace csm::macro

@@ -21,6 +21,10 @@
 /// step, ‖u − u_n‖ does not). A small correction alone is never a solution, except under
 /// Acceptance::correction, the explicit looser option of YADE's FEMxDEM (the correction test
 /// OR the equilibrium test). Options prefix "macro_".
+/// Path following (NewtonSettings::path_following): the load parameter λ joins the unknowns as
+/// the last entry of SNES's vector, and a ControlConstraint closes the system; the tangent is
+/// then bordered by λ's column and the constraint's row, and factorised in natural ordering
+/// with λ last (its diagonal is zero: its pivot is the Schur complement of the mesh block).
 #include "macro/EquilibriumProblem.hpp"
 #include "macro/MaterialPoints.hpp"
 #include "macro/OutOfBalance.hpp"
@@ -52,12 +56,32 @@ struct NewtonSettings {
   int tangent_every = 1;          ///< rebuild the tangent every k iterations; 0: once per solve
   CorrectionReference correction_reference = CorrectionReference::displacement;
   Acceptance acceptance = Acceptance::equilibrium;
+  /// λ among the unknowns: every solve takes a ControlConstraint (solve_controlled).
+  bool path_following = false;
 };
 
 /// Prescribed displacement values on a set of dofs.
 struct DirichletConditions {
   std::vector<PetscInt> dofs;
   std::vector<double> values;
+};
+
+/// A linear measure of the nodal displacements, Σ weight_i·u_i (m).
+struct LinearMeasure {
+  std::vector<PetscInt> dofs;
+  std::vector<double> weights;
+
+  [[nodiscard]] double of(const Eigen::VectorXd& u) const;
+};
+
+/// Indirect displacement control of one solve: the load parameter λ (m) moves the Dirichlet
+/// values, u_d = value_d + rate_d·λ, and is found with the displacements so that the measure
+/// equals `target` (m). The measure may weigh Dirichlet dofs (a measure of the platen itself
+/// is plain displacement control).
+struct ControlConstraint {
+  std::vector<double> rates;  ///< per dof of the DirichletConditions, ∂value/∂λ
+  LinearMeasure measure;
+  double target = 0.0;
 };
 
 /// One Newton iterate as the convergence test saw it (a row of the log's table).
@@ -96,6 +120,14 @@ class SnesNewton {
   /// points are rethrown.
   NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u,
                      const Eigen::VectorXd& step_start);
+  /// The path-following solve (NewtonSettings::path_following): u and λ together, from the
+  /// initial guess (u, lambda), which must already carry u_d = value_d + rate_d·λ on the
+  /// Dirichlet dofs; the step started from (step_start, lambda_start). On return u and lambda
+  /// hold the last iterate. The acceptance test also asks the constraint to hold to 1e-9 of
+  /// ‖u‖.
+  NewtonReport solve_controlled(const DirichletConditions& bc, const ControlConstraint& control,
+                                Eigen::VectorXd& u, double& lambda,
+                                const Eigen::VectorXd& step_start, double lambda_start);
   /// The same, the step starting at the initial guess.
   NewtonReport solve(const DirichletConditions& bc, Eigen::VectorXd& u) {
     const Eigen::VectorXd start = u;
@@ -112,6 +144,11 @@ class SnesNewton {
   /// Evaluates the material points at u (with their tangents if asked) unless the cache
   /// already holds that; false on failure.
   bool evaluate_at(const Eigen::VectorXd& u, bool want_tangent = false);
+  /// The number of negative eigenvalues of the symmetric part of the tangent at u on the dofs
+  /// without a Dirichlet condition of `bc`, from the pivots of its LDLᵀ factorisation
+  /// (Sylvester's law of inertia); −1 when that factorisation breaks down. Hill's second-order
+  /// work is positive for every admissible du exactly when it is 0. Evaluates the tangents.
+  int negative_pivots(const DirichletConditions& bc, const Eigen::VectorXd& u);
   /// Forgets the cached evaluation: the material points changed under it (a rupture pass), so
   /// the next evaluation at the same u must ask them again.
   void invalidate_cache() { cache_valid_ = false; }
@@ -138,10 +175,24 @@ class SnesNewton {
   PetscErrorCode test_iterate(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
                               SNESConvergedReason* reason);
   PetscErrorCode configure(const NewtonSettings& settings);
+  /// Adds λ's column and the constraint's row to the eliminated tangent J (K·rates before the
+  /// elimination is `platen_column`).
+  PetscErrorCode border(Mat J, Vec platen_column);
+  /// |measure − target| ≤ 1e-9 (‖u‖ + |target|) at SNES's vector x, for the solve under way.
+  [[nodiscard]] bool meets_constraint(const Eigen::VectorXd& x) const;
+  NewtonReport run_snes(const DirichletConditions& bc, Eigen::VectorXd& x,
+                        const Eigen::VectorXd& step_start);
+  /// The displacements of SNES's vector (all of it, or all but λ).
+  [[nodiscard]] Eigen::VectorXd displacements_of(const Eigen::VectorXd& x) const {
+    return x.head(problem_.mesh().dof_count());
+  }
 
   const EquilibriumProblem& problem_;
   MaterialPoints& points_;
   const DirichletConditions* bc_ = nullptr;
+  const ControlConstraint* control_ = nullptr;  ///< of the controlled solve under way
+  Vec rates_ = nullptr;  ///< work vector: the Dirichlet rates of the controlled solve
+  Vec platen_column_ = nullptr;  ///< work vector: K·rates
   SNES snes_ = nullptr;
   Mat J_ = nullptr;
   Vec x_ = nullptr;

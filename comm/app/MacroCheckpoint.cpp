@@ -38,6 +38,10 @@ constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kEquilib
 constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kPassesColumn{{
     {"curve_rupture_passes", &macro::CurveRow::rupture_passes},
 }};
+/// The stability indicator, which checkpoints written before csm had it lack (read as 0).
+constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kPivotsColumn{{
+    {"curve_negative_pivots", &macro::CurveRow::negative_pivots},
+}};
 
 template <class T>
 const std::vector<T>& require(const std::map<std::string, std::vector<T>>& arrays,
@@ -81,6 +85,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   s.reals["displacements"] = state.displacements;
   s.reals["previous_displacements"] = state.previous_displacements;
   s.reals["load"] = {state.axial_strain, state.increment};
+  s.reals["path"] = {state.control_increment};
   s.ints["step"] = {state.step};
   store_columns(s.reals, kCurveReals, state.curve);
   store_columns(s.ints, kCurveInts, state.curve);
@@ -88,6 +93,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.reals, kRatioColumn, state.curve);
   store_columns(s.ints, kEquilibriumColumn, state.curve);
   store_columns(s.ints, kPassesColumn, state.curve);
+  store_columns(s.ints, kPivotsColumn, state.curve);
   return s;
 }
 
@@ -98,6 +104,9 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
   const auto& load = require(section.reals, "load", 2);
   state.axial_strain = load[0];
   state.increment = load[1];
+  // Checkpoints written before path following lack it: the next controlled step then takes
+  // the last step's change of the measure.
+  if (section.reals.count("path") != 0) state.control_increment = require(section.reals, "path", 1)[0];
   state.step = static_cast<int>(require(section.ints, "step", 1)[0]);
   const std::size_t rows = require(section.ints, "curve_step", 0).size();
   state.curve.resize(rows);
@@ -116,6 +125,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
   }
   if (section.ints.count(kPassesColumn[0].first) != 0)
     load_columns(section.ints, kPassesColumn, state.curve);
+  if (section.ints.count(kPivotsColumn[0].first) != 0)
+    load_columns(section.ints, kPivotsColumn, state.curve);
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

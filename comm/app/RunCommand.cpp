@@ -94,7 +94,7 @@ class PetscSession {
 int run_master(comm::MpiFarm<VePoint>& farm, const config::Scene& scene, const fs::path& out,
                const std::optional<macro::MacroState>& start, std::ostream& log) {
   PetscSession petsc;
-  macro::BiaxialTest test(biaxial_settings(scene), load_stepping(scene));
+  macro::BiaxialTest test(biaxial_settings(scene), load_stepping(scene), path_following(scene));
   const int start_step = start ? start->step : 0;
   macro::CurveCsvWriter curve((out / "curve.csv").string(),
                               start ? start->curve : std::vector<macro::CurveRow>{});

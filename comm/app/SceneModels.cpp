@@ -41,6 +41,17 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   return s;
 }
 
+macro::PathFollowing path_following(const config::Scene& scene) {
+  const config::PathParams& p = scene.path;
+  macro::PathFollowing s;
+  s.control = macro::path_control_from_name(std::string(config::name_of(p.control)));
+  s.gauge_bottom = p.gauge_bottom;
+  s.gauge_top = p.gauge_top;
+  s.min_increment = p.min_increment;
+  s.max_increment = p.max_increment;
+  return s;
+}
+
 micro::ContactParameters contact_parameters(const config::Scene& scene,
                                             double bond_strength_factor) {
   const config::ContactParams& c = scene.contact;

@@ -14,6 +14,7 @@ namespace csm::app {
 
 macro::BiaxialSettings biaxial_settings(const config::Scene& scene);
 macro::LoadStepping load_stepping(const config::Scene& scene);
+macro::PathFollowing path_following(const config::Scene& scene);
 
 /// The contact law of the scene's VEs; `bond_strength_factor` scales fnc, ftc and Mc (the
 /// weakened element of the localisation trigger), leaving stiffnesses and friction alone.

@@ -9,6 +9,7 @@ add_executable(csm_macro_tests
   test_newton.cpp
   test_load_stepping.cpp
   test_rupture_passes.cpp
+  test_path_following.cpp
   test_outputs.cpp
   test_acceptance.cpp
 )
