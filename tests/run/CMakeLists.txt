@@ -36,6 +36,37 @@ add_test(NAME run.sigkill_then_restart
 set_tests_properties(run.sigkill_then_restart PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 300
                      PROCESSORS 2)
 
+# The same with the paper scenes' solver: the condensed tangent, trials from the committed state
+# with the rupture passes, and path following by the lateral expansion, to 0.8 % (two snap-backs
+# of the smoke VEs): 1, 2 and 3 ranks and the restarts from step 3 give the same curve.
+set(paper_solver --set tangent.kind=condensed --set dem.trial_start=committed
+                 --set solver.max_rupture_passes=10 --set path.control=lateral
+                 --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
+foreach(np 1 2 3)
+  add_test(NAME run.paper_solver_np${np}
+           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
+                   --out ${out}/paper${np} ${paper_solver})
+  set_tests_properties(run.paper_solver_np${np} PROPERTIES FIXTURES_SETUP paper_np${np}
+                       TIMEOUT 300 PROCESSORS 2)
+  add_test(NAME run.paper_solver_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/paper${np})
+  set_tests_properties(run.paper_solver_np${np}_clean PROPERTIES FIXTURES_SETUP paper_np${np})
+  set_tests_properties(run.paper_solver_np${np} PROPERTIES DEPENDS run.paper_solver_np${np}_clean)
+endforeach()
+foreach(np 2 3)
+  add_test(NAME run.paper_solver_ranks_1_${np}_identical
+           COMMAND ${same} ${out}/paper1/curve.csv ${out}/paper${np}/curve.csv)
+  set_tests_properties(run.paper_solver_ranks_1_${np}_identical PROPERTIES
+                       FIXTURES_REQUIRED "paper_np1;paper_np${np}")
+endforeach()
+foreach(np 1 3)
+  add_test(NAME run.paper_solver_restart_np2_to_np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- ${np} ${csm} ${smoke}
+                   ${out}/paper_restart${np} ${out}/paper2/checkpoint_0003.h5
+                   ${out}/paper2/curve.csv ${paper_solver})
+  set_tests_properties(run.paper_solver_restart_np2_to_np${np} PROPERTIES
+                       FIXTURES_REQUIRED paper_np2 TIMEOUT 300 PROCESSORS 2)
+endforeach()
+
 # The independent check of the acceptance test: tools/check_equilibrium recomputes every step's
 # residual ratio of the 2-rank run from its fields.h5 (no C++ involved) and requires curve.csv's
 # to agree within 1e-8 and every row to meet the smoke scene's tolerance (residual_rtol 1e-3,
