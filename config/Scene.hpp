@@ -182,7 +182,7 @@ struct SolverParams {
   double max_increment = 5.0e-3;
   double growth_factor = 1.5;         ///< step growth after an easy step
   double cut_factor = 0.5;            ///< step cut after a failed step
-  int easy_iterations = 4;            ///< Newton iterations at most for a step to count as easy
+  int easy_iterations = 4;            ///< Newton iterations per solve at most for an easy step
   int max_iterations = 15;
   /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
   /// (modified Newton), 1: every iteration (full Newton).

@@ -72,7 +72,7 @@ struct LoadStepping {
   double initial_increment = 1e-3;
   double min_increment = 1e-6;  ///< below this the run stops (checkpointable state)
   double max_increment = 5e-3;
-  double growth_factor = 1.5;   ///< after a step with <= easy_iterations Newton iterations
+  double growth_factor = 1.5;   ///< after a step with <= easy_iterations Newton iterations per solve
   double cut_factor = 0.5;      ///< after a failed step
   int easy_iterations = 4;
   int max_iterations = 12;

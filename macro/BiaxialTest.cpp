@@ -286,10 +286,15 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   state.previous_displacements = state.displacements;
   state.displacements.assign(attempt.u.data(), attempt.u.data() + attempt.u.size());
   state.curve.push_back(row);
-  if (attempt.report.iterations <= stepping_.easy_iterations && attempt.path_step) {
+  // Easy: at most easy_iterations per solve of the step. Judged on the sum over the rupture
+  // passes' solves, a step that breaks bonds would never count as easy, and every cut after an
+  // exhausted pass would be for good: the increment could only shrink.
+  const bool easy =
+      attempt.report.iterations <= stepping_.easy_iterations * (attempt.rupture_passes + 1);
+  if (easy && attempt.path_step) {
     state.control_increment =
         std::min(state.control_increment * stepping_.growth_factor, path_.max_increment);
-  } else if (attempt.report.iterations <= stepping_.easy_iterations) {
+  } else if (easy) {
     state.increment = std::min(state.increment * stepping_.growth_factor, stepping_.max_increment);
   }
   return row;

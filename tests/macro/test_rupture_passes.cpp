@@ -137,5 +137,29 @@ TEST(RupturePasses, AStepWithBondsStillOverloadedIsNeverAccepted) {
   EXPECT_EQ(points.committed_broken(), 0);
 }
 
+
+// A step is easy on the iterations of each of its solves: two rupture passes of one or two
+// iterations each do not stop the increment from growing (1, 2, then 4e-3 to land on 7e-3).
+TEST(RupturePasses, EasySolvesLetTheIncrementGrow) {
+  BiaxialSettings specimen = unconfined_specimen();
+  specimen.final_axial_strain = 0.007;
+  LoadStepping growing = stepping(5);
+  growing.max_increment = 4e-3;
+  growing.growth_factor = 2.0;
+  BiaxialTest test(specimen, growing);
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+  RupturingPoints points(inner, 2);
+  Rows observed;
+  const RunStatus status = test.run(points, observed);
+  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
+  ASSERT_EQ(observed.rows.size(), 3u);
+  const double expected[] = {1e-3, 3e-3, 7e-3};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(observed.rows[k].axial_strain, expected[k], 1e-15) << "step " << k + 1;
+    EXPECT_EQ(observed.rows[k].rupture_passes, 2);
+    EXPECT_LE(observed.rows[k].newton_iterations, 3 * growing.easy_iterations);
+  }
+}
+
 }  // namespace
 }  // namespace csm::macro
