@@ -87,6 +87,10 @@ struct LoadStepping {
   /// Rupture passes after a converged solve (MaterialPoints::break_overloaded_bonds), at most
   /// this many per attempt; 0: none (the points break their bonds inside their trials).
   int max_rupture_passes = 0;
+  /// The points' trials start from the step's last trial (`dem.trial_start: last_trial`), so an
+  /// accepted state depends on the path of the Newton iterates: its row is marked equilibrium 0
+  /// whatever its residual.
+  bool path_dependent_trials = false;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -279,7 +279,9 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.dem_steps = cost.dem_steps;
   row.dem_evaluations = cost.dem_evaluations;
   row.residual_ratio = attempt.report.residual_ratio;
-  row.equilibrium = attempt.report.equilibrium ? 1 : 0;
+  // A state that depends on the path of the iterates is no solution for its F, however small
+  // its residual: the rows of trials from the last trial are never marked in equilibrium.
+  row.equilibrium = attempt.report.equilibrium && !stepping_.path_dependent_trials ? 1 : 0;
   row.rupture_passes = attempt.rupture_passes;
   row.negative_pivots = attempt.negative_pivots;
   state.axial_strain = row.axial_strain;

@@ -161,5 +161,22 @@ TEST(RupturePasses, EasySolvesLetTheIncrementGrow) {
   }
 }
 
+// Trials from the step's last trial make an accepted state depend on the iterates that led to it:
+// such rows are never marked in equilibrium, however small their residual.
+TEST(RupturePasses, RowsOfPathDependentTrialsAreNotInEquilibrium) {
+  LoadStepping path_dependent = stepping(0);
+  path_dependent.path_dependent_trials = true;
+  BiaxialTest test(unconfined_specimen(), path_dependent);
+  NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+  Rows observed;
+  const RunStatus status = test.run(points, observed);
+  ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
+  ASSERT_EQ(observed.rows.size(), 3u);
+  for (const CurveRow& row : observed.rows) {
+    EXPECT_LT(row.residual_ratio, 1e-10);
+    EXPECT_EQ(row.equilibrium, 0);
+  }
+}
+
 }  // namespace
 }  // namespace csm::macro
