@@ -64,9 +64,10 @@ dem:
   stress_tolerance: 1.0e-3
   force_tolerance: 1.0e-2
   max_steps: 20000
-  # Iterates of a step continue from the last one: a bond broken by one iterate stays broken,
-  # so Newton does not oscillate between rupture states near the peak.
-  trial_start: last_trial
+  # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
+  # held intact; the bonds overloaded at a converged solution break in the rupture passes of
+  # solver.max_rupture_passes, and the step is solved again.
+  trial_start: committed
 
 tangent:
   # The consistent tangent of the relaxed VE by static condensation: 2-3 Newton iterations per
@@ -88,6 +89,18 @@ solver:
   acceptance: equilibrium
   line_search: basic
   max_iterations: 30
+  # The rupture set of a step is the solver's: after each converged solve every bond with
+  # zeta > 1 breaks in all VEs at once and the step is solved again, up to 20 times.
+  max_rupture_passes: 20
+
+path:
+  # Past the first step a step prescribes the specimen's lateral expansion and the platen
+  # displacement is found by the solve, so the run follows the equilibrium branch through the
+  # ruptures' snap-backs instead of cascading at a fixed platen (docs/VALIDATION.md, "With path
+  # following"). Increments of lateral strain, grown and cut like the platen's.
+  control: lateral
+  min_increment: 1.0e-7
+  max_increment: 1.0e-3
 
 checkpoint:
   every: 10

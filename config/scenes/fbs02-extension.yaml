@@ -65,18 +65,16 @@ dem:
   stress_tolerance: 1.0e-3
   force_tolerance: 1.0e-2
   max_steps: 20000
-  # Iterates of a step continue from the last one: a bond broken by one iterate stays broken,
-  # so Newton does not oscillate between rupture states near the peak.
-  trial_start: last_trial
+  # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
+  # held intact; the bonds overloaded at a converged solution break in the rupture passes of
+  # solver.max_rupture_passes, and the step is solved again.
+  trial_start: committed
 
 tangent:
-  # The contact-stiffness operator: no extra DEM runs, stiffer than the VE. Here it wins over the
-  # condensed tangent of the compression scene: with the equilibrium acceptance both stop at the
-  # same limit (-0.2785 % against -0.2761 %), the contact tangent in 32 s, the condensed one in
-  # 188 s of cut-backs (docs/TRADEOFFS.md).
-  kind: contact
-  scheme: forward
-  perturbation: 1.0e-5
+  # The consistent tangent: under the lateral control the platen's correction is the tangent's
+  # lateral response, and the contact operator's (twice too stiff) makes Newton diverge from
+  # the second step (docs/VALIDATION.md, "With path following").
+  kind: condensed
 
 solver:
   initial_increment: 1.0e-3
@@ -92,6 +90,18 @@ solver:
   acceptance: equilibrium
   line_search: basic
   max_iterations: 30
+  # The rupture set of a step is the solver's: after each converged solve every bond with
+  # zeta > 1 breaks in all VEs at once and the step is solved again, up to 20 times.
+  max_rupture_passes: 20
+
+path:
+  # Past the first step a step prescribes the specimen's lateral expansion and the platen
+  # displacement is found by the solve, so the run follows the equilibrium branch through the
+  # ruptures' snap-backs instead of cascading at a fixed platen (docs/VALIDATION.md, "With path
+  # following"). Increments of lateral strain, grown and cut like the platen's.
+  control: lateral
+  min_increment: 1.0e-7
+  max_increment: 1.0e-3
 
 checkpoint:
   every: 10

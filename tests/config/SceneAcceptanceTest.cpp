@@ -35,19 +35,20 @@ TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
   EXPECT_EQ(s.localisation.element, (std::array<int, 2>{0, 4}));
 }
 
-// The tangent differs too: the condensed one wins in compression, the contact operator in
-// extension (the same limit at -0.28 %, in 32 s against 188 s; docs/TRADEOFFS.md).
-TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestStrainAndTangent) {
+// Both follow the equilibrium contract: the condensed tangent, trials from the committed state
+// with the rupture passes, the lateral expansion as the path's control.
+TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
   Scene extension = load_scene_file(repo_path("config/scenes/fbs02-extension.yaml"));
   const Scene compression = load_scene_file(repo_path("config/scenes/fbs02-compression.yaml"));
   EXPECT_EQ(extension.loading.test, LoadingTest::extension);
   EXPECT_DOUBLE_EQ(extension.loading.final_axial_strain, 0.02);
+  EXPECT_EQ(compression.tangent.kind, TangentKind::condensed);
+  EXPECT_EQ(compression.dem.trial_start, TrialStart::committed);
+  EXPECT_EQ(compression.solver.max_rupture_passes, 20);
+  EXPECT_EQ(compression.path.control, PathControl::lateral);
   extension.name = compression.name;
   extension.loading.test = compression.loading.test;
   extension.loading.final_axial_strain = compression.loading.final_axial_strain;
-  EXPECT_EQ(extension.tangent.kind, TangentKind::contact);
-  EXPECT_EQ(compression.tangent.kind, TangentKind::condensed);
-  extension.tangent = compression.tangent;
   EXPECT_EQ(extension, compression);
 }
 
