@@ -263,10 +263,13 @@ std::string BiaxialTest::stop_message(const MacroState& state, const StepAttempt
   const std::string what = attempt.path_step ? "control increment " : "increment ";
   const double increment = attempt.path_step ? state.control_increment : state.increment;
   const double minimum = attempt.path_step ? path_.min_increment : stepping_.min_increment;
+  const std::string cut = increment < minimum
+                              ? "; the " + what + std::to_string(increment) + " fell below " +
+                                    (attempt.path_step ? "path.min_increment " : "min_increment ") +
+                                    std::to_string(minimum)
+                              : std::string();
   return "load step " + std::to_string(state.step + 1) + " failed (" +
-         failure_text(attempt.report) + "); the " + what + std::to_string(increment) +
-         " fell below " + (attempt.path_step ? "path.min_increment " : "min_increment ") +
-         std::to_string(minimum) + ": stopped at axial strain " +
+         failure_text(attempt.report) + ")" + cut + ": stopped at axial strain " +
          std::to_string(state.axial_strain) + " after " + std::to_string(state.step) + " steps";
 }
 
