@@ -70,3 +70,21 @@ run_through_softening() {
     --set solver.acceptance=correction --set "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"
   RUNS+=("$out-post-peak")
 }
+
+# record_run DIR CMD...: runs CMD and records how it ended in DIR/status.txt (exit_status=,
+# elapsed_s= of the whole command, load_start= and load_end=, the machine's 1-minute load
+# average: what tools/tradeoffs and tools/report read; csmtools/outcome.py). A refused input
+# (exit 2) leaves no record, as nothing ran. Sets RUN_STATUS to CMD's exit status; returns 0.
+record_run() {
+  local dir=$1 start load_start elapsed
+  shift
+  start=$(date +%s.%N)
+  load_start=$(cut -d' ' -f1 /proc/loadavg)
+  RUN_STATUS=0
+  "$@" || RUN_STATUS=$?
+  elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  [ "$RUN_STATUS" -ne 2 ] || return 0
+  mkdir -p "$dir"
+  printf 'exit_status=%d\nelapsed_s=%s\nload_start=%s\nload_end=%s\n' "$RUN_STATUS" "$elapsed" \
+    "$load_start" "$(cut -d' ' -f1 /proc/loadavg)" > "$dir/status.txt"
+}

@@ -102,19 +102,13 @@ for name in "${chosen[@]}"; do
   sets=()
   for change in $(changes_of "$name"); do sets+=(--set "$change"); done
   echo "job: $name: csm run ${sets[*]}"
-  start=$(date +%s.%N)
-  load_start=$(cut -d' ' -f1 /proc/loadavg)
-  status=0
-  mpi_launch timeout "${VARIANT_TIMEOUT_S:-1800}" "$CSM_BIN" run "$scene" --out "$dir" \
-    "${sets[@]}" 2> "$dir/stderr.txt" || status=$?
-  elapsed=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+  record_run "$dir" mpi_launch timeout "${VARIANT_TIMEOUT_S:-1800}" "$CSM_BIN" run "$scene" \
+    --out "$dir" "${sets[@]}" 2> "$dir/stderr.txt"
   cat "$dir/stderr.txt" >&2
-  if [ "$status" -eq 2 ]; then
+  if [ "$RUN_STATUS" -eq 2 ]; then
     echo "job: csm refused the input of variant '$name' (stderr above): the matrix is wrong" >&2
     exit 2
   fi
-  printf 'exit_status=%d\nelapsed_s=%s\nload_start=%s\nload_end=%s\n' "$status" "$elapsed" \
-    "$load_start" "$(cut -d' ' -f1 /proc/loadavg)" > "$dir/status.txt"
 done
 
 "$CSM_TOOLS/tradeoffs" "$out" --reference finest

@@ -18,7 +18,7 @@ solver.min_increment), timed out (124), failed (other), unfinished (no status.tx
                load average before and after it
   peak q, strain at peak, plateau q (mean q over the last 20 % of the strain range; completed
                runs only): csmtools.curve.summarize_curve; peak_passed when q fell at least
-               PEAK_DROP (2 %) below the peak after it, else the "peak" of a run that stopped
+               outcome.PEAK_DROP (2 %) below the peak after it, else the "peak" of a run that stopped
                on a rise or a flat top is only a lower bound
   band angle   inclination to the horizontal of the band at the last step of fields.h5
                (shear_band's analysis, csmtools/band.py), 'none' when it is not localised,
@@ -41,12 +41,11 @@ from . import plotting
 from .band import BandError, is_localised
 from .curve import WORK_COLUMNS, CurveError, read_curve, summarize_curve
 from .fields import FieldsFile
+from .outcome import job_status, key_values, last_line, passed_peak
 from .summary import output_folder, write_summary
 from .tool_shear_band import analyse
 from .tool_shear_band import build_parser as shear_band_parser
 
-STATUS_OF_EXIT = {0: "completed", 1: "stopped", 124: "timed out"}
-PEAK_DROP = 0.02  # well above the VEs' equilibrium noise (~1e-3 of the stresses)
 COMPARED = ("peak_q_pa", "axial_strain_at_peak", "plateau_q_pa", "band_angle_deg")
 
 
@@ -62,44 +61,6 @@ def build_parser():
                         help="variant the others are compared with (default: finest)")
     parser.add_argument("--out", help="output folder (default: STUDY/post)")
     return parser
-
-
-def _key_values(path):
-    """The key=value lines of a job record, repeated keys collected in lists."""
-    record = {}
-    with open(path, encoding="utf-8") as stream:
-        for line in stream:
-            key, sep, value = line.strip().partition("=")
-            if not sep:
-                raise StudyError(f"{path}: line '{line.strip()}' is not key=value")
-            record.setdefault(key, []).append(value)
-    return record
-
-
-def _status(folder):
-    """How the run ended, from the job's status.txt: status, exit status, seconds, loads."""
-    path = os.path.join(folder, "status.txt")
-    if not os.path.isfile(path):
-        return {"status": "unfinished", "exit_status": None, "job_wall_s": None, "load": None}
-    record = _key_values(path)
-    try:
-        code = int(record["exit_status"][0])
-        numbers = {key: float(record[key][0]) if key in record else None
-                   for key in ("elapsed_s", "load_start", "load_end")}
-    except (KeyError, ValueError):
-        raise StudyError(f"{path}: needs exit_status=<integer> and numbers for elapsed_s, "
-                         "load_start, load_end") from None
-    load = None if numbers["load_start"] is None else [numbers["load_start"], numbers["load_end"]]
-    return {"status": STATUS_OF_EXIT.get(code, "failed"), "exit_status": code,
-            "job_wall_s": numbers["elapsed_s"], "load": load}
-
-
-def _last_line(path):
-    if not os.path.isfile(path):
-        return None
-    with open(path, encoding="utf-8", errors="replace") as stream:
-        lines = [line.strip() for line in stream if line.strip()]
-    return lines[-1] if lines else None
 
 
 def _band(folder):
@@ -122,12 +83,12 @@ def _band(folder):
 def measure(folder):
     """The numbers of one variant folder (module docstring)."""
     record_path = os.path.join(folder, "variant.txt")
-    record = _key_values(record_path) if os.path.isfile(record_path) else {}
-    ended = _status(folder)
+    record = key_values(record_path) if os.path.isfile(record_path) else {}
+    ended = job_status(folder)
     row = {"variant": os.path.basename(folder), "folder": folder,
            "changes": record.get("set", []), "np": int(record["np"][0]) if "np" in record else None,
            **ended,
-           "message": _last_line(os.path.join(folder, "log.txt")),
+           "message": last_line(os.path.join(folder, "log.txt")),
            "steps": 0, "band": "no curve", "wall_s": None, "wall_to_peak_s": None,
            "dem_steps": None, "dem_steps_to_peak": None, "dem_evaluations": None,
            "newton": None, "reached_strain": None, "peak_passed": False,
@@ -141,8 +102,7 @@ def measure(folder):
     peak = int(np.argmax(np.abs(curve["q"])))
     row.update(band=band, steps=summary["rows"], wall_s=float(np.sum(curve["wall_s"])),
                wall_to_peak_s=float(np.sum(curve["wall_s"][: peak + 1])),
-               peak_passed=bool(np.any(np.abs(curve["q"][peak:]) <=
-                                       (1 - PEAK_DROP) * abs(curve["q"][peak]))),
+               peak_passed=passed_peak(curve["q"]),
                newton=int(np.sum(curve["newton_iterations"])),
                reached_strain=abs(summary["final_axial_strain"]),
                peak_q_pa=summary["peak_q_pa"], axial_strain_at_peak=summary["axial_strain_at_peak"],
