@@ -19,10 +19,15 @@ WORK_COLUMNS = ("dem_steps", "dem_evaluations")
 # The equilibrium of each accepted step, read when present (older curves lack it).
 EQUILIBRIUM_COLUMNS = ("residual_ratio", "equilibrium")
 
-# The paper's biaxial compression at sigma3 = 7 MPa (Fig. 5a): peak and residual plateau.
+# The paper's biaxial compression at sigma3 = 7 MPa: peak and residual plateau (Fig. 5a; the
+# plateau is read over 5-7 %, where the paper's curve is flat), the band's inclination to the
+# horizontal (Fig. 7), the largest void ratio in its core (Fig. 9), c and phi of its numerical
+# Mohr-Coulomb fit (Fig. 6).
 PAPER = {
     "compression": {"peak_q_pa": 38e6, "axial_strain_at_peak": 0.022, "plateau_q_pa": 20e6,
-                    "sigma3_pa": 7e6},
+                    "plateau_strains": (0.05, 0.07), "sigma3_pa": 7e6,
+                    "band_inclination_deg": 51.0, "core_max_void_ratio": 0.3,
+                    "c_mpa": 2.94, "phi_deg": 40.0},
 }
 
 
@@ -97,3 +102,15 @@ def summarize_curve(curve, residual_fraction=0.2, modulus_fraction=0.3):
                                f"{modulus_fraction:.0%} of the peak",
         },
     }
+
+
+def plateau(curve, strains):
+    """Mean q over the rows with |axial strain| in [strains[0], strains[1]] and how many of them
+    are not in equilibrium, or None when the curve did not reach strains[1]."""
+    eps = np.abs(curve["axial_strain"])
+    if eps.max() < strains[1] * (1 - 1e-9):
+        return None
+    rows = (eps >= strains[0]) & (eps <= strains[1] * (1 + 1e-9))
+    off = curve["equilibrium"][rows] != 1 if "equilibrium" in curve else np.zeros(0, bool)
+    return {"q_pa": float(np.mean(curve["q"][rows])), "rows": int(np.count_nonzero(rows)),
+            "rows_not_in_equilibrium": int(np.count_nonzero(off))}

@@ -15,11 +15,10 @@ import numpy as np
 from . import plotting
 from . import sections as micro
 from .cli import add_step_arguments, default_out, locate, requested_step
+from .curve import PAPER
 from .fields import FieldsFile, element_polygons, polygon_areas
 from .summary import output_folder, write_summary
 
-# The paper's text beside Fig. 9: "The void ratio reaches a maximum value of 0.3 inside the SB".
-PAPER_CORE_MAX_VOID_RATIO = 0.3
 ZONE_COLOURS = {1: "tab:red", 2: "tab:orange", 3: "tab:blue"}
 ZONE_LABELS = {1: "I core", 2: "II transition", 3: "III outside"}
 
@@ -108,7 +107,7 @@ def run(args):
         "initial_void_ratio_mean": float(np.mean(initial["void_ratio"])),
         "initial_step": initial["step"],
         "core_max_void_ratio": max(core_max),
-        "paper_core_max_void_ratio": PAPER_CORE_MAX_VOID_RATIO,
+        "paper_core_max_void_ratio": PAPER["compression"]["core_max_void_ratio"],
         "sections": sections,
     }
     summary_path = os.path.join(out, "band_sections.json")
