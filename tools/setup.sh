@@ -1,41 +1,56 @@
 #!/bin/bash
 # csm set-up: install what is missing from Debian's packages, configure, build, then
-#   demo  run the default scene (config/scenes/smoke.yaml) on two ranks
-#   test  run the whole test suite under ctest
+#   demo  the paper's FBS02 compression on two ranks and its report (jobs/demo.sh): the last
+#         line printed is the path of report.html; exit 1 when the run stopped early
+#   test  run the whole test suite under ctest (CI runs this; it also installs chromium, for
+#         the test that opens a report in a headless browser, which skips without it)
 #   build only build
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
 mode=${1:-build}
-top=$(cd "$(dirname "$0")/.." && pwd)
+top=$(cd -P "$(dirname "$0")/.." && pwd)
 build=${CSM_BUILD_DIR:-$top/build}
 
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
   libhdf5-openmpi-dev libeigen3-dev libmetis-dev libboost-serialization-dev libyaml-cpp-dev
-  libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py)
+  libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
+  python3-matplotlib python3-h5py python3-yaml)
+# The tests' extras: an HTML5 parser, and the headless browser that opens a report (its test
+# skips, saying so, where chromium cannot be installed).
+test_packages=(python3-html5lib)
+browser_packages=(chromium chromium-driver)
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
+updated=no
+# install_missing PACKAGE...: installs those not installed yet; returns apt-get's status.
+install_missing() {
+  local missing=() p sudo_cmd=""
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  ((${#missing[@]})) || return 0
   echo "csm setup: installing ${missing[*]}"
-  sudo_cmd=""; [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
-  $sudo_cmd apt-get update -qq
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
+  [ "$updated" = yes ] || { $sudo_cmd apt-get update -qq; updated=yes; }
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+install_missing "${packages[@]}"
+if [ "$mode" = test ]; then
+  install_missing "${test_packages[@]}"
+  install_missing "${browser_packages[@]}" ||
+    echo "csm setup: could not install ${browser_packages[*]}: the browser test of the report will skip" >&2
 fi
 
-cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release
+# Release for a new build folder; one configured before keeps its configuration.
+release=(-DCMAKE_BUILD_TYPE=Release)
+[ ! -e "$build/CMakeCache.txt" ] || release=()
+cmake -S "$top" -B "$build" "${release[@]}"
 cmake --build "$build" -j "$(nproc)"
-
-mpi=(mpirun --oversubscribe -np 2)
-[ "$(id -u)" -ne 0 ] || mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
 
 case "$mode" in
   build) ;;
   demo)
-    out=${CSM_DEMO_OUT:-$top/out/smoke-$(date +%Y%m%d-%H%M%S)}
-    "${mpi[@]}" "$build/comm/app/csm" run "$top/config/scenes/smoke.yaml" --out "$out"
-    echo "csm setup: results in $out" ;;
+    CSM_BUILD_DIR=$build exec bash "$top/jobs/demo.sh" "${CSM_DEMO_OUT:-$top/out/demo-$(date +%Y%m%d-%H%M%S)}" ;;
   test)
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ;;
   *) echo "usage: tools/setup.sh [build|demo|test]" >&2; exit 2 ;;

@@ -57,6 +57,41 @@ class JobScriptsTest(unittest.TestCase):
         self.assertEqual(again.returncode, 2)
         self.assertIn("already holds a run", again.stderr)
 
+    def test_demo_prepares_once_runs_the_paper_scene_and_ends_with_the_report(self):
+        cache = os.path.join(self.folder.name, "cache", "ve.h5")
+        done = self.job("demo.sh", self.out, CSM_VE_CACHE=cache)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        prepare, run = self.calls()
+        scene = os.path.join(TOP, "config/scenes/fbs02-compression.yaml")
+        self.assertEqual(prepare, ["prepare", scene, "--out", cache])
+        self.assertEqual(run, ["run", scene, "--out", self.out,
+                               "--set", f"preparation.cache={cache}"])
+        report = os.path.join(self.out, "post", "report.html")
+        self.assertEqual(done.stdout.splitlines()[-1], report)
+        self.assertIn("demo: completed to 8 % axial strain", done.stdout)
+        with open(os.path.join(self.out, "status.txt"), encoding="utf-8") as stream:
+            self.assertEqual(stream.readline(), "exit_status=0\n")
+        # a second demo reuses the prepared VEs
+        again = self.job("demo.sh", self.out + "-2", CSM_VE_CACHE=cache)
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertEqual([c[0] for c in self.calls()], ["prepare", "run", "run"])
+        self.assertIn(f"demo: the prepared VEs of {cache}", again.stdout)
+
+    def test_demo_of_a_run_that_stops_reports_it_and_exits_non_zero(self):
+        done = self.job("demo.sh", self.out, CSM_VE_CACHE=os.path.join(self.out + "-ve.h5"),
+                        CSM_FAKE_STOP_AT="0.0115")
+        self.assertEqual(done.returncode, 1, done.stderr)
+        report = os.path.join(self.out, "post", "report.html")
+        self.assertEqual(done.stdout.splitlines()[-1], report)
+        self.assertIn("demo: THE RUN STOPPED EARLY (csm exit 1) at 1.1 % axial strain",
+                      done.stdout)
+        self.assertIn("csm: stopped at axial strain 0.011000", done.stdout)
+        with open(report, encoding="utf-8") as stream:
+            page = stream.read()
+        self.assertIn("This run is not complete: stopped at 1.1 % axial strain (exit 1)", page)
+        self.assertIn("not reached (the run ended at 1.1 %)", page)
+        self.assertNotIn("Completed", page)
+
     def test_sweep_changes_only_the_confinement_and_fits_mohr_coulomb(self):
         done = self.job("confinement-sweep.sh", self.out, SIGMA3_MPA="2 12")
         self.assertEqual(done.returncode, 0, done.stderr)
