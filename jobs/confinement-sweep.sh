@@ -3,7 +3,8 @@
 # the scene's sigma0 = 7 MPa, then consolidated to each sigma3 by csm run), then the
 # Mohr-Coulomb fit of the three peaks and a study report of the three runs.
 #   usage: jobs/confinement-sweep.sh [OUT_DIR] [--set key=value ...]   (NP ranks, default 2)
-#   SIGMA3_MPA="2 7 12" chooses the confinements.
+#   SIGMA3_MPA="2 7 12" chooses the confinements, SCENE the scene (default the paper's
+#   config/scenes/fbs02-compression.yaml; docs/tutorial.md sweeps the small band scene).
 source "$(dirname "$0")/common.sh"
 out=${1:-$CSM_TOP/out/confinement-sweep}
 shift $(( $# > 0 ? 1 : 0 ))
@@ -15,7 +16,7 @@ for mpa in ${SIGMA3_MPA:-2 7 12}; do
   pa="${mpa}e6"
   # A run that stops (exit 1: a load step below min_increment, with a checkpoint) still has
   # its peak; the sweep goes on. Bad input (exit 2) stops the sweep.
-  may_stop mpi_launch "$CSM_BIN" run "$CSM_SCENES/fbs02-compression.yaml" --out "$run" \
+  may_stop mpi_launch "$CSM_BIN" run "${SCENE:-$CSM_SCENES/fbs02-compression.yaml}" --out "$run" \
     --set "loading.confining_pressure=$pa" "$@" ||
     echo "job: the run at $mpa MPa stopped early; its peak is used" >&2
   runs+=("$run")
