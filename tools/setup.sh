@@ -8,7 +8,7 @@
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
 mode=${1:-build}
-top=$(cd -P "$(dirname "$0")/.." && pwd)
+top=$(cd "$(dirname "$0")/.." && pwd)
 build=${CSM_BUILD_DIR:-$top/build}
 
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
@@ -41,10 +41,7 @@ if [ "$mode" = test ]; then
     echo "csm setup: could not install ${browser_packages[*]}: the browser test of the report will skip" >&2
 fi
 
-# Release for a new build folder; one configured before keeps its configuration.
-release=(-DCMAKE_BUILD_TYPE=Release)
-[ ! -e "$build/CMakeCache.txt" ] || release=()
-cmake -S "$top" -B "$build" "${release[@]}"
+cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
 
 case "$mode" in

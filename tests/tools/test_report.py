@@ -25,12 +25,7 @@ def comparison_row(page, quantity):
 class ReportTest(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.TemporaryDirectory()
-        self.run_dir = os.path.join(self.folder.name, "run")
-        shutil.copytree(toolsupport.synthetic_run("paper"), self.run_dir)
-        shutil.rmtree(os.path.join(self.run_dir, "post"), ignore_errors=True)
-        toolsupport.write_curve(os.path.join(self.run_dir, "curve.csv"),
-                                *toolsupport.peak_plateau_curve())
-        toolsupport.write_ve_file(os.path.join(self.run_dir, "checkpoint_0003.h5"))
+        self.run_dir = toolsupport.report_run(self.folder.name)
 
     def tearDown(self):
         self.folder.cleanup()
@@ -138,9 +133,7 @@ class ReportTest(unittest.TestCase):
 
     def test_study_report_fits_mohr_coulomb(self):
         second = os.path.join(self.folder.name, "run2")
-        os.makedirs(second)
-        eps, q = toolsupport.peak_plateau_curve(modulus=20e6 / 0.015, peak=0.015, plateau=12e6)
-        toolsupport.write_curve(os.path.join(second, "curve.csv"), eps, q, sigma3=2e6)
+        toolsupport.write_low_confinement_curve(second)
         out = os.path.join(self.folder.name, "study")
         done = toolsupport.run_tool("report", self.run_dir, second, "--out", out)
         self.assertEqual(done.returncode, 0, done.stderr)

@@ -2,7 +2,6 @@
 the page decodes to a picture, every figure has its caption, the comparison table is rendered.
 Skips, saying why, only when chromium is not installed."""
 import os
-import shutil
 import tempfile
 import unittest
 
@@ -21,23 +20,16 @@ TABLE = """return Array.from(document.querySelectorAll('table.comparison tr')).m
 class ReportInBrowserTest(unittest.TestCase):
     def setUp(self):
         self.folder = tempfile.TemporaryDirectory()
-        self.run_dir = os.path.join(self.folder.name, "run")
-        shutil.copytree(toolsupport.synthetic_run("paper"), self.run_dir)
-        shutil.rmtree(os.path.join(self.run_dir, "post"), ignore_errors=True)
-        toolsupport.write_curve(os.path.join(self.run_dir, "curve.csv"),
-                                *toolsupport.peak_plateau_curve())
-        toolsupport.write_ve_file(os.path.join(self.run_dir, "checkpoint_0003.h5"))
 
     def tearDown(self):
         self.folder.cleanup()
 
     def test_every_image_of_a_study_report_loads(self):
-        second = os.path.join(self.folder.name, "run2")
-        shutil.copytree(self.run_dir, second)
-        eps, q = toolsupport.peak_plateau_curve(modulus=20e6 / 0.015, peak=0.015, plateau=12e6)
-        toolsupport.write_curve(os.path.join(second, "curve.csv"), eps, q, sigma3=2e6)
+        first = toolsupport.report_run(self.folder.name)
+        second = toolsupport.report_run(self.folder.name, "run2")
+        toolsupport.write_low_confinement_curve(second)
         out = os.path.join(self.folder.name, "study")
-        done = toolsupport.run_tool("report", self.run_dir, second, "--out", out,
+        done = toolsupport.run_tool("report", first, second, "--out", out,
                                     "--paper", "compression")
         self.assertEqual(done.returncode, 0, done.stderr)
         page = os.path.join(out, "report.html")

@@ -1,6 +1,7 @@
 """Shared by the tools' tests: import path, the C++-written synthetic run, small file makers."""
 import csv
 import os
+import shutil
 import subprocess
 import sys
 
@@ -62,6 +63,25 @@ def peak_plateau_curve(modulus=38e6 / 0.022, peak=0.022, plateau=20e6, softening
     soft = top - (top - plateau) * (eps - peak) / (softening_end - peak)
     q = np.where(eps <= peak, modulus * eps, np.maximum(plateau, soft))
     return eps, q
+
+
+def report_run(folder, name="run"):
+    """A run folder for the report's tests, FOLDER/NAME: the synthetic run on the paper's mesh,
+    the peak-plateau curve at 7 MPa (38 MPa at 2.2 %, 20 MPa from 4 % to 8 %) and a VE
+    checkpoint. Returns its path."""
+    run = os.path.join(folder, name)
+    shutil.copytree(synthetic_run("paper"), run)
+    shutil.rmtree(os.path.join(run, "post"), ignore_errors=True)
+    write_curve(os.path.join(run, "curve.csv"), *peak_plateau_curve())
+    write_ve_file(os.path.join(run, "checkpoint_0003.h5"))
+    return run
+
+
+def write_low_confinement_curve(run):
+    """RUN/curve.csv at sigma3 = 2 MPa: 20 MPa at 1.5 %, then 12 MPa (a sweep's second point)."""
+    os.makedirs(run, exist_ok=True)
+    eps, q = peak_plateau_curve(modulus=20e6 / 0.015, peak=0.015, plateau=12e6)
+    write_curve(os.path.join(run, "curve.csv"), eps, q, sigma3=2e6)
 
 
 def write_ve_file(path, spacing=1e-3, rows=4, columns=4):

@@ -12,6 +12,9 @@ are what it prints (stdout and stderr together). A printed line is matched with:
   - runs of spaces: any run of spaces.
 Every command must exit 0. The commands run in a fresh folder in which build/ (the build under
 test), config/, jobs/ and tools/ are links to the repository's, so that out/ is the test's own.
+One command is not run here: the install, `bash tools/setup.sh test`, is .ci/run itself (CI
+runs it, and so this test); run from a test it would rebuild the build under test while other
+tests use it.
   usage: run_tutorial.py TUTORIAL.md SOURCE_DIR BUILD_DIR WORK_DIR
 """
 import os
@@ -21,6 +24,7 @@ import subprocess
 import sys
 
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+CI_COMMAND = "bash tools/setup.sh test"
 MARK = "\x1e"  # separates the commands' outputs in the one bash's output
 
 
@@ -77,7 +81,8 @@ def main(tutorial, source, build, work):
     for name in ("config", "jobs", "tools"):
         os.symlink(os.path.join(source, name), os.path.join(work, name))
     os.symlink(build, os.path.join(work, "build"))
-    steps = commands(tutorial)
+    steps = [step for step in commands(tutorial) if step[0] != CI_COMMAND]
+    print(f"skip $ {CI_COMMAND}  (it is .ci/run, which runs this test)")
     script = "exec 2>&1\n" + "".join(
         f"{command}\nprintf '{MARK}%d{MARK}\\n' $?\n" for command, _ in steps)
     env = dict(os.environ, CSM_BUILD_DIR=build, MPLBACKEND="Agg")
