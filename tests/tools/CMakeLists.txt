@@ -37,8 +37,9 @@ foreach(test_file ${CSM_TOOL_TESTS})
                        ENVIRONMENT "CSM_SYNTHETIC_DIR=${CSM_SYNTHETIC_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
                        FIXTURES_REQUIRED synthetic_run TIMEOUT 120)
 endforeach()
-# The job scripts' test makes about twenty reports (16 variants of tradeoffs, the demos).
-set_tests_properties(tools.test_jobs PROPERTIES TIMEOUT 300)
+# Tests that make many reports (the job scripts': tradeoffs' 16 variants and the demos; the
+# report's own) take over 120 s on two cores shared with other jobs.
+set_tests_properties(tools.test_jobs tools.test_report PROPERTIES TIMEOUT 300)
 # Without chromium (tools/setup.sh test installs it) the browser test says so and is skipped.
 set_tests_properties(tools.test_report_browser PROPERTIES
                      SKIP_REGULAR_EXPRESSION "chromium is not installed")
