@@ -38,8 +38,8 @@ foreach(test_file ${CSM_TOOL_TESTS})
                        FIXTURES_REQUIRED synthetic_run TIMEOUT 120)
 endforeach()
 # Tests that make many reports (the job scripts': tradeoffs' 16 variants and the demos; the
-# report's own) take over 120 s on two cores shared with other jobs.
-set_tests_properties(tools.test_jobs tools.test_report PROPERTIES TIMEOUT 300)
+# report's own) take 2-5 min on two cores shared with other jobs.
+set_tests_properties(tools.test_jobs tools.test_report PROPERTIES TIMEOUT 600)
 # Without chromium (tools/setup.sh test installs it) the browser test says so and is skipped.
 set_tests_properties(tools.test_report_browser PROPERTIES
                      SKIP_REGULAR_EXPRESSION "chromium is not installed")
