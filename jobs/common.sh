@@ -49,28 +49,6 @@ may_stop() {
   return "$status"
 }
 
-# run_through_softening SCENE OUT [--set ...]: csm run of SCENE into OUT; if it stops after its
-# peak (exit 1: the brittle drop, where no load step converges to the scene's tolerance however
-# small, as bonds keep breaking), continue from its last checkpoint into OUT-post-peak, accepting
-# a step on the correction alone, ||du|| < POST_PEAK_RTOL ||u|| (default 1e-2, the test of YADE's
-# FEMxDEM; solver.acceptance=correction), so the softening and the band can be followed; those
-# rows that are not in equilibrium say so in curve.csv (equilibrium 0). Sets RUNS to the run folders made.
-run_through_softening() {
-  local scene=$1 out=$2 checkpoint
-  shift 2
-  require_fresh "$out"
-  require_fresh "$out-post-peak"
-  RUNS=("$out")
-  may_stop mpi_launch "$CSM_BIN" run "$scene" --out "$out" "$@" && return 0
-  checkpoint=$(latest_checkpoint "$out")
-  [ -n "$checkpoint" ] || { echo "job: $out stopped without a checkpoint" >&2; exit 1; }
-  echo "job: continuing from $checkpoint with solver.acceptance=correction," \
-    "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2} (rows not in equilibrium: equilibrium 0)"
-  mpi_launch "$CSM_BIN" run "$scene" --out "$out-post-peak" --restart "$checkpoint" "$@" \
-    --set solver.acceptance=correction --set "solver.correction_rtol=${POST_PEAK_RTOL:-1e-2}"
-  RUNS+=("$out-post-peak")
-}
-
 # record_run DIR CMD...: runs CMD and records how it ended in DIR/status.txt (exit_status=,
 # elapsed_s= of the whole command, load_start= and load_end=, the machine's 1-minute load
 # average: what tools/tradeoffs and tools/report read; csmtools/outcome.py). A refused input

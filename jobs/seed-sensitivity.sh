@@ -2,7 +2,7 @@
 # The FBS02 compression (sigma3 = 7 MPa, 5 x 10 Q8) with the VE packing of each seed, to the
 # peak and the onset of the drop: how much the macro peak, the strain at the peak and the
 # modulus depend on the one packing every Gauss point starts from. A run that stops after the
-# peak (exit 1, the brittle drop; see fbs02-compression.sh) still has its peak.
+# peak (exit 1, with a checkpoint) still has its peak.
 #   usage: jobs/seed-sensitivity.sh [OUT_DIR] [--set key=value ...]   (NP ranks, default 2)
 #   SEEDS (default "1 2 3"), FINAL_STRAIN (default 0.03)
 source "$(dirname "$0")/common.sh"
