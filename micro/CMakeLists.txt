@@ -7,6 +7,8 @@ add_library(csm_micro
   ContactLinearisation.cpp
   ContactTangent.cpp
   GrainLu.cpp
+  ImplicitIncrement.cpp
+  IncrementForces.cpp
   GrainStiffness.cpp
   DemStepper.cpp
   FireRelaxation.cpp

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "micro/PeriodicCell.hpp"
+#include "micro/UnbalancedForce.hpp"
 
 namespace csm::micro {
 namespace {
@@ -239,13 +240,7 @@ double ContactForces::unbalanced_force_ratio(double force_floor) const {
   double contact_force_sum = 0.0;
   for (const PairState& s : state_)
     if (s.active) contact_force_sum += std::sqrt(s.fn * s.fn + s.ft * s.ft);
-  if (active_ == 0 || contact_force_sum == 0.0) return 0.0;
-  double resultant = 0.0;
-  for (std::size_t k = 0; k < fx_.size(); ++k)
-    resultant += std::sqrt(fx_[k] * fx_[k] + fy_[k] * fy_[k]);
-  const double mean_resultant = resultant / static_cast<double>(fx_.size());
-  const double mean_contact = contact_force_sum / static_cast<double>(active_);
-  return mean_resultant / std::max(mean_contact, force_floor);
+  return micro::unbalanced_force_ratio(fx_, fy_, contact_force_sum, active_, force_floor);
 }
 
 void ContactForces::bond_touching(double gap_tolerance) {

@@ -43,7 +43,8 @@ Eigen::Matrix4d response_matrix(const LinearisedContact& c, double d, double ri,
 }  // namespace
 
 std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
-                                                  const ContactParameters& contact) {
+                                                  const ContactParameters& contact,
+                                                  const std::vector<CapStatus>* caps) {
   const Eigen::Matrix2d F_inverse = ve.deformation_gradient().inverse();
   const auto& g = ve.grains;
   const auto& stored = ve.contacts;
@@ -60,6 +61,10 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
     if (c.status == ContactStatus::open) continue;
     c.rolling_capped = c.status != ContactStatus::bonded &&
                        std::fabs(M) >= (1.0 - kCapMargin) * contact.lr * fn;
+    if (caps && c.status != ContactStatus::bonded) {
+      c.status = (*caps)[k].sliding ? ContactStatus::sliding : ContactStatus::sticking;
+      c.rolling_capped = (*caps)[k].rolling_capped;
+    }
     const Eigen::Vector2d n = c.branch / d, t(-n.y(), n.x());
     c.force = fn * n + ft * t;
     c.response = response_matrix(c, d, ri, rj, fn, ft, M, contact);

@@ -45,9 +45,17 @@ struct LinearisedContact {
 /// current positions by that step's motion.
 inline constexpr double kCapMargin = 1.0e-6;
 
+/// An unbonded contact's caps as an active-set iteration assumes them (ImplicitIncrement.hpp),
+/// whatever its spring forces say.
+struct CapStatus {
+  bool sliding = false, rolling_capped = false;
+};
+
 /// The contacts of `ve` in stored order. An unbonded contact whose overlap is gone is open (it
-/// carries and transmits nothing); fn is kn times the current overlap.
+/// carries and transmits nothing); fn is kn times the current overlap. With `caps` (one per
+/// stored contact), the unbonded touching contacts take those statuses.
 std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
-                                                  const ContactParameters& contact);
+                                                  const ContactParameters& contact,
+                                                  const std::vector<CapStatus>* caps = nullptr);
 
 }  // namespace csm::micro

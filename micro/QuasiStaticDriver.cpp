@@ -8,44 +8,13 @@
 #include <string>
 #include <utility>
 
+#include "micro/CellRamp.hpp"
 #include "micro/ContactForces.hpp"
 #include "micro/DemStepper.hpp"
 #include "micro/GearPredictorCorrector.hpp"
 
 namespace csm::micro {
 namespace {
-
-/// Rotation angle of a 2×2 rotation-plus-stretch ΔF = R(φ)U (polar decomposition).
-double polar_angle(const Eigen::Matrix2d& dF) {
-  return std::atan2(dF(1, 0) - dF(0, 1), dF(0, 0) + dF(1, 1));
-}
-
-Eigen::Matrix2d rotation(double phi) {
-  Eigen::Matrix2d R;
-  R << std::cos(phi), -std::sin(phi), std::sin(phi), std::cos(phi);
-  return R;
-}
-
-/// The cell path H(τ) = R(τφ)(I + τ(U − I))H_c, τ ∈ [0, 1].
-class CellRamp {
- public:
-  CellRamp(const Eigen::Matrix2d& H_start, const Eigen::Matrix2d& H_end) : H_start_(H_start) {
-    const Eigen::Matrix2d dF = H_end * H_start.inverse();
-    phi_ = polar_angle(dF);
-    stretch_ = rotation(-phi_) * dF;
-    size_ = (dF - Eigen::Matrix2d::Identity()).norm();
-  }
-  [[nodiscard]] Eigen::Matrix2d at(double tau) const {
-    const Eigen::Matrix2d U =
-        Eigen::Matrix2d::Identity() + tau * (stretch_ - Eigen::Matrix2d::Identity());
-    return rotation(tau * phi_) * U * H_start_;
-  }
-  [[nodiscard]] double size() const { return size_; }
-
- private:
-  Eigen::Matrix2d H_start_, stretch_;
-  double phi_ = 0.0, size_ = 0.0;
-};
 
 /// The cell of the next step: the ramp's, with the servo-controlled components of F replaced
 /// by their servo values (updated from the last stress).
@@ -162,8 +131,9 @@ double time_step(const VolumeElement& ve, const ContactParameters& contact, doub
   return alpha * std::sqrt(ve.min_mass() / contact.kn);
 }
 
-VeResponse measure(VolumeElement& ve, const ContactParameters& contact) {
+VeResponse measure(VolumeElement& ve, const ContactParameters& contact, bool hold_bonds) {
   ContactForces forces(ve, contact, 0.0);
+  forces.hold_bonds(hold_bonds);
   forces.compute(Eigen::Matrix2d::Zero(), 0.0);
   forces.store_contacts();
   VeResponse r;

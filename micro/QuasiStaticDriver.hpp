@@ -57,7 +57,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
                     const DynamicsSettings& dynamics, const StressControl* control = nullptr,
                     NeighbourList* list = nullptr);
 
-/// Response of the VE as it stands (forces recomputed without moving anything).
-VeResponse measure(VolumeElement& ve, const ContactParameters& contact);
+/// Response of the VE as it stands (forces recomputed without moving anything). With
+/// `hold_bonds`, bonds whose ζ exceeds 1 stay intact (held ruptures); otherwise they break.
+VeResponse measure(VolumeElement& ve, const ContactParameters& contact, bool hold_bonds = false);
 
 }  // namespace csm::micro

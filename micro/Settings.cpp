@@ -15,6 +15,8 @@ void DynamicsSettings::validate() const {
   require_positive(stress_tolerance, "dynamics stress_tolerance");
   require_positive(force_tolerance, "dynamics force_tolerance");
   require(max_steps >= 1, "dynamics max_steps must be >= 1");
+  require(implicit_max_iterations >= 1, "dynamics implicit_max_iterations must be >= 1");
+  require_positive(implicit_substep, "dynamics implicit_substep");
 }
 
 void TangentSettings::validate() const { require_positive(perturbation, "tangent perturbation"); }

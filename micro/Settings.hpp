@@ -10,6 +10,10 @@ enum class Integrator : int { gear = 0, fire = 1 };
 /// independent of the others), or from the step's last trial (bonds broken by an earlier
 /// iterate stay broken, so ruptures cannot flip from one iterate to the next).
 enum class TrialStart : int { committed = 0, last_trial = 1 };
+/// How an evaluation reaches equilibrium: dynamic relaxation (ramp and hold of DEM steps), the
+/// implicit increment (ImplicitIncrement.hpp), or the implicit increment with the dynamic
+/// relaxation from the same start where it does not converge (`auto` in a scene).
+enum class VeSolver : int { dynamic = 0, implicit = 1, automatic = 2 };
 
 /// How one evaluation drives the DEM: time step, damping, loading rate and equilibrium test.
 struct DynamicsSettings {
@@ -27,6 +31,9 @@ struct DynamicsSettings {
   /// Whether the bonds a trial overloads stay intact (the macro side breaks them between its
   /// solves, VolumePoint::break_overloaded_bonds) instead of breaking within the DEM run.
   bool hold_ruptures = false;
+  VeSolver solver = VeSolver::dynamic;
+  int implicit_max_iterations = 40;   ///< Newton corrections of one implicit sub-increment
+  double implicit_substep = 5.0e-4;   ///< largest |ΔF − I| of one implicit sub-increment
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
@@ -35,7 +42,7 @@ struct DynamicsSettings {
   void serialize(Archive& ar, unsigned /*version*/) {
     ar & integrator & time_step_factor & local_damping & viscous_damping & inertial_number;
     ar & min_steps_per_increment & hold_window & stress_tolerance & force_tolerance & max_steps;
-    ar & trial_start & hold_ruptures;
+    ar & trial_start & hold_ruptures & solver & implicit_max_iterations & implicit_substep;
   }
 };
 

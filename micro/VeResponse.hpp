@@ -7,6 +7,10 @@
 
 namespace csm::micro {
 
+/// Which solver answered an evaluation: the DEM's dynamic relaxation, the implicit increment, or
+/// the dynamic relaxation after the implicit increment did not converge.
+enum class SolverPath : std::uint8_t { dynamic = 0, implicit = 1, fallback = 2 };
+
 struct VeResponse {
   Eigen::Matrix2d cauchy = Eigen::Matrix2d::Zero();   ///< σ, tension positive (Pa)
   Eigen::Matrix2d piola = Eigen::Matrix2d::Zero();    ///< P = J σ F⁻ᵀ (Pa)
@@ -19,6 +23,8 @@ struct VeResponse {
   std::int64_t broken_bonds = 0;       ///< since bonding
   double unbalanced_force_ratio = 0.0;
   std::int64_t dem_steps = 0;          ///< DEM steps of this evaluation (tangent included)
+  std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
+  SolverPath path = SolverPath::dynamic;
   bool converged = false;
   double wall_s = 0.0;
   std::string failure;                 ///< why converged is false; empty otherwise

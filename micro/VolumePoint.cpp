@@ -8,6 +8,7 @@
 #include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
+#include "micro/ImplicitIncrement.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
@@ -39,7 +40,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
                             trial_response_.converged;
     VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : committed_);
     NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
-    r = drive_to(trial, F, contact_, dynamics_, nullptr, &list);
+    r = relax(trial, F, list);
     trial_ = std::move(trial);
     trial_list_ = std::move(list);
     trial_F_ = F;
@@ -54,6 +55,28 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   }
   trial_response_ = r;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+VeResponse VolumePoint::relax(VolumeElement& ve, const Eigen::Matrix2d& F,
+                              NeighbourList& list) const {
+  if (dynamics_.solver == VeSolver::dynamic)
+    return drive_to(ve, F, contact_, dynamics_, nullptr, &list);
+  const bool fallback = dynamics_.solver == VeSolver::automatic;
+  std::optional<VolumeElement> start;
+  std::optional<NeighbourList> start_list;
+  if (fallback) {
+    start = ve;
+    start_list = list;
+  }
+  const VeResponse implicit =
+      implicit_increment(ve, F, contact_, dynamics_, tangent_factors_, nullptr, &list);
+  if (implicit.converged || !fallback) return implicit;
+  ve = std::move(*start);
+  list = std::move(*start_list);
+  VeResponse r = drive_to(ve, F, contact_, dynamics_, nullptr, &list);
+  r.implicit_iterations = implicit.implicit_iterations;
+  r.path = SolverPath::fallback;
   return r;
 }
 
@@ -73,8 +96,9 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
     NeighbourList list = trial_list_;
     Eigen::Matrix2d Fp = F;
     Fp(k / 2, k % 2) += sign * h;
-    const VeResponse rp = drive_to(copy, Fp, contact_, dynamics_, nullptr, &list);
+    const VeResponse rp = relax(copy, Fp, list);
     r.dem_steps += rp.dem_steps;
+    r.implicit_iterations += rp.implicit_iterations;
     if (!rp.converged) {
       r.converged = false;
       r.failure = "numerical tangent: " + rp.failure;

@@ -89,6 +89,11 @@ class VolumePoint {
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;
 
+  /// Drives `ve` (with its Verlet list) to F by the scene's solver: dynamic relaxation, the
+  /// implicit increment, or (auto) the implicit increment with the dynamic relaxation from the
+  /// same start where it does not converge; the response says which answered.
+  VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list) const;
+
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).
   [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
 
@@ -106,8 +111,9 @@ class VolumePoint {
   ContactParameters contact_;
   DynamicsSettings dynamics_;
   TangentSettings tangent_;
-  /// The condensed tangent's LU factors of this load step, cleared at commit and rollback so
-  /// that a tangent depends only on the committed state and the step's iterates (GrainLu.hpp).
+  /// The LU factors of this load step's condensed tangents and implicit increments (each
+  /// refactorises with the pivots of the last), cleared at commit and rollback so that a trial
+  /// and its tangent depend only on the committed state and the step's iterates (GrainLu.hpp).
   mutable GrainLu tangent_factors_;
 };
 

@@ -1,11 +1,18 @@
 // flatten/unflatten of VolumePoint: the committed VE's columns plus the settings as one-row
 // columns of the `ve` table, so a checkpointed point is self-contained.
 #include <array>
+#include <string_view>
 
 #include "micro/FlatColumns.hpp"
 #include "micro/VolumePoint.hpp"
 
 namespace csm::micro {
+namespace {
+
+/// Settings whose columns older checkpoints lack.
+bool optional_setting(std::string_view name) { return name == "dynamics_implicit_substep"; }
+
+}  // namespace
 
 template <class Point>
 auto VolumePoint::real_settings(Point& p) {
@@ -26,6 +33,7 @@ auto VolumePoint::real_settings(Point& p) {
                     std::pair{"dynamics_inertial_number", &d.inertial_number},
                     std::pair{"dynamics_stress_tolerance", &d.stress_tolerance},
                     std::pair{"dynamics_force_tolerance", &d.force_tolerance},
+                    std::pair{"dynamics_implicit_substep", &d.implicit_substep},
                     std::pair{"tangent_perturbation", &p.tangent_.perturbation}};
 }
 
@@ -42,6 +50,8 @@ FlatState VolumePoint::flatten() const {
   add_int("dynamics_max_steps", dynamics_.max_steps);
   add_int("dynamics_trial_start", static_cast<std::int64_t>(dynamics_.trial_start));
   add_int("dynamics_hold_ruptures", dynamics_.hold_ruptures ? 1 : 0);
+  add_int("dynamics_solver", static_cast<std::int64_t>(dynamics_.solver));
+  add_int("dynamics_implicit_max_iterations", dynamics_.implicit_max_iterations);
   add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
   add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
   return flat;
@@ -50,8 +60,11 @@ FlatState VolumePoint::flatten() const {
 VolumePoint VolumePoint::unflatten(const FlatState& flat) {
   VolumePoint p;
   p.committed_ = VolumeElement::unflatten(flat);
+  // Columns added after format version 3's first checkpoints are optional: a point without them
+  // keeps the defaults (the dynamic solver), as it ran.
   for (auto [name, value] : real_settings(p))
-    *value = find_column(flat.reals, StateTable::ve, name, 1).front();
+    if (has_column(flat.reals, StateTable::ve, name) || !optional_setting(name))
+      *value = find_column(flat.reals, StateTable::ve, name, 1).front();
   const auto get = [&](const char* name) {
     return find_column(flat.ints, StateTable::ve, name, 1).front();
   };
@@ -68,6 +81,13 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
   p.dynamics_.trial_start = static_cast<TrialStart>(trial_start);
   p.dynamics_.hold_ruptures = has_column(flat.ints, StateTable::ve, "dynamics_hold_ruptures") &&
                               get("dynamics_hold_ruptures") == 1;
+  if (has_column(flat.ints, StateTable::ve, "dynamics_solver")) {
+    const auto solver = get("dynamics_solver");
+    require(solver >= 0 && solver <= 2, "unflatten: dynamics_solver must be 0, 1 or 2");
+    p.dynamics_.solver = static_cast<VeSolver>(solver);
+    p.dynamics_.implicit_max_iterations =
+        static_cast<int>(get("dynamics_implicit_max_iterations"));
+  }
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
   p.contact_.validate();

@@ -1,0 +1,279 @@
+#include "micro/ImplicitIncrement.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "micro/CellRamp.hpp"
+#include "micro/ContactLinearisation.hpp"
+#include "micro/GrainStiffness.hpp"
+#include "micro/IncrementForces.hpp"
+#include "micro/PeriodicCell.hpp"
+
+namespace csm::micro {
+namespace {
+
+/// A kept factorisation is used again while each correction divides the unbalanced force ratio
+/// by at least this; a slower contraction (a changed status, a stiffer iterate) refactorises.
+constexpr double kKeptFactorsContraction = 0.25;
+
+/// A rattler pressed by its one contact is moved this far beyond it (fraction of ⟨a⟩), so that
+/// the contact is lost rather than left touching at zero overlap.
+constexpr double kRattlerClearance = 1.0e-9;
+
+/// What one implicit solve shares over its sub-increments.
+struct IncrementContext {
+  const ContactParameters& contact;
+  const DynamicsSettings& s;
+  GrainLu& factors;
+  NeighbourList& list;
+  std::int64_t iterations = 0;
+  std::string failure;
+  Eigen::Matrix2d stress = Eigen::Matrix2d::Zero();  ///< at the last sub-increment's equilibrium
+};
+
+void stop_grains(GrainArrays& g) {
+  for (auto* v : {&g.vx, &g.vy, &g.ax, &g.ay, &g.bx, &g.by, &g.omega, &g.alpha, &g.beta})
+    std::fill(v->begin(), v->end(), 0.0);
+}
+
+/// Grains without a contact in K (rattlers, floating clusters) keep their shape and orientation
+/// in real space: each cluster of them (joined by bonds) follows its first grain,
+/// which keeps its reduced position (the affine motion, and any earlier push), and a grain with
+/// a single unbonded contact that presses it is moved out of that contact.
+void place_left_out_grains(VolumeElement& end, const VolumeElement& start,
+                           const std::vector<bool>& left_out, const IncrementForces& forces,
+                           double spin) {
+  const std::size_t n = end.grain_count();
+  std::vector<std::size_t> root(n);
+  std::iota(root.begin(), root.end(), std::size_t{0});
+  const auto find = [&root](std::size_t g) {
+    while (root[g] != g) g = root[g] = root[root[g]];
+    return g;
+  };
+  std::vector<int> contacts(n, 0);
+  for (const auto& c : forces.touching()) {
+    const auto i = static_cast<std::size_t>(c.pair.first), j = static_cast<std::size_t>(c.pair.second);
+    ++contacts[i];
+    ++contacts[j];
+    if (c.bonded && left_out[i] && left_out[j]) {
+      const std::size_t a = find(i), b = find(j);
+      root[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  const Eigen::Matrix2d to_end = end.cell.inverse() * start.cell;
+  auto& g = end.grains;
+  const auto& g0 = start.grains;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!left_out[k]) continue;
+    g.theta[k] = g0.theta[k] - spin;
+    const std::size_t r = find(k);
+    if (r == k) continue;  // the first grain of its cluster stays where it is
+    double dsx = g0.sx[k] - g0.sx[r], dsy = g0.sy[k] - g0.sy[r];
+    const double wrap_x = nearest_integer(dsx), wrap_y = nearest_integer(dsy);
+    const Eigen::Vector2d shape = to_end * Eigen::Vector2d(dsx - wrap_x, dsy - wrap_y);
+    g.sx[k] = g.sx[r] + wrap_x + shape.x();
+    g.sy[k] = g.sy[r] + wrap_y + shape.y();
+  }
+  const Eigen::Matrix2d H_inverse = end.cell.inverse();
+  for (const auto& c : forces.touching()) {
+    const auto i = static_cast<std::size_t>(c.pair.first), j = static_cast<std::size_t>(c.pair.second);
+    const bool move_i = left_out[i] && contacts[i] == 1, move_j = left_out[j] && contacts[j] == 1;
+    if (c.bonded || c.fn <= 0.0 || !(move_i || move_j)) continue;
+    const Eigen::Vector2d l = end.branch(i, j);
+    const double overlap = g.radius[i] + g.radius[j] - l.norm();
+    if (overlap <= 0.0) continue;
+    const double gap = overlap + kRattlerClearance * end.mean_radius();
+    const Eigen::Vector2d away = H_inverse * (l.normalized() * gap);
+    const std::size_t moved = move_j ? j : i;
+    const double sign = move_j ? 1.0 : -1.0;
+    g.sx[moved] += sign * away.x();
+    g.sy[moved] += sign * away.y();
+  }
+}
+
+/// Solves the equilibrium of `ve` moved from its state to the cell H_end; on success `ve` is
+/// the end state, otherwise ctx.failure says why.
+bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, IncrementContext& ctx) {
+  const DynamicsSettings& s = ctx.s;
+  const VolumeElement start = ve;
+  const double spin = CellRamp(start.cell, H_end).spin();
+  IncrementForces forces(start, ctx.contact);
+  ve.cell = H_end;
+  const double stress_floor = skeleton_stress_floor(ctx.contact.kn);
+  const double force_floor = stress_floor * ve.mean_radius();
+  std::optional<GrainStiffness> K;
+  std::vector<bool> left_out;
+  double last_ratio = 0.0;
+  std::optional<Eigen::Matrix2d> last_stress;
+  for (int corrections = 0;;) {
+    if (ctx.list.needs_rebuild(ve.cell, ve.grains)) ctx.list.build(ve.cell, ve.grains);
+    forces.compute(ve, spin, ctx.list.pairs());
+    const double ratio = std::max(forces.unbalanced_force_ratio(force_floor),
+                                  forces.unbalanced_torque_ratio(force_floor));
+    const Eigen::Matrix2d& stress = forces.stress();
+    if (!stress.allFinite() || !std::isfinite(ratio)) {
+      ctx.failure = "implicit increment: non-finite stress";
+      return false;
+    }
+    const bool balanced = last_stress && ratio <= s.force_tolerance &&
+                          stress_settled(*last_stress, stress, s.stress_tolerance, stress_floor);
+    // Balanced at the assumed caps: correct the active set, then the rupture set, and solve
+    // again until neither changes.
+    if (balanced && (forces.update_active_set() > 0 ||
+                     (!s.hold_ruptures && forces.break_overloaded_bonds() > 0))) {
+      K.reset();
+      last_stress.reset();
+      continue;
+    }
+    if (balanced) {
+      forces.store_contacts(ve);
+      ctx.stress = stress;
+      return true;
+    }
+    if (corrections == s.implicit_max_iterations) {
+      ctx.failure = "implicit increment: no equilibrium within implicit_max_iterations = " +
+                    std::to_string(s.implicit_max_iterations) + " (unbalanced force ratio " +
+                    std::to_string(ratio) + ")";
+      return false;
+    }
+    if (!K || ratio > kKeptFactorsContraction * last_ratio) {
+      // The first correction of a sub-increment takes the stiffness of its start, at the status
+      // of the last equilibrium: the affine first iterate has not turned the grains yet, and
+      // its trial forces put on their caps contacts that the turned grains relieve again.
+      const bool at_start = corrections == 0 && !K && start.contacts.size() > 0;
+      forces.store_contacts(ve);
+      const VolumeElement& state = at_start ? start : ve;
+      const std::vector<CapStatus> caps = forces.caps();
+      std::vector<LinearisedContact> linearised =
+          linearise_contacts(state, ctx.contact, at_start ? nullptr : &caps);
+      exclude_rattlers(linearised, ve.grain_count());
+      exclude_floating_clusters(linearised, ve.grain_count());
+      K.emplace(state, linearised);
+      left_out.assign(ve.grain_count(), true);
+      for (const LinearisedContact& c : linearised) {
+        if (c.status == ContactStatus::open) continue;
+        left_out[static_cast<std::size_t>(c.i)] = left_out[static_cast<std::size_t>(c.j)] = false;
+      }
+      if (K->free_count() > 0 && !ctx.factors.factorise(K->matrix(), true)) {
+        ctx.failure = "implicit increment: singular grain stiffness";
+        return false;
+      }
+    }
+    // K·q = R: the correction that balances the linearised out-of-balance forces.
+    const double scale = K->rotation_scale();
+    Eigen::MatrixXd residual = Eigen::MatrixXd::Zero(K->free_count(), 1);
+    for (std::size_t g = 0; g < ve.grain_count(); ++g) {
+      const double r[3] = {forces.fx()[g], forces.fy()[g], forces.torque()[g] / scale};
+      for (int m = 0; m < 3; ++m)
+        if (const int u = K->free_index(g, m); u >= 0) residual(u, 0) = r[m];
+    }
+    const Eigen::MatrixXd q =
+        K->free_count() > 0 ? ctx.factors.solve(residual) : residual;
+    const Eigen::Matrix2d H_inverse = ve.cell.inverse();
+    auto& g = ve.grains;
+    for (std::size_t k = 0; k < ve.grain_count(); ++k) {
+      const int ux = K->free_index(k, 0), uy = K->free_index(k, 1), ur = K->free_index(k, 2);
+      const Eigen::Vector2d w(ux >= 0 ? q(ux, 0) : 0.0, uy >= 0 ? q(uy, 0) : 0.0);
+      const Eigen::Vector2d ds = H_inverse * w;
+      g.sx[k] += ds.x();
+      g.sy[k] += ds.y();
+      if (ur >= 0) g.theta[k] += q(ur, 0) / scale;
+    }
+    place_left_out_grains(ve, start, left_out, forces, spin);
+    last_ratio = ratio;
+    last_stress = stress;
+    ++corrections;
+    ++ctx.iterations;
+  }
+}
+
+/// The controlled components' error against 10·stress_tolerance·max(|target|, ‖σ‖).
+bool servo_met(const StressControl& control, const Eigen::Matrix2d& stress, double tolerance) {
+  for (int k = 0; k < 4; ++k) {
+    if (!control.controlled[k]) continue;
+    const double target = control.target(k / 2, k % 2);
+    const double scale = std::max(std::fabs(target), stress.norm());
+    if (std::fabs(stress(k / 2, k % 2) - target) > 10.0 * tolerance * scale) return false;
+  }
+  return true;
+}
+
+/// The sub-increment to the cell F·H0 with the controlled components of F found by a secant
+/// iteration per component (the first step from the control's compliance).
+bool solve_controlled(VolumeElement& ve, Eigen::Matrix2d F, const StressControl& control,
+                      IncrementContext& ctx) {
+  const VolumeElement start = ve;
+  Eigen::Vector4d slope_inverse = control.compliance;
+  Eigen::Matrix2d last_F = F, last_stress = Eigen::Matrix2d::Zero();
+  for (int trial = 0; trial < ctx.s.implicit_max_iterations; ++trial) {
+    ve = start;
+    if (!solve_sub_increment(ve, F * ve.reference_cell, ctx)) return false;
+    const Eigen::Matrix2d stress = ctx.stress;
+    if (servo_met(control, stress, ctx.s.stress_tolerance)) return true;
+    Eigen::Matrix2d next = F;
+    for (int k = 0; k < 4; ++k) {
+      if (!control.controlled[k]) continue;
+      const int i = k / 2, j = k % 2;
+      const double dsigma = stress(i, j) - last_stress(i, j), dF = F(i, j) - last_F(i, j);
+      if (trial > 0 && dsigma != 0.0 && dF != 0.0) slope_inverse[k] = dF / dsigma;
+      next(i, j) += (control.target(i, j) - stress(i, j)) * slope_inverse[k];
+    }
+    last_F = F;
+    last_stress = stress;
+    F = next;
+  }
+  ctx.failure = "implicit increment: stress control not met within implicit_max_iterations";
+  return false;
+}
+
+}  // namespace
+
+VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
+                              const ContactParameters& contact, const DynamicsSettings& dynamics,
+                              GrainLu& factors, const StressControl* control,
+                              NeighbourList* list) {
+  VeResponse r;
+  r.path = SolverPath::implicit;
+  if (!F.allFinite() || F.determinant() <= 0.0) {
+    r.failure = "the deformation gradient is not finite or has det F <= 0";
+    return r;
+  }
+  NeighbourList own(0.0);
+  NeighbourList& candidates = list ? *list : own;
+  // The DEM's skin (ContactForces), so a list carried between the two solvers stays valid.
+  if (candidates.skin() != 0.1 * ve.mean_radius()) candidates = NeighbourList(0.1 * ve.mean_radius());
+  IncrementContext ctx{contact, dynamics, factors, candidates, 0, {}, {}};
+  stop_grains(ve.grains);
+  const Eigen::Matrix2d H0 = ve.reference_cell;
+  const CellRamp ramp(ve.cell, F * H0);
+  const int parts = std::max(1, static_cast<int>(std::ceil(ramp.size() / dynamics.implicit_substep)));
+  bool ok = true;
+  for (int k = 1; k <= parts && ok; ++k) {
+    const Eigen::Matrix2d H = ramp.at(static_cast<double>(k) / parts);
+    if (control) {
+      Eigen::Matrix2d F_sub = H * H0.inverse(), F_now = ve.deformation_gradient();
+      for (int c = 0; c < 4; ++c)
+        if (control->controlled[c]) F_sub(c / 2, c % 2) = F_now(c / 2, c % 2);
+      ok = solve_controlled(ve, F_sub, *control, ctx);
+    } else {
+      ok = solve_sub_increment(ve, H, ctx);
+    }
+  }
+  if (!ok) {
+    r.failure = ctx.failure;
+    r.implicit_iterations = ctx.iterations;
+    return r;
+  }
+  r = measure(ve, contact, true);
+  r.path = SolverPath::implicit;
+  r.implicit_iterations = ctx.iterations;
+  return r;
+}
+
+}  // namespace csm::micro
