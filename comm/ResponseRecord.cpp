@@ -8,7 +8,7 @@ namespace csm::comm {
 namespace {
 constexpr std::size_t kHead = 2;    // status, has_tangent
 constexpr std::size_t kStress = 8;  // cauchy, piola (row-major)
-constexpr std::size_t kStats = 8;
+constexpr std::size_t kStats = 11;
 constexpr std::size_t kTangent = 16;
 
 void packTensor(const macro::Tensor2& t, double* out) {
@@ -40,6 +40,9 @@ void packResponse(const macro::PointResponse& response, PointStatus status, bool
   stats[5] = static_cast<double>(s.dem_steps);
   stats[6] = s.converged ? 1.0 : 0.0;
   stats[7] = s.wall_s;
+  stats[8] = static_cast<double>(s.implicit_iterations);
+  stats[9] = s.implicit ? 1.0 : 0.0;
+  stats[10] = s.fallback ? 1.0 : 0.0;
   if (!want_tangent) return;
   double* tangent = stats + kStats;
   for (int r = 0; r < 4; ++r)
@@ -62,6 +65,9 @@ PointStatus unpackResponse(const double* record, bool want_tangent, macro::Point
   s.dem_steps = static_cast<std::int64_t>(stats[5]);
   s.converged = stats[6] != 0.0;
   s.wall_s = stats[7];
+  s.implicit_iterations = static_cast<std::int64_t>(stats[8]);
+  s.implicit = stats[9] != 0.0;
+  s.fallback = stats[10] != 0.0;
   response.tangent.setZero();
   if (response.has_tangent) {
     const double* tangent = stats + kStats;

@@ -26,6 +26,9 @@ enum class LocalisationTrigger { none, weak_element, distinct_seeds };
 enum class Integrator { gear, fire };
 /// Where a VE trial of a load step starts: the committed state, or the step's last trial.
 enum class TrialStart { committed, last_trial };
+/// How a VE evaluation reaches equilibrium: dynamic relaxation, the implicit increment, or the
+/// implicit increment with the dynamic relaxation as its fallback (`auto`).
+enum class DemSolver { dynamic, implicit, automatic };
 /// Tangent operator of a VE: finite differences of the VE response, the contact stiffness sum,
 /// or the consistent tangent by static condensation of the grains' fluctuations.
 enum class TangentKind { numerical, contact, condensed };
@@ -46,6 +49,7 @@ constexpr std::array<std::string_view, 2> kPlatenNames{"smooth", "rough"};
 constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", "distinct_seeds"};
 constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
 constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_trial"};
+constexpr std::array<std::string_view, 3> kDemSolverNames{"dynamic", "implicit", "auto"};
 constexpr std::array<std::string_view, 3> kTangentKindNames{"numerical", "contact",
                                                             "condensed"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
@@ -59,6 +63,7 @@ constexpr std::span<const std::string_view> choices(Platen) { return kPlatenName
 constexpr std::span<const std::string_view> choices(LocalisationTrigger) { return kTriggerNames; }
 constexpr std::span<const std::string_view> choices(Integrator) { return kIntegratorNames; }
 constexpr std::span<const std::string_view> choices(TrialStart) { return kTrialStartNames; }
+constexpr std::span<const std::string_view> choices(DemSolver) { return kDemSolverNames; }
 constexpr std::span<const std::string_view> choices(TangentKind) { return kTangentKindNames; }
 constexpr std::span<const std::string_view> choices(DifferenceScheme) { return kSchemeNames; }
 constexpr std::span<const std::string_view> choices(LineSearch) { return kLineSearchNames; }
@@ -160,6 +165,9 @@ struct DemParams {
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
   int max_steps = 20000;           ///< DEM step budget of one evaluation
   TrialStart trial_start = TrialStart::committed;
+  DemSolver solver = DemSolver::dynamic;
+  int implicit_max_iterations = 40;   ///< Newton corrections of one implicit sub-increment
+  double implicit_substep = 5.0e-4;   ///< largest |ΔF − I| of one implicit sub-increment
   bool operator==(const DemParams&) const = default;
 };
 

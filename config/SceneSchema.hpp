@@ -110,6 +110,9 @@ void declare(Keys& k, DemParams& p) {
   k("force_tolerance", p.force_tolerance, open(0.0, 1.0), kOptional);
   k("max_steps", p.max_steps, at_least(1), kOptional);
   k("trial_start", p.trial_start, any(), kOptional);
+  k("solver", p.solver, any(), kOptional);
+  k("implicit_max_iterations", p.implicit_max_iterations, at_least(1), kOptional);
+  k("implicit_substep", p.implicit_substep, open_closed(0.0, 0.1), kOptional);
 }
 
 template <class Keys>

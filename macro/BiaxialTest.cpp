@@ -197,6 +197,9 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.wall_s = cost.wall_s;
   row.dem_steps = cost.dem_steps;
   row.dem_evaluations = cost.dem_evaluations;
+  row.implicit_evaluations = cost.implicit_evaluations;
+  row.implicit_iterations = cost.implicit_iterations;
+  row.fallbacks = cost.fallbacks;
   row.residual_ratio = attempt.report.residual_ratio;
   row.equilibrium = attempt.report.equilibrium ? 1 : 0;
   row.rupture_passes = attempt.rupture_passes;
@@ -224,6 +227,8 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   while (level < settings_.final_axial_strain) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t dem_steps0 = newton.dem_steps(), dem_evaluations0 = newton.dem_evaluations();
+    const std::int64_t implicit0 = newton.implicit_evaluations(),
+                       iterations0 = newton.implicit_iterations(), fallbacks0 = newton.fallbacks();
     const StepAttempt attempt = solve_step(newton, points, observer, state, u, level);
     if (!attempt.report.converged) {
       status.outcome = RunOutcome::step_too_small;
@@ -240,7 +245,9 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     u = attempt.u;
     level = attempt.level;
     const StepCost cost{seconds_since(t0), newton.dem_steps() - dem_steps0,
-                        newton.dem_evaluations() - dem_evaluations0};
+                        newton.dem_evaluations() - dem_evaluations0,
+                        newton.implicit_evaluations() - implicit0,
+                        newton.implicit_iterations() - iterations0, newton.fallbacks() - fallbacks0};
     const CurveRow row = record_step(attempt, newton, cost, state);
     observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses(),
                       attempt.report});

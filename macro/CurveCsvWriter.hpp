@@ -16,7 +16,8 @@ class CurveCsvWriter : public BiaxialObserver {
  public:
   static constexpr const char* header =
       "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,dem_steps,"
-      "dem_evaluations,residual_ratio,equilibrium,rupture_passes";
+      "dem_evaluations,residual_ratio,equilibrium,rupture_passes,implicit_evaluations,"
+      "implicit_iterations,fallbacks";
 
   /// Throws std::runtime_error naming the path if it exists or cannot be created.
   explicit CurveCsvWriter(const std::string& path, const std::vector<CurveRow>& previous = {});

@@ -32,6 +32,12 @@ struct CurveRow {
   /// Rupture passes of the converged attempt (solver.max_rupture_passes): solves after the
   /// first that broke the bonds overloaded at the solution before solving again.
   int rupture_passes = 0;
+  /// Under dem.solver implicit or auto: the gp evaluations the implicit increment answered,
+  /// its Newton corrections, and the evaluations that fell back on dynamic relaxation (whose
+  /// DEM steps are dem_steps). Failed attempts included, as dem_steps.
+  std::int64_t implicit_evaluations = 0;
+  std::int64_t implicit_iterations = 0;
+  std::int64_t fallbacks = 0;
 };
 
 struct MacroState {

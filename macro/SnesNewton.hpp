@@ -122,6 +122,11 @@ class SnesNewton {
   /// evaluations that reported any.
   [[nodiscard]] std::int64_t dem_steps() const { return dem_steps_; }
   [[nodiscard]] std::int64_t dem_evaluations() const { return dem_evaluations_; }
+  /// Of the gp evaluations so far: those the implicit increment answered, its Newton
+  /// corrections (those of the fallbacks included), and those that fell back on the DEM.
+  [[nodiscard]] std::int64_t implicit_evaluations() const { return implicit_evaluations_; }
+  [[nodiscard]] std::int64_t implicit_iterations() const { return implicit_iterations_; }
+  [[nodiscard]] std::int64_t fallbacks() const { return fallbacks_; }
   /// Jacobians requested at a point the cache did not hold (0 with bt and basic line search).
   [[nodiscard]] int stale_jacobians() const { return stale_jacobians_; }
 
@@ -169,6 +174,7 @@ class SnesNewton {
   int tangent_evaluations_ = 0;
   std::int64_t dem_steps_ = 0;
   std::int64_t dem_evaluations_ = 0;
+  std::int64_t implicit_evaluations_ = 0, implicit_iterations_ = 0, fallbacks_ = 0;
 };
 
 }  // namespace csm::macro

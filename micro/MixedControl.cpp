@@ -3,7 +3,8 @@
 #include <cmath>
 
 #include "micro/ContactTangent.hpp"
-#include "micro/QuasiStaticDriver.hpp"
+#include "micro/GrainLu.hpp"
+#include "micro/IncrementSolver.hpp"
 
 namespace csm::micro {
 
@@ -11,6 +12,7 @@ std::vector<VeResponse> drive_path(VolumeElement& ve, const std::vector<PathRow>
                                    const ContactParameters& contact,
                                    const DynamicsSettings& dynamics) {
   std::vector<VeResponse> responses;
+  GrainLu factors;  // the implicit increments' pivots, carried from row to row
   for (const PathRow& row : rows) {
     Eigen::Matrix2d F = ve.deformation_gradient();
     StressControl control;
@@ -26,7 +28,7 @@ std::vector<VeResponse> drive_path(VolumeElement& ve, const std::vector<PathRow>
       // Without contacts, fall back on the stiffness of one contact per unit area.
       control.compliance[k] = 1.0 / (A(k, k) > 0.0 ? A(k, k) : contact.kn);
     }
-    responses.push_back(drive_to(ve, F, contact, dynamics, &control));
+    responses.push_back(solve_increment(ve, F, contact, dynamics, factors, &control));
     if (!responses.back().cauchy.allFinite() || !ve.cell.allFinite()) break;
   }
   return responses;

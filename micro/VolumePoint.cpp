@@ -8,7 +8,7 @@
 #include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
-#include "micro/ImplicitIncrement.hpp"
+#include "micro/IncrementSolver.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
@@ -60,24 +60,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
 
 VeResponse VolumePoint::relax(VolumeElement& ve, const Eigen::Matrix2d& F,
                               NeighbourList& list) const {
-  if (dynamics_.solver == VeSolver::dynamic)
-    return drive_to(ve, F, contact_, dynamics_, nullptr, &list);
-  const bool fallback = dynamics_.solver == VeSolver::automatic;
-  std::optional<VolumeElement> start;
-  std::optional<NeighbourList> start_list;
-  if (fallback) {
-    start = ve;
-    start_list = list;
-  }
-  const VeResponse implicit =
-      implicit_increment(ve, F, contact_, dynamics_, tangent_factors_, nullptr, &list);
-  if (implicit.converged || !fallback) return implicit;
-  ve = std::move(*start);
-  list = std::move(*start_list);
-  VeResponse r = drive_to(ve, F, contact_, dynamics_, nullptr, &list);
-  r.implicit_iterations = implicit.implicit_iterations;
-  r.path = SolverPath::fallback;
-  return r;
+  return solve_increment(ve, F, contact_, dynamics_, tangent_factors_, nullptr, &list);
 }
 
 Eigen::Matrix4d VolumePoint::analytical_tangent(const VolumeElement& trial) const {

@@ -89,9 +89,7 @@ class VolumePoint {
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;
 
-  /// Drives `ve` (with its Verlet list) to F by the scene's solver: dynamic relaxation, the
-  /// implicit increment, or (auto) the implicit increment with the dynamic relaxation from the
-  /// same start where it does not converge; the response says which answered.
+  /// Drives `ve` (with its Verlet list) to F by the point's solver (IncrementSolver.hpp).
   VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list) const;
 
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).

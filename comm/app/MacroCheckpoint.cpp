@@ -39,6 +39,13 @@ constexpr std::array<std::pair<const char*, int macro::CurveRow::*>, 1> kPassesC
     {"curve_rupture_passes", &macro::CurveRow::rupture_passes},
 }};
 
+/// The implicit increment's counts, which checkpoints written before csm had it lack (read as 0).
+constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 3> kImplicitColumns{{
+    {"curve_implicit_evaluations", &macro::CurveRow::implicit_evaluations},
+    {"curve_implicit_iterations", &macro::CurveRow::implicit_iterations},
+    {"curve_fallbacks", &macro::CurveRow::fallbacks},
+}};
+
 template <class T>
 const std::vector<T>& require(const std::map<std::string, std::vector<T>>& arrays,
                               const std::string& name, std::size_t size) {
@@ -88,6 +95,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.reals, kRatioColumn, state.curve);
   store_columns(s.ints, kEquilibriumColumn, state.curve);
   store_columns(s.ints, kPassesColumn, state.curve);
+  store_columns(s.ints, kImplicitColumns, state.curve);
   return s;
 }
 
@@ -116,6 +124,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
   }
   if (section.ints.count(kPassesColumn[0].first) != 0)
     load_columns(section.ints, kPassesColumn, state.curve);
+  if (section.ints.count(kImplicitColumns[0].first) != 0)
+    load_columns(section.ints, kImplicitColumns, state.curve);
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

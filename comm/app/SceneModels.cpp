@@ -70,6 +70,13 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   s.trial_start = d.trial_start == config::TrialStart::committed ? micro::TrialStart::committed
                                                                  : micro::TrialStart::last_trial;
   s.hold_ruptures = scene.solver.max_rupture_passes > 0;
+  switch (d.solver) {
+    case config::DemSolver::dynamic: s.solver = micro::VeSolver::dynamic; break;
+    case config::DemSolver::implicit: s.solver = micro::VeSolver::implicit; break;
+    case config::DemSolver::automatic: s.solver = micro::VeSolver::automatic; break;
+  }
+  s.implicit_max_iterations = d.implicit_max_iterations;
+  s.implicit_substep = d.implicit_substep;
   return s;
 }
 

@@ -16,6 +16,9 @@ macro::PointResponse to_point_response(const micro::VeResponse& r) {
   out.stats.broken_bonds = r.broken_bonds;
   out.stats.unbalanced_force_ratio = r.unbalanced_force_ratio;
   out.stats.dem_steps = r.dem_steps;
+  out.stats.implicit_iterations = r.implicit_iterations;
+  out.stats.implicit = r.path == micro::SolverPath::implicit;
+  out.stats.fallback = r.path == micro::SolverPath::fallback;
   out.stats.converged = r.converged;
   out.stats.wall_s = r.wall_s;
   out.ok = r.converged;

@@ -15,7 +15,7 @@ macro::PointResponse sampleResponse() {
   r.piola << 0.1, 0.2, 0.3, std::numeric_limits<double>::max();
   for (int i = 0; i < 16; ++i) r.tangent(i / 4, i % 4) = 1e9 / (i + 1);
   r.has_tangent = true;
-  r.stats = {0.242, 3.05, 2.9, 123456789012LL, 1e-5, 4321, false, 0.125};
+  r.stats = {0.242, 3.05, 2.9, 123456789012LL, 1e-5, 4321, false, 0.125, 17, false, true};
   return r;
 }
 
@@ -24,7 +24,7 @@ bool sameBits(const double* a, const double* b, int n) { return std::memcmp(a, b
 TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   const macro::PointResponse in = sampleResponse();
   std::vector<double> record(recordLength(true));
-  EXPECT_EQ(record.size(), 34u);
+  EXPECT_EQ(record.size(), 37u);
   packResponse(in, PointStatus::not_converged, true, record.data());
   macro::PointResponse out;
   EXPECT_EQ(unpackResponse(record.data(), true, out), PointStatus::not_converged);
@@ -38,11 +38,14 @@ TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   EXPECT_FALSE(out.stats.converged);
   EXPECT_EQ(out.stats.void_ratio, 0.242);
   EXPECT_EQ(out.stats.wall_s, 0.125);
+  EXPECT_EQ(out.stats.implicit_iterations, 17);
+  EXPECT_FALSE(out.stats.implicit);
+  EXPECT_TRUE(out.stats.fallback);
 }
 
 TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
   std::vector<double> record(recordLength(false));
-  EXPECT_EQ(record.size(), 18u);
+  EXPECT_EQ(record.size(), 21u);
   packResponse(sampleResponse(), PointStatus::ok, false, record.data());
   macro::PointResponse out;
   EXPECT_EQ(unpackResponse(record.data(), false, out), PointStatus::ok);

@@ -44,7 +44,7 @@ TEST(SceneRoundTripDoubles, EveryKeyIsWritten) {
     const std::string leaf = path.substr(path.rfind('.') + 1);
     EXPECT_NE(text.find(leaf + ":"), std::string::npos) << path;
   }
-  EXPECT_EQ(scene_key_paths().size(), 66u);  // name + 65 keys in 12 sections
+  EXPECT_EQ(scene_key_paths().size(), 69u);  // name + 68 keys in 12 sections
 }
 
 }  // namespace

@@ -4,7 +4,10 @@ Columns (DESIGN.md): step, axial_strain, q, p, sigma1, sigma3, volumetric_strain
 newton_iterations, wall_s, dem_steps, dem_evaluations (the last three: the step's cost; the
 DEM work is optional, so curves written before it was added still load), residual_ratio
 (|R_free| / |f_boundary| of the accepted state) and equilibrium (1 when the row met the
-acceptance test; both optional likewise). Stresses in
+acceptance test; both optional likewise), rupture_passes, and under dem.solver implicit or
+auto implicit_evaluations, implicit_iterations and fallbacks (the gp evaluations the implicit
+increment answered, its Newton corrections, the evaluations that fell back on the DEM; optional
+likewise). Stresses in
 Pa, compression positive; q = sigma1 - sigma3 < 0 and axial_strain < 0 in extension; strains
 as fractions.
 """
@@ -18,6 +21,8 @@ COLUMNS = ("step", "axial_strain", "q", "p", "sigma1", "sigma3", "volumetric_str
 WORK_COLUMNS = ("dem_steps", "dem_evaluations")
 # The equilibrium of each accepted step, read when present (older curves lack it).
 EQUILIBRIUM_COLUMNS = ("residual_ratio", "equilibrium")
+# Where the VE work went under the implicit solver, read when present (older curves lack it).
+IMPLICIT_COLUMNS = ("implicit_evaluations", "implicit_iterations", "fallbacks")
 
 # The paper's biaxial compression at sigma3 = 7 MPa (Fig. 5a): peak and residual plateau.
 PAPER = {
@@ -31,14 +36,14 @@ class CurveError(ValueError):
 
 
 def read_curve(path):
-    """Returns a dict of numpy arrays, one per column of curve.csv (COLUMNS, and WORK_COLUMNS
-    and EQUILIBRIUM_COLUMNS when the file has them), in row order."""
+    """Returns a dict of numpy arrays, one per column of curve.csv (COLUMNS, and WORK_COLUMNS,
+    EQUILIBRIUM_COLUMNS and IMPLICIT_COLUMNS when the file has them), in row order."""
     with open(path, newline="", encoding="utf-8") as stream:
         reader = csv.DictReader(stream)
         missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
         if missing:
             raise CurveError(f"{path}: not a csm curve.csv, missing column(s) {', '.join(missing)}")
-        columns = COLUMNS + tuple(c for c in WORK_COLUMNS + EQUILIBRIUM_COLUMNS
+        columns = COLUMNS + tuple(c for c in WORK_COLUMNS + EQUILIBRIUM_COLUMNS + IMPLICIT_COLUMNS
                                   if c in reader.fieldnames)
         rows = list(reader)
     if not rows:
