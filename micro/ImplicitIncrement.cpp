@@ -22,6 +22,11 @@ namespace {
 /// by at least this; a slower contraction (a changed status, a stiffer iterate) refactorises.
 constexpr double kKeptFactorsContraction = 0.25;
 
+/// A correction that raises the unbalanced force ratio is halved, at most this many times: the
+/// contact forces are only piecewise smooth in the positions (a contact closing or opening, a
+/// spring reaching its cap), and a full Newton step across a kink can chatter between two sides.
+constexpr int kMaxStepHalvings = 6;
+
 /// A rattler pressed by its one contact is moved this far beyond it (fraction of ⟨a⟩), so that
 /// the contact is lost rather than left touching at zero overlap.
 constexpr double kRattlerClearance = 1.0e-9;
@@ -45,8 +50,9 @@ void stop_grains(GrainArrays& g) {
 /// Grains without a contact in K (rattlers, floating clusters) keep their shape and orientation
 /// in real space: each cluster of them (joined by bonds) follows its first grain,
 /// which keeps its reduced position (the affine motion, and any earlier push), and a grain with
-/// a single unbonded contact that presses it is moved out of that contact.
-void place_left_out_grains(VolumeElement& end, const VolumeElement& start,
+/// a single unbonded contact that presses it is moved out of that contact. Returns whether a
+/// grain moved.
+bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
                            const std::vector<bool>& left_out, const IncrementForces& forces,
                            double spin) {
   const std::size_t n = end.grain_count();
@@ -68,17 +74,22 @@ void place_left_out_grains(VolumeElement& end, const VolumeElement& start,
   }
   const Eigen::Matrix2d to_end = end.cell.inverse() * start.cell;
   auto& g = end.grains;
+  bool moved = false;
+  const auto move_to = [&moved](double& coordinate, double value) {
+    moved = moved || coordinate != value;
+    coordinate = value;
+  };
   const auto& g0 = start.grains;
   for (std::size_t k = 0; k < n; ++k) {
     if (!left_out[k]) continue;
-    g.theta[k] = g0.theta[k] - spin;
+    move_to(g.theta[k], g0.theta[k] - spin);
     const std::size_t r = find(k);
     if (r == k) continue;  // the first grain of its cluster stays where it is
     double dsx = g0.sx[k] - g0.sx[r], dsy = g0.sy[k] - g0.sy[r];
     const double wrap_x = nearest_integer(dsx), wrap_y = nearest_integer(dsy);
     const Eigen::Vector2d shape = to_end * Eigen::Vector2d(dsx - wrap_x, dsy - wrap_y);
-    g.sx[k] = g.sx[r] + wrap_x + shape.x();
-    g.sy[k] = g.sy[r] + wrap_y + shape.y();
+    move_to(g.sx[k], g.sx[r] + wrap_x + shape.x());
+    move_to(g.sy[k], g.sy[r] + wrap_y + shape.y());
   }
   const Eigen::Matrix2d H_inverse = end.cell.inverse();
   for (const auto& c : forces.touching()) {
@@ -90,10 +101,28 @@ void place_left_out_grains(VolumeElement& end, const VolumeElement& start,
     if (overlap <= 0.0) continue;
     const double gap = overlap + kRattlerClearance * end.mean_radius();
     const Eigen::Vector2d away = H_inverse * (l.normalized() * gap);
-    const std::size_t moved = move_j ? j : i;
+    const std::size_t pushed = move_j ? j : i;
     const double sign = move_j ? 1.0 : -1.0;
-    g.sx[moved] += sign * away.x();
-    g.sy[moved] += sign * away.y();
+    g.sx[pushed] += sign * away.x();
+    g.sy[pushed] += sign * away.y();
+    moved = true;
+  }
+  return moved;
+}
+
+/// Moves the free grains of `ve` by `fraction` of the correction q of K's unknowns.
+void apply_correction(VolumeElement& ve, const GrainStiffness& K, const Eigen::MatrixXd& q,
+                      double fraction) {
+  const double scale = K.rotation_scale();
+  const Eigen::Matrix2d H_inverse = ve.cell.inverse();
+  auto& g = ve.grains;
+  for (std::size_t k = 0; k < ve.grain_count(); ++k) {
+    const int ux = K.free_index(k, 0), uy = K.free_index(k, 1), ur = K.free_index(k, 2);
+    const Eigen::Vector2d w(ux >= 0 ? q(ux, 0) : 0.0, uy >= 0 ? q(uy, 0) : 0.0);
+    const Eigen::Vector2d ds = H_inverse * (fraction * w);
+    g.sx[k] += ds.x();
+    g.sy[k] += ds.y();
+    if (ur >= 0) g.theta[k] += fraction * q(ur, 0) / scale;
   }
 }
 
@@ -111,6 +140,11 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
   std::vector<bool> left_out;
   double last_ratio = 0.0;
   std::optional<Eigen::Matrix2d> last_stress;
+  bool placed = false;  // the left-out grains were placed since the last correction
+  GrainArrays before;   // the grains the last correction started from
+  Eigen::MatrixXd q;    // and that correction
+  int halvings = 0;
+  bool corrected = false;  // the grains moved by a correction since the last compute()
   for (int corrections = 0;;) {
     if (ctx.list.needs_rebuild(ve.cell, ve.grains)) ctx.list.build(ve.cell, ve.grains);
     forces.compute(ve, spin, ctx.list.pairs());
@@ -121,6 +155,18 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
       ctx.failure = "implicit increment: non-finite stress";
       return false;
     }
+    const bool after_correction = std::exchange(corrected, false);
+    if (after_correction && ratio > last_ratio && ratio > s.force_tolerance &&
+        halvings < kMaxStepHalvings &&
+        corrections < s.implicit_max_iterations) {
+      ve.grains = before;
+      apply_correction(ve, *K, q, std::ldexp(1.0, -++halvings));
+      corrected = true;
+      ++corrections;
+      ++ctx.iterations;
+      continue;
+    }
+    halvings = 0;
     const bool balanced = last_stress && ratio <= s.force_tolerance &&
                           stress_settled(*last_stress, stress, s.stress_tolerance, stress_floor);
     // Balanced at the assumed caps: correct the active set, then the rupture set, and solve
@@ -142,7 +188,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
                     std::to_string(ratio) + ")";
       return false;
     }
-    if (!K || ratio > kKeptFactorsContraction * last_ratio) {
+    if (!placed && (!K || ratio > kKeptFactorsContraction * last_ratio)) {
       // The first correction of a sub-increment takes the stiffness of its start, at the status
       // of the last equilibrium: the affine first iterate has not turned the grains yet, and
       // its trial forces put on their caps contacts that the turned grains relieve again.
@@ -165,6 +211,13 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
         return false;
       }
     }
+    // The grains K leaves out move first, so that the residual of the correction holds no force
+    // of theirs that K cannot answer.
+    if (!placed && place_left_out_grains(ve, start, left_out, forces, spin)) {
+      placed = true;
+      continue;
+    }
+    placed = false;
     // K·q = R: the correction that balances the linearised out-of-balance forces.
     const double scale = K->rotation_scale();
     Eigen::MatrixXd residual = Eigen::MatrixXd::Zero(K->free_count(), 1);
@@ -173,19 +226,10 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
       for (int m = 0; m < 3; ++m)
         if (const int u = K->free_index(g, m); u >= 0) residual(u, 0) = r[m];
     }
-    const Eigen::MatrixXd q =
-        K->free_count() > 0 ? ctx.factors.solve(residual) : residual;
-    const Eigen::Matrix2d H_inverse = ve.cell.inverse();
-    auto& g = ve.grains;
-    for (std::size_t k = 0; k < ve.grain_count(); ++k) {
-      const int ux = K->free_index(k, 0), uy = K->free_index(k, 1), ur = K->free_index(k, 2);
-      const Eigen::Vector2d w(ux >= 0 ? q(ux, 0) : 0.0, uy >= 0 ? q(uy, 0) : 0.0);
-      const Eigen::Vector2d ds = H_inverse * w;
-      g.sx[k] += ds.x();
-      g.sy[k] += ds.y();
-      if (ur >= 0) g.theta[k] += q(ur, 0) / scale;
-    }
-    place_left_out_grains(ve, start, left_out, forces, spin);
+    q = K->free_count() > 0 ? ctx.factors.solve(residual) : residual;
+    before = ve.grains;
+    apply_correction(ve, *K, q, 1.0);
+    corrected = true;
     last_ratio = ratio;
     last_stress = stress;
     ++corrections;
@@ -273,6 +317,12 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
   r = measure(ve, contact, true);
   r.path = SolverPath::implicit;
   r.implicit_iterations = ctx.iterations;
+  // The DEM's own test of the end state, which also sees the pairs the iteration left open.
+  if (r.converged && !(r.unbalanced_force_ratio <= dynamics.force_tolerance)) {
+    r.converged = false;
+    r.failure = "implicit increment: the end state's unbalanced force ratio " +
+                std::to_string(r.unbalanced_force_ratio) + " exceeds force_tolerance";
+  }
   return r;
 }
 

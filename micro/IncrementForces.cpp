@@ -92,16 +92,17 @@ void IncrementForces::compute(const VolumeElement& end, double spin,
     const Eigen::Vector2d l = branch_of(end, pair);
     const double ri = g.radius[i], rj = g.radius[j], rho = ri + rj, d = l.norm();
     StartState s = start_state(pair);
-    if (!s.stored && d >= rho) continue;
+    const Touching touching = s.bonded ? Touching::yes : touching_now(pair, d < rho);
+    if (touching == Touching::no) continue;
     const Eigen::Vector2d n0 = start_branch(pair).normalized(), nv = l / d;
     const double turned = std::atan2(n0.x() * nv.y() - n0.y() * nv.x(), n0.dot(nv));
     const double dtheta_i = g.theta[i] - g0.theta[i], dtheta_j = g.theta[j] - g0.theta[j];
     const double dut = rho * turned - (dtheta_i + spin) * ri - (dtheta_j + spin) * rj;
-    const double overlap = rho - d, fn = law_.kn * overlap;
+    const double overlap = rho - d, fn = law_.kn * std::max(overlap, s.bonded ? overlap : 0.0);
     const double ft_trial = s.ft - law_.kt * dut;
     const double M_trial = s.moment - law_.kr * (dtheta_j - dtheta_i);
-    if (!s.bonded && overlap <= 0.0) continue;  // lost
-    PairStatus status{pair, s.bonded != 0, false, false, false, false, fn};
+    PairStatus status{pair, s.bonded != 0, false, false, false, false, false, fn};
+    status.held_closed = touching == Touching::held;
     s.ft = ft_trial;
     s.moment = M_trial;
     if (!s.bonded) {
@@ -113,6 +114,11 @@ void IncrementForces::compute(const VolumeElement& end, double spin,
       status.wants_rolling_cap = std::fabs(M_trial) > M_cap;
       if (status.sliding) s.ft = std::copysign(ft_cap, ft_trial);
       if (status.rolling_capped) s.moment = std::copysign(M_cap, M_trial);
+      if (overlap <= 0.0) {  // held closed, but not touching: no force
+        s.ft = s.moment = 0.0;
+        status.wants_sliding = status.sliding;
+        status.wants_rolling_cap = status.rolling_capped;
+      }
     }
     touching_.push_back(status);
     ft_.push_back(s.ft);
@@ -162,7 +168,7 @@ std::int64_t IncrementForces::break_overloaded_bonds() {
 std::vector<CapStatus> IncrementForces::caps() const {
   std::vector<CapStatus> out(touching_.size());
   for (std::size_t k = 0; k < touching_.size(); ++k)
-    out[k] = CapStatus{touching_[k].sliding, touching_[k].rolling_capped};
+    out[k] = CapStatus{touching_[k].sliding, touching_[k].rolling_capped, touching_[k].held_closed};
   return out;
 }
 
@@ -182,6 +188,15 @@ int IncrementForces::update_active_set() {
     flip(a.rolling_capped, s.wants_rolling_cap, a.rolling_flips);
   }
   return changed;
+}
+
+IncrementForces::Touching IncrementForces::touching_now(GrainPair pair, bool overlapping) {
+  Touch& t = touches_[pair];
+  if (t.seen && t.touching != overlapping && t.flips < 2) ++t.flips;
+  t.seen = true;
+  t.touching = overlapping;
+  if (t.flips >= 2) return Touching::held;
+  return overlapping ? Touching::yes : Touching::no;
 }
 
 int IncrementForces::fixed_on_cap() const {

@@ -22,7 +22,12 @@
 /// once all agree the forces are the DEM's return to the caps. Anti-cycling: a contact whose
 /// Coulomb (rolling) status has flipped twice stays on that cap for the rest of the increment.
 /// An unbonded pair whose overlap is gone is lost; a pair starts touching when it overlaps at
-/// the end (a new contact), from no spring force. Sums run in sorted (i, j) order.
+/// the end (a new contact), from no spring force. A pair that has closed and opened again
+/// twice over the iterates (a contact at a grazing gap, which a full Newton step closes and the
+/// next opens) is held closed for the rest of the increment, the contact counterpart of the
+/// anti-cycling rule: it carries kn·max(δ, 0) and keeps its stiffness in the Newton matrix
+/// (CapStatus::held_closed), so the iteration settles it at δ ≈ 0 from either side; at the end
+/// it is a contact only if it overlaps, as for the DEM. Sums run in sorted (i, j) order.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -71,6 +76,7 @@ class IncrementForces {
     GrainPair pair;
     bool bonded = false, sliding = false, rolling_capped = false;  ///< as assumed
     bool wants_sliding = false, wants_rolling_cap = false;  ///< trial forces beyond the caps
+    bool held_closed = false;  ///< a grazing contact held closed (see above)
     double fn = 0.0;  ///< compression positive (N/m)
   };
   [[nodiscard]] const std::vector<PairStatus>& touching() const { return touching_; }
@@ -94,6 +100,10 @@ class IncrementForces {
     bool stored = false;
   };
   [[nodiscard]] StartState start_state(GrainPair pair) const;
+  /// How an unbonded pair takes part in this compute(): not at all, touching (it overlaps), or
+  /// held closed (it has changed between the two twice, counted over the computes).
+  enum class Touching : std::uint8_t { no, yes, held };
+  Touching touching_now(GrainPair pair, bool overlapping);
   [[nodiscard]] Eigen::Vector2d start_branch(GrainPair pair) const;
 
   /// The caps assumed for an unbonded contact and how often each flipped; pairs not listed
@@ -107,6 +117,11 @@ class IncrementForces {
   BondedContactLaw law_;
   std::vector<GrainPair> broken_;  ///< sorted
   std::map<GrainPair, Assumed> assumed_;
+  struct Touch {
+    bool seen = false, touching = false;
+    int flips = 0;
+  };
+  std::map<GrainPair, Touch> touches_;
   std::vector<PairStatus> touching_;
   std::vector<double> ft_, moment_;  ///< end springs of the touching pairs
   std::vector<double> fx_, fy_, torque_;
