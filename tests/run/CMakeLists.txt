@@ -52,3 +52,33 @@ add_test(NAME run.restart_from_an_older_checkpoint
                  ${csm} ${smoke} ${out}/older ${out}/np2/checkpoint_0002.h5 ${out}/np2/curve.csv)
 set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_REQUIRED smoke_np2
                      TIMEOUT 300 PROCESSORS 2)
+
+# The same on 1, 2 and 3 ranks and after a restart with the implicit VE increment
+# (dem.solver auto: the implicit increment, and dynamic relaxation where it does not converge;
+# condensed tangent): the implicit solves, their kept KLU pivots and the fallbacks are
+# deterministic functions of a gp's committed state and its trials.
+set(implicit --set dem.solver=auto --set tangent.kind=condensed)
+foreach(np 1 2 3)
+  add_test(NAME run.smoke_implicit_np${np}
+           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
+                   --out ${out}/implicit_np${np} ${implicit})
+  set_tests_properties(run.smoke_implicit_np${np} PROPERTIES FIXTURES_SETUP smoke_implicit_np${np}
+                       TIMEOUT 300 PROCESSORS 2)
+  add_test(NAME run.smoke_implicit_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/implicit_np${np})
+  set_tests_properties(run.smoke_implicit_np${np}_clean PROPERTIES FIXTURES_SETUP smoke_implicit_np${np})
+  set_tests_properties(run.smoke_implicit_np${np} PROPERTIES DEPENDS run.smoke_implicit_np${np}_clean)
+endforeach()
+add_test(NAME run.implicit_ranks_1_2_identical
+         COMMAND ${same} ${out}/implicit_np1/curve.csv ${out}/implicit_np2/curve.csv)
+add_test(NAME run.implicit_ranks_1_3_identical
+         COMMAND ${same} ${out}/implicit_np1/curve.csv ${out}/implicit_np3/curve.csv)
+set_tests_properties(run.implicit_ranks_1_2_identical PROPERTIES
+                     FIXTURES_REQUIRED "smoke_implicit_np1;smoke_implicit_np2")
+set_tests_properties(run.implicit_ranks_1_3_identical PROPERTIES
+                     FIXTURES_REQUIRED "smoke_implicit_np1;smoke_implicit_np3")
+add_test(NAME run.implicit_restart_np2_to_np3
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- 3 ${csm} ${smoke}
+                 ${out}/implicit_restart3 ${out}/implicit_np2/checkpoint_0002.h5
+                 ${out}/implicit_np2/curve.csv ${implicit})
+set_tests_properties(run.implicit_restart_np2_to_np3 PROPERTIES
+                     FIXTURES_REQUIRED smoke_implicit_np2 TIMEOUT 300 PROCESSORS 2)
