@@ -1,11 +1,13 @@
 // Google Benchmark of the DEM volume element: DEM throughput under slow shear, cost of one
-// evaluation for axial increments with Gear and FIRE, of its tangent operators, size of a
-// serialized VE.
+// evaluation for axial increments with Gear and FIRE, of its tangent operators, of one increment
+// by dynamic relaxation against the implicit increment, size of a serialized VE.
 #include <benchmark/benchmark.h>
 
 #include <boost/archive/binary_oarchive.hpp>
 
+#include <array>
 #include <sstream>
+#include <string>
 
 #include "PreparedVe.hpp"
 #include "micro/CondensedTangent.hpp"
@@ -131,6 +133,59 @@ void BM_TangentOperator(benchmark::State& state) {
   state.SetLabel(kNames[kind]);
 }
 BENCHMARK(BM_TangentOperator)->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
+
+/// The paper VE compressed (F22 shortened, F11 free of any servo: the cell's width held) to
+/// `strain` in increments of 5e-4 by dynamic relaxation at the default hold: the committed
+/// states of BM_Increment.
+const micro::VolumeElement& compressed_ve(int state_index) {
+  static const std::array<micro::VolumeElement, 3> states = [] {
+    std::array<micro::VolumeElement, 3> out;
+    micro::VolumeElement ve = paper_ve();
+    const double strains[3] = {0.0, 0.005, 0.012};
+    for (int k = 0, row = 0; k < 3; ++k) {
+      for (; row * 5.0e-4 < strains[k] - 1e-12; ++row) {
+        Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+        F(1, 1) -= (row + 1) * 5.0e-4;
+        micro::drive_to(ve, F, paper_contacts(), DynamicsSettings{});
+      }
+      out[k] = ve;
+    }
+    return out;
+  }();
+  return states[state_index];
+}
+
+/// One increment of 5e-4 axial strain from a committed state of the paper VE: at rest (0,
+/// elastic range), at 0.5 % (1, where bonds break: the peak of this fixed-width path is near
+/// 0.6 %), at 1.2 % (2, after the peak), by dynamic relaxation (solver 0) or auto (2: the
+/// implicit increment with its fallback), at the default hold (stress 1e-4, force 1e-3).
+void BM_Increment(benchmark::State& state) {
+  const micro::VolumeElement& start = compressed_ve(static_cast<int>(state.range(0)));
+  DynamicsSettings s;
+  s.max_steps = 200000;
+  s.solver = static_cast<micro::VeSolver>(state.range(1));
+  micro::TangentSettings tangent;
+  tangent.kind = micro::TangentKind::condensed;
+  Eigen::Matrix2d F = start.deformation_gradient();
+  F(1, 1) -= 5.0e-4;
+  micro::VeResponse r;
+  for (auto _ : state) {
+    micro::VolumePoint point(start, paper_contacts(), s, tangent);
+    r = point.evaluate(F, false);
+  }
+  state.counters["dem_steps"] = static_cast<double>(r.dem_steps);
+  state.counters["implicit_iterations"] = static_cast<double>(r.implicit_iterations);
+  state.counters["fallback"] = r.path == micro::SolverPath::fallback ? 1.0 : 0.0;
+  state.counters["converged"] = r.converged ? 1.0 : 0.0;
+  state.counters["s22_MPa"] = r.cauchy(1, 1) * 1e-6;
+  state.counters["broken"] = static_cast<double>(r.broken_bonds - start.broken_bonds);
+  static constexpr const char* kStates[] = {"elastic", "rupture", "after peak"};
+  state.SetLabel(std::string(kStates[state.range(0)]) + (state.range(1) == 0 ? ", dynamic" : ", auto"));
+}
+BENCHMARK(BM_Increment)
+    ->ArgsProduct({{0, 1, 2}, {0, 2}})
+    ->ArgNames({"state", "solver"})
+    ->Unit(benchmark::kMillisecond);
 
 /// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
 void BM_SerializedSize(benchmark::State& state) {

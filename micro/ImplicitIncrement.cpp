@@ -188,7 +188,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
                     std::to_string(ratio) + ")";
       return false;
     }
-    if (!placed && (!K || ratio > kKeptFactorsContraction * last_ratio)) {
+    if (!K || (!placed && ratio > kKeptFactorsContraction * last_ratio)) {
       // The first correction of a sub-increment takes the stiffness of its start, at the status
       // of the last equilibrium: the affine first iterate has not turned the grains yet, and
       // its trial forces put on their caps contacts that the turned grains relieve again.
