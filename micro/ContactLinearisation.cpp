@@ -56,11 +56,8 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
     c.branch = ve.branch(static_cast<std::size_t>(c.i), static_cast<std::size_t>(c.j));
     c.reference_branch = F_inverse * c.branch;
     const double ri = g.radius[c.i], rj = g.radius[c.j], d = c.branch.norm();
-    const bool held = caps && (*caps)[k].held_closed && stored.bonded[k] == 0;
-    const double overlap = ri + rj - d;
-    const double fn = contact.kn * (held ? std::max(overlap, 0.0) : overlap);
-    const double ft = stored.ft[k], M = stored.moment[k];
-    c.status = held ? ContactStatus::sticking : status_of(stored.bonded[k] != 0, fn, ft, contact);
+    const double fn = contact.kn * (ri + rj - d), ft = stored.ft[k], M = stored.moment[k];
+    c.status = status_of(stored.bonded[k] != 0, fn, ft, contact);
     if (c.status == ContactStatus::open) continue;
     c.rolling_capped = c.status != ContactStatus::bonded &&
                        std::fabs(M) >= (1.0 - kCapMargin) * contact.lr * fn;

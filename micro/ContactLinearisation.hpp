@@ -49,7 +49,6 @@ inline constexpr double kCapMargin = 1.0e-6;
 /// whatever its spring forces say.
 struct CapStatus {
   bool sliding = false, rolling_capped = false;
-  bool held_closed = false;  ///< linearised as touching even at δ ≤ 0 (with fn = 0)
 };
 
 /// The contacts of `ve` in stored order. An unbonded contact whose overlap is gone is open (it

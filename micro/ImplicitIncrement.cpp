@@ -171,7 +171,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
                           stress_settled(*last_stress, stress, s.stress_tolerance, stress_floor);
     // Balanced at the assumed caps: correct the active set, then the rupture set, and solve
     // again until neither changes.
-    if (balanced && (forces.update_active_set() > 0 ||
+    if (balanced && (forces.update_active_set() > 0 || forces.release_grazing_contacts() > 0 ||
                      (!s.hold_ruptures && forces.break_overloaded_bonds() > 0))) {
       K.reset();
       last_stress.reset();

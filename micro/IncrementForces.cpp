@@ -92,17 +92,15 @@ void IncrementForces::compute(const VolumeElement& end, double spin,
     const Eigen::Vector2d l = branch_of(end, pair);
     const double ri = g.radius[i], rj = g.radius[j], rho = ri + rj, d = l.norm();
     StartState s = start_state(pair);
-    const Touching touching = s.bonded ? Touching::yes : touching_now(pair, d < rho);
-    if (touching == Touching::no) continue;
+    if (!s.bonded && !touches_still(pair, d < rho)) continue;
     const Eigen::Vector2d n0 = start_branch(pair).normalized(), nv = l / d;
     const double turned = std::atan2(n0.x() * nv.y() - n0.y() * nv.x(), n0.dot(nv));
     const double dtheta_i = g.theta[i] - g0.theta[i], dtheta_j = g.theta[j] - g0.theta[j];
     const double dut = rho * turned - (dtheta_i + spin) * ri - (dtheta_j + spin) * rj;
-    const double overlap = rho - d, fn = law_.kn * std::max(overlap, s.bonded ? overlap : 0.0);
+    const double overlap = rho - d, fn = law_.kn * overlap;
     const double ft_trial = s.ft - law_.kt * dut;
     const double M_trial = s.moment - law_.kr * (dtheta_j - dtheta_i);
-    PairStatus status{pair, s.bonded != 0, false, false, false, false, false, fn};
-    status.held_closed = touching == Touching::held;
+    PairStatus status{pair, s.bonded != 0, false, false, false, false, fn};
     s.ft = ft_trial;
     s.moment = M_trial;
     if (!s.bonded) {
@@ -114,11 +112,6 @@ void IncrementForces::compute(const VolumeElement& end, double spin,
       status.wants_rolling_cap = std::fabs(M_trial) > M_cap;
       if (status.sliding) s.ft = std::copysign(ft_cap, ft_trial);
       if (status.rolling_capped) s.moment = std::copysign(M_cap, M_trial);
-      if (overlap <= 0.0) {  // held closed, but not touching: no force
-        s.ft = s.moment = 0.0;
-        status.wants_sliding = status.sliding;
-        status.wants_rolling_cap = status.rolling_capped;
-      }
     }
     touching_.push_back(status);
     ft_.push_back(s.ft);
@@ -168,7 +161,7 @@ std::int64_t IncrementForces::break_overloaded_bonds() {
 std::vector<CapStatus> IncrementForces::caps() const {
   std::vector<CapStatus> out(touching_.size());
   for (std::size_t k = 0; k < touching_.size(); ++k)
-    out[k] = CapStatus{touching_[k].sliding, touching_[k].rolling_capped, touching_[k].held_closed};
+    out[k] = CapStatus{touching_[k].sliding, touching_[k].rolling_capped};
   return out;
 }
 
@@ -190,13 +183,24 @@ int IncrementForces::update_active_set() {
   return changed;
 }
 
-IncrementForces::Touching IncrementForces::touching_now(GrainPair pair, bool overlapping) {
+bool IncrementForces::touches_still(GrainPair pair, bool overlapping) {
   Touch& t = touches_[pair];
   if (t.seen && t.touching != overlapping && t.flips < 2) ++t.flips;
   t.seen = true;
   t.touching = overlapping;
-  if (t.flips >= 2) return Touching::held;
-  return overlapping ? Touching::yes : Touching::no;
+  return overlapping && t.flips < 2;
+}
+
+int IncrementForces::release_grazing_contacts() {
+  int released = 0;
+  for (auto& entry : touches_) {
+    Touch& t = entry.second;
+    if (t.flips < 2 || t.released || !t.touching) continue;
+    t.flips = 0;
+    t.released = true;
+    ++released;
+  }
+  return released;
 }
 
 int IncrementForces::fixed_on_cap() const {

@@ -24,10 +24,9 @@
 /// An unbonded pair whose overlap is gone is lost; a pair starts touching when it overlaps at
 /// the end (a new contact), from no spring force. A pair that has closed and opened again
 /// twice over the iterates (a contact at a grazing gap, which a full Newton step closes and the
-/// next opens) is held closed for the rest of the increment, the contact counterpart of the
-/// anti-cycling rule: it carries kn·max(δ, 0) and keeps its stiffness in the Newton matrix
-/// (CapStatus::held_closed), so the iteration settles it at δ ≈ 0 from either side; at the end
-/// it is a contact only if it overlaps, as for the DEM. Sums run in sorted (i, j) order.
+/// next opens) is left open, the contact counterpart of the anti-cycling rule, until
+/// release_grazing_contacts() lets it touch again once (the solve does so at an equilibrium in
+/// which it overlaps). Sums run in sorted (i, j) order.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -64,6 +63,9 @@ class IncrementForces {
   /// Moves each unbonded contact whose trial forces at the last compute() contradict its
   /// assumed caps to the caps they want; returns how many changed.
   int update_active_set();
+  /// Lets the grazing pairs left open that overlap at the last compute() touch again, once
+  /// each; returns how many.
+  int release_grazing_contacts();
   /// Contacts kept on a cap by the anti-cycling rule.
   [[nodiscard]] int fixed_on_cap() const;
 
@@ -76,7 +78,6 @@ class IncrementForces {
     GrainPair pair;
     bool bonded = false, sliding = false, rolling_capped = false;  ///< as assumed
     bool wants_sliding = false, wants_rolling_cap = false;  ///< trial forces beyond the caps
-    bool held_closed = false;  ///< a grazing contact held closed (see above)
     double fn = 0.0;  ///< compression positive (N/m)
   };
   [[nodiscard]] const std::vector<PairStatus>& touching() const { return touching_; }
@@ -100,10 +101,9 @@ class IncrementForces {
     bool stored = false;
   };
   [[nodiscard]] StartState start_state(GrainPair pair) const;
-  /// How an unbonded pair takes part in this compute(): not at all, touching (it overlaps), or
-  /// held closed (it has changed between the two twice, counted over the computes).
-  enum class Touching : std::uint8_t { no, yes, held };
-  Touching touching_now(GrainPair pair, bool overlapping);
+  /// Whether an unbonded pair touches at this compute(): it overlaps and has not changed
+  /// between touching and not twice (counted over the computes) since its last release.
+  bool touches_still(GrainPair pair, bool overlapping);
   [[nodiscard]] Eigen::Vector2d start_branch(GrainPair pair) const;
 
   /// The caps assumed for an unbonded contact and how often each flipped; pairs not listed
@@ -118,7 +118,7 @@ class IncrementForces {
   std::vector<GrainPair> broken_;  ///< sorted
   std::map<GrainPair, Assumed> assumed_;
   struct Touch {
-    bool seen = false, touching = false;
+    bool seen = false, touching = false, released = false;
     int flips = 0;
   };
   std::map<GrainPair, Touch> touches_;
