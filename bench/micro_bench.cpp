@@ -158,12 +158,17 @@ const micro::VolumeElement& compressed_ve(int state_index) {
 /// One increment of 5e-4 axial strain from a committed state of the paper VE: at rest (0,
 /// elastic range), at 0.5 % (1, where bonds break: the peak of this fixed-width path is near
 /// 0.6 %), at 1.2 % (2, after the peak), by dynamic relaxation (solver 0) or auto (2: the
-/// implicit increment with its fallback), at the default hold (stress 1e-4, force 1e-3).
+/// implicit increment with its fallback), at the default hold (stress 1e-4, force 1e-3; hold 0)
+/// or a tight one (1e-8 and 1e-7; hold 1).
 void BM_Increment(benchmark::State& state) {
   const micro::VolumeElement& start = compressed_ve(static_cast<int>(state.range(0)));
   DynamicsSettings s;
   s.max_steps = 200000;
   s.solver = static_cast<micro::VeSolver>(state.range(1));
+  if (state.range(2) == 1) {
+    s.stress_tolerance = 1.0e-8;
+    s.force_tolerance = 1.0e-7;
+  }
   micro::TangentSettings tangent;
   tangent.kind = micro::TangentKind::condensed;
   Eigen::Matrix2d F = start.deformation_gradient();
@@ -180,11 +185,14 @@ void BM_Increment(benchmark::State& state) {
   state.counters["s22_MPa"] = r.cauchy(1, 1) * 1e-6;
   state.counters["broken"] = static_cast<double>(r.broken_bonds - start.broken_bonds);
   static constexpr const char* kStates[] = {"elastic", "rupture", "after peak"};
-  state.SetLabel(std::string(kStates[state.range(0)]) + (state.range(1) == 0 ? ", dynamic" : ", auto"));
+  state.SetLabel(std::string(kStates[state.range(0)]) + (state.range(1) == 0 ? ", dynamic" : ", auto") +
+                 (state.range(2) == 1 ? ", tight hold" : ""));
 }
 BENCHMARK(BM_Increment)
-    ->ArgsProduct({{0, 1, 2}, {0, 2}})
-    ->ArgNames({"state", "solver"})
+    ->ArgsProduct({{0, 1, 2}, {0, 2}, {0}})
+    ->Args({0, 0, 1})
+    ->Args({0, 2, 1})
+    ->ArgNames({"state", "solver", "hold"})
     ->Unit(benchmark::kMillisecond);
 
 /// Bytes of a serialized VolumePoint (committed VE and settings, binary archive).
