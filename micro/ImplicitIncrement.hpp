@@ -11,8 +11,11 @@
 /// factorised by KLU with the pivots kept from the last factorisation (GrainLu.hpp), and kept as
 /// it is (modified Newton) while each correction divides the unbalanced force ratio by at least
 /// 4. The status follows the iterate: contacts stick or slide against their Coulomb and rolling
-/// caps, open, or close among the Verlet list's candidates. Anti-cycling: a contact whose
-/// Coulomb (rolling) status flips twice in one increment is kept on that cap for the rest of it.
+/// caps, open, or close among the Verlet list's candidates, by an active set corrected at each
+/// balanced iterate (IncrementForces.hpp). Anti-cycling: a contact whose Coulomb (rolling)
+/// status flips twice in one sub-increment is kept on that cap for the rest of it, a grazing
+/// pair that closed and opened twice is left open (and let touch again once). A correction that
+/// raises the unbalanced force ratio is halved, at most 6 times.
 /// Grains that K leaves out (rattlers, floating clusters) keep their shape and orientation in
 /// real space and follow the affine motion of their cluster's first grain; a rattler pressed
 /// by its one contact is moved out of it. Equilibrium: the DEM's unbalanced force ratio at most
