@@ -38,6 +38,12 @@ struct CurveRow {
   /// rises as the platen reverses is a limit point, one that rises while it goes on a
   /// bifurcation.
   int negative_pivots = 0;
+  /// Under dem.solver implicit or auto: the gp evaluations the implicit increment answered,
+  /// its Newton corrections, and the evaluations that fell back on dynamic relaxation (whose
+  /// DEM steps are dem_steps). Failed attempts included, as dem_steps.
+  std::int64_t implicit_evaluations = 0;
+  std::int64_t implicit_iterations = 0;
+  std::int64_t fallbacks = 0;
 };
 
 struct MacroState {

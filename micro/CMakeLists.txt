@@ -7,6 +7,9 @@ add_library(csm_micro
   ContactLinearisation.cpp
   ContactTangent.cpp
   GrainLu.cpp
+  ImplicitIncrement.cpp
+  IncrementSolver.cpp
+  IncrementForces.cpp
   GrainStiffness.cpp
   DemStepper.cpp
   FireRelaxation.cpp
