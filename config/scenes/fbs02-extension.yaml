@@ -60,10 +60,12 @@ dem:
   time_step_factor: 0.1
   local_damping: 0.7
   inertial_number: 1.0e-3
-  # Hold until the stress changes by < 1e-3 over 10 steps and the unbalanced force ratio is
-  # < 1e-2: 2.8 times fewer DEM steps than 1e-4 / 1e-3 for the same VE peak (docs/TRADEOFFS.md).
-  stress_tolerance: 1.0e-3
-  force_tolerance: 1.0e-2
+  # Hold until the stress changes by < 1e-4 over 10 steps and the unbalanced force ratio is
+  # < 1e-3: near the peak the macro residual's floor is then 1e-4 of the boundary forces, 10x
+  # below the acceptance (1e-3 / 1e-2 leaves it at 1.4e-3, above: docs/TRADEOFFS.md, "the floor
+  # of the VEs' noise").
+  stress_tolerance: 1.0e-4
+  force_tolerance: 1.0e-3
   max_steps: 20000
   # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
   # held intact; the bonds overloaded at a converged solution break in the rupture passes of
