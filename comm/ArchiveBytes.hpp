@@ -13,7 +13,7 @@ namespace csm::comm {
 
 /// The binary archive of `value`.
 template <class T>
-[[nodiscard]] std::string toBytes(const T& value) {
+[[nodiscard]] std::string to_bytes(const T& value) {
   std::ostringstream stream;
   {
     boost::archive::binary_oarchive archive(stream);
@@ -22,23 +22,23 @@ template <class T>
   return std::move(stream).str();
 }
 
-/// Loads `value` from toBytes' output.
+/// Loads `value` from to_bytes' output.
 template <class T>
-void fromBytes(const std::string& bytes, T& value) {
+void from_bytes(const std::string& bytes, T& value) {
   std::istringstream stream(bytes);
   boost::archive::binary_iarchive archive(stream);
   archive >> value;
 }
 
 /// Makes `bytes` on every rank of `comm` equal to those of `root`.
-void broadcastBytes(MPI_Comm comm, std::string& bytes, int root);
+void broadcast_bytes(MPI_Comm comm, std::string& bytes, int root);
 
 /// Makes `value` on every rank equal to that of `root`, through its archive.
 template <class T>
-void broadcastValue(MPI_Comm comm, T& value, int root, int my_rank) {
-  std::string bytes = my_rank == root ? toBytes(value) : std::string();
-  broadcastBytes(comm, bytes, root);
-  if (my_rank != root) fromBytes(bytes, value);
+void broadcast_value(MPI_Comm comm, T& value, int root, int my_rank) {
+  std::string bytes = my_rank == root ? to_bytes(value) : std::string();
+  broadcast_bytes(comm, bytes, root);
+  if (my_rank != root) from_bytes(bytes, value);
 }
 
 }  // namespace csm::comm

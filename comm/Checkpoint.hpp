@@ -76,7 +76,7 @@ using LocalStates = std::vector<std::pair<std::size_t, const micro::FlatState*>>
 /// owns (every gp of 0..n_gp-1 owned by exactly one rank); header and macro must be the same
 /// on all ranks (rank 0's are written). Written to `path`.tmp and renamed after a collective
 /// close, so a crash leaves no half-written checkpoint. Refuses to overwrite an existing file.
-void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header,
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header,
                      const MacroSection& macro, std::size_t n_gp, const LocalStates& states);
 
 /// Opens and validates a checkpoint collectively on every rank of `comm` (any rank count).
@@ -94,8 +94,8 @@ class CheckpointReader {
 
   [[nodiscard]] const CheckpointHeader& header() const { return header_; }
   [[nodiscard]] const MacroSection& macro() const { return macro_; }
-  [[nodiscard]] std::size_t gpCount() const { return n_gp_; }
-  [[nodiscard]] int writerRanks() const { return writer_ranks_; }
+  [[nodiscard]] std::size_t gp_count() const { return n_gp_; }
+  [[nodiscard]] int writer_ranks() const { return writer_ranks_; }
 
   /// The committed state of `gp`, bit-exact as written; throws CheckpointError naming the
   /// dataset and the gp if a checksum of its rows fails.
@@ -115,11 +115,11 @@ class CheckpointReader {
     std::int64_t rows = 0;
   };
 
-  void readHeader(std::optional<std::size_t> expected_gp);
-  void readColumns();
-  void readMacro();
+  void read_header(std::optional<std::size_t> expected_gp);
+  void read_columns();
+  void read_macro();
   /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
-  [[nodiscard]] H5Handle openVerified(std::int64_t parent, const std::string& name,
+  [[nodiscard]] H5Handle open_verified(std::int64_t parent, const std::string& name,
                                       const std::string& prefix = "") const;
 
   std::filesystem::path path_;

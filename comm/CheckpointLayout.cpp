@@ -6,22 +6,22 @@
 namespace csm::comm {
 
 namespace {
-void checkColumnName(const std::string& name) {
+void check_column_name(const std::string& name) {
   if (name.empty() || name.find_first_of("/\n") != std::string::npos || name == "row_offset" || name == "row_count")
     throw CheckpointError("column name '" + name + "' cannot be stored (empty, '/', newline or an index name)");
 }
 }  // namespace
 
-std::string schemaOf(const micro::FlatState& state) {
-  for (const auto& column : state.reals) checkColumnName(column.name);
-  for (const auto& column : state.ints) checkColumnName(column.name);
+std::string schema_of(const micro::FlatState& state) {
+  for (const auto& column : state.reals) check_column_name(column.name);
+  for (const auto& column : state.ints) check_column_name(column.name);
   std::string schema;
-  for (const auto& column : state.reals) schema += schemaLine(true, column.table, column.name);
-  for (const auto& column : state.ints) schema += schemaLine(false, column.table, column.name);
+  for (const auto& column : state.reals) schema += schema_line(true, column.table, column.name);
+  for (const auto& column : state.ints) schema += schema_line(false, column.table, column.name);
   return schema;
 }
 
-std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where) {
+std::vector<SchemaEntry> parse_schema(const std::string& schema, const std::string& where) {
   std::vector<SchemaEntry> entries;
   std::istringstream lines(schema);
   std::string line;
@@ -34,7 +34,7 @@ std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::strin
     SchemaEntry entry{kind == "real", micro::StateTable::ve, line.substr(b + 1)};
     bool known = false;
     for (auto candidate : kTables)
-      if (table == tableName(candidate)) {
+      if (table == table_name(candidate)) {
         entry.table = candidate;
         known = true;
       }
@@ -45,7 +45,7 @@ std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::strin
   return entries;
 }
 
-void writeStringAttribute(hid_t object, const char* name, const std::string& value) {
+void write_string_attribute(hid_t object, const char* name, const std::string& value) {
   H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
   h5Check(H5Tset_size(type.get(), value.size() + 1), "H5Tset_size");
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
@@ -54,7 +54,7 @@ void writeStringAttribute(hid_t object, const char* name, const std::string& val
   h5Check(H5Awrite(attribute.get(), type.get(), value.c_str()), std::string("cannot write attribute ") + name);
 }
 
-void writeIntAttribute(hid_t object, const char* name, std::int64_t value) {
+void write_int_attribute(hid_t object, const char* name, std::int64_t value) {
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
   H5Handle attribute(H5Acreate2(object, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
                      std::string("cannot create attribute ") + name);
@@ -62,14 +62,14 @@ void writeIntAttribute(hid_t object, const char* name, std::int64_t value) {
 }
 
 namespace {
-H5Handle openAttribute(hid_t object, const char* name, const std::string& where) {
+H5Handle open_attribute(hid_t object, const char* name, const std::string& where) {
   if (H5Aexists(object, name) <= 0) throw CheckpointError(where + ": missing attribute '" + name + "'");
   return H5Handle(H5Aopen(object, name, H5P_DEFAULT), H5Aclose, where + ": cannot open attribute " + name);
 }
 }  // namespace
 
-std::string readStringAttribute(hid_t object, const char* name, const std::string& where) {
-  H5Handle attribute = openAttribute(object, name, where);
+std::string read_string_attribute(hid_t object, const char* name, const std::string& where) {
+  H5Handle attribute = open_attribute(object, name, where);
   H5Handle file_type(H5Aget_type(attribute.get()), H5Tclose, where + ": attribute type");
   if (H5Tget_class(file_type.get()) != H5T_STRING)
     throw CheckpointError(where + ": attribute '" + std::string(name) + "' is not a string");
@@ -82,26 +82,26 @@ std::string readStringAttribute(hid_t object, const char* name, const std::strin
   return value;
 }
 
-std::int64_t readIntAttribute(hid_t object, const char* name, const std::string& where) {
-  H5Handle attribute = openAttribute(object, name, where);
+std::int64_t read_int_attribute(hid_t object, const char* name, const std::string& where) {
+  H5Handle attribute = open_attribute(object, name, where);
   std::int64_t value = 0;
   h5Check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), where + ": cannot read attribute " + name);
   return value;
 }
 
-H5Handle openGroup(hid_t parent, const std::string& path, const std::string& where) {
+H5Handle open_group(hid_t parent, const std::string& path, const std::string& where) {
   if (H5Lexists(parent, path.c_str(), H5P_DEFAULT) <= 0)
     throw CheckpointError(where + ": missing group '" + path + "'");
   return H5Handle(H5Gopen2(parent, path.c_str(), H5P_DEFAULT), H5Gclose, where + ": cannot open group " + path);
 }
 
-H5Handle openDataset(hid_t parent, const std::string& path, const std::string& where) {
+H5Handle open_dataset(hid_t parent, const std::string& path, const std::string& where) {
   if (H5Lexists(parent, path.c_str(), H5P_DEFAULT) <= 0)
     throw CheckpointError(where + ": missing dataset '" + path + "'");
   return H5Handle(H5Dopen2(parent, path.c_str(), H5P_DEFAULT), H5Dclose, where + ": cannot open dataset " + path);
 }
 
-H5Handle checksummedLayout(std::int64_t length) {
+H5Handle checksummed_layout(std::int64_t length) {
   H5Handle layout(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate (dataset layout)");
   if (length == 0) return layout;
   const hsize_t chunk = std::min<hsize_t>(static_cast<hsize_t>(length), kChunkElements);
@@ -110,8 +110,8 @@ H5Handle checksummedLayout(std::int64_t length) {
   return layout;
 }
 
-void requireChecksum(hid_t dataset, const std::string& what) {
-  if (extentOf(dataset, what) == 0) return;
+void require_checksum(hid_t dataset, const std::string& what) {
+  if (extent_of(dataset, what) == 0) return;
   H5Handle layout(H5Dget_create_plist(dataset), H5Pclose, what + ": no creation properties");
   unsigned flags = 0;
   std::size_t values = 0;
@@ -121,7 +121,7 @@ void requireChecksum(hid_t dataset, const std::string& what) {
                           " checkpoint checksums every dataset)");
 }
 
-std::int64_t extentOf(hid_t dataset, const std::string& what) {
+std::int64_t extent_of(hid_t dataset, const std::string& what) {
   H5Handle space(H5Dget_space(dataset), H5Sclose, what + ": no dataspace");
   if (H5Sget_simple_extent_ndims(space.get()) != 1) throw CheckpointError(what + " is not one-dimensional");
   hsize_t extent = 0;

@@ -12,12 +12,12 @@ inline constexpr micro::StateTable kTables[] = {micro::StateTable::ve, micro::St
                                                 micro::StateTable::contact};
 
 /// The "columns" attribute line of one column.
-inline std::string schemaLine(bool real, micro::StateTable table, const std::string& name) {
-  return std::string(real ? "real " : "int ") + tableName(table) + ' ' + name + '\n';
+inline std::string schema_line(bool real, micro::StateTable table, const std::string& name) {
+  return std::string(real ? "real " : "int ") + table_name(table) + ' ' + name + '\n';
 }
 
 /// The ordered column list of a state, as the "columns" attribute stores it.
-std::string schemaOf(const micro::FlatState& state);
+std::string schema_of(const micro::FlatState& state);
 
 /// One line of the column list.
 struct SchemaEntry {
@@ -27,16 +27,16 @@ struct SchemaEntry {
 };
 
 /// Parses a column list; `where` prefixes the message of a malformed entry.
-std::vector<SchemaEntry> parseSchema(const std::string& schema, const std::string& where);
+std::vector<SchemaEntry> parse_schema(const std::string& schema, const std::string& where);
 
-void writeStringAttribute(hid_t object, const char* name, const std::string& value);
-void writeIntAttribute(hid_t object, const char* name, std::int64_t value);
-[[nodiscard]] std::string readStringAttribute(hid_t object, const char* name, const std::string& where);
-[[nodiscard]] std::int64_t readIntAttribute(hid_t object, const char* name, const std::string& where);
+void write_string_attribute(hid_t object, const char* name, const std::string& value);
+void write_int_attribute(hid_t object, const char* name, std::int64_t value);
+[[nodiscard]] std::string read_string_attribute(hid_t object, const char* name, const std::string& where);
+[[nodiscard]] std::int64_t read_int_attribute(hid_t object, const char* name, const std::string& where);
 
 /// Opens `path` within `parent` or throws naming what is missing.
-[[nodiscard]] H5Handle openGroup(hid_t parent, const std::string& path, const std::string& where);
-[[nodiscard]] H5Handle openDataset(hid_t parent, const std::string& path, const std::string& where);
+[[nodiscard]] H5Handle open_group(hid_t parent, const std::string& path, const std::string& where);
+[[nodiscard]] H5Handle open_dataset(hid_t parent, const std::string& path, const std::string& where);
 
 /// Elements per chunk of a checkpoint dataset: the unit of its Fletcher32 checksum. Small
 /// enough that a restart reading one gp's rows decodes little besides them.
@@ -45,18 +45,18 @@ inline constexpr hsize_t kChunkElements = 8192;
 /// The creation properties of a 1D dataset of `length` elements: chunked with a Fletcher32
 /// checksum per chunk (HDF5 verifies it on every read), contiguous when empty (no data, no
 /// checksum needed).
-[[nodiscard]] H5Handle checksummedLayout(std::int64_t length);
+[[nodiscard]] H5Handle checksummed_layout(std::int64_t length);
 
 /// Throws CheckpointError naming `what` unless a non-empty dataset carries Fletcher32 checksums.
-void requireChecksum(hid_t dataset, const std::string& what);
+void require_checksum(hid_t dataset, const std::string& what);
 
 /// Number of elements of a 1D dataset.
-[[nodiscard]] std::int64_t extentOf(hid_t dataset, const std::string& what);
+[[nodiscard]] std::int64_t extent_of(hid_t dataset, const std::string& what);
 
 /// Reads all of a 1D dataset (independent transfer).
 template <class T>
-std::vector<T> readWhole(hid_t dataset, hid_t memory_type, const std::string& what) {
-  std::vector<T> values(static_cast<std::size_t>(extentOf(dataset, what)));
+std::vector<T> read_whole(hid_t dataset, hid_t memory_type, const std::string& what) {
+  std::vector<T> values(static_cast<std::size_t>(extent_of(dataset, what)));
   if (!values.empty())
     h5Check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read " + what);
   return values;

@@ -8,7 +8,7 @@ namespace csm::comm {
 
 namespace {
 /// The names of the datasets in a group, in HDF5's name order.
-std::vector<std::string> memberNames(hid_t group, const std::string& where) {
+std::vector<std::string> member_names(hid_t group, const std::string& where) {
   std::vector<std::string> names;
   auto collect = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
     static_cast<std::vector<std::string>*>(data)->emplace_back(name);
@@ -22,7 +22,7 @@ std::vector<std::string> memberNames(hid_t group, const std::string& where) {
 CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& path,
                                    std::optional<std::size_t> expected_gp)
     : path_(path) {
-  silenceHdf5();
+  silence_hdf5();
   const std::string where = "checkpoint " + path.string();
   if (!std::filesystem::exists(path)) throw CheckpointError(where + " does not exist");
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
@@ -30,12 +30,12 @@ CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& p
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get());
   if (file_ < 0) throw CheckpointError(where + " cannot be opened: not an HDF5 file, or truncated");
   try {
-    readHeader(expected_gp);
-    if (!checksummed_ && rankOf(comm) == 0)
+    read_header(expected_gp);
+    if (!checksummed_ && rank_of(comm) == 0)
       std::cerr << "csm: warning: " << where << " has format version " << kUncheckedCheckpointFormat
                 << ", which carries no checksums: damage in it cannot be detected\n";
-    readColumns();
-    readMacro();
+    read_columns();
+    read_macro();
   } catch (...) {
     for (auto& column : columns_)
       if (column.dataset >= 0) H5Dclose(column.dataset);
@@ -50,43 +50,43 @@ CheckpointReader::~CheckpointReader() {
   H5Fclose(file_);
 }
 
-H5Handle CheckpointReader::openVerified(hid_t parent, const std::string& name, const std::string& prefix) const {
+H5Handle CheckpointReader::open_verified(hid_t parent, const std::string& name, const std::string& prefix) const {
   const std::string where = "checkpoint " + path_.string();
-  H5Handle dataset = openDataset(parent, name, where);
-  if (checksummed_) requireChecksum(dataset.get(), where + ": " + prefix + name);
+  H5Handle dataset = open_dataset(parent, name, where);
+  if (checksummed_) require_checksum(dataset.get(), where + ": " + prefix + name);
   return dataset;
 }
 
-void CheckpointReader::readHeader(std::optional<std::size_t> expected_gp) {
+void CheckpointReader::read_header(std::optional<std::size_t> expected_gp) {
   const std::string where = "checkpoint " + path_.string();
-  const std::int64_t version = readIntAttribute(file_, "format_version", where);
+  const std::int64_t version = read_int_attribute(file_, "format_version", where);
   if (version != kCheckpointFormat && version != kUncheckedCheckpointFormat)
     throw CheckpointError(where + " has format version " + std::to_string(version) + "; this csm reads versions " +
                           std::to_string(kUncheckedCheckpointFormat) + " and " + std::to_string(kCheckpointFormat));
   checksummed_ = version == kCheckpointFormat;
-  const std::int64_t gp_count = readIntAttribute(file_, "gp_count", where);
+  const std::int64_t gp_count = read_int_attribute(file_, "gp_count", where);
   if (gp_count < 0) throw CheckpointError(where + " has a negative gp count");
   if (expected_gp && static_cast<std::size_t>(gp_count) != *expected_gp)
     throw CheckpointError(where + " holds " + std::to_string(gp_count) + " gps but the scene has " +
                           std::to_string(*expected_gp));
   n_gp_ = static_cast<std::size_t>(gp_count);
-  writer_ranks_ = static_cast<int>(readIntAttribute(file_, "rank_count", where));
-  header_.git_hash = readStringAttribute(file_, "git_hash", where);
-  H5Handle scene = openVerified(file_, "scene");
-  const auto bytes = readWhole<unsigned char>(scene.get(), H5T_NATIVE_UCHAR, where + ": scene");
+  writer_ranks_ = static_cast<int>(read_int_attribute(file_, "rank_count", where));
+  header_.git_hash = read_string_attribute(file_, "git_hash", where);
+  H5Handle scene = open_verified(file_, "scene");
+  const auto bytes = read_whole<unsigned char>(scene.get(), H5T_NATIVE_UCHAR, where + ": scene");
   header_.scene.assign(bytes.begin(), bytes.end());
 }
 
-void CheckpointReader::readColumns() {
+void CheckpointReader::read_columns() {
   const std::string where = "checkpoint " + path_.string();
-  H5Handle points = openGroup(file_, "points", where);
+  H5Handle points = open_group(file_, "points", where);
   for (auto table : kTables) {
-    const std::string name = std::string("points/") + tableName(table);
+    const std::string name = std::string("points/") + table_name(table);
     Table& t = tables_[static_cast<std::size_t>(table)];
-    H5Handle offset = openVerified(file_, name + "/row_offset");
-    H5Handle count = openVerified(file_, name + "/row_count");
-    t.offset = readWhole<std::int64_t>(offset.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_offset");
-    t.count = readWhole<std::int64_t>(count.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_count");
+    H5Handle offset = open_verified(file_, name + "/row_offset");
+    H5Handle count = open_verified(file_, name + "/row_count");
+    t.offset = read_whole<std::int64_t>(offset.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_offset");
+    t.count = read_whole<std::int64_t>(count.get(), H5T_NATIVE_INT64, where + ": " + name + "/row_count");
     if (t.offset.size() != n_gp_ || t.count.size() != n_gp_)
       throw CheckpointError(where + ": " + name + " index does not have one entry per gp");
     std::int64_t next = 0;
@@ -97,10 +97,10 @@ void CheckpointReader::readColumns() {
     }
     t.rows = next;
   }
-  for (const SchemaEntry& entry : parseSchema(readStringAttribute(points.get(), "columns", where), where)) {
-    const std::string name = std::string("points/") + tableName(entry.table) + "/" + entry.name;
-    H5Handle dataset = openVerified(file_, name);
-    const std::int64_t rows = extentOf(dataset.get(), name);
+  for (const SchemaEntry& entry : parse_schema(read_string_attribute(points.get(), "columns", where), where)) {
+    const std::string name = std::string("points/") + table_name(entry.table) + "/" + entry.name;
+    H5Handle dataset = open_verified(file_, name);
+    const std::int64_t rows = extent_of(dataset.get(), name);
     if (rows != tables_[static_cast<std::size_t>(entry.table)].rows)
       throw CheckpointError(where + ": " + name + " has " + std::to_string(rows) + " rows, its index says " +
                             std::to_string(tables_[static_cast<std::size_t>(entry.table)].rows));
@@ -108,24 +108,24 @@ void CheckpointReader::readColumns() {
   }
 }
 
-void CheckpointReader::readMacro() {
+void CheckpointReader::read_macro() {
   const std::string where = "checkpoint " + path_.string();
-  H5Handle reals = openGroup(file_, "macro/real", where);
-  for (const std::string& name : memberNames(reals.get(), where)) {
-    H5Handle dataset = openVerified(reals.get(), name, "macro/real/");
-    macro_.reals[name] = readWhole<double>(dataset.get(), H5T_NATIVE_DOUBLE, where + ": macro/real/" + name);
+  H5Handle reals = open_group(file_, "macro/real", where);
+  for (const std::string& name : member_names(reals.get(), where)) {
+    H5Handle dataset = open_verified(reals.get(), name, "macro/real/");
+    macro_.reals[name] = read_whole<double>(dataset.get(), H5T_NATIVE_DOUBLE, where + ": macro/real/" + name);
   }
-  H5Handle ints = openGroup(file_, "macro/int", where);
-  for (const std::string& name : memberNames(ints.get(), where)) {
-    H5Handle dataset = openVerified(ints.get(), name, "macro/int/");
-    macro_.ints[name] = readWhole<std::int64_t>(dataset.get(), H5T_NATIVE_INT64, where + ": macro/int/" + name);
+  H5Handle ints = open_group(file_, "macro/int", where);
+  for (const std::string& name : member_names(ints.get(), where)) {
+    H5Handle dataset = open_verified(ints.get(), name, "macro/int/");
+    macro_.ints[name] = read_whole<std::int64_t>(dataset.get(), H5T_NATIVE_INT64, where + ": macro/int/" + name);
   }
 }
 
 namespace {
 /// Reads rows [offset, offset + count) of a 1D dataset.
 template <class T>
-std::vector<T> readRows(hid_t dataset, hid_t memory_type, std::int64_t offset, std::int64_t count,
+std::vector<T> read_rows(hid_t dataset, hid_t memory_type, std::int64_t offset, std::int64_t count,
                         const std::string& what) {
   std::vector<T> values(static_cast<std::size_t>(count));
   if (count == 0) return values;
@@ -145,14 +145,14 @@ micro::FlatState CheckpointReader::state(std::size_t gp) const {
   micro::FlatState state;
   for (const Column& column : columns_) {
     const Table& t = tables_[static_cast<std::size_t>(column.table)];
-    const std::string what = "checkpoint " + path_.string() + ": points/" + tableName(column.table) + "/" +
+    const std::string what = "checkpoint " + path_.string() + ": points/" + table_name(column.table) + "/" +
                              column.name + " of gp " + std::to_string(gp);
     if (column.real)
       state.reals.push_back({column.table, column.name,
-                             readRows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});
+                             read_rows<double>(column.dataset, H5T_NATIVE_DOUBLE, t.offset[gp], t.count[gp], what)});
     else
       state.ints.push_back({column.table, column.name,
-                            readRows<std::int64_t>(column.dataset, H5T_NATIVE_INT64, t.offset[gp], t.count[gp], what)});
+                            read_rows<std::int64_t>(column.dataset, H5T_NATIVE_INT64, t.offset[gp], t.count[gp], what)});
   }
   return state;
 }

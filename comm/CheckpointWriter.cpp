@@ -15,13 +15,13 @@ namespace {
 /// Throws the same CheckpointError on every rank if any rank has an error (the first rank's
 /// message), so that no rank is left alone in a collective call.
 void agree(MPI_Comm comm, const std::string& local_error) {
-  const int rank = rankOf(comm);
-  int first = local_error.empty() ? sizeOf(comm) : rank;
+  const int rank = rank_of(comm);
+  int first = local_error.empty() ? size_of(comm) : rank;
   int first_bad = 0;
-  checkMpi(MPI_Allreduce(&first, &first_bad, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (error)");
-  if (first_bad == sizeOf(comm)) return;
+  check_mpi(MPI_Allreduce(&first, &first_bad, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (error)");
+  if (first_bad == size_of(comm)) return;
   std::string message = local_error;
-  broadcastBytes(comm, message, first_bad);
+  broadcast_bytes(comm, message, first_bad);
   throw CheckpointError(message);
 }
 
@@ -32,7 +32,7 @@ constexpr double kStuckPeersS = 10.0;
 /// The longest a healthy collective write may take: 600 s plus 1 s per MB, far above the 0.1 s
 /// of a 114 kB smoke checkpoint here (10.6 s for 64 ranks oversubscribed on 2 cores) and above
 /// a slow shared file system's; it only has to end a write that HDF5 will never finish.
-double writeDeadline(std::uintmax_t bytes) { return 600.0 + 1e-6 * static_cast<double>(bytes); }
+double write_deadline(std::uintmax_t bytes) { return 600.0 + 1e-6 * static_cast<double>(bytes); }
 
 /// Installs a fuse as h5FailureFuse for a scope.
 class FuseScope {
@@ -44,12 +44,12 @@ class FuseScope {
 };
 
 /// Rows of each table in one state; the columns of a table must agree on it.
-std::array<std::int64_t, 3> rowCounts(const micro::FlatState& state, std::size_t gp) {
+std::array<std::int64_t, 3> row_counts(const micro::FlatState& state, std::size_t gp) {
   std::array<std::int64_t, 3> rows{-1, -1, -1};
   auto see = [&](micro::StateTable table, std::size_t length, const std::string& name) {
     auto& r = rows[static_cast<std::size_t>(table)];
     if (r >= 0 && r != static_cast<std::int64_t>(length))
-      throw CheckpointError("gp " + std::to_string(gp) + ": column " + tableName(table) + "/" + name + " has " +
+      throw CheckpointError("gp " + std::to_string(gp) + ": column " + table_name(table) + "/" + name + " has " +
                             std::to_string(length) + " rows, its table " + std::to_string(r));
     r = static_cast<std::int64_t>(length);
   };
@@ -60,19 +60,19 @@ std::array<std::int64_t, 3> rowCounts(const micro::FlatState& state, std::size_t
 }
 
 /// The column list every state must have: that of the lowest rank holding a state.
-std::string sharedSchema(MPI_Comm comm, const LocalStates& states) {
-  const int size = sizeOf(comm);
-  int mine = states.empty() ? size : rankOf(comm);
+std::string shared_schema(MPI_Comm comm, const LocalStates& states) {
+  const int size = size_of(comm);
+  int mine = states.empty() ? size : rank_of(comm);
   int source = 0;
-  checkMpi(MPI_Allreduce(&mine, &source, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (schema)");
+  check_mpi(MPI_Allreduce(&mine, &source, 1, MPI_INT, MPI_MIN, comm), "MPI_Allreduce (schema)");
   std::string schema, error;
   try {
-    if (!states.empty()) schema = schemaOf(*states.front().second);
+    if (!states.empty()) schema = schema_of(*states.front().second);
   } catch (const CheckpointError& e) {
     error = e.what();
   }
   agree(comm, error);
-  if (source < size) broadcastBytes(comm, schema, source);
+  if (source < size) broadcast_bytes(comm, schema, source);
   return schema;
 }
 
@@ -81,16 +81,16 @@ struct GlobalIndex {
   std::array<std::vector<std::int64_t>, 3> count, offset;
 };
 
-GlobalIndex globalIndex(MPI_Comm comm, std::size_t n_gp, const LocalStates& states, const std::string& schema) {
+GlobalIndex global_index(MPI_Comm comm, std::size_t n_gp, const LocalStates& states, const std::string& schema) {
   std::vector<std::int64_t> local(4 * n_gp, 0);  // 3 tables of counts, then owners
   std::string error;
   try {
     for (const auto& [gp, state] : states) {
       if (gp >= n_gp)
         throw CheckpointError("gp " + std::to_string(gp) + " out of range (" + std::to_string(n_gp) + " gps)");
-      if (schemaOf(*state) != schema)
+      if (schema_of(*state) != schema)
         throw CheckpointError("gp " + std::to_string(gp) + " has another column set than the others");
-      const auto rows = rowCounts(*state, gp);
+      const auto rows = row_counts(*state, gp);
       for (std::size_t t = 0; t < 3; ++t) local[t * n_gp + gp] = rows[t];
       local[3 * n_gp + gp] += 1;
     }
@@ -99,7 +99,7 @@ GlobalIndex globalIndex(MPI_Comm comm, std::size_t n_gp, const LocalStates& stat
   }
   agree(comm, error);
   std::vector<std::int64_t> global(local.size(), 0);
-  checkMpi(MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_INT64_T, MPI_SUM, comm),
+  check_mpi(MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_INT64_T, MPI_SUM, comm),
            "MPI_Allreduce (index)");
   for (std::size_t gp = 0; gp < n_gp; ++gp)
     if (global[3 * n_gp + gp] != 1)
@@ -116,7 +116,7 @@ GlobalIndex globalIndex(MPI_Comm comm, std::size_t n_gp, const LocalStates& stat
 }
 
 /// Contiguous file ranges (offset, count) of this rank's rows of one table, merged.
-std::vector<std::array<hsize_t, 2>> runsOf(const LocalStates& states, const GlobalIndex& index, std::size_t table) {
+std::vector<std::array<hsize_t, 2>> runs_of(const LocalStates& states, const GlobalIndex& index, std::size_t table) {
   std::vector<std::array<hsize_t, 2>> runs;
   for (const auto& entry : states) {
     const auto offset = static_cast<hsize_t>(index.offset[table][entry.first]);
@@ -134,7 +134,7 @@ std::vector<std::array<hsize_t, 2>> runsOf(const LocalStates& states, const Glob
 /// nothing but still takes part). A write that fails on one rank (a full disk) fails on every
 /// rank, or the others would wait for it in the next collective call.
 template <class T>
-void writeRuns(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vector<T>& values,
+void write_runs(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vector<T>& values,
                const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
   if (runs.empty()) h5Check(H5Sselect_none(file_space.get()), what);
@@ -160,53 +160,53 @@ void writeRuns(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vecto
   agree(comm, error);
 }
 
-H5Handle createDataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
+H5Handle create_dataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
   const auto extent = static_cast<hsize_t>(length);
   H5Handle space(H5Screate_simple(1, &extent, nullptr), H5Sclose, name);
-  const H5Handle layout = checksummedLayout(length);
+  const H5Handle layout = checksummed_layout(length);
   return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, layout.get(), H5P_DEFAULT),
                   H5Dclose, "cannot create dataset " + name);
 }
 
 /// An array known on every rank, written by rank 0 alone.
 template <class T>
-void writeByRoot(MPI_Comm comm, hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
+void write_by_root(MPI_Comm comm, hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
                  const std::vector<T>& values) {
-  H5Handle dataset = createDataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
+  H5Handle dataset = create_dataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
   if (values.empty()) return;  // every rank knows the size: nobody writes
-  const bool root = rankOf(comm) == 0;
+  const bool root = rank_of(comm) == 0;
   std::vector<std::array<hsize_t, 2>> runs;
   if (root) runs.push_back({0, values.size()});
-  writeRuns(comm, dataset.get(), memory_type, root ? values : std::vector<T>{}, runs, name);
+  write_runs(comm, dataset.get(), memory_type, root ? values : std::vector<T>{}, runs, name);
 }
 
-H5Handle createGroup(hid_t parent, const std::string& name) {
+H5Handle create_group(hid_t parent, const std::string& name) {
   return H5Handle(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                   "cannot create group " + name);
 }
 
-void checkArrayName(const std::string& name) {
+void check_array_name(const std::string& name) {
   if (name.empty() || name == "." || name.find('/') != std::string::npos)
     throw CheckpointError("macro array name '" + name + "' is not a valid dataset name");
 }
 
-void writeMacro(MPI_Comm comm, hid_t file, const MacroSection& macro) {
-  H5Handle group = createGroup(file, "macro");
-  H5Handle reals = createGroup(group.get(), "real");
-  H5Handle ints = createGroup(group.get(), "int");
+void write_macro(MPI_Comm comm, hid_t file, const MacroSection& macro) {
+  H5Handle group = create_group(file, "macro");
+  H5Handle reals = create_group(group.get(), "real");
+  H5Handle ints = create_group(group.get(), "int");
   for (const auto& [name, values] : macro.reals) {
-    checkArrayName(name);
-    writeByRoot(comm, reals.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values);
+    check_array_name(name);
+    write_by_root(comm, reals.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values);
   }
   for (const auto& [name, values] : macro.ints) {
-    checkArrayName(name);
-    writeByRoot(comm, ints.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, values);
+    check_array_name(name);
+    write_by_root(comm, ints.get(), name, H5T_STD_I64LE, H5T_NATIVE_INT64, values);
   }
 }
 
 /// Concatenates one column of this rank's states, in ascending gp order.
 template <class T>
-std::vector<T> gatherColumn(const LocalStates& states, std::size_t column,
+std::vector<T> gather_column(const LocalStates& states, std::size_t column,
                             std::vector<micro::StateColumn<T>> micro::FlatState::*columns) {
   std::vector<T> values;
   for (const auto& entry : states) {
@@ -217,49 +217,49 @@ std::vector<T> gatherColumn(const LocalStates& states, std::size_t column,
 }
 
 template <class T>
-void writeColumns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index,
+void write_columns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index,
                   const micro::FlatState& model, std::vector<micro::StateColumn<T>> micro::FlatState::*columns,
                   hid_t file_type, hid_t memory_type) {
   const auto& list = model.*columns;
   for (std::size_t c = 0; c < list.size(); ++c) {
     const auto table = static_cast<std::size_t>(list[c].table);
     const std::int64_t rows = index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
-    const std::string name = std::string(tableName(list[c].table)) + "/" + list[c].name;
-    H5Handle dataset = createDataset(points, name, file_type, rows);
+    const std::string name = std::string(table_name(list[c].table)) + "/" + list[c].name;
+    H5Handle dataset = create_dataset(points, name, file_type, rows);
     if (rows == 0) continue;  // no gp has rows in this table
-    writeRuns(comm, dataset.get(), memory_type, gatherColumn(states, c, columns), runsOf(states, index, table),
+    write_runs(comm, dataset.get(), memory_type, gather_column(states, c, columns), runs_of(states, index, table),
               name);
   }
 }
 
-void writePoints(MPI_Comm comm, hid_t file, const LocalStates& states, const GlobalIndex& index,
+void write_points(MPI_Comm comm, hid_t file, const LocalStates& states, const GlobalIndex& index,
                  const micro::FlatState& model, const std::string& schema) {
-  H5Handle points = createGroup(file, "points");
-  writeStringAttribute(points.get(), "columns", schema);
+  H5Handle points = create_group(file, "points");
+  write_string_attribute(points.get(), "columns", schema);
   for (auto table : kTables) {
-    H5Handle group = createGroup(points.get(), tableName(table));
+    H5Handle group = create_group(points.get(), table_name(table));
     const auto t = static_cast<std::size_t>(table);
-    writeByRoot(comm, group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t]);
-    writeByRoot(comm, group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t]);
+    write_by_root(comm, group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t]);
+    write_by_root(comm, group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t]);
   }
-  writeColumns(comm, points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE,
+  write_columns(comm, points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE,
                H5T_NATIVE_DOUBLE);
-  writeColumns(comm, points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
+  write_columns(comm, points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
 }
 
 /// Rank 0 checks that the final name is free; every rank gets the verdict.
-void refuseExisting(MPI_Comm comm, const std::filesystem::path& path) {
+void refuse_existing(MPI_Comm comm, const std::filesystem::path& path) {
   std::string error;
-  if (rankOf(comm) == 0 && std::filesystem::exists(path))
+  if (rank_of(comm) == 0 && std::filesystem::exists(path))
     error = "checkpoint " + path.string() + " already exists; refusing to overwrite it";
   agree(comm, error);
 }
 
 /// A model state with the shared column set, for column names and types (states may be empty
 /// on this rank).
-micro::FlatState modelOf(const std::string& schema) {
+micro::FlatState model_of(const std::string& schema) {
   micro::FlatState model;
-  for (const SchemaEntry& entry : parseSchema(schema, "column list"))
+  for (const SchemaEntry& entry : parse_schema(schema, "column list"))
     if (entry.real)
       model.reals.push_back({entry.table, entry.name, {}});
     else
@@ -272,7 +272,7 @@ micro::FlatState modelOf(const std::string& schema) {
 constexpr std::uintmax_t kBytesPerDataset = 1024;
 
 /// The size of the file in bytes, from above for small datasets.
-std::uintmax_t fileBytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
+std::uintmax_t file_bytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
                          const micro::FlatState& model) {
   const std::uintmax_t datasets =
       1 + 6 + macro.reals.size() + macro.ints.size() + model.reals.size() + model.ints.size();
@@ -289,10 +289,10 @@ std::uintmax_t fileBytes(const CheckpointHeader& header, const MacroSection& mac
 
 /// Rank 0 refuses to start a checkpoint that cannot fit (or a malformed pause setting): it
 /// reserves the file's bytes under the temporary name first.
-std::string roomFor(const std::filesystem::path& tmp, std::uintmax_t needed) {
+std::string room_for(const std::filesystem::path& tmp, std::uintmax_t needed) {
   try {
-    (void)pauseInCheckpoint();
-    reserveBytes(tmp, needed);
+    (void)pause_in_checkpoint();
+    reserve_bytes(tmp, needed);
   } catch (const CheckpointError& e) {
     return std::string(e.what()) + "; the earlier checkpoints are untouched";
   }
@@ -303,7 +303,7 @@ std::string roomFor(const std::filesystem::path& tmp, std::uintmax_t needed) {
 /// closed: HDF5 1.10.8 crashes in MPI_Finalize on a file whose close has failed (on a full
 /// disk the close's final truncate fails too), while an open one is closed there in vain but
 /// safely.
-void writeTemporary(MPI_Comm comm, const std::filesystem::path& tmp, const CheckpointHeader& header,
+void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp, const CheckpointHeader& header,
                     const MacroSection& macro, std::size_t n_gp, const LocalStates& states, const GlobalIndex& index,
                     const micro::FlatState& model, const std::string& schema) {
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
@@ -314,47 +314,47 @@ void writeTemporary(MPI_Comm comm, const std::filesystem::path& tmp, const Check
   h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
   const hid_t file = h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
                              "cannot create checkpoint " + tmp.string());
-  writeIntAttribute(file, "format_version", kCheckpointFormat);
-  writeStringAttribute(file, "git_hash", header.git_hash);
-  writeIntAttribute(file, "rank_count", sizeOf(comm));
-  writeIntAttribute(file, "gp_count", static_cast<std::int64_t>(n_gp));
-  writeByRoot(comm, file, "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
+  write_int_attribute(file, "format_version", kCheckpointFormat);
+  write_string_attribute(file, "git_hash", header.git_hash);
+  write_int_attribute(file, "rank_count", size_of(comm));
+  write_int_attribute(file, "gp_count", static_cast<std::int64_t>(n_gp));
+  write_by_root(comm, file, "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
               std::vector<unsigned char>(header.scene.begin(), header.scene.end()));
-  writeMacro(comm, file, macro);
-  writePoints(comm, file, states, index, model, schema);
+  write_macro(comm, file, macro);
+  write_points(comm, file, states, index, model, schema);
   h5Check(H5Fclose(file), "cannot close checkpoint " + tmp.string());
 }
 
 }  // namespace
 
-void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header_in,
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header_in,
                      const MacroSection& macro_in, std::size_t n_gp, const LocalStates& states) {
-  silenceHdf5();
-  const int rank = rankOf(comm);
+  silence_hdf5();
+  const int rank = rank_of(comm);
   const bool root = rank == 0;
   CheckpointHeader header = header_in;
   MacroSection macro = macro_in;
-  broadcastValue(comm, header, 0, rank);
-  broadcastValue(comm, macro, 0, rank);
-  refuseExisting(comm, path);
-  const std::string schema = sharedSchema(comm, states);
-  const GlobalIndex index = globalIndex(comm, n_gp, states, schema);
-  const micro::FlatState model = modelOf(schema);
-  const std::uintmax_t needed = fileBytes(header, macro, index, model);
+  broadcast_value(comm, header, 0, rank);
+  broadcast_value(comm, macro, 0, rank);
+  refuse_existing(comm, path);
+  const std::string schema = shared_schema(comm, states);
+  const GlobalIndex index = global_index(comm, n_gp, states, schema);
+  const micro::FlatState model = model_of(schema);
+  const std::uintmax_t needed = file_bytes(header, macro, index, model);
   const std::filesystem::path tmp = path.string() + ".tmp";
-  agree(comm, root ? roomFor(tmp, needed) : std::string());
+  agree(comm, root ? room_for(tmp, needed) : std::string());
 
   std::string error;
   const std::string where = "writing checkpoint " + tmp.string() + " (it needs about " + std::to_string(needed) +
-                            " bytes, " + std::to_string(freeBytesBeside(path)) +
+                            " bytes, " + std::to_string(free_bytes_beside(path)) +
                             " are free; the earlier checkpoints are untouched): ";
-  Watchdog fuse(kStuckPeersS), whole(writeDeadline(needed));
+  Watchdog fuse(kStuckPeersS), whole(write_deadline(needed));
   const FailureFuse context{fuse, where};
   const FuseScope armed_on_failure(context);
   const WatchdogScope guard(whole,
                             where + "no progress (HDF5 can hold ranks that took different paths after an error)");
   try {
-    writeTemporary(comm, tmp, header, macro, n_gp, states, index, model, schema);
+    write_temporary(comm, tmp, header, macro, n_gp, states, index, model, schema);
   } catch (const CheckpointError& e) {
     error = where + e.what();
   }
@@ -371,7 +371,7 @@ void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const Che
   }
   if (root) {
     try {
-      publishDurably(tmp, path);
+      publish_durably(tmp, path);
     } catch (const CheckpointError& e) {
       error = e.what();
       std::filesystem::remove(tmp, ignored);

@@ -32,25 +32,25 @@ inline constexpr int kResultTag = 7102;
 inline constexpr int kReasonTag = 7103;
 
 /// A command message: [command, argument, payload...].
-[[nodiscard]] std::vector<double> commandMessage(FarmCommand command, double argument,
+[[nodiscard]] std::vector<double> command_message(FarmCommand command, double argument,
                                                  std::vector<double> payload = {});
 
 /// Starts sending `message` to `worker`; the buffer must live until the request completes.
-[[nodiscard]] MPI_Request postSend(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
+[[nodiscard]] MPI_Request post_send(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
 
 /// Sends `message` to `worker` and waits gently for the send to complete.
-void sendGently(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
+void send_gently(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
 
 /// Waits (without spinning) for the next command from rank 0 and returns it.
-[[nodiscard]] std::vector<double> receiveCommand(MPI_Comm comm);
+[[nodiscard]] std::vector<double> receive_command(MPI_Comm comm);
 
 /// Sends the reasons of a worker's non-ok gps to rank 0.
-void sendReasons(MPI_Comm comm, const ReasonList& reasons);
+void send_reasons(MPI_Comm comm, const ReasonList& reasons);
 
 /// Receives the reasons message of `worker`.
-[[nodiscard]] ReasonList receiveReasons(MPI_Comm comm, int worker);
+[[nodiscard]] ReasonList receive_reasons(MPI_Comm comm, int worker);
 
 /// All-to-all exchange of byte strings: outgoing[r] goes to rank r; returns what each rank sent here.
-[[nodiscard]] std::vector<std::string> exchangeBytes(MPI_Comm comm, const std::vector<std::string>& outgoing);
+[[nodiscard]] std::vector<std::string> exchange_bytes(MPI_Comm comm, const std::vector<std::string>& outgoing);
 
 }  // namespace csm::comm

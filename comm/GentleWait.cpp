@@ -38,26 +38,26 @@ class Backoff {
 };
 }  // namespace
 
-void waitGently(MPI_Request& request) { waitAllGently(1, &request); }
+void wait_gently(MPI_Request& request) { wait_all_gently(1, &request); }
 
-void waitAllGently(int count, MPI_Request* requests) {
+void wait_all_gently(int count, MPI_Request* requests) {
   Backoff backoff;
   int done = 0;
-  checkMpi(MPI_Testall(count, requests, &done, MPI_STATUSES_IGNORE), "MPI_Testall");
+  check_mpi(MPI_Testall(count, requests, &done, MPI_STATUSES_IGNORE), "MPI_Testall");
   while (!done) {
     backoff.pause();
-    checkMpi(MPI_Testall(count, requests, &done, MPI_STATUSES_IGNORE), "MPI_Testall");
+    check_mpi(MPI_Testall(count, requests, &done, MPI_STATUSES_IGNORE), "MPI_Testall");
   }
 }
 
-MPI_Status probeGently(int source, int tag, MPI_Comm comm) {
+MPI_Status probe_gently(int source, int tag, MPI_Comm comm) {
   Backoff backoff;
   MPI_Status status;
   int pending = 0;
-  checkMpi(MPI_Iprobe(source, tag, comm, &pending, &status), "MPI_Iprobe");
+  check_mpi(MPI_Iprobe(source, tag, comm, &pending, &status), "MPI_Iprobe");
   while (!pending) {
     backoff.pause();
-    checkMpi(MPI_Iprobe(source, tag, comm, &pending, &status), "MPI_Iprobe");
+    check_mpi(MPI_Iprobe(source, tag, comm, &pending, &status), "MPI_Iprobe");
   }
   return status;
 }

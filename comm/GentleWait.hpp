@@ -12,12 +12,12 @@
 namespace csm::comm {
 
 /// Waits for `request` to complete.
-void waitGently(MPI_Request& request);
+void wait_gently(MPI_Request& request);
 
 /// Waits for all `requests` (in any order) to complete.
-void waitAllGently(int count, MPI_Request* requests);
+void wait_all_gently(int count, MPI_Request* requests);
 
 /// Blocks until a message from `source` with `tag` is pending on `comm`; returns its status.
-MPI_Status probeGently(int source, int tag, MPI_Comm comm);
+MPI_Status probe_gently(int source, int tag, MPI_Comm comm);
 
 }  // namespace csm::comm

@@ -10,7 +10,7 @@
 
 namespace csm::comm {
 
-GpGraph fallbackGraph(std::size_t n_gp) {
+GpGraph fallback_graph(std::size_t n_gp) {
   constexpr std::size_t kGpPerElement = 4;
   GpGraph graph(n_gp);
   auto link = [&](std::size_t a, std::size_t b) {
@@ -25,7 +25,7 @@ GpGraph fallbackGraph(std::size_t n_gp) {
 }
 
 namespace {
-void checkGraph(const GpGraph& graph) {
+void check_graph(const GpGraph& graph) {
   for (std::size_t a = 0; a < graph.size(); ++a)
     for (std::size_t b : graph[a]) {
       if (b >= graph.size() || b == a)
@@ -38,7 +38,7 @@ void checkGraph(const GpGraph& graph) {
 }
 
 /// METIS wants integer vertex weights: costs scaled so the largest is 10^6, at least 1.
-std::vector<idx_t> integerWeights(const std::vector<double>& costs) {
+std::vector<idx_t> integer_weights(const std::vector<double>& costs) {
   const double largest = costs.empty() ? 0.0 : *std::max_element(costs.begin(), costs.end());
   std::vector<idx_t> weights(costs.size(), 1);
   if (!(largest > 0.0)) return weights;
@@ -48,14 +48,14 @@ std::vector<idx_t> integerWeights(const std::vector<double>& costs) {
 }
 }  // namespace
 
-std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& costs, int parts) {
+std::vector<int> partition_gps(const GpGraph& graph, const std::vector<double>& costs, int parts) {
   if (costs.size() != graph.size())
-    throw std::invalid_argument("partitionGps: " + std::to_string(costs.size()) + " costs for " +
+    throw std::invalid_argument("partition_gps: " + std::to_string(costs.size()) + " costs for " +
                                 std::to_string(graph.size()) + " gps");
-  if (parts < 1) throw std::invalid_argument("partitionGps: part count must be positive");
+  if (parts < 1) throw std::invalid_argument("partition_gps: part count must be positive");
   std::vector<int> owner(graph.size(), 0);
   if (parts == 1 || graph.empty()) return owner;
-  checkGraph(graph);
+  check_graph(graph);
   // METIS cannot split fewer vertices than parts; one gp per rank is then the best there is.
   if (graph.size() <= static_cast<std::size_t>(parts)) {
     std::iota(owner.begin(), owner.end(), 0);
@@ -68,7 +68,7 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
     for (std::size_t b : neighbours) adjncy.push_back(static_cast<idx_t>(b));
     xadj.push_back(static_cast<idx_t>(adjncy.size()));
   }
-  std::vector<idx_t> vwgt = integerWeights(costs);
+  std::vector<idx_t> vwgt = integer_weights(costs);
   idx_t nvtxs = static_cast<idx_t>(graph.size());
   idx_t ncon = 1;
   idx_t nparts = parts;
@@ -85,7 +85,7 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
   return owner;
 }
 
-std::vector<int> keepOwners(const std::vector<int>& current, const std::vector<int>& proposed, int parts) {
+std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<int>& proposed, int parts) {
   const auto n = static_cast<std::size_t>(parts);
   std::vector<std::size_t> overlap(n * n, 0);  // overlap[new part * n + old owner]
   for (std::size_t gp = 0; gp < proposed.size(); ++gp)

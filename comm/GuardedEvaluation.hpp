@@ -9,7 +9,7 @@
 namespace csm::comm {
 
 /// True when σ, P and (if present) A are all finite.
-inline bool isFinite(const macro::PointResponse& r) {
+inline bool is_finite(const macro::PointResponse& r) {
   return r.cauchy.allFinite() && r.piola.allFinite() && (!r.has_tangent || r.tangent.allFinite());
 }
 
@@ -17,12 +17,12 @@ inline bool isFinite(const macro::PointResponse& r) {
 /// message in out.failure, a NaN or infinity a physical failure (NaN never leaves a point),
 /// and a point that does not time itself gets the measured wall time (the farm's cost).
 template <FarmPoint P>
-PointStatus evaluateGuarded(P& point, const macro::Tensor2& F, bool want_tangent, macro::PointResponse& out) {
+PointStatus evaluate_guarded(P& point, const macro::Tensor2& F, bool want_tangent, macro::PointResponse& out) {
   const auto start = std::chrono::steady_clock::now();
   PointStatus status = PointStatus::ok;
   try {
     out = point.evaluate(F, want_tangent);
-    if (out.ok && !isFinite(out)) {
+    if (out.ok && !is_finite(out)) {
       out.ok = false;
       out.failure = "non-finite stress or tangent";
     }

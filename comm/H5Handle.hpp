@@ -78,7 +78,7 @@ class H5Handle {
 };
 
 /// The table names used as group names.
-inline const char* tableName(micro::StateTable table) {
+inline const char* table_name(micro::StateTable table) {
   switch (table) {
     case micro::StateTable::ve:
       return "ve";
@@ -91,6 +91,6 @@ inline const char* tableName(micro::StateTable table) {
 }
 
 /// Silences HDF5's own error printing: every failure becomes one CheckpointError message.
-inline void silenceHdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+inline void silence_hdf5() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 }  // namespace csm::comm

@@ -31,7 +31,7 @@ class LocalFarm final : public macro::MaterialPoints {
                                   std::to_string(points_.size()) + " gps");
     out.resize(points_.size());
     for (std::size_t gp = 0; gp < points_.size(); ++gp)
-      if (evaluateGuarded(points_[gp], F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
+      if (evaluate_guarded(points_[gp], F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
         throw FarmError(gp, step_, out[gp].failure);
   }
 
@@ -50,19 +50,19 @@ class LocalFarm final : public macro::MaterialPoints {
   }
 
   /// The load step reported in FarmError messages.
-  void setLoadStep(std::int64_t step) { step_ = step; }
+  void set_load_step(std::int64_t step) { step_ = step; }
 
   [[nodiscard]] const P& point(std::size_t gp) const { return points_.at(gp); }
 
   /// Writes every committed state and `macro` to `path` (serial HDF5 through MPI_COMM_SELF).
-  void writeCheckpoint(const std::filesystem::path& path, const CheckpointHeader& header,
+  void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader& header,
                        const MacroSection& macro) const {
     std::vector<micro::FlatState> flat;
     flat.reserve(points_.size());
     for (const P& p : points_) flat.push_back(p.flatten());
     LocalStates states;
     for (std::size_t gp = 0; gp < flat.size(); ++gp) states.emplace_back(gp, &flat[gp]);
-    comm::writeCheckpoint(MPI_COMM_SELF, path, header, macro, points_.size(), states);
+    comm::write_checkpoint(MPI_COMM_SELF, path, header, macro, points_.size(), states);
   }
 
  private:

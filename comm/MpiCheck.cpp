@@ -2,7 +2,7 @@
 
 namespace csm::comm {
 
-void checkMpi(int rc, const char* what) {
+void check_mpi(int rc, const char* what) {
   if (rc == MPI_SUCCESS) return;
   char text[MPI_MAX_ERROR_STRING];
   int length = 0;
@@ -12,19 +12,19 @@ void checkMpi(int rc, const char* what) {
   throw MpiError(std::string(what) + " failed: " + std::string(text, static_cast<std::size_t>(length)));
 }
 
-int rankOf(MPI_Comm comm) {
+int rank_of(MPI_Comm comm) {
   int rank = 0;
-  checkMpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
+  check_mpi(MPI_Comm_rank(comm, &rank), "MPI_Comm_rank");
   return rank;
 }
 
-int sizeOf(MPI_Comm comm) {
+int size_of(MPI_Comm comm) {
   int size = 0;
-  checkMpi(MPI_Comm_size(comm, &size), "MPI_Comm_size");
+  check_mpi(MPI_Comm_size(comm, &size), "MPI_Comm_size");
   return size;
 }
 
-DuplicateComm::DuplicateComm(MPI_Comm parent) { checkMpi(MPI_Comm_dup(parent, &comm_), "MPI_Comm_dup"); }
+DuplicateComm::DuplicateComm(MPI_Comm parent) { check_mpi(MPI_Comm_dup(parent, &comm_), "MPI_Comm_dup"); }
 
 DuplicateComm::~DuplicateComm() {
   // Unchecked on purpose: a destructor cannot throw, and a failed free only leaks a handle.

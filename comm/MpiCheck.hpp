@@ -1,5 +1,5 @@
 #pragma once
-/// Checked MPI calls: every MPI return code goes through `checkMpi`, which throws on failure.
+/// Checked MPI calls: every MPI return code goes through `check_mpi`, which throws on failure.
 #include <mpi.h>
 
 #include <stdexcept>
@@ -14,13 +14,13 @@ class MpiError : public std::runtime_error {
 };
 
 /// Throws MpiError naming `what` when `rc` is not MPI_SUCCESS.
-void checkMpi(int rc, const char* what);
+void check_mpi(int rc, const char* what);
 
 /// Rank of this process in `comm`.
-[[nodiscard]] int rankOf(MPI_Comm comm);
+[[nodiscard]] int rank_of(MPI_Comm comm);
 
 /// Number of ranks in `comm`.
-[[nodiscard]] int sizeOf(MPI_Comm comm);
+[[nodiscard]] int size_of(MPI_Comm comm);
 
 /// A private duplicate of a communicator, freed on destruction (collectively, like its
 /// creation): the farm's messages and collectives never meet the caller's.

@@ -11,24 +11,24 @@ constexpr std::size_t kStress = 8;  // cauchy, piola (row-major)
 constexpr std::size_t kStats = 8;
 constexpr std::size_t kTangent = 16;
 
-void packTensor(const macro::Tensor2& t, double* out) {
+void pack_tensor(const macro::Tensor2& t, double* out) {
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) out[2 * i + j] = t(i, j);
 }
 
-void unpackTensor(const double* in, macro::Tensor2& t) {
+void unpack_tensor(const double* in, macro::Tensor2& t) {
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j) t(i, j) = in[2 * i + j];
 }
 }  // namespace
 
-std::size_t recordLength(bool want_tangent) { return kHead + kStress + kStats + (want_tangent ? kTangent : 0); }
+std::size_t record_length(bool want_tangent) { return kHead + kStress + kStats + (want_tangent ? kTangent : 0); }
 
-void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record) {
+void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record) {
   record[0] = static_cast<double>(status);
   record[1] = response.has_tangent ? 1.0 : 0.0;
-  packTensor(response.cauchy, record + kHead);
-  packTensor(response.piola, record + kHead + 4);
+  pack_tensor(response.cauchy, record + kHead);
+  pack_tensor(response.piola, record + kHead + 4);
   // Integer statistics stay exact as doubles up to 2^53 steps or bonds.
   const macro::MicroStatistics& s = response.stats;
   double* stats = record + kHead + kStress;
@@ -46,12 +46,12 @@ void packResponse(const macro::PointResponse& response, PointStatus status, bool
     for (int c = 0; c < 4; ++c) tangent[4 * r + c] = response.tangent(r, c);
 }
 
-PointStatus unpackResponse(const double* record, bool want_tangent, macro::PointResponse& response) {
+PointStatus unpack_response(const double* record, bool want_tangent, macro::PointResponse& response) {
   const auto status = static_cast<PointStatus>(static_cast<int>(record[0]));
   response.ok = status == PointStatus::ok;
   response.has_tangent = want_tangent && record[1] != 0.0;
-  unpackTensor(record + kHead, response.cauchy);
-  unpackTensor(record + kHead + 4, response.piola);
+  unpack_tensor(record + kHead, response.cauchy);
+  unpack_tensor(record + kHead + 4, response.piola);
   const double* stats = record + kHead + kStress;
   macro::MicroStatistics& s = response.stats;
   s.void_ratio = stats[0];
@@ -72,14 +72,14 @@ PointStatus unpackResponse(const double* record, bool want_tangent, macro::Point
   return status;
 }
 
-std::string packReasons(const ReasonList& reasons) {
+std::string pack_reasons(const ReasonList& reasons) {
   // Each entry: gp, byte length, then the text: "gp len text".
   std::string bytes;
   for (const auto& [gp, text] : reasons) bytes += std::to_string(gp) + ' ' + std::to_string(text.size()) + ' ' + text;
   return bytes;
 }
 
-ReasonList unpackReasons(const std::string& bytes) {
+ReasonList unpack_reasons(const std::string& bytes) {
   ReasonList reasons;
   const char* pos = bytes.data();
   const char* end = bytes.data() + bytes.size();

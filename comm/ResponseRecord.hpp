@@ -21,21 +21,21 @@ enum class PointStatus : int {
 };
 
 /// Number of doubles of one record.
-[[nodiscard]] std::size_t recordLength(bool want_tangent);
+[[nodiscard]] std::size_t record_length(bool want_tangent);
 
-/// Writes `response` with `status` into `record` (recordLength(want_tangent) doubles).
-void packResponse(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record);
+/// Writes `response` with `status` into `record` (record_length(want_tangent) doubles).
+void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record);
 
 /// Reads a record back into `response` (failure text excluded) and returns its status.
-PointStatus unpackResponse(const double* record, bool want_tangent, macro::PointResponse& response);
+PointStatus unpack_response(const double* record, bool want_tangent, macro::PointResponse& response);
 
 /// (gp, reason) pairs of the gps whose trial did not end ok.
 using ReasonList = std::vector<std::pair<std::size_t, std::string>>;
 
 /// Encodes reasons as one byte string for a single message.
-[[nodiscard]] std::string packReasons(const ReasonList& reasons);
+[[nodiscard]] std::string pack_reasons(const ReasonList& reasons);
 
-/// Decodes packReasons' output.
-[[nodiscard]] ReasonList unpackReasons(const std::string& bytes);
+/// Decodes pack_reasons' output.
+[[nodiscard]] ReasonList unpack_reasons(const std::string& bytes);
 
 }  // namespace csm::comm

@@ -50,7 +50,7 @@ void throughput(const BenchOptions& o, Farm& farm, int ranks) {
       "(ideal %.1f gp/s, efficiency %.3f)\n",
       ranks, o.gps, o.iterations, o.cost_s, wall, rate, ranks / o.cost_s, rate * o.cost_s / ranks);
   std::printf("message bytes per remote gp evaluation: %.1f (tangent every other iteration)\n",
-              farm.traffic().bytesPerGp());
+              farm.traffic().bytes_per_gp());
 }
 
 /// CPU time (user + system) of this process so far.
@@ -66,7 +66,7 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
   csm::comm::MacroSection macro;
   macro.reals["u"] = std::vector<double>(2 * 341, 0.25);  // a 5x10 Q8 mesh's displacements
   const auto start = std::chrono::steady_clock::now();
-  farm.writeCheckpoint(o.checkpoint, {"bench scene", "bench"}, macro);
+  farm.write_checkpoint(o.checkpoint, {"bench scene", "bench"}, macro);
   const double wall = seconds(start);
   const double bytes = double(std::filesystem::file_size(o.checkpoint));
   std::printf("checkpoint write: %zu states, %.2f MB, %.3f s, %.3f ms per state (%.1f kB each)\n", o.gps, bytes / 1e6,
@@ -77,7 +77,7 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
 /// rank that spun would add the master's idle time to its own.
 void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
   std::vector<double> all(std::size_t(ranks), 0.0);
-  csm::comm::checkMpi(MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
+  csm::comm::check_mpi(MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
   if (rank != 0) return;
   const double share = double(o.gps) * (o.iterations + 1) * o.cost_s / ranks;
   for (int r = 0; r < ranks; ++r)
@@ -86,14 +86,14 @@ void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
 }
 
 int run(const BenchOptions& o) {
-  const int rank = csm::comm::rankOf(MPI_COMM_WORLD), ranks = csm::comm::sizeOf(MPI_COMM_WORLD);
+  const int rank = csm::comm::rank_of(MPI_COMM_WORLD), ranks = csm::comm::size_of(MPI_COMM_WORLD);
   DamageSettings s;
   s.cost_s = o.cost_s;
   s.grains = o.grains;
   const double cpu_start = cpuSeconds();
   {
     Farm farm(MPI_COMM_WORLD, o.gps, [&](std::size_t gp) { return DamagePoint(gp, s); });
-    if (!farm.isMaster()) {
+    if (!farm.is_master()) {
       farm.serve();
     } else {
       throughput(o, farm, ranks);
@@ -105,7 +105,7 @@ int run(const BenchOptions& o) {
   }
   reportCpu(cpuSeconds() - cpu_start, o, rank, ranks);
   // Restart read: every rank opens the file and reads the states of a block of gps.
-  csm::comm::checkMpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  csm::comm::check_mpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
   const auto start = std::chrono::steady_clock::now();
   std::size_t read = 0;
   {
@@ -113,7 +113,7 @@ int run(const BenchOptions& o) {
     for (std::size_t gp = std::size_t(rank); gp < o.gps; gp += std::size_t(ranks), ++read)
       (void)DamagePoint::unflatten(reader.state(gp));
   }
-  csm::comm::checkMpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
+  csm::comm::check_mpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
   const double wall = seconds(start);
   if (rank == 0)
     std::printf("checkpoint read on %d ranks: %.3f s, %.3f ms per state (rank 0 read %zu)\n", ranks, wall,

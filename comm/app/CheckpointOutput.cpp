@@ -16,13 +16,13 @@ CheckpointOutput::CheckpointOutput(comm::MpiFarm<VePoint>& farm, std::filesystem
                                    int every, comm::CheckpointHeader header, int start_step)
     : farm_(farm), dir_(std::move(dir)), every_(every), header_(std::move(header)),
       last_written_(start_step) {
-  farm_.setLoadStep(start_step + 1);
+  farm_.set_load_step(start_step + 1);
 }
 
 void CheckpointOutput::on_step(const macro::StepSnapshot& s) {
   last_committed_ = s.state;
   if (every_ > 0 && s.state.step % every_ == 0) write(s.state);
-  farm_.setLoadStep(s.state.step + 1);
+  farm_.set_load_step(s.state.step + 1);
 }
 
 void CheckpointOutput::on_stop(const macro::RunStatus& status) {
@@ -49,7 +49,7 @@ std::string CheckpointOutput::save_after_failure() {
 }
 
 void CheckpointOutput::write(const macro::MacroState& state) {
-  farm_.writeCheckpoint(checkpoint_path(dir_, state.step), header_, to_macro_section(state));
+  farm_.write_checkpoint(checkpoint_path(dir_, state.step), header_, to_macro_section(state));
   last_written_ = state.step;
 }
 

@@ -159,7 +159,7 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
     start = restart->state;
     restart->reader.reset();  // collective close, on every rank
   }
-  if (!farm.isMaster()) {
+  if (!farm.is_master()) {
     farm.serve();
     return kSuccess;
   }

@@ -61,7 +61,7 @@ DrivenVolume from_scene(const config::Scene& scene) {
 DrivenVolume from_prepared(const std::string& path) {
   try {
     const comm::CheckpointReader reader(MPI_COMM_SELF, path, std::nullopt);
-    if (reader.gpCount() == 0) throw VeInputError("it holds no VE state");
+    if (reader.gp_count() == 0) throw VeInputError("it holds no VE state");
     const micro::VolumePoint point = micro::VolumePoint::unflatten(reader.state(0));
     return {point.committed(), point.contact()};
   } catch (const std::exception& e) {  // unreadable, damaged, or not VE states

@@ -60,7 +60,7 @@ class CheckpointFile : public ::testing::Test {
     macro.reals["displacement"] = {0.5, -1.0 / 3.0, 1e-300};
     macro.reals["empty"] = {};
     macro.ints["step"] = {7};
-    writeCheckpoint(MPI_COMM_SELF, path_, {"mesh: {nx: 5}\n", "abc123"}, macro, flat.size(), local);
+    write_checkpoint(MPI_COMM_SELF, path_, {"mesh: {nx: 5}\n", "abc123"}, macro, flat.size(), local);
   }
 
   /// Changes the file with HDF5's serial API, as a damaged or foreign file would be.
@@ -102,8 +102,8 @@ TEST_F(CheckpointFile, RoundTripIsBitExact) {
   write(flat);
   EXPECT_FALSE(fs::exists(path_.string() + ".tmp"));
   CheckpointReader reader(MPI_COMM_SELF, path_, 5);
-  EXPECT_EQ(reader.gpCount(), 5u);
-  EXPECT_EQ(reader.writerRanks(), 1);
+  EXPECT_EQ(reader.gp_count(), 5u);
+  EXPECT_EQ(reader.writer_ranks(), 1);
   EXPECT_EQ(reader.header().scene, "mesh: {nx: 5}\n");
   EXPECT_EQ(reader.header().git_hash, "abc123");
   EXPECT_EQ(reader.macro().ints.at("step"), std::vector<std::int64_t>{7});
@@ -118,7 +118,7 @@ TEST_F(CheckpointFile, RoundTripIsBitExact) {
 TEST_F(CheckpointFile, PreparedStatesAreReadWithoutAnExpectedCount) {
   write(states());
   CheckpointReader reader(MPI_COMM_SELF, path_, std::nullopt);
-  EXPECT_EQ(reader.gpCount(), 5u);
+  EXPECT_EQ(reader.gp_count(), 5u);
   EXPECT_TRUE(sameBits(reader.state(3), states()[3]));
   EXPECT_THROW((void)reader.state(5), CheckpointError);
 }
@@ -246,7 +246,7 @@ void flipBytes(const fs::path& path, haddr_t offset, hsize_t length) {
 /// Opens the file and reads every gp, as a restart does.
 void readEverything(const fs::path& path) {
   CheckpointReader reader(MPI_COMM_SELF, path, 5);
-  for (std::size_t gp = 0; gp < reader.gpCount(); ++gp) (void)reader.state(gp);
+  for (std::size_t gp = 0; gp < reader.gp_count(); ++gp) (void)reader.state(gp);
 }
 
 TEST_F(CheckpointFile, EveryDatasetCarriesAChecksum) {

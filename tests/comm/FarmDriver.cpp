@@ -148,9 +148,9 @@ void writeResults(const DriverOptions& o, Farm& farm, const Loading& load) {
 
 /// The master's load stepping: cut on non-convergence, reject a trial every third step.
 void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& scene) {
-  const int ranks = csm::comm::sizeOf(MPI_COMM_WORLD);
+  const int ranks = csm::comm::size_of(MPI_COMM_WORLD);
   while (load.step < o.steps) {
-    farm.setLoadStep(load.step + 1);
+    farm.set_load_step(load.step + 1);
     if ((load.step + 1) % 3 == 0) {  // a rejected trial far ahead: must leave no trace
       std::vector<csm::macro::PointResponse> out;
       farm.evaluate(trials(o.gps, load.lambda + 3.0 * load.increment), false, out);
@@ -167,7 +167,7 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
     ++load.step;
     appendCurveRow(farm, o.gps, load);
     if (o.rotate && ranks > 1) std::cerr << "migrated " << farm.migrate(rotated(farm.owners(), ranks)) << " gps\n";
-    if (load.step == o.checkpoint_at) farm.writeCheckpoint(o.checkpoint, {scene, "test"}, macroOf(load));
+    if (load.step == o.checkpoint_at) farm.write_checkpoint(o.checkpoint, {scene, "test"}, macroOf(load));
   }
   writeResults(o, farm, load);
 }
@@ -184,8 +184,8 @@ double cpuSeconds() {
 /// idle_s: a worker spinning in its wait for commands would spend about all of it.
 int checkIdleCost(const DriverOptions& o, double worker_cpu) {
   double largest = 0.0;
-  csm::comm::checkMpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD), "MPI_Reduce");
-  if (csm::comm::rankOf(MPI_COMM_WORLD) != 0) return 0;
+  csm::comm::check_mpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD), "MPI_Reduce");
+  if (csm::comm::rank_of(MPI_COMM_WORLD) != 0) return 0;
   std::cerr << "largest worker CPU time " << largest << " s over a run with " << o.idle_s << " s of master idling\n";
   if (largest <= o.max_idle_cpu) return 0;
   std::cerr << "farm driver: a waiting worker used " << largest << " s of CPU (limit " << o.max_idle_cpu << ")\n";
@@ -207,13 +207,13 @@ int run(const DriverOptions& o) {
   const Loading start = reader ? loadingOf(reader->macro()) : Loading{};
   reader.reset();  // a collective close, while every rank is still here
   const double cpu_start = cpuSeconds();
-  if (!farm.isMaster()) {
+  if (!farm.is_master()) {
     farm.serve();
     return o.idle_s > 0.0 ? checkIdleCost(o, cpuSeconds() - cpu_start) : 0;
   }
   drive(o, farm, start, scene);
-  std::cerr << "farm traffic: " << farm.traffic().bytesPerGp() << " bytes per remote gp evaluation, "
-            << farm.rebalanceCount() << " rebalances\n";
+  std::cerr << "farm traffic: " << farm.traffic().bytes_per_gp() << " bytes per remote gp evaluation, "
+            << farm.rebalance_count() << " rebalances\n";
   std::this_thread::sleep_for(std::chrono::duration<double>(o.idle_s));  // a long macro solve
   farm.stop();
   return o.idle_s > 0.0 ? checkIdleCost(o, 0.0) : 0;

@@ -79,7 +79,7 @@ TEST(LocalFarm, ExceptionBecomesFarmErrorWithGpAndStep) {
   s.failure = FailureMode::raise;
   s.failure_level = 1e-3;
   auto farm = farmOf(3, s);
-  farm.setLoadStep(12);
+  farm.set_load_step(12);
   std::vector<macro::PointResponse> out;
   try {
     farm.evaluate({stretch(5e-4), stretch(5e-4), stretch(2e-3)}, false, out);

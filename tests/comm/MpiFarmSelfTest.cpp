@@ -51,7 +51,7 @@ TEST(MpiFarmSelf, CheckpointRestartsALocalFarm) {
   mpi.commit();
   MacroSection macro;
   macro.ints["step"] = {1};
-  mpi.writeCheckpoint(path, {"scene", "hash"}, macro);
+  mpi.write_checkpoint(path, {"scene", "hash"}, macro);
   CheckpointReader reader(MPI_COMM_SELF, path, 4);
   LocalFarm<DamagePoint> restarted(4, [&](std::size_t gp) { return DamagePoint::unflatten(reader.state(gp)); });
   mpi.evaluate(shear(4, 1e-3), false, before);  // unloading: the committed damage shows

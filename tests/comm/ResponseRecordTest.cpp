@@ -23,11 +23,11 @@ bool sameBits(const double* a, const double* b, int n) { return std::memcmp(a, b
 
 TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   const macro::PointResponse in = sampleResponse();
-  std::vector<double> record(recordLength(true));
+  std::vector<double> record(record_length(true));
   EXPECT_EQ(record.size(), 34u);
-  packResponse(in, PointStatus::not_converged, true, record.data());
+  pack_response(in, PointStatus::not_converged, true, record.data());
   macro::PointResponse out;
-  EXPECT_EQ(unpackResponse(record.data(), true, out), PointStatus::not_converged);
+  EXPECT_EQ(unpack_response(record.data(), true, out), PointStatus::not_converged);
   EXPECT_FALSE(out.ok);
   EXPECT_TRUE(out.has_tangent);
   EXPECT_TRUE(sameBits(in.cauchy.data(), out.cauchy.data(), 4));
@@ -41,11 +41,11 @@ TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
 }
 
 TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
-  std::vector<double> record(recordLength(false));
+  std::vector<double> record(record_length(false));
   EXPECT_EQ(record.size(), 18u);
-  packResponse(sampleResponse(), PointStatus::ok, false, record.data());
+  pack_response(sampleResponse(), PointStatus::ok, false, record.data());
   macro::PointResponse out;
-  EXPECT_EQ(unpackResponse(record.data(), false, out), PointStatus::ok);
+  EXPECT_EQ(unpack_response(record.data(), false, out), PointStatus::ok);
   EXPECT_TRUE(out.ok);
   EXPECT_FALSE(out.has_tangent);
   EXPECT_EQ(out.tangent.norm(), 0.0);
@@ -54,9 +54,9 @@ TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
 
 TEST(ResponseRecord, ReasonsRoundTripWithSpacesAndEmptyTexts) {
   const ReasonList in{{3, "VE out of budget after 2000 steps"}, {17, ""}, {4000000000ULL, "a 12 b\nc"}};
-  EXPECT_EQ(unpackReasons(packReasons(in)), in);
-  EXPECT_TRUE(unpackReasons("").empty());
-  EXPECT_THROW((void)unpackReasons("3 50 short"), std::runtime_error);
+  EXPECT_EQ(unpack_reasons(pack_reasons(in)), in);
+  EXPECT_TRUE(unpack_reasons("").empty());
+  EXPECT_THROW((void)unpack_reasons("3 50 short"), std::runtime_error);
 }
 
 }  // namespace
