@@ -1,7 +1,8 @@
 #!/bin/bash
 # csm set-up: install what is missing from Debian's packages, configure, build, then
 #   demo  run the default scene (config/scenes/smoke.yaml) on two ranks
-#   test  run the whole test suite under ctest
+#   test  check the style of the changed lines (tools/check-style), then run the whole test
+#         suite under ctest; fails if either fails
 #   build only build
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
@@ -11,7 +12,8 @@ build=${CSM_BUILD_DIR:-$top/build}
 
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
   libhdf5-openmpi-dev libeigen3-dev libmetis-dev libboost-serialization-dev libyaml-cpp-dev
-  libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py)
+  libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-h5py
+  clang-format clang-tidy)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,6 +39,9 @@ case "$mode" in
     "${mpi[@]}" "$build/comm/app/csm" run "$top/config/scenes/smoke.yaml" --out "$out"
     echo "csm setup: results in $out" ;;
   test)
-    ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ;;
+    style=0
+    CSM_BUILD_DIR=$build bash "$top/tools/check-style" || style=$?
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    if ((style)); then echo "csm setup: tools/check-style failed (above)" >&2; exit "$style"; fi ;;
   *) echo "usage: tools/setup.sh [build|demo|test]" >&2; exit 2 ;;
 esac
