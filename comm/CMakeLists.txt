@@ -6,10 +6,15 @@ add_library(csm_comm
   CheckpointReader.cpp
   CheckpointWriter.cpp
   DurableFile.cpp
+  EvaluationRound.cpp
+  FarmCheckpoint.cpp
+  FarmLayout.cpp
   FarmTransport.cpp
+  FarmWorker.cpp
   GentleWait.cpp
   GpPartition.cpp
   MpiCheck.cpp
+  Rebalancing.cpp
   ResponseRecord.cpp
   Watchdog.cpp)
 target_include_directories(csm_comm PUBLIC ${PROJECT_SOURCE_DIR})
