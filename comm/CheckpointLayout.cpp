@@ -47,18 +47,18 @@ std::vector<SchemaEntry> parse_schema(const std::string& schema, const std::stri
 
 void write_string_attribute(hid_t object, const char* name, const std::string& value) {
   H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
-  h5Check(H5Tset_size(type.get(), value.size() + 1), "H5Tset_size");
+  h5_check(H5Tset_size(type.get(), value.size() + 1), "H5Tset_size");
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
   H5Handle attribute(H5Acreate2(object, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
                      std::string("cannot create attribute ") + name);
-  h5Check(H5Awrite(attribute.get(), type.get(), value.c_str()), std::string("cannot write attribute ") + name);
+  h5_check(H5Awrite(attribute.get(), type.get(), value.c_str()), std::string("cannot write attribute ") + name);
 }
 
 void write_int_attribute(hid_t object, const char* name, std::int64_t value) {
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose, "H5Screate");
   H5Handle attribute(H5Acreate2(object, name, H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
                      std::string("cannot create attribute ") + name);
-  h5Check(H5Awrite(attribute.get(), H5T_NATIVE_INT64, &value), std::string("cannot write attribute ") + name);
+  h5_check(H5Awrite(attribute.get(), H5T_NATIVE_INT64, &value), std::string("cannot write attribute ") + name);
 }
 
 namespace {
@@ -75,9 +75,9 @@ std::string read_string_attribute(hid_t object, const char* name, const std::str
     throw CheckpointError(where + ": attribute '" + std::string(name) + "' is not a string");
   const std::size_t size = H5Tget_size(file_type.get());
   H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose, "H5Tcopy");
-  h5Check(H5Tset_size(type.get(), size), "H5Tset_size");
+  h5_check(H5Tset_size(type.get(), size), "H5Tset_size");
   std::string value(size, '\0');
-  h5Check(H5Aread(attribute.get(), type.get(), value.data()), where + ": cannot read attribute " + name);
+  h5_check(H5Aread(attribute.get(), type.get(), value.data()), where + ": cannot read attribute " + name);
   value.resize(value.find('\0') == std::string::npos ? size : value.find('\0'));
   return value;
 }
@@ -85,7 +85,7 @@ std::string read_string_attribute(hid_t object, const char* name, const std::str
 std::int64_t read_int_attribute(hid_t object, const char* name, const std::string& where) {
   H5Handle attribute = open_attribute(object, name, where);
   std::int64_t value = 0;
-  h5Check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), where + ": cannot read attribute " + name);
+  h5_check(H5Aread(attribute.get(), H5T_NATIVE_INT64, &value), where + ": cannot read attribute " + name);
   return value;
 }
 
@@ -105,8 +105,8 @@ H5Handle checksummed_layout(std::int64_t length) {
   H5Handle layout(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "H5Pcreate (dataset layout)");
   if (length == 0) return layout;
   const hsize_t chunk = std::min<hsize_t>(static_cast<hsize_t>(length), kChunkElements);
-  h5Check(H5Pset_chunk(layout.get(), 1, &chunk), "H5Pset_chunk");
-  h5Check(H5Pset_fletcher32(layout.get()), "H5Pset_fletcher32");
+  h5_check(H5Pset_chunk(layout.get(), 1, &chunk), "H5Pset_chunk");
+  h5_check(H5Pset_fletcher32(layout.get()), "H5Pset_fletcher32");
   return layout;
 }
 
@@ -125,7 +125,7 @@ std::int64_t extent_of(hid_t dataset, const std::string& what) {
   H5Handle space(H5Dget_space(dataset), H5Sclose, what + ": no dataspace");
   if (H5Sget_simple_extent_ndims(space.get()) != 1) throw CheckpointError(what + " is not one-dimensional");
   hsize_t extent = 0;
-  h5Check(H5Sget_simple_extent_dims(space.get(), &extent, nullptr), what + ": no extent");
+  h5_check(H5Sget_simple_extent_dims(space.get(), &extent, nullptr), what + ": no extent");
   return static_cast<std::int64_t>(extent);
 }
 

@@ -58,7 +58,7 @@ template <class T>
 std::vector<T> read_whole(hid_t dataset, hid_t memory_type, const std::string& what) {
   std::vector<T> values(static_cast<std::size_t>(extent_of(dataset, what)));
   if (!values.empty())
-    h5Check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read " + what);
+    h5_check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read " + what);
   return values;
 }
 

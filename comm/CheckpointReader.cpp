@@ -14,7 +14,7 @@ std::vector<std::string> member_names(hid_t group, const std::string& where) {
     static_cast<std::vector<std::string>*>(data)->emplace_back(name);
     return 0;
   };
-  h5Check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), where + ": cannot list members");
+  h5_check(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect, &names), where + ": cannot list members");
   return names;
 }
 }  // namespace
@@ -26,7 +26,7 @@ CheckpointReader::CheckpointReader(MPI_Comm comm, const std::filesystem::path& p
   const std::string where = "checkpoint " + path.string();
   if (!std::filesystem::exists(path)) throw CheckpointError(where + " does not exist");
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
-  h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  h5_check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.get());
   if (file_ < 0) throw CheckpointError(where + " cannot be opened: not an HDF5 file, or truncated");
   try {
@@ -131,9 +131,9 @@ std::vector<T> read_rows(hid_t dataset, hid_t memory_type, std::int64_t offset, 
   if (count == 0) return values;
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
   const hsize_t start = static_cast<hsize_t>(offset), length = static_cast<hsize_t>(count);
-  h5Check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &start, nullptr, &length, nullptr), what);
+  h5_check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, &start, nullptr, &length, nullptr), what);
   H5Handle memory_space(H5Screate_simple(1, &length, nullptr), H5Sclose, what);
-  h5Check(H5Dread(dataset, memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
+  h5_check(H5Dread(dataset, memory_type, memory_space.get(), file_space.get(), H5P_DEFAULT, values.data()),
           "cannot read " + what);
   return values;
 }

@@ -26,7 +26,7 @@ void agree(MPI_Comm comm, const std::string& local_error) {
 }
 
 /// How long a rank whose HDF5 call failed may take to reach the agreement on the error before
-/// the fuse ends the job (see h5FailureFuse): the others may be held in a collective call.
+/// the fuse ends the job (see h5_failure_fuse): the others may be held in a collective call.
 constexpr double kStuckPeersS = 10.0;
 
 /// The longest a healthy collective write may take: 600 s plus 1 s per MB, far above the 0.1 s
@@ -34,11 +34,11 @@ constexpr double kStuckPeersS = 10.0;
 /// a slow shared file system's; it only has to end a write that HDF5 will never finish.
 double write_deadline(std::uintmax_t bytes) { return 600.0 + 1e-6 * static_cast<double>(bytes); }
 
-/// Installs a fuse as h5FailureFuse for a scope.
+/// Installs a fuse as h5_failure_fuse for a scope.
 class FuseScope {
  public:
-  explicit FuseScope(const FailureFuse& fuse) { h5FailureFuse = &fuse; }
-  ~FuseScope() { h5FailureFuse = nullptr; }
+  explicit FuseScope(const FailureFuse& fuse) { h5_failure_fuse = &fuse; }
+  ~FuseScope() { h5_failure_fuse = nullptr; }
   FuseScope(const FuseScope&) = delete;
   FuseScope& operator=(const FuseScope&) = delete;
 };
@@ -137,21 +137,21 @@ template <class T>
 void write_runs(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vector<T>& values,
                const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
-  if (runs.empty()) h5Check(H5Sselect_none(file_space.get()), what);
+  if (runs.empty()) h5_check(H5Sselect_none(file_space.get()), what);
   for (std::size_t i = 0; i < runs.size(); ++i)
-    h5Check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR, &runs[i][0], nullptr,
+    h5_check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR, &runs[i][0], nullptr,
                                 &runs[i][1], nullptr),
             what);
   // An empty selection still needs a valid extent: a one-element space with nothing selected.
   const hsize_t length = std::max<std::size_t>(values.size(), 1);
   H5Handle memory_space(H5Screate_simple(1, &length, nullptr), H5Sclose, what);
-  if (values.empty()) h5Check(H5Sselect_none(memory_space.get()), what);
+  if (values.empty()) h5_check(H5Sselect_none(memory_space.get()), what);
   H5Handle transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose, what);
-  h5Check(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), what);
+  h5_check(H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE), what);
   static const T dummy{};
   std::string error;
   try {
-    h5Check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
+    h5_check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
                      values.empty() ? &dummy : values.data()),
             "cannot write " + what);
   } catch (const CheckpointError& e) {
@@ -307,12 +307,12 @@ void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp, const Chec
                     const MacroSection& macro, std::size_t n_gp, const LocalStates& states, const GlobalIndex& index,
                     const micro::FlatState& model, const std::string& schema) {
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
-  h5Check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
+  h5_check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
   // The 1.10 format: its object headers and superblock carry checksums of their own (the
   // attributes and the layout are verified on opening, as the chunks are on reading), and it
   // indexes chunks without B-trees (a smoke checkpoint: 271 kB with 1.8's indexes).
-  h5Check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
-  const hid_t file = h5Check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
+  h5_check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
+  const hid_t file = h5_check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
                              "cannot create checkpoint " + tmp.string());
   write_int_attribute(file, "format_version", kCheckpointFormat);
   write_string_attribute(file, "git_hash", header.git_hash);
@@ -322,7 +322,7 @@ void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp, const Chec
               std::vector<unsigned char>(header.scene.begin(), header.scene.end()));
   write_macro(comm, file, macro);
   write_points(comm, file, states, index, model, schema);
-  h5Check(H5Fclose(file), "cannot close checkpoint " + tmp.string());
+  h5_check(H5Fclose(file), "cannot close checkpoint " + tmp.string());
 }
 
 }  // namespace

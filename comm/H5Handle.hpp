@@ -12,7 +12,7 @@ namespace csm::comm {
 
 /// The innermost description on HDF5's error stack (where the failure was first detected, e.g.
 /// "data error detected by Fletcher32 checksum"), then clears the stack; empty if none.
-inline std::string hdf5Reason() {
+inline std::string hdf5_reason() {
   std::string reason;
   auto innermost = [](unsigned, const H5E_error2_t* error, void* data) -> herr_t {
     if (error->desc && *error->desc) *static_cast<std::string*>(data) = error->desc;
@@ -23,7 +23,7 @@ inline std::string hdf5Reason() {
   return reason;
 }
 
-/// A watchdog that h5Check arms when an HDF5 call fails, with what was being written.
+/// A watchdog that h5_check arms when an HDF5 call fails, with what was being written.
 struct FailureFuse {
   Watchdog& dog;
   std::string context;  ///< what is being written, for the message
@@ -34,16 +34,16 @@ struct FailureFuse {
 /// the rank that flushes the metadata) leaves the other ranks in a collective call that rank
 /// never makes again, and unwinding itself closes handles collectively; the fuse then ends the
 /// job with the failure's message instead of a hang.
-inline thread_local const FailureFuse* h5FailureFuse = nullptr;
+inline thread_local const FailureFuse* h5_failure_fuse = nullptr;
 
 /// Throws CheckpointError with `what` (and HDF5's reason) when an HDF5 call returned a
 /// negative id or status.
-inline hid_t h5Check(hid_t rc, const std::string& what) {
+inline hid_t h5_check(hid_t rc, const std::string& what) {
   if (rc >= 0) return rc;
-  const std::string reason = hdf5Reason();
+  const std::string reason = hdf5_reason();
   const std::string message = reason.empty() ? what : what + " (HDF5: " + reason + ")";
-  if (h5FailureFuse)
-    h5FailureFuse->dog.arm(h5FailureFuse->context + message + ", with the other ranks perhaps waiting in HDF5");
+  if (h5_failure_fuse)
+    h5_failure_fuse->dog.arm(h5_failure_fuse->context + message + ", with the other ranks perhaps waiting in HDF5");
   throw CheckpointError(message);
 }
 
@@ -52,7 +52,7 @@ class H5Handle {
  public:
   using Closer = herr_t (*)(hid_t);
   H5Handle() = default;
-  H5Handle(hid_t id, Closer close, const std::string& what) : id_(h5Check(id, what)), close_(close) {}
+  H5Handle(hid_t id, Closer close, const std::string& what) : id_(h5_check(id, what)), close_(close) {}
   ~H5Handle() { reset(); }
   H5Handle(H5Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), close_(other.close_) {}
   H5Handle& operator=(H5Handle&& other) noexcept {
