@@ -18,6 +18,7 @@ namespace csm::app {
 /// checkpoint_NNNN.h5 in `dir` for converged step `step`.
 std::filesystem::path checkpoint_path(const std::filesystem::path& dir, int step);
 
+/// Rank 0's checkpoint observer of a run; borrows the farm, whose workers write with it.
 class CheckpointOutput : public macro::BiaxialObserver {
  public:
   CheckpointOutput(comm::MpiFarm<VePoint>& farm, std::filesystem::path dir, int every,

@@ -18,6 +18,7 @@ output::MeshView mesh_view(const macro::StructuredMesh& mesh);
 /// The output form of one converged step.
 output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s);
 
+/// Rank 0's observer that writes fields.h5 and the ParaView series; owns both writers.
 class FieldOutput : public macro::BiaxialObserver {
  public:
   /// `resume_after` >= 0: a restart from the checkpoint of that step (later steps set aside).

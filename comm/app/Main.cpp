@@ -17,8 +17,8 @@ using csm::app::kBadInput;
 /// `csm frobnicate` gets a message naming the subcommands rather than CLI11's generic one.
 bool names_unknown_subcommand(int argc, char** argv) {
   if (argc < 2 || argv[1][0] == '-') return false;
-  constexpr std::array<std::string_view, 4> known{"run", "check", "prepare", "ve"};
-  return std::find(known.begin(), known.end(), argv[1]) == known.end();
+  constexpr std::array<std::string_view, 4> kKnown{"run", "check", "prepare", "ve"};
+  return std::find(kKnown.begin(), kKnown.end(), argv[1]) == kKnown.end();
 }
 
 int parse_and_run(int argc, char** argv) {

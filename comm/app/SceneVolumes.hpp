@@ -27,6 +27,7 @@ class CacheMismatch : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The prepared VEs of one scene, by packing; owns them and the cache reader they came from.
 class SceneVolumes {
  public:
   explicit SceneVolumes(const config::Scene& scene);

@@ -9,6 +9,7 @@
 
 namespace csm::app {
 
+/// A DEM volume element as a farm point (comm/FarmPoint.hpp); owns its micro::VolumePoint.
 class VePoint {
  public:
   VePoint() = default;
