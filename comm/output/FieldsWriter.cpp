@@ -90,8 +90,8 @@ void FieldsWriter::create_file() {
   h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "HDF5 1.8 file format");
   file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()),
                    "creation of " + path_.string());
-  h5::write_attribute(file_.get(), "format", std::string(format_name));
-  h5::write_attribute(file_.get(), "version", format_version);
+  h5::write_attribute(file_.get(), "format", std::string(kFormatName));
+  h5::write_attribute(file_.get(), "version", kFormatVersion);
   write_mesh(file_.get(), mesh_);
   if (loading_) write_loading(file_.get(), *loading_);
   h5::H5Id steps(H5Gcreate2(file_.get(), "steps", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -103,13 +103,13 @@ void FieldsWriter::open_existing() {
   file_ = h5::H5Id(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "open of " + path_.string());
   const std::string where = "fields file " + path_.string();
   if (!h5::has_link(file_.get(), "mesh") || !h5::has_link(file_.get(), "steps") ||
-      h5::read_string_attribute(file_.get(), "format") != format_name)
+      h5::read_string_attribute(file_.get(), "format") != kFormatName)
     throw std::runtime_error(where + " is not a csm-fields file");
   const std::int64_t version = h5::read_int_attribute(file_.get(), "version");
-  if (version != format_version && version != unchecked_format_version)
+  if (version != kFormatVersion && version != kUncheckedFormatVersion)
     throw std::runtime_error(where + " has format version " + std::to_string(version) + "; this csm appends to " +
-                             std::to_string(unchecked_format_version) + " and " + std::to_string(format_version));
-  if (version == unchecked_format_version)
+                             std::to_string(kUncheckedFormatVersion) + " and " + std::to_string(kFormatVersion));
+  if (version == kUncheckedFormatVersion)
     std::cerr << "csm: warning: " << where << " has format version 1: its earlier steps carry no checksums\n";
   h5::H5Id group(H5Gopen2(file_.get(), "mesh", H5P_DEFAULT), "open of /mesh");
   if (h5::read_int_attribute(group.get(), "nx") != mesh_.nx ||

@@ -23,13 +23,14 @@ enum class FieldsFileMode {
   append   ///< a restart: open the existing file (same mesh) or create it if absent
 };
 
+/// The writer of one run's fields.h5 (see above); owns the open HDF5 file.
 class FieldsWriter {
  public:
-  inline static const char* const format_name = "csm-fields";
+  inline static const char* const kFormatName = "csm-fields";
   /// Version 2: every dataset carries a Fletcher32 checksum. A version-1 file (none) is still
   /// appended to, with a warning; the steps it gains carry checksums.
-  static constexpr std::int64_t format_version = 2;
-  static constexpr std::int64_t unchecked_format_version = 1;
+  static constexpr std::int64_t kFormatVersion = 2;
+  static constexpr std::int64_t kUncheckedFormatVersion = 1;
 
   /// In append mode, `resume_after` is the step of the checkpoint the run restarts from: the
   /// steps stored after it (written before the interruption, about to be written again) are

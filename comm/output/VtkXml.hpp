@@ -16,8 +16,8 @@ struct NamedTable {
 };
 
 /// VTK cell types used here.
-inline constexpr int vertex_cell = 1;
-inline constexpr int quadratic_quad_cell = 23;
+inline constexpr int kVertexCell = 1;
+inline constexpr int kQuadraticQuadCell = 23;
 
 /// `<DataArray type="Float64" ...>` with the table's rows as tuples.
 void write_array(std::ostream& out, const NamedTable& array);

@@ -79,7 +79,7 @@ std::string mesh_vtu(const MeshView& mesh, const FieldSnapshot& s,
   write_points(body, mesh.nodes);
   const std::vector<std::int64_t> connectivity(mesh.elements.data(),
                                                mesh.elements.data() + mesh.elements.size());
-  write_cells(body, connectivity, 8, vtk::quadratic_quad_cell);
+  write_cells(body, connectivity, 8, vtk::kQuadraticQuadCell);
   return vtu_document(mesh.node_count(), std::size_t(mesh.element_count()), body.str());
 }
 
@@ -93,7 +93,7 @@ std::string gauss_points_vtu(const MeshView& mesh, const FieldSnapshot& s,
   write_points(body, s.gp.current);
   std::vector<std::int64_t> connectivity(std::size_t(mesh.gp_count()));
   for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = std::int64_t(i);
-  write_cells(body, connectivity, 1, vtk::vertex_cell);
+  write_cells(body, connectivity, 1, vtk::kVertexCell);
   return vtu_document(mesh.gp_count(), connectivity.size(), body.str());
 }
 

@@ -17,6 +17,7 @@
 
 namespace csm::output {
 
+/// The writer of one run's ParaView files (see above); owns the `.pvd` lists it rewrites.
 class VtuWriter {
  public:
   /// `create` refuses a directory that already holds the `.pvd` series; `append` (restart) keeps
@@ -29,6 +30,7 @@ class VtuWriter {
   void write(const FieldSnapshot& snapshot);
 
  private:
+  /// One `.pvd` list: its name and its entries (the writer owns both series).
   struct Series {
     std::string name;                  ///< "mesh" or "gauss_points"
     std::vector<std::string> entries;  ///< the <DataSet .../> lines listed so far
