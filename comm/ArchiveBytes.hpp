@@ -1,10 +1,9 @@
 #pragma once
 /// Boost.Serialization to and from byte strings, and their broadcast: how states and settings
 /// travel between ranks.
-#include <mpi.h>
-
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
+#include <mpi.h>
 
 #include <sstream>
 #include <string>

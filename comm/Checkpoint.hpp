@@ -16,11 +16,10 @@
 /// is read on any other number. The point type's internals stay in its FlatState.
 #include "micro/FlatState.hpp"
 
-#include <mpi.h>
-
 #include <boost/serialization/map.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
+#include <mpi.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -76,8 +75,9 @@ using LocalStates = std::vector<std::pair<std::size_t, const micro::FlatState*>>
 /// owns (every gp of 0..n_gp-1 owned by exactly one rank); header and macro must be the same
 /// on all ranks (rank 0's are written). Written to `path`.tmp and renamed after a collective
 /// close, so a crash leaves no half-written checkpoint. Refuses to overwrite an existing file.
-void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header,
-                     const MacroSection& macro, std::size_t n_gp, const LocalStates& states);
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
+                      const CheckpointHeader& header, const MacroSection& macro, std::size_t n_gp,
+                      const LocalStates& states);
 
 /// Opens and validates a checkpoint collectively on every rank of `comm` (any rank count).
 /// Every rank then reads the states it needs with `state(gp)` (independent reads).
@@ -85,9 +85,11 @@ class CheckpointReader {
  public:
   /// Throws CheckpointError if the file is unreadable, truncated, of another format version,
   /// has missing datasets, unchecksummed datasets (version 3), a failed checksum (in the
-  /// datasets read whole here: scene, index, macro) or inconsistent offsets, or holds other than `expected_gp` gps
-  /// (no expectation: any count, e.g. a file of prepared VEs read on MPI_COMM_SELF).
-  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::optional<std::size_t> expected_gp);
+  /// datasets read whole here: scene, index, macro) or inconsistent offsets, or holds other than
+  /// `expected_gp` gps (no expectation: any count, e.g. a file of prepared VEs read on
+  /// MPI_COMM_SELF).
+  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path,
+                   std::optional<std::size_t> expected_gp);
   ~CheckpointReader();
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
@@ -120,7 +122,7 @@ class CheckpointReader {
   void read_macro();
   /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
   [[nodiscard]] H5Handle open_verified(std::int64_t parent, const std::string& name,
-                                      const std::string& prefix = "") const;
+                                       const std::string& prefix = "") const;
 
   std::filesystem::path path_;
   std::int64_t file_ = -1;  // hid_t (an int64_t), so that this header needs no HDF5

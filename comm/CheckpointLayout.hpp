@@ -31,12 +31,15 @@ std::vector<SchemaEntry> parse_schema(const std::string& schema, const std::stri
 
 void write_string_attribute(hid_t object, const char* name, const std::string& value);
 void write_int_attribute(hid_t object, const char* name, std::int64_t value);
-[[nodiscard]] std::string read_string_attribute(hid_t object, const char* name, const std::string& where);
-[[nodiscard]] std::int64_t read_int_attribute(hid_t object, const char* name, const std::string& where);
+[[nodiscard]] std::string read_string_attribute(hid_t object, const char* name,
+                                                const std::string& where);
+[[nodiscard]] std::int64_t read_int_attribute(hid_t object, const char* name,
+                                              const std::string& where);
 
 /// Opens `path` within `parent` or throws naming what is missing.
 [[nodiscard]] H5Handle open_group(hid_t parent, const std::string& path, const std::string& where);
-[[nodiscard]] H5Handle open_dataset(hid_t parent, const std::string& path, const std::string& where);
+[[nodiscard]] H5Handle open_dataset(hid_t parent, const std::string& path,
+                                    const std::string& where);
 
 /// Elements per chunk of a checkpoint dataset: the unit of its Fletcher32 checksum. Small
 /// enough that a restart reading one gp's rows decodes little besides them.
@@ -58,7 +61,8 @@ template <class T>
 std::vector<T> read_whole(hid_t dataset, hid_t memory_type, const std::string& what) {
   std::vector<T> values(static_cast<std::size_t>(extent_of(dataset, what)));
   if (!values.empty())
-    h5_check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), "cannot read " + what);
+    h5_check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+             "cannot read " + what);
   return values;
 }
 

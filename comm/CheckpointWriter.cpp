@@ -1,4 +1,8 @@
 // Collective writing of the checkpoint layout described in Checkpoint.hpp.
+//
+// One file over 250 lines on purpose: it is the write in the order it happens (agree on the
+// schema, index the rows, reserve the bytes, write into a .tmp, publish), and every step uses
+// the same few file-local helpers; split, a reader would have to follow it across files.
 #include "comm/ArchiveBytes.hpp"
 #include "comm/CheckpointLayout.hpp"
 #include "comm/DurableFile.hpp"
@@ -49,8 +53,9 @@ std::array<std::int64_t, 3> row_counts(const micro::FlatState& state, std::size_
   auto see = [&](micro::StateTable table, std::size_t length, const std::string& name) {
     auto& r = rows[static_cast<std::size_t>(table)];
     if (r >= 0 && r != static_cast<std::int64_t>(length))
-      throw CheckpointError("gp " + std::to_string(gp) + ": column " + table_name(table) + "/" + name + " has " +
-                            std::to_string(length) + " rows, its table " + std::to_string(r));
+      throw CheckpointError("gp " + std::to_string(gp) + ": column " + table_name(table) + "/" +
+                            name + " has " + std::to_string(length) + " rows, its table " +
+                            std::to_string(r));
     r = static_cast<std::int64_t>(length);
   };
   for (const auto& c : state.reals) see(c.table, c.values.size(), c.name);
@@ -81,15 +86,18 @@ struct GlobalIndex {
   std::array<std::vector<std::int64_t>, 3> count, offset;
 };
 
-GlobalIndex global_index(MPI_Comm comm, std::size_t n_gp, const LocalStates& states, const std::string& schema) {
+GlobalIndex global_index(MPI_Comm comm, std::size_t n_gp, const LocalStates& states,
+                         const std::string& schema) {
   std::vector<std::int64_t> local(4 * n_gp, 0);  // 3 tables of counts, then owners
   std::string error;
   try {
     for (const auto& [gp, state] : states) {
       if (gp >= n_gp)
-        throw CheckpointError("gp " + std::to_string(gp) + " out of range (" + std::to_string(n_gp) + " gps)");
+        throw CheckpointError("gp " + std::to_string(gp) + " out of range (" +
+                              std::to_string(n_gp) + " gps)");
       if (schema_of(*state) != schema)
-        throw CheckpointError("gp " + std::to_string(gp) + " has another column set than the others");
+        throw CheckpointError("gp " + std::to_string(gp) +
+                              " has another column set than the others");
       const auto rows = row_counts(*state, gp);
       for (std::size_t t = 0; t < 3; ++t) local[t * n_gp + gp] = rows[t];
       local[3 * n_gp + gp] += 1;
@@ -99,24 +107,27 @@ GlobalIndex global_index(MPI_Comm comm, std::size_t n_gp, const LocalStates& sta
   }
   agree(comm, error);
   std::vector<std::int64_t> global(local.size(), 0);
-  check_mpi(MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_INT64_T, MPI_SUM, comm),
-           "MPI_Allreduce (index)");
+  check_mpi(MPI_Allreduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_INT64_T,
+                          MPI_SUM, comm),
+            "MPI_Allreduce (index)");
   for (std::size_t gp = 0; gp < n_gp; ++gp)
     if (global[3 * n_gp + gp] != 1)
-      throw CheckpointError("gp " + std::to_string(gp) + " is owned by " + std::to_string(global[3 * n_gp + gp]) +
-                            " ranks, not one");
+      throw CheckpointError("gp " + std::to_string(gp) + " is owned by " +
+                            std::to_string(global[3 * n_gp + gp]) + " ranks, not one");
   GlobalIndex index;
   for (std::size_t t = 0; t < 3; ++t) {
     index.count[t].assign(global.begin() + static_cast<std::ptrdiff_t>(t * n_gp),
                           global.begin() + static_cast<std::ptrdiff_t>((t + 1) * n_gp));
     index.offset[t].assign(n_gp, 0);
-    for (std::size_t gp = 1; gp < n_gp; ++gp) index.offset[t][gp] = index.offset[t][gp - 1] + index.count[t][gp - 1];
+    for (std::size_t gp = 1; gp < n_gp; ++gp)
+      index.offset[t][gp] = index.offset[t][gp - 1] + index.count[t][gp - 1];
   }
   return index;
 }
 
 /// Contiguous file ranges (offset, count) of this rank's rows of one table, merged.
-std::vector<std::array<hsize_t, 2>> runs_of(const LocalStates& states, const GlobalIndex& index, std::size_t table) {
+std::vector<std::array<hsize_t, 2>> runs_of(const LocalStates& states, const GlobalIndex& index,
+                                            std::size_t table) {
   std::vector<std::array<hsize_t, 2>> runs;
   for (const auto& entry : states) {
     const auto offset = static_cast<hsize_t>(index.offset[table][entry.first]);
@@ -135,13 +146,13 @@ std::vector<std::array<hsize_t, 2>> runs_of(const LocalStates& states, const Glo
 /// rank, or the others would wait for it in the next collective call.
 template <class T>
 void write_runs(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vector<T>& values,
-               const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
+                const std::vector<std::array<hsize_t, 2>>& runs, const std::string& what) {
   H5Handle file_space(H5Dget_space(dataset), H5Sclose, what);
   if (runs.empty()) h5_check(H5Sselect_none(file_space.get()), what);
   for (std::size_t i = 0; i < runs.size(); ++i)
-    h5_check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR, &runs[i][0], nullptr,
-                                &runs[i][1], nullptr),
-            what);
+    h5_check(H5Sselect_hyperslab(file_space.get(), i == 0 ? H5S_SELECT_SET : H5S_SELECT_OR,
+                                 &runs[i][0], nullptr, &runs[i][1], nullptr),
+             what);
   // An empty selection still needs a valid extent: a one-element space with nothing selected.
   const hsize_t length = std::max<std::size_t>(values.size(), 1);
   H5Handle memory_space(H5Screate_simple(1, &length, nullptr), H5Sclose, what);
@@ -152,27 +163,30 @@ void write_runs(MPI_Comm comm, hid_t dataset, hid_t memory_type, const std::vect
   std::string error;
   try {
     h5_check(H5Dwrite(dataset, memory_type, memory_space.get(), file_space.get(), transfer.get(),
-                     values.empty() ? &dummy : values.data()),
-            "cannot write " + what);
+                      values.empty() ? &dummy : values.data()),
+             "cannot write " + what);
   } catch (const CheckpointError& e) {
     error = e.what();
   }
   agree(comm, error);
 }
 
-H5Handle create_dataset(hid_t parent, const std::string& name, hid_t file_type, std::int64_t length) {
+H5Handle create_dataset(hid_t parent, const std::string& name, hid_t file_type,
+                        std::int64_t length) {
   const auto extent = static_cast<hsize_t>(length);
   H5Handle space(H5Screate_simple(1, &extent, nullptr), H5Sclose, name);
   const H5Handle layout = checksummed_layout(length);
-  return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, layout.get(), H5P_DEFAULT),
+  return H5Handle(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                             layout.get(), H5P_DEFAULT),
                   H5Dclose, "cannot create dataset " + name);
 }
 
 /// An array known on every rank, written by rank 0 alone.
 template <class T>
-void write_by_root(MPI_Comm comm, hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type,
-                 const std::vector<T>& values) {
-  H5Handle dataset = create_dataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
+void write_by_root(MPI_Comm comm, hid_t parent, const std::string& name, hid_t file_type,
+                   hid_t memory_type, const std::vector<T>& values) {
+  H5Handle dataset =
+      create_dataset(parent, name, file_type, static_cast<std::int64_t>(values.size()));
   if (values.empty()) return;  // every rank knows the size: nobody writes
   const bool root = rank_of(comm) == 0;
   std::vector<std::array<hsize_t, 2>> runs;
@@ -207,7 +221,7 @@ void write_macro(MPI_Comm comm, hid_t file, const MacroSection& macro) {
 /// Concatenates one column of this rank's states, in ascending gp order.
 template <class T>
 std::vector<T> gather_column(const LocalStates& states, std::size_t column,
-                            std::vector<micro::StateColumn<T>> micro::FlatState::*columns) {
+                             std::vector<micro::StateColumn<T>> micro::FlatState::*columns) {
   std::vector<T> values;
   for (const auto& entry : states) {
     const auto& source = ((*entry.second).*columns)[column].values;
@@ -218,33 +232,37 @@ std::vector<T> gather_column(const LocalStates& states, std::size_t column,
 
 template <class T>
 void write_columns(MPI_Comm comm, hid_t points, const LocalStates& states, const GlobalIndex& index,
-                  const micro::FlatState& model, std::vector<micro::StateColumn<T>> micro::FlatState::*columns,
-                  hid_t file_type, hid_t memory_type) {
+                   const micro::FlatState& model,
+                   std::vector<micro::StateColumn<T>> micro::FlatState::*columns, hid_t file_type,
+                   hid_t memory_type) {
   const auto& list = model.*columns;
   for (std::size_t c = 0; c < list.size(); ++c) {
     const auto table = static_cast<std::size_t>(list[c].table);
-    const std::int64_t rows = index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
+    const std::int64_t rows =
+        index.count[table].empty() ? 0 : index.offset[table].back() + index.count[table].back();
     const std::string name = std::string(table_name(list[c].table)) + "/" + list[c].name;
     H5Handle dataset = create_dataset(points, name, file_type, rows);
     if (rows == 0) continue;  // no gp has rows in this table
-    write_runs(comm, dataset.get(), memory_type, gather_column(states, c, columns), runs_of(states, index, table),
-              name);
+    write_runs(comm, dataset.get(), memory_type, gather_column(states, c, columns),
+               runs_of(states, index, table), name);
   }
 }
 
 void write_points(MPI_Comm comm, hid_t file, const LocalStates& states, const GlobalIndex& index,
-                 const micro::FlatState& model, const std::string& schema) {
+                  const micro::FlatState& model, const std::string& schema) {
   H5Handle points = create_group(file, "points");
   write_string_attribute(points.get(), "columns", schema);
   for (auto table : kTables) {
     H5Handle group = create_group(points.get(), table_name(table));
     const auto t = static_cast<std::size_t>(table);
-    write_by_root(comm, group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64, index.offset[t]);
+    write_by_root(comm, group.get(), "row_offset", H5T_STD_I64LE, H5T_NATIVE_INT64,
+                  index.offset[t]);
     write_by_root(comm, group.get(), "row_count", H5T_STD_I64LE, H5T_NATIVE_INT64, index.count[t]);
   }
   write_columns(comm, points.get(), states, index, model, &micro::FlatState::reals, H5T_IEEE_F64LE,
-               H5T_NATIVE_DOUBLE);
-  write_columns(comm, points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE, H5T_NATIVE_INT64);
+                H5T_NATIVE_DOUBLE);
+  write_columns(comm, points.get(), states, index, model, &micro::FlatState::ints, H5T_STD_I64LE,
+                H5T_NATIVE_INT64);
 }
 
 /// Rank 0 checks that the final name is free; every rank gets the verdict.
@@ -272,11 +290,12 @@ micro::FlatState model_of(const std::string& schema) {
 constexpr std::uintmax_t kBytesPerDataset = 1024;
 
 /// The size of the file in bytes, from above for small datasets.
-std::uintmax_t file_bytes(const CheckpointHeader& header, const MacroSection& macro, const GlobalIndex& index,
-                         const micro::FlatState& model) {
+std::uintmax_t file_bytes(const CheckpointHeader& header, const MacroSection& macro,
+                          const GlobalIndex& index, const micro::FlatState& model) {
   const std::uintmax_t datasets =
       1 + 6 + macro.reals.size() + macro.ints.size() + model.reals.size() + model.ints.size();
-  std::uintmax_t bytes = kBytesPerDataset * datasets + header.scene.size() + 6 * 8 * index.count[0].size();
+  std::uintmax_t bytes =
+      kBytesPerDataset * datasets + header.scene.size() + 6 * 8 * index.count[0].size();
   for (const auto& [name, values] : macro.reals) bytes += 8 * values.size();
   for (const auto& [name, values] : macro.ints) bytes += 8 * values.size();
   std::array<std::uintmax_t, 3> rows{};
@@ -303,23 +322,25 @@ std::string room_for(const std::filesystem::path& tmp, std::uintmax_t needed) {
 /// closed: HDF5 1.10.8 crashes in MPI_Finalize on a file whose close has failed (on a full
 /// disk the close's final truncate fails too), while an open one is closed there in vain but
 /// safely.
-void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp, const CheckpointHeader& header,
-                    const MacroSection& macro, std::size_t n_gp, const LocalStates& states, const GlobalIndex& index,
-                    const micro::FlatState& model, const std::string& schema) {
+void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp,
+                     const CheckpointHeader& header, const MacroSection& macro, std::size_t n_gp,
+                     const LocalStates& states, const GlobalIndex& index,
+                     const micro::FlatState& model, const std::string& schema) {
   H5Handle access(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "H5Pcreate");
   h5_check(H5Pset_fapl_mpio(access.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
   // The 1.10 format: its object headers and superblock carry checksums of their own (the
   // attributes and the layout are verified on opening, as the chunks are on reading), and it
   // indexes chunks without B-trees (a smoke checkpoint: 271 kB with 1.8's indexes).
-  h5_check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110), "H5Pset_libver_bounds");
+  h5_check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V110, H5F_LIBVER_V110),
+           "H5Pset_libver_bounds");
   const hid_t file = h5_check(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access.get()),
-                             "cannot create checkpoint " + tmp.string());
+                              "cannot create checkpoint " + tmp.string());
   write_int_attribute(file, "format_version", kCheckpointFormat);
   write_string_attribute(file, "git_hash", header.git_hash);
   write_int_attribute(file, "rank_count", size_of(comm));
   write_int_attribute(file, "gp_count", static_cast<std::int64_t>(n_gp));
   write_by_root(comm, file, "scene", H5T_STD_U8LE, H5T_NATIVE_UCHAR,
-              std::vector<unsigned char>(header.scene.begin(), header.scene.end()));
+                std::vector<unsigned char>(header.scene.begin(), header.scene.end()));
   write_macro(comm, file, macro);
   write_points(comm, file, states, index, model, schema);
   h5_check(H5Fclose(file), "cannot close checkpoint " + tmp.string());
@@ -327,8 +348,9 @@ void write_temporary(MPI_Comm comm, const std::filesystem::path& tmp, const Chec
 
 }  // namespace
 
-void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header_in,
-                     const MacroSection& macro_in, std::size_t n_gp, const LocalStates& states) {
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
+                      const CheckpointHeader& header_in, const MacroSection& macro_in,
+                      std::size_t n_gp, const LocalStates& states) {
   silence_hdf5();
   const int rank = rank_of(comm);
   const bool root = rank == 0;
@@ -345,14 +367,15 @@ void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path, const Ch
   agree(comm, root ? room_for(tmp, needed) : std::string());
 
   std::string error;
-  const std::string where = "writing checkpoint " + tmp.string() + " (it needs about " + std::to_string(needed) +
-                            " bytes, " + std::to_string(free_bytes_beside(path)) +
+  const std::string where = "writing checkpoint " + tmp.string() + " (it needs about " +
+                            std::to_string(needed) + " bytes, " +
+                            std::to_string(free_bytes_beside(path)) +
                             " are free; the earlier checkpoints are untouched): ";
   Watchdog fuse(kStuckPeersS), whole(write_deadline(needed));
   const FailureFuse context{fuse, where};
   const FuseScope armed_on_failure(context);
-  const WatchdogScope guard(whole,
-                            where + "no progress (HDF5 can hold ranks that took different paths after an error)");
+  const WatchdogScope guard(
+      whole, where + "no progress (HDF5 can hold ranks that took different paths after an error)");
   try {
     write_temporary(comm, tmp, header, macro, n_gp, states, index, model, schema);
   } catch (const CheckpointError& e) {

@@ -22,16 +22,20 @@ namespace fs = std::filesystem;
 /// fsync of a file or folder: data and metadata reach the disk before the call returns.
 void sync_path(const fs::path& target, int flags, const char* what) {
   const int fd = ::open(target.c_str(), flags);
-  if (fd < 0) throw CheckpointError(std::string("cannot open ") + what + " " + target.string() + " to fsync it: " +
-                                    std::strerror(errno));
+  if (fd < 0)
+    throw CheckpointError(std::string("cannot open ") + what + " " + target.string() +
+                          " to fsync it: " + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int error = errno;
   ::close(fd);
   if (rc != 0)
-    throw CheckpointError(std::string("cannot fsync ") + what + " " + target.string() + ": " + std::strerror(error));
+    throw CheckpointError(std::string("cannot fsync ") + what + " " + target.string() + ": " +
+                          std::strerror(error));
 }
 
-fs::path folder_of(const fs::path& path) { return path.has_parent_path() ? path.parent_path() : fs::path("."); }
+fs::path folder_of(const fs::path& path) {
+  return path.has_parent_path() ? path.parent_path() : fs::path(".");
+}
 
 }  // namespace
 
@@ -41,7 +45,8 @@ double pause_in_checkpoint() {
   char* end = nullptr;
   const double seconds = std::strtod(text, &end);
   if (end == text || *end != '\0' || !(seconds >= 0.0))
-    throw CheckpointError(std::string("CSM_PAUSE_IN_CHECKPOINT='") + text + "' is not a number of seconds >= 0");
+    throw CheckpointError(std::string("CSM_PAUSE_IN_CHECKPOINT='") + text +
+                          "' is not a number of seconds >= 0");
   return seconds;
 }
 
@@ -51,7 +56,8 @@ void publish_durably(const fs::path& tmp, const fs::path& path) {
   std::error_code failure;
   fs::rename(tmp, path, failure);
   if (failure)
-    throw CheckpointError("cannot rename " + tmp.string() + " to " + path.string() + ": " + failure.message());
+    throw CheckpointError("cannot rename " + tmp.string() + " to " + path.string() + ": " +
+                          failure.message());
   sync_path(folder_of(path), O_RDONLY | O_DIRECTORY, "folder");
 }
 
@@ -63,9 +69,9 @@ void reserve_bytes(const fs::path& file, std::uintmax_t bytes) {
   if (rc != 0) {
     std::error_code ignored;
     fs::remove(file, ignored);
-    throw CheckpointError("cannot reserve the " + std::to_string(bytes) + " bytes checkpoint " + file.string() +
-                          " needs: " + std::strerror(rc) + " (" + std::to_string(free_bytes_beside(file)) +
-                          " bytes free there)");
+    throw CheckpointError("cannot reserve the " + std::to_string(bytes) + " bytes checkpoint " +
+                          file.string() + " needs: " + std::strerror(rc) + " (" +
+                          std::to_string(free_bytes_beside(file)) + " bytes free there)");
   }
 }
 

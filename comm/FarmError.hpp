@@ -13,8 +13,9 @@ namespace csm::comm {
 class FarmError : public std::runtime_error {
  public:
   FarmError(std::size_t gp, std::int64_t step, std::string reason, int rank = 0)
-      : std::runtime_error("material point gp " + std::to_string(gp) + " (rank " + std::to_string(rank) +
-                           ") failed at load step " + std::to_string(step) + ": " + reason),
+      : std::runtime_error("material point gp " + std::to_string(gp) + " (rank " +
+                           std::to_string(rank) + ") failed at load step " + std::to_string(step) +
+                           ": " + reason),
         gp_(gp),
         step_(step),
         reason_(std::move(reason)),

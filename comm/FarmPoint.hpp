@@ -16,8 +16,9 @@ namespace csm::comm {
 /// form (for checkpoints). Default-constructible so that an archive can be loaded into it.
 template <class P>
 concept FarmPoint = std::default_initializable<P> && std::movable<P> &&
-    requires(P p, const P& cp, const macro::Tensor2& F, bool want_tangent, const micro::FlatState& flat,
-             boost::archive::binary_oarchive& oa, boost::archive::binary_iarchive& ia) {
+    requires(P p, const P& cp, const macro::Tensor2& F, bool want_tangent,
+             const micro::FlatState& flat, boost::archive::binary_oarchive& oa,
+             boost::archive::binary_iarchive& ia) {
   { p.evaluate(F, want_tangent) } -> std::same_as<macro::PointResponse>;
   p.commit();
   p.rollback();

@@ -33,10 +33,11 @@ inline constexpr int kReasonTag = 7103;
 
 /// A command message: [command, argument, payload...].
 [[nodiscard]] std::vector<double> command_message(FarmCommand command, double argument,
-                                                 std::vector<double> payload = {});
+                                                  std::vector<double> payload = {});
 
 /// Starts sending `message` to `worker`; the buffer must live until the request completes.
-[[nodiscard]] MPI_Request post_send(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
+[[nodiscard]] MPI_Request post_send(MPI_Comm comm, int destination, int tag,
+                                    const std::vector<double>& message);
 
 /// Sends `message` to `worker` and waits gently for the send to complete.
 void send_gently(MPI_Comm comm, int destination, int tag, const std::vector<double>& message);
@@ -50,7 +51,9 @@ void send_reasons(MPI_Comm comm, const ReasonList& reasons);
 /// Receives the reasons message of `worker`.
 [[nodiscard]] ReasonList receive_reasons(MPI_Comm comm, int worker);
 
-/// All-to-all exchange of byte strings: outgoing[r] goes to rank r; returns what each rank sent here.
-[[nodiscard]] std::vector<std::string> exchange_bytes(MPI_Comm comm, const std::vector<std::string>& outgoing);
+/// All-to-all exchange of byte strings: outgoing[r] goes to rank r; returns what each rank sent
+/// here.
+[[nodiscard]] std::vector<std::string> exchange_bytes(MPI_Comm comm,
+                                                      const std::vector<std::string>& outgoing);
 
 }  // namespace csm::comm

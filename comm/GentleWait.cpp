@@ -2,11 +2,11 @@
 
 #include "comm/MpiCheck.hpp"
 
+#include <sys/prctl.h>
+
 #include <algorithm>
 #include <chrono>
 #include <thread>
-
-#include <sys/prctl.h>
 
 namespace csm::comm {
 

@@ -29,11 +29,11 @@ void check_graph(const GpGraph& graph) {
   for (std::size_t a = 0; a < graph.size(); ++a)
     for (std::size_t b : graph[a]) {
       if (b >= graph.size() || b == a)
-        throw std::invalid_argument("gp graph: gp " + std::to_string(a) + " has an invalid neighbour " +
-                                    std::to_string(b));
+        throw std::invalid_argument("gp graph: gp " + std::to_string(a) +
+                                    " has an invalid neighbour " + std::to_string(b));
       if (std::find(graph[b].begin(), graph[b].end(), a) == graph[b].end())
-        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " + std::to_string(b) +
-                                    " has no way back");
+        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " +
+                                    std::to_string(b) + " has no way back");
     }
 }
 
@@ -78,14 +78,18 @@ std::vector<int> partition_gps(const GpGraph& graph, const std::vector<double>& 
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;  // the same partition on every run and every rank
   options[METIS_OPTION_NUMBERING] = 0;
-  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr, &nparts,
-                                     nullptr, nullptr, options, &objval, part.data());
-  if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed with code " + std::to_string(rc));
-  std::transform(part.begin(), part.end(), owner.begin(), [](idx_t p) { return static_cast<int>(p); });
+  const int rc =
+      METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                          &nparts, nullptr, nullptr, options, &objval, part.data());
+  if (rc != METIS_OK)
+    throw std::runtime_error("METIS_PartGraphKway failed with code " + std::to_string(rc));
+  std::transform(part.begin(), part.end(), owner.begin(),
+                 [](idx_t p) { return static_cast<int>(p); });
   return owner;
 }
 
-std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<int>& proposed, int parts) {
+std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<int>& proposed,
+                             int parts) {
   const auto n = static_cast<std::size_t>(parts);
   std::vector<std::size_t> overlap(n * n, 0);  // overlap[new part * n + old owner]
   for (std::size_t gp = 0; gp < proposed.size(); ++gp)
@@ -95,18 +99,21 @@ std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<
   for (std::size_t round = 0; round < n; ++round) {
     std::size_t best = n * n;
     for (std::size_t k = 0; k < n * n; ++k)
-      if (label[k / n] < 0 && !taken[k % n] && (best == n * n || overlap[k] > overlap[best])) best = k;
+      if (label[k / n] < 0 && !taken[k % n] && (best == n * n || overlap[k] > overlap[best]))
+        best = k;
     label[best / n] = static_cast<int>(best % n);
     taken[best % n] = true;
   }
   std::vector<int> owner(proposed.size());
-  for (std::size_t gp = 0; gp < proposed.size(); ++gp) owner[gp] = label[static_cast<std::size_t>(proposed[gp])];
+  for (std::size_t gp = 0; gp < proposed.size(); ++gp)
+    owner[gp] = label[static_cast<std::size_t>(proposed[gp])];
   return owner;
 }
 
 double imbalance(const std::vector<int>& owner, const std::vector<double>& costs, int parts) {
   std::vector<double> load(static_cast<std::size_t>(parts), 0.0);
-  for (std::size_t gp = 0; gp < owner.size(); ++gp) load[static_cast<std::size_t>(owner[gp])] += costs[gp];
+  for (std::size_t gp = 0; gp < owner.size(); ++gp)
+    load[static_cast<std::size_t>(owner[gp])] += costs[gp];
   const double total = std::accumulate(load.begin(), load.end(), 0.0);
   if (!(total > 0.0)) return 1.0;
   return *std::max_element(load.begin(), load.end()) / (total / parts);

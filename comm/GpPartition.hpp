@@ -15,14 +15,17 @@ using GpGraph = std::vector<std::vector<std::size_t>>;
 
 /// Owner rank of each gp for `parts` ranks, balancing `costs` (seconds per gp; any positive
 /// scale). Deterministic for given inputs. Throws std::invalid_argument on a malformed graph.
-[[nodiscard]] std::vector<int> partition_gps(const GpGraph& graph, const std::vector<double>& costs, int parts);
+[[nodiscard]] std::vector<int> partition_gps(const GpGraph& graph, const std::vector<double>& costs,
+                                             int parts);
 
 /// `proposed` with its part labels permuted so that as many gps as possible stay with their
 /// `current` owner (greedy on the largest overlaps): METIS numbers parts arbitrarily, and a
 /// rebalance should move only the gps it must.
-[[nodiscard]] std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<int>& proposed, int parts);
+[[nodiscard]] std::vector<int> keep_owners(const std::vector<int>& current,
+                                           const std::vector<int>& proposed, int parts);
 
 /// Largest over mean of the per-rank sums of `costs` under `owner` (1 = perfect balance).
-[[nodiscard]] double imbalance(const std::vector<int>& owner, const std::vector<double>& costs, int parts);
+[[nodiscard]] double imbalance(const std::vector<int>& owner, const std::vector<double>& costs,
+                               int parts);
 
 }  // namespace csm::comm

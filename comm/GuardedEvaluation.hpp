@@ -17,7 +17,8 @@ inline bool is_finite(const macro::PointResponse& r) {
 /// message in out.failure, a NaN or infinity a physical failure (NaN never leaves a point),
 /// and a point that does not time itself gets the measured wall time (the farm's cost).
 template <FarmPoint P>
-PointStatus evaluate_guarded(P& point, const macro::Tensor2& F, bool want_tangent, macro::PointResponse& out) {
+PointStatus evaluate_guarded(P& point, const macro::Tensor2& F, bool want_tangent,
+                             macro::PointResponse& out) {
   const auto start = std::chrono::steady_clock::now();
   PointStatus status = PointStatus::ok;
   try {
@@ -39,7 +40,8 @@ PointStatus evaluate_guarded(P& point, const macro::Tensor2& F, bool want_tangen
     status = PointStatus::raised;
   }
   if (out.stats.wall_s <= 0.0)
-    out.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.stats.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return status;
 }
 

@@ -43,7 +43,8 @@ inline hid_t h5_check(hid_t rc, const std::string& what) {
   const std::string reason = hdf5_reason();
   const std::string message = reason.empty() ? what : what + " (HDF5: " + reason + ")";
   if (h5_failure_fuse)
-    h5_failure_fuse->dog.arm(h5_failure_fuse->context + message + ", with the other ranks perhaps waiting in HDF5");
+    h5_failure_fuse->dog.arm(h5_failure_fuse->context + message +
+                             ", with the other ranks perhaps waiting in HDF5");
   throw CheckpointError(message);
 }
 
@@ -52,7 +53,8 @@ class H5Handle {
  public:
   using Closer = herr_t (*)(hid_t);
   H5Handle() = default;
-  H5Handle(hid_t id, Closer close, const std::string& what) : id_(h5_check(id, what)), close_(close) {}
+  H5Handle(hid_t id, Closer close, const std::string& what)
+      : id_(h5_check(id, what)), close_(close) {}
   ~H5Handle() { reset(); }
   H5Handle(H5Handle&& other) noexcept : id_(std::exchange(other.id_, -1)), close_(other.close_) {}
   H5Handle& operator=(H5Handle&& other) noexcept {

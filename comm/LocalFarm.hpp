@@ -27,8 +27,8 @@ class LocalFarm final : public macro::MaterialPoints {
   void evaluate(const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
                 std::vector<macro::PointResponse>& out) override {
     if (F_trial.size() != points_.size())
-      throw std::invalid_argument("LocalFarm::evaluate: " + std::to_string(F_trial.size()) + " F for " +
-                                  std::to_string(points_.size()) + " gps");
+      throw std::invalid_argument("LocalFarm::evaluate: " + std::to_string(F_trial.size()) +
+                                  " F for " + std::to_string(points_.size()) + " gps");
     out.resize(points_.size());
     for (std::size_t gp = 0; gp < points_.size(); ++gp)
       if (evaluate_guarded(points_[gp], F_trial[gp], want_tangent, out[gp]) == PointStatus::raised)
@@ -56,7 +56,7 @@ class LocalFarm final : public macro::MaterialPoints {
 
   /// Writes every committed state and `macro` to `path` (serial HDF5 through MPI_COMM_SELF).
   void write_checkpoint(const std::filesystem::path& path, const CheckpointHeader& header,
-                       const MacroSection& macro) const {
+                        const MacroSection& macro) const {
     std::vector<micro::FlatState> flat;
     flat.reserve(points_.size());
     for (const P& p : points_) flat.push_back(p.flatten());

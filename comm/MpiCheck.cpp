@@ -9,7 +9,8 @@ void check_mpi(int rc, const char* what) {
   // Communicators use MPI_ERRORS_RETURN only if the caller set it; the default aborts before
   // we get here, so this path reports errors from communicators configured to return them.
   if (MPI_Error_string(rc, text, &length) != MPI_SUCCESS) length = 0;
-  throw MpiError(std::string(what) + " failed: " + std::string(text, static_cast<std::size_t>(length)));
+  throw MpiError(std::string(what) +
+                 " failed: " + std::string(text, static_cast<std::size_t>(length)));
 }
 
 int rank_of(MPI_Comm comm) {
@@ -24,7 +25,9 @@ int size_of(MPI_Comm comm) {
   return size;
 }
 
-DuplicateComm::DuplicateComm(MPI_Comm parent) { check_mpi(MPI_Comm_dup(parent, &comm_), "MPI_Comm_dup"); }
+DuplicateComm::DuplicateComm(MPI_Comm parent) {
+  check_mpi(MPI_Comm_dup(parent, &comm_), "MPI_Comm_dup");
+}
 
 DuplicateComm::~DuplicateComm() {
   // Unchecked on purpose: a destructor cannot throw, and a failed free only leaks a handle.

@@ -22,9 +22,12 @@ void unpack_tensor(const double* in, macro::Tensor2& t) {
 }
 }  // namespace
 
-std::size_t record_length(bool want_tangent) { return kHead + kStress + kStats + (want_tangent ? kTangent : 0); }
+std::size_t record_length(bool want_tangent) {
+  return kHead + kStress + kStats + (want_tangent ? kTangent : 0);
+}
 
-void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record) {
+void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent,
+                   double* record) {
   record[0] = static_cast<double>(status);
   record[1] = response.has_tangent ? 1.0 : 0.0;
   pack_tensor(response.cauchy, record + kHead);
@@ -46,7 +49,8 @@ void pack_response(const macro::PointResponse& response, PointStatus status, boo
     for (int c = 0; c < 4; ++c) tangent[4 * r + c] = response.tangent(r, c);
 }
 
-PointStatus unpack_response(const double* record, bool want_tangent, macro::PointResponse& response) {
+PointStatus unpack_response(const double* record, bool want_tangent,
+                            macro::PointResponse& response) {
   const auto status = static_cast<PointStatus>(static_cast<int>(record[0]));
   response.ok = status == PointStatus::ok;
   response.has_tangent = want_tangent && record[1] != 0.0;
@@ -75,7 +79,8 @@ PointStatus unpack_response(const double* record, bool want_tangent, macro::Poin
 std::string pack_reasons(const ReasonList& reasons) {
   // Each entry: gp, byte length, then the text: "gp len text".
   std::string bytes;
-  for (const auto& [gp, text] : reasons) bytes += std::to_string(gp) + ' ' + std::to_string(text.size()) + ' ' + text;
+  for (const auto& [gp, text] : reasons)
+    bytes += std::to_string(gp) + ' ' + std::to_string(text.size()) + ' ' + text;
   return bytes;
 }
 
@@ -86,14 +91,16 @@ ReasonList unpack_reasons(const std::string& bytes) {
   auto number = [&]() {
     std::size_t value = 0;
     const auto [next, error] = std::from_chars(pos, end, value);
-    if (error != std::errc() || next == end) throw std::runtime_error("corrupt failure-reason message");
+    if (error != std::errc() || next == end)
+      throw std::runtime_error("corrupt failure-reason message");
     pos = next + 1;
     return value;
   };
   while (pos < end) {
     const std::size_t gp = number();
     const std::size_t length = number();
-    if (length > static_cast<std::size_t>(end - pos)) throw std::runtime_error("corrupt failure-reason message");
+    if (length > static_cast<std::size_t>(end - pos))
+      throw std::runtime_error("corrupt failure-reason message");
     reasons.emplace_back(gp, std::string(pos, length));
     pos += length;
   }

@@ -24,10 +24,12 @@ enum class PointStatus : int {
 [[nodiscard]] std::size_t record_length(bool want_tangent);
 
 /// Writes `response` with `status` into `record` (record_length(want_tangent) doubles).
-void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent, double* record);
+void pack_response(const macro::PointResponse& response, PointStatus status, bool want_tangent,
+                   double* record);
 
 /// Reads a record back into `response` (failure text excluded) and returns its status.
-PointStatus unpack_response(const double* record, bool want_tangent, macro::PointResponse& response);
+PointStatus unpack_response(const double* record, bool want_tangent,
+                            macro::PointResponse& response);
 
 /// (gp, reason) pairs of the gps whose trial did not end ok.
 using ReasonList = std::vector<std::pair<std::size_t, std::string>>;

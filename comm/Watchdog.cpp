@@ -41,12 +41,14 @@ void Watchdog::watch() {
       wake_.wait(lock, [this] { return quit_ || armed_; });
       continue;
     }
-    const auto deadline = armed_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline_);
+    const auto deadline =
+        armed_at_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(deadline_);
     const auto armed_at = armed_at_;
     // Woken early by quit, disarm or re-arm (a new armed_at_): the deadline is rechecked.
-    if (wake_.wait_until(lock, deadline, [&] { return quit_ || !armed_ || armed_at_ != armed_at; })) continue;
-    std::fprintf(stderr, "csm watchdog: no progress for %.1f s while %s; aborting the MPI job\n", deadline_.count(),
-                 what_.c_str());
+    if (wake_.wait_until(lock, deadline, [&] { return quit_ || !armed_ || armed_at_ != armed_at; }))
+      continue;
+    std::fprintf(stderr, "csm watchdog: no progress for %.1f s while %s; aborting the MPI job\n",
+                 deadline_.count(), what_.c_str());
     std::fflush(stderr);
     // MPI_Abort from this thread is the last resort: the main thread is stuck in a wait.
     MPI_Abort(MPI_COMM_WORLD, 3);

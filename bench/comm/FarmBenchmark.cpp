@@ -77,7 +77,8 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
 /// rank that spun would add the master's idle time to its own.
 void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
   std::vector<double> all(std::size_t(ranks), 0.0);
-  csm::comm::check_mpi(MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
+  csm::comm::check_mpi(
+      MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
   if (rank != 0) return;
   const double share = double(o.gps) * (o.iterations + 1) * o.cost_s / ranks;
   for (int r = 0; r < ranks; ++r)

@@ -14,7 +14,10 @@ std::filesystem::path checkpoint_path(const std::filesystem::path& dir, int step
 
 CheckpointOutput::CheckpointOutput(comm::MpiFarm<VePoint>& farm, std::filesystem::path dir,
                                    int every, comm::CheckpointHeader header, int start_step)
-    : farm_(farm), dir_(std::move(dir)), every_(every), header_(std::move(header)),
+    : farm_(farm),
+      dir_(std::move(dir)),
+      every_(every),
+      header_(std::move(header)),
       last_written_(start_step) {
   farm_.set_load_step(start_step + 1);
 }
@@ -37,7 +40,8 @@ void CheckpointOutput::on_stop(const macro::RunStatus& status) {
 std::string CheckpointOutput::save_after_failure() {
   if (!last_committed_) return "no load step converged since step " + std::to_string(last_written_);
   if (last_committed_->step <= last_written_)
-    return "the checkpoint of the last committed step " + std::to_string(last_written_) + " is written";
+    return "the checkpoint of the last committed step " + std::to_string(last_written_) +
+           " is written";
   const std::filesystem::path path = checkpoint_path(dir_, last_committed_->step);
   try {
     farm_.rollback();

@@ -57,7 +57,7 @@ int prepare_and_write(const PrepareOptions& options, config::Scene scene) {
   comm::LocalStates states;
   for (std::size_t k = 0; k < flats.size(); ++k) states.emplace_back(k, &flats[k]);
   comm::write_checkpoint(MPI_COMM_SELF, options.out_file, {config::to_yaml(scene), kGitHash},
-                        comm::MacroSection{}, flats.size(), states);
+                         comm::MacroSection{}, flats.size(), states);
   print_root("wrote " + std::to_string(flats.size()) + " prepared VE(s) to " + options.out_file +
              "\n");
   return kSuccess;

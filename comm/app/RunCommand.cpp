@@ -49,8 +49,9 @@ void check_restart_scene(const config::Scene& written, const config::Scene& scen
                     written.loading.confining_pressure == scene.loading.confining_pressure &&
                     written.localisation == scene.localisation && same_packings(written, scene);
   if (!same)
-    throw comm::CheckpointError("the checkpoint was written for another specimen, loading or "
-                                "material than this scene's (compare its /scene with the scene)");
+    throw comm::CheckpointError(
+        "the checkpoint was written for another specimen, loading or "
+        "material than this scene's (compare its /scene with the scene)");
 }
 
 /// Collective on every rank; throws comm::CheckpointError alike on every rank.

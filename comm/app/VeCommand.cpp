@@ -71,8 +71,7 @@ DrivenVolume from_prepared(const std::string& path) {
 
 /// A packing file used as given: the scene's dimensionless contact law made dimensional with
 /// σ0 = preparation.pressure and ⟨a⟩ = the packing's own mean radius (DESIGN.md).
-DrivenVolume from_packing(const std::string& path, bool bond_touching,
-                          const config::Scene& scene) {
+DrivenVolume from_packing(const std::string& path, bool bond_touching, const config::Scene& scene) {
   std::ifstream in = open_input(path);
   const micro::Packing packing = micro::read_packing(in, path);
   double radius_sum = 0.0;
@@ -114,8 +113,7 @@ std::vector<micro::PathRow> read_path_file(const std::string& path) {
 /// flushed as it is written so a crash loses nothing already driven. Owns the open file.
 class CsvFile {
  public:
-  CsvFile(const fs::path& path, const std::string& header)
-      : file_(std::fopen(path.c_str(), "wx")) {
+  CsvFile(const fs::path& path, const std::string& header) : file_(std::fopen(path.c_str(), "wx")) {
     if (!file_)
       throw std::runtime_error("cannot create " + path.string() + ": " + std::strerror(errno));
     line(header);
@@ -137,8 +135,9 @@ class CsvFile {
 class VeCsv {
  public:
   explicit VeCsv(const fs::path& path)
-      : file_(path, "step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,"
-                    "cohesive_coordination,broken_bonds,dem_steps,converged") {}
+      : file_(path,
+              "step,F11,F12,F21,F22,s11,s12,s21,s22,void_ratio,coordination,"
+              "cohesive_coordination,broken_bonds,dem_steps,converged") {}
 
   void write(std::size_t step, const micro::VeResponse& r) {
     const Eigen::Matrix2d& F = r.deformation_gradient;
@@ -189,8 +188,8 @@ class TangentCsv {
 
 /// A = ∂P/∂F of `ve` at the F it stands at, by the scene's tangent settings (a numerical tangent
 /// drives copies of it); the tangent's own failure is the row's failure.
-micro::VeResponse tangent_at(const micro::VolumeElement& ve, const micro::ContactParameters& contact,
-                             const config::Scene& scene) {
+micro::VeResponse tangent_at(const micro::VolumeElement& ve,
+                             const micro::ContactParameters& contact, const config::Scene& scene) {
   micro::VolumePoint point(ve, contact, dynamics_settings(scene), tangent_settings(scene));
   return point.evaluate(ve.deformation_gradient(), true);
 }
@@ -214,22 +213,23 @@ int drive_and_write(const VeOptions& options, const config::Scene& scene) {
   const std::vector<micro::PathRow> rows = read_path_file(options.path_csv);
   DrivenVolume driven = volume_to_drive(options, scene);
   print_root("VE: " + std::to_string(driven.ve.grain_count()) + " grains, " +
-             std::to_string(driven.ve.bonded_count()) + " bonds; " +
-             std::to_string(rows.size()) + " path rows\n");
+             std::to_string(driven.ve.bonded_count()) + " bonds; " + std::to_string(rows.size()) +
+             " path rows\n");
   fs::create_directories(options.out_dir);
   VeCsv csv(fs::path(options.out_dir) / "ve.csv");
   std::optional<TangentCsv> tangents;
   if (options.tangent) tangents.emplace(fs::path(options.out_dir) / "tangent.csv");
   const micro::DynamicsSettings dynamics = dynamics_settings(scene);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics)
-                              .front();
+    micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics).front();
     csv.write(k + 1, r);
     print_root(progress_line(k + 1, r));
     if (r.converged && tangents) {
       const micro::VeResponse t = tangent_at(driven.ve, driven.contact, scene);
-      if (t.has_tangent) tangents->write(k + 1, t.tangent);
-      else r = t;
+      if (t.has_tangent)
+        tangents->write(k + 1, t.tangent);
+      else
+        r = t;
     }
     if (!r.converged) {
       report_error("ve", "row " + std::to_string(k + 1) + " of " + options.path_csv +

@@ -28,7 +28,7 @@ class VePoint {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & point_;
+    ar& point_;
   }
 
  private:

@@ -1,10 +1,9 @@
 #include "comm/output/FieldsWriter.hpp"
 
-#include <iostream>
-
 #include "comm/output/GpDerivedFields.hpp"
 
 #include <cstdio>
+#include <iostream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -87,7 +86,8 @@ void FieldsWriter::create_file() {
   // for writing, and this file stays open through the run, so after a SIGKILL the restart
   // could not open it again ("file is already open for write"; the fault campaign found it).
   const h5::H5Id access(H5Pcreate(H5P_FILE_ACCESS), "file access properties");
-  h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "HDF5 1.8 file format");
+  h5::check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18),
+            "HDF5 1.8 file format");
   file_ = h5::H5Id(H5Fcreate(path_.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()),
                    "creation of " + path_.string());
   h5::write_attribute(file_.get(), "format", std::string(kFormatName));
@@ -107,10 +107,12 @@ void FieldsWriter::open_existing() {
     throw std::runtime_error(where + " is not a csm-fields file");
   const std::int64_t version = h5::read_int_attribute(file_.get(), "version");
   if (version != kFormatVersion && version != kUncheckedFormatVersion)
-    throw std::runtime_error(where + " has format version " + std::to_string(version) + "; this csm appends to " +
-                             std::to_string(kUncheckedFormatVersion) + " and " + std::to_string(kFormatVersion));
+    throw std::runtime_error(where + " has format version " + std::to_string(version) +
+                             "; this csm appends to " + std::to_string(kUncheckedFormatVersion) +
+                             " and " + std::to_string(kFormatVersion));
   if (version == kUncheckedFormatVersion)
-    std::cerr << "csm: warning: " << where << " has format version 1: its earlier steps carry no checksums\n";
+    std::cerr << "csm: warning: " << where
+              << " has format version 1: its earlier steps carry no checksums\n";
   h5::H5Id group(H5Gopen2(file_.get(), "mesh", H5P_DEFAULT), "open of /mesh");
   if (h5::read_int_attribute(group.get(), "nx") != mesh_.nx ||
       h5::read_int_attribute(group.get(), "ny") != mesh_.ny)
@@ -132,8 +134,9 @@ void FieldsWriter::supersede_steps_after(std::int64_t step) {
   h5::H5Id group(H5Gcreate2(file_.get(), target.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                  "creation of /" + target);
   for (const std::string& name : later)
-    h5::check(H5Lmove(steps.get(), name.c_str(), group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
-              "move of /steps/" + name + " to /" + target);
+    h5::check(
+        H5Lmove(steps.get(), name.c_str(), group.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "move of /steps/" + name + " to /" + target);
   h5::check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush of " + path_.string());
 }
 

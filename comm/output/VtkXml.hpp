@@ -23,7 +23,8 @@ inline constexpr int kQuadraticQuadCell = 23;
 void write_array(std::ostream& out, const NamedTable& array);
 
 /// `<DataArray type="Int64" ...>` of integers.
-void write_array(std::ostream& out, const std::string& name, const std::vector<std::int64_t>& values);
+void write_array(std::ostream& out, const std::string& name,
+                 const std::vector<std::int64_t>& values);
 
 /// n x 3 points for VTK from n x 2 plane coordinates (z = 0).
 [[nodiscard]] Table plane_to_space(const Points& points);

@@ -87,7 +87,8 @@ std::string gauss_points_vtu(const MeshView& mesh, const FieldSnapshot& s,
                              const std::vector<NamedTable>& gp_fields) {
   std::ostringstream body;
   body << "<PointData>\n";
-  vtk::write_array(body, NamedTable{"reference_coordinates", vtk::plane_to_space(mesh.gauss_points)});
+  vtk::write_array(body,
+                   NamedTable{"reference_coordinates", vtk::plane_to_space(mesh.gauss_points)});
   for (const NamedTable& field : gp_fields) vtk::write_array(body, field);
   body << "</PointData>\n";
   write_points(body, s.gp.current);
@@ -139,7 +140,8 @@ std::int64_t step_of_file(const std::string& name, const std::string& series) {
   if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
       name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
     return -1;
-  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  const std::string digits =
+      name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
   if (digits.find_first_not_of("0123456789") != std::string::npos) return -1;
   return std::stoll(digits);
 }
@@ -175,7 +177,8 @@ void VtuWriter::supersede_entries_after(std::int64_t step) {
   if (!later.empty()) {
     const std::string folder = superseded_folder(directory_, step);
     std::filesystem::create_directories(directory_ / folder);
-    for (const auto& file : later) std::filesystem::rename(file, directory_ / folder / file.filename());
+    for (const auto& file : later)
+      std::filesystem::rename(file, directory_ / folder / file.filename());
   }
   for (Series* series : {&mesh_series_, &gp_series_}) {
     std::vector<std::string> kept;

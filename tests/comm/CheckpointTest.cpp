@@ -60,7 +60,8 @@ class CheckpointFile : public ::testing::Test {
     macro.reals["displacement"] = {0.5, -1.0 / 3.0, 1e-300};
     macro.reals["empty"] = {};
     macro.ints["step"] = {7};
-    write_checkpoint(MPI_COMM_SELF, path_, {"mesh: {nx: 5}\n", "abc123"}, macro, flat.size(), local);
+    write_checkpoint(MPI_COMM_SELF, path_, {"mesh: {nx: 5}\n", "abc123"}, macro, flat.size(),
+                     local);
   }
 
   /// Changes the file with HDF5's serial API, as a damaged or foreign file would be.

@@ -167,7 +167,8 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
     ++load.step;
     appendCurveRow(farm, o.gps, load);
     if (o.rotate && ranks > 1) std::cerr << "migrated " << farm.migrate(rotated(farm.owners(), ranks)) << " gps\n";
-    if (load.step == o.checkpoint_at) farm.write_checkpoint(o.checkpoint, {scene, "test"}, macroOf(load));
+    if (load.step == o.checkpoint_at)
+      farm.write_checkpoint(o.checkpoint, {scene, "test"}, macroOf(load));
   }
   writeResults(o, farm, load);
 }
@@ -184,7 +185,8 @@ double cpuSeconds() {
 /// idle_s: a worker spinning in its wait for commands would spend about all of it.
 int checkIdleCost(const DriverOptions& o, double worker_cpu) {
   double largest = 0.0;
-  csm::comm::check_mpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD), "MPI_Reduce");
+  csm::comm::check_mpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD),
+                       "MPI_Reduce");
   if (csm::comm::rank_of(MPI_COMM_WORLD) != 0) return 0;
   std::cerr << "largest worker CPU time " << largest << " s over a run with " << o.idle_s << " s of master idling\n";
   if (largest <= o.max_idle_cpu) return 0;
@@ -212,8 +214,8 @@ int run(const DriverOptions& o) {
     return o.idle_s > 0.0 ? checkIdleCost(o, cpuSeconds() - cpu_start) : 0;
   }
   drive(o, farm, start, scene);
-  std::cerr << "farm traffic: " << farm.traffic().bytes_per_gp() << " bytes per remote gp evaluation, "
-            << farm.rebalance_count() << " rebalances\n";
+  std::cerr << "farm traffic: " << farm.traffic().bytes_per_gp()
+            << " bytes per remote gp evaluation, " << farm.rebalance_count() << " rebalances\n";
   std::this_thread::sleep_for(std::chrono::duration<double>(o.idle_s));  // a long macro solve
   farm.stop();
   return o.idle_s > 0.0 ? checkIdleCost(o, 0.0) : 0;
