@@ -16,11 +16,10 @@
 /// is read on any other number. The point type's internals stay in its FlatState.
 #include "micro/FlatState.hpp"
 
-#include <mpi.h>
-
 #include <boost/serialization/map.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
+#include <mpi.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -76,8 +75,9 @@ using LocalStates = std::vector<std::pair<std::size_t, const micro::FlatState*>>
 /// owns (every gp of 0..n_gp-1 owned by exactly one rank); header and macro must be the same
 /// on all ranks (rank 0's are written). Written to `path`.tmp and renamed after a collective
 /// close, so a crash leaves no half-written checkpoint. Refuses to overwrite an existing file.
-void writeCheckpoint(MPI_Comm comm, const std::filesystem::path& path, const CheckpointHeader& header,
-                     const MacroSection& macro, std::size_t n_gp, const LocalStates& states);
+void write_checkpoint(MPI_Comm comm, const std::filesystem::path& path,
+                      const CheckpointHeader& header, const MacroSection& macro, std::size_t n_gp,
+                      const LocalStates& states);
 
 /// Opens and validates a checkpoint collectively on every rank of `comm` (any rank count).
 /// Every rank then reads the states it needs with `state(gp)` (independent reads).
@@ -85,17 +85,19 @@ class CheckpointReader {
  public:
   /// Throws CheckpointError if the file is unreadable, truncated, of another format version,
   /// has missing datasets, unchecksummed datasets (version 3), a failed checksum (in the
-  /// datasets read whole here: scene, index, macro) or inconsistent offsets, or holds other than `expected_gp` gps
-  /// (no expectation: any count, e.g. a file of prepared VEs read on MPI_COMM_SELF).
-  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path, std::optional<std::size_t> expected_gp);
+  /// datasets read whole here: scene, index, macro) or inconsistent offsets, or holds other than
+  /// `expected_gp` gps (no expectation: any count, e.g. a file of prepared VEs read on
+  /// MPI_COMM_SELF).
+  CheckpointReader(MPI_Comm comm, const std::filesystem::path& path,
+                   std::optional<std::size_t> expected_gp);
   ~CheckpointReader();
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
 
   [[nodiscard]] const CheckpointHeader& header() const { return header_; }
   [[nodiscard]] const MacroSection& macro() const { return macro_; }
-  [[nodiscard]] std::size_t gpCount() const { return n_gp_; }
-  [[nodiscard]] int writerRanks() const { return writer_ranks_; }
+  [[nodiscard]] std::size_t gp_count() const { return n_gp_; }
+  [[nodiscard]] int writer_ranks() const { return writer_ranks_; }
 
   /// The committed state of `gp`, bit-exact as written; throws CheckpointError naming the
   /// dataset and the gp if a checksum of its rows fails.
@@ -115,12 +117,12 @@ class CheckpointReader {
     std::int64_t rows = 0;
   };
 
-  void readHeader(std::optional<std::size_t> expected_gp);
-  void readColumns();
-  void readMacro();
+  void read_header(std::optional<std::size_t> expected_gp);
+  void read_columns();
+  void read_macro();
   /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
-  [[nodiscard]] H5Handle openVerified(std::int64_t parent, const std::string& name,
-                                      const std::string& prefix = "") const;
+  [[nodiscard]] H5Handle open_verified(std::int64_t parent, const std::string& name,
+                                       const std::string& prefix = "") const;
 
   std::filesystem::path path_;
   std::int64_t file_ = -1;  // hid_t (an int64_t), so that this header needs no HDF5

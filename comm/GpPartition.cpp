@@ -10,7 +10,7 @@
 
 namespace csm::comm {
 
-GpGraph fallbackGraph(std::size_t n_gp) {
+GpGraph fallback_graph(std::size_t n_gp) {
   constexpr std::size_t kGpPerElement = 4;
   GpGraph graph(n_gp);
   auto link = [&](std::size_t a, std::size_t b) {
@@ -25,20 +25,20 @@ GpGraph fallbackGraph(std::size_t n_gp) {
 }
 
 namespace {
-void checkGraph(const GpGraph& graph) {
+void check_graph(const GpGraph& graph) {
   for (std::size_t a = 0; a < graph.size(); ++a)
     for (std::size_t b : graph[a]) {
       if (b >= graph.size() || b == a)
-        throw std::invalid_argument("gp graph: gp " + std::to_string(a) + " has an invalid neighbour " +
-                                    std::to_string(b));
+        throw std::invalid_argument("gp graph: gp " + std::to_string(a) +
+                                    " has an invalid neighbour " + std::to_string(b));
       if (std::find(graph[b].begin(), graph[b].end(), a) == graph[b].end())
-        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " + std::to_string(b) +
-                                    " has no way back");
+        throw std::invalid_argument("gp graph is not symmetric: " + std::to_string(a) + " -> " +
+                                    std::to_string(b) + " has no way back");
     }
 }
 
 /// METIS wants integer vertex weights: costs scaled so the largest is 10^6, at least 1.
-std::vector<idx_t> integerWeights(const std::vector<double>& costs) {
+std::vector<idx_t> integer_weights(const std::vector<double>& costs) {
   const double largest = costs.empty() ? 0.0 : *std::max_element(costs.begin(), costs.end());
   std::vector<idx_t> weights(costs.size(), 1);
   if (!(largest > 0.0)) return weights;
@@ -48,14 +48,14 @@ std::vector<idx_t> integerWeights(const std::vector<double>& costs) {
 }
 }  // namespace
 
-std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& costs, int parts) {
+std::vector<int> partition_gps(const GpGraph& graph, const std::vector<double>& costs, int parts) {
   if (costs.size() != graph.size())
-    throw std::invalid_argument("partitionGps: " + std::to_string(costs.size()) + " costs for " +
+    throw std::invalid_argument("partition_gps: " + std::to_string(costs.size()) + " costs for " +
                                 std::to_string(graph.size()) + " gps");
-  if (parts < 1) throw std::invalid_argument("partitionGps: part count must be positive");
+  if (parts < 1) throw std::invalid_argument("partition_gps: part count must be positive");
   std::vector<int> owner(graph.size(), 0);
   if (parts == 1 || graph.empty()) return owner;
-  checkGraph(graph);
+  check_graph(graph);
   // METIS cannot split fewer vertices than parts; one gp per rank is then the best there is.
   if (graph.size() <= static_cast<std::size_t>(parts)) {
     std::iota(owner.begin(), owner.end(), 0);
@@ -68,7 +68,7 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
     for (std::size_t b : neighbours) adjncy.push_back(static_cast<idx_t>(b));
     xadj.push_back(static_cast<idx_t>(adjncy.size()));
   }
-  std::vector<idx_t> vwgt = integerWeights(costs);
+  std::vector<idx_t> vwgt = integer_weights(costs);
   idx_t nvtxs = static_cast<idx_t>(graph.size());
   idx_t ncon = 1;
   idx_t nparts = parts;
@@ -78,14 +78,18 @@ std::vector<int> partitionGps(const GpGraph& graph, const std::vector<double>& c
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;  // the same partition on every run and every rank
   options[METIS_OPTION_NUMBERING] = 0;
-  const int rc = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr, &nparts,
-                                     nullptr, nullptr, options, &objval, part.data());
-  if (rc != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed with code " + std::to_string(rc));
-  std::transform(part.begin(), part.end(), owner.begin(), [](idx_t p) { return static_cast<int>(p); });
+  const int rc =
+      METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                          &nparts, nullptr, nullptr, options, &objval, part.data());
+  if (rc != METIS_OK)
+    throw std::runtime_error("METIS_PartGraphKway failed with code " + std::to_string(rc));
+  std::transform(part.begin(), part.end(), owner.begin(),
+                 [](idx_t p) { return static_cast<int>(p); });
   return owner;
 }
 
-std::vector<int> keepOwners(const std::vector<int>& current, const std::vector<int>& proposed, int parts) {
+std::vector<int> keep_owners(const std::vector<int>& current, const std::vector<int>& proposed,
+                             int parts) {
   const auto n = static_cast<std::size_t>(parts);
   std::vector<std::size_t> overlap(n * n, 0);  // overlap[new part * n + old owner]
   for (std::size_t gp = 0; gp < proposed.size(); ++gp)
@@ -95,18 +99,21 @@ std::vector<int> keepOwners(const std::vector<int>& current, const std::vector<i
   for (std::size_t round = 0; round < n; ++round) {
     std::size_t best = n * n;
     for (std::size_t k = 0; k < n * n; ++k)
-      if (label[k / n] < 0 && !taken[k % n] && (best == n * n || overlap[k] > overlap[best])) best = k;
+      if (label[k / n] < 0 && !taken[k % n] && (best == n * n || overlap[k] > overlap[best]))
+        best = k;
     label[best / n] = static_cast<int>(best % n);
     taken[best % n] = true;
   }
   std::vector<int> owner(proposed.size());
-  for (std::size_t gp = 0; gp < proposed.size(); ++gp) owner[gp] = label[static_cast<std::size_t>(proposed[gp])];
+  for (std::size_t gp = 0; gp < proposed.size(); ++gp)
+    owner[gp] = label[static_cast<std::size_t>(proposed[gp])];
   return owner;
 }
 
 double imbalance(const std::vector<int>& owner, const std::vector<double>& costs, int parts) {
   std::vector<double> load(static_cast<std::size_t>(parts), 0.0);
-  for (std::size_t gp = 0; gp < owner.size(); ++gp) load[static_cast<std::size_t>(owner[gp])] += costs[gp];
+  for (std::size_t gp = 0; gp < owner.size(); ++gp)
+    load[static_cast<std::size_t>(owner[gp])] += costs[gp];
   const double total = std::accumulate(load.begin(), load.end(), 0.0);
   if (!(total > 0.0)) return 1.0;
   return *std::max_element(load.begin(), load.end()) / (total / parts);

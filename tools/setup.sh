@@ -2,8 +2,9 @@
 # csm set-up: install what is missing from Debian's packages, configure, build, then
 #   demo  the paper's FBS02 compression on two ranks and its report (jobs/demo.sh): the last
 #         line printed is the path of report.html; exit 1 when the run stopped early
-#   test  run the whole test suite under ctest (CI runs this; it also installs chromium, for
-#         the test that opens a report in a headless browser, which skips without it)
+#   test  check the style of the changed lines (tools/check-style), then run the whole test
+#         suite under ctest, failing if either fails (CI runs this; it also installs chromium,
+#         for the test that opens a report in a headless browser, which skips without it)
 #   build only build
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
@@ -14,7 +15,7 @@ build=${CSM_BUILD_DIR:-$top/build}
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
   libhdf5-openmpi-dev libeigen3-dev libmetis-dev libboost-serialization-dev libyaml-cpp-dev
   libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
-  python3-matplotlib python3-h5py python3-yaml)
+  python3-matplotlib python3-h5py python3-yaml clang-format clang-tidy)
 # The tests' extras: an HTML5 parser, and the headless browser that opens a report (its test
 # skips, saying so, where chromium cannot be installed).
 test_packages=(python3-html5lib)
@@ -49,6 +50,9 @@ case "$mode" in
   demo)
     CSM_BUILD_DIR=$build exec bash "$top/jobs/demo.sh" "${CSM_DEMO_OUT:-$top/out/demo-$(date +%Y%m%d-%H%M%S)}" ;;
   test)
-    ctest --test-dir "$build" --output-on-failure -j "$(nproc)" ;;
+    style=0
+    CSM_BUILD_DIR=$build bash "$top/tools/check-style" || style=$?
+    ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    if ((style)); then echo "csm setup: tools/check-style failed (above)" >&2; exit "$style"; fi ;;
   *) echo "usage: tools/setup.sh [build|demo|test]" >&2; exit 2 ;;
 esac

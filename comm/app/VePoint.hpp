@@ -9,6 +9,7 @@
 
 namespace csm::app {
 
+/// A DEM volume element as a farm point (comm/FarmPoint.hpp); owns its micro::VolumePoint.
 class VePoint {
  public:
   VePoint() = default;
@@ -27,7 +28,7 @@ class VePoint {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & point_;
+    ar& point_;
   }
 
  private:

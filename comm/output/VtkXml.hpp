@@ -16,14 +16,15 @@ struct NamedTable {
 };
 
 /// VTK cell types used here.
-inline constexpr int vertex_cell = 1;
-inline constexpr int quadratic_quad_cell = 23;
+inline constexpr int kVertexCell = 1;
+inline constexpr int kQuadraticQuadCell = 23;
 
 /// `<DataArray type="Float64" ...>` with the table's rows as tuples.
 void write_array(std::ostream& out, const NamedTable& array);
 
 /// `<DataArray type="Int64" ...>` of integers.
-void write_array(std::ostream& out, const std::string& name, const std::vector<std::int64_t>& values);
+void write_array(std::ostream& out, const std::string& name,
+                 const std::vector<std::int64_t>& values);
 
 /// n x 3 points for VTK from n x 2 plane coordinates (z = 0).
 [[nodiscard]] Table plane_to_space(const Points& points);
