@@ -52,9 +52,13 @@ def load(name):
 ended = job_status(run)
 curve = load("curve_summary.json")["runs"][0]
 band = load("shear_band.json")
-print(f"run: {os.path.basename(run)}, {ended['status']} (exit {ended['exit_status']}) at "
-      f"{100 * abs(curve['final_axial_strain']):.3g} % axial strain in {ended['job_wall_s']:.0f} s "
-      f"of csm (load average {ended['load'][0]} at the start, {ended['load'][1]} at the end)")
+reached = f"{100 * abs(curve['final_axial_strain']):.3g} % axial strain"
+if ended["job_wall_s"] is None:  # a run not made by a job: no status.txt
+    print(f"run: {os.path.basename(run)}, {ended['status']} at {reached} (no status.txt)")
+else:
+    print(f"run: {os.path.basename(run)}, {ended['status']} (exit {ended['exit_status']}) at "
+          f"{reached} in {ended['job_wall_s']:.0f} s of csm (load average {ended['load'][0]} at "
+          f"the start, {ended['load'][1]} at the end)")
 print(f"readme-curve.png: {curve['rows']} rows, largest q {curve['peak_q_mpa']:.2f} MPa at "
       f"{100 * curve['axial_strain_at_peak']:.3g} %, {curve.get('rows_not_in_equilibrium')} "
       "rows not in equilibrium")
