@@ -1,10 +1,10 @@
 #pragma once
 /// The 400-grain VE of the paper (Table 1 at σ0 = 7 MPa, target Z = 3.05), prepared once per
 /// benchmark process, with the settings the benchmarks share.
+#include "micro/Preparation.hpp"
+
 #include <chrono>
 #include <cstdio>
-
-#include "micro/Preparation.hpp"
 
 namespace csm::bench {
 
@@ -15,7 +15,7 @@ inline micro::ContactParameters paper_contacts() {
 
 inline const micro::VolumeElement& paper_ve() {
   static const micro::VolumeElement ve = [] {
-    micro::PackingSettings packing;  // 400 grains, ⟨a⟩ = 0.13 mm, s = 0.2, seed 1
+    micro::PackingSettings packing;   // 400 grains, ⟨a⟩ = 0.13 mm, s = 0.2, seed 1
     micro::PreparationSettings prep;  // σ0 = 7 MPa, Z = 3.05 ± 0.1
     micro::PreparationReport report;
     const auto start = std::chrono::steady_clock::now();

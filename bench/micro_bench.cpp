@@ -1,14 +1,6 @@
 // Google Benchmark of the DEM volume element: DEM throughput under slow shear, cost of one
 // evaluation for axial increments with Gear and FIRE, of its tangent operators, of one increment
 // by dynamic relaxation against the implicit increment, size of a serialized VE.
-#include <benchmark/benchmark.h>
-
-#include <boost/archive/binary_oarchive.hpp>
-
-#include <array>
-#include <sstream>
-#include <string>
-
 #include "PreparedVe.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactForces.hpp"
@@ -16,6 +8,13 @@
 #include "micro/DemStepper.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <benchmark/benchmark.h>
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <array>
+#include <sstream>
+#include <string>
 
 namespace csm::bench {
 namespace {
@@ -185,7 +184,8 @@ void BM_Increment(benchmark::State& state) {
   state.counters["s22_MPa"] = r.cauchy(1, 1) * 1e-6;
   state.counters["broken"] = static_cast<double>(r.broken_bonds - start.broken_bonds);
   static constexpr const char* kStates[] = {"elastic", "rupture", "after peak"};
-  state.SetLabel(std::string(kStates[state.range(0)]) + (state.range(1) == 0 ? ", dynamic" : ", auto") +
+  state.SetLabel(std::string(kStates[state.range(0)]) +
+                 (state.range(1) == 0 ? ", dynamic" : ", auto") +
                  (state.range(2) == 1 ? ", tight hold" : ""));
 }
 BENCHMARK(BM_Increment)

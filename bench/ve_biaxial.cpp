@@ -1,13 +1,13 @@
 // Drained biaxial compression of one prepared 400-grain VE (σ11 = −σ3 held by the servo, F22
 // imposed): prints the response as CSV on stdout and a summary (peak, residual) on stderr.
 //   csm_micro_biaxial [gear|fire] [final axial strain] [increment] [force tolerance]
+#include "PreparedVe.hpp"
+#include "micro/MixedControl.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-
-#include "PreparedVe.hpp"
-#include "micro/MixedControl.hpp"
 
 int main(int argc, char** argv) {
   using namespace csm;
@@ -29,8 +29,9 @@ int main(int argc, char** argv) {
     rows.push_back(row);
   }
   const auto out = micro::drive_path(ve, rows, bench::paper_contacts(), s);
-  std::printf("axial_strain,q,p,volumetric_strain,broken_bonds,cohesive_coordination,dem_steps,"
-              "converged\n");
+  std::printf(
+      "axial_strain,q,p,volumetric_strain,broken_bonds,cohesive_coordination,dem_steps,"
+      "converged\n");
   double peak = 0.0, peak_strain = 0.0, wall = 0.0;
   long long steps = 0;
   for (std::size_t k = 0; k < out.size(); ++k) {

@@ -52,8 +52,7 @@ constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", 
 constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
 constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_trial"};
 constexpr std::array<std::string_view, 3> kDemSolverNames{"dynamic", "implicit", "auto"};
-constexpr std::array<std::string_view, 3> kTangentKindNames{"numerical", "contact",
-                                                            "condensed"};
+constexpr std::array<std::string_view, 3> kTangentKindNames{"numerical", "contact", "condensed"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};
 constexpr std::array<std::string_view, 3> kLineSearchNames{"bt", "basic", "l2"};
 constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacement", "step"};
@@ -125,12 +124,12 @@ struct GrainsParams {
 struct PreparationParams {
   /// σ0, Pa. Defaults to loading.confining_pressure, so the specimen starts in equilibrium.
   double pressure = 0.0;
-  double target_coordination = 3.05;     ///< Z aimed at by the compaction
-  double coordination_tolerance = 0.1;   ///< |Z - target| accepted
-  double compaction_friction = 0.35;     ///< friction during compaction (first guess when adjusted)
-  bool adjust_friction = true;           ///< search the compaction friction to reach the target Z
-  double initial_solid_fraction = 0.3;   ///< of the random gas the compaction starts from
-  std::string cache;                     ///< prepared VE file (csm prepare) to reuse; "" = none
+  double target_coordination = 3.05;    ///< Z aimed at by the compaction
+  double coordination_tolerance = 0.1;  ///< |Z - target| accepted
+  double compaction_friction = 0.35;    ///< friction during compaction (first guess when adjusted)
+  bool adjust_friction = true;          ///< search the compaction friction to reach the target Z
+  double initial_solid_fraction = 0.3;  ///< of the random gas the compaction starts from
+  std::string cache;                    ///< prepared VE file (csm prepare) to reuse; "" = none
   bool operator==(const PreparationParams&) const = default;
 };
 
@@ -141,9 +140,9 @@ struct PreparationParams {
 ///   kt  = kn / stiffness_ratio          (Pa)
 ///   fnc = normal_strength · σ0 · ⟨a⟩    (N/m, bond strength in tension)
 ///   ftc = shear_strength · σ0 · ⟨a⟩     (N/m, bond strength in shear)
-///   ℓr  = rolling_lever · μ · ⟨a⟩       (m, rolling lever arm; an unbonded contact has |M| ≤ ℓr·fn)
-///   Mc  = fnc · ℓr                      (N, bond strength in rolling)
-///   kr  = kn · ℓr²                      (N·m/m per rad, rolling stiffness)
+///   ℓr  = rolling_lever · μ · ⟨a⟩       (m, rolling lever arm; an unbonded contact has |M| ≤
+///   ℓr·fn) Mc  = fnc · ℓr                      (N, bond strength in rolling) kr  = kn · ℓr² (N·m/m
+///   per rad, rolling stiffness)
 /// A bond breaks when fn_t/fnc + (|ft|/ftc)^nf + (|M|/Mc)^nf > 1, nf = rupture_exponent.
 struct ContactParams {
   double stiffness_level = 750.0;  ///< κ = kn/σ0
@@ -159,19 +158,19 @@ struct ContactParams {
 /// DEM dynamics of a VE and the equilibrium it must reach after each imposed increment.
 struct DemParams {
   Integrator integrator = Integrator::gear;
-  double time_step_factor = 0.1;   ///< α in dt = α·√(m_min/kn)
-  double local_damping = 0.7;      ///< Cundall's non-viscous damping coefficient
-  double viscous_damping = 0.0;    ///< contact viscous damping, fraction of critical
-  double inertial_number = 1.0e-3; ///< I = ε̇·⟨a⟩·√(ρ/σ0) of the imposed increments
+  double time_step_factor = 0.1;    ///< α in dt = α·√(m_min/kn)
+  double local_damping = 0.7;       ///< Cundall's non-viscous damping coefficient
+  double viscous_damping = 0.0;     ///< contact viscous damping, fraction of critical
+  double inertial_number = 1.0e-3;  ///< I = ε̇·⟨a⟩·√(ρ/σ0) of the imposed increments
   int min_steps_per_increment = 10;
-  int hold_window = 10;            ///< steps over which the stress must be steady
+  int hold_window = 10;              ///< steps over which the stress must be steady
   double stress_tolerance = 1.0e-4;  ///< stress change over the window / max(‖σ‖, 1e-4·kn)
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
-  int max_steps = 20000;           ///< DEM step budget of one evaluation
+  int max_steps = 20000;             ///< DEM step budget of one evaluation
   TrialStart trial_start = TrialStart::committed;
   DemSolver solver = DemSolver::dynamic;
-  int implicit_max_iterations = 40;   ///< Newton corrections of one implicit sub-increment
-  double implicit_substep = 5.0e-4;   ///< largest |ΔF − I| of one implicit sub-increment
+  int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
+  double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
   bool operator==(const DemParams&) const = default;
 };
 
@@ -188,9 +187,9 @@ struct SolverParams {
   double initial_increment = 1.0e-3;  ///< axial strain per load step at the start
   double min_increment = 1.0e-6;      ///< below this the run stops with a checkpoint
   double max_increment = 5.0e-3;
-  double growth_factor = 1.5;         ///< step growth after an easy step
-  double cut_factor = 0.5;            ///< step cut after a failed step
-  int easy_iterations = 4;            ///< Newton iterations per solve at most for an easy step
+  double growth_factor = 1.5;  ///< step growth after an easy step
+  double cut_factor = 0.5;     ///< step cut after a failed step
+  int easy_iterations = 4;     ///< Newton iterations per solve at most for an easy step
   int max_iterations = 15;
   /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
   /// (modified Newton), 1: every iteration (full Newton).
@@ -200,7 +199,7 @@ struct SolverParams {
   /// forces (pressure and reactions). The force residual cannot fall below the noise of the
   /// VEs' equilibrium (5-10 N/m measured on the smoke scene).
   double residual_rtol = 1.0e-3;
-  double residual_atol = 20.0;        ///< N/m
+  double residual_atol = 20.0;  ///< N/m
   /// With the equilibrium acceptance, a further requirement when > 0: ‖du‖ < correction_rtol
   /// ‖u‖ (or ‖u − u_n‖, see below); with the correction acceptance, enough on its own.
   double correction_rtol = 0.0;
@@ -226,8 +225,8 @@ struct PathParams {
   /// and gauge the platen displacement is found by each solve, so the run follows the
   /// equilibrium path through the peak and a snap-back.
   PathControl control = PathControl::platen;
-  double gauge_bottom = 0.0;  ///< m, reference height of the gauge's lower node line
-  double gauge_top = 0.0;     ///< m, of its upper node line
+  double gauge_bottom = 0.0;      ///< m, reference height of the gauge's lower node line
+  double gauge_top = 0.0;         ///< m, of its upper node line
   double min_increment = 1.0e-7;  ///< control strain; below this the run stops
   double max_increment = 1.0e-3;
   bool operator==(const PathParams&) const = default;

@@ -84,8 +84,8 @@ std::map<std::string, std::string> apply_overrides(YAML::Node& root, const Overr
                        "unknown key" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
     }
     if (origin.count(key))
-      throw SceneError("--set " + argument, 0, key, "overridden twice (also by --set " +
-                                                        origin[key] + ")");
+      throw SceneError("--set " + argument, 0, key,
+                       "overridden twice (also by --set " + origin[key] + ")");
     origin[key] = argument;
     const YAML::Node value = parse_value(argument, key, argument.substr(eq + 1));
     const std::size_t dot = key.find('.');

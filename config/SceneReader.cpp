@@ -55,9 +55,7 @@ class ReadContext {
     const auto it = given_.find(path);
     fail_at(path, it == given_.end() ? 0 : it->second, detail);
   }
-  void note_given(const std::string& path, const YAML::Node& node) {
-    given_[path] = line_of(node);
-  }
+  void note_given(const std::string& path, const YAML::Node& node) { given_[path] = line_of(node); }
   [[nodiscard]] bool given(const std::string& path) const { return given_.count(path) > 0; }
 
  private:
@@ -104,7 +102,7 @@ void read_value(const ReadContext& ctx, const std::string& path, const YAML::Nod
 }
 
 template <class Int>
-  requires std::is_integral_v<Int>
+requires std::is_integral_v<Int>
 void read_value(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
                 const Range& range, Int& field) {
   // Read wide first, so that a huge integer is reported as out of range, not as a non-integer.
@@ -127,7 +125,7 @@ void read_value(const ReadContext& ctx, const std::string& path, const YAML::Nod
 }
 
 template <class Enum>
-  requires std::is_enum_v<Enum>
+requires std::is_enum_v<Enum>
 void read_value(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
                 const Range&, Enum& field) {
   const auto names = choices(Enum{});
@@ -174,8 +172,8 @@ class SectionReader {
     std::set<std::string> seen;
     for (const auto& entry : map_) {
       if (!entry.first.IsScalar())
-        ctx_.fail(prefix_ + "?", entry.first, "a key must be a plain name, got " +
-                                                  describe(entry.first));
+        ctx_.fail(prefix_ + "?", entry.first,
+                  "a key must be a plain name, got " + describe(entry.first));
       const std::string name = entry.first.Scalar();
       if (std::find(lister.names.begin(), lister.names.end(), name) == lister.names.end()) {
         const std::string hint = hint_for(name, lister.names);
@@ -256,17 +254,16 @@ void check_gauge(const Scene& s, const ReadContext& ctx) {
   if (p.min_increment > p.max_increment)
     ctx.fail_given(ctx.given("path.min_increment") ? "path.min_increment" : "path.max_increment",
                    "path.min_increment must not exceed path.max_increment (min " +
-                       shortest_text(p.min_increment) + ", max " +
-                       shortest_text(p.max_increment) + ")");
+                       shortest_text(p.min_increment) + ", max " + shortest_text(p.max_increment) +
+                       ")");
   if (p.control != PathControl::gauge) return;
   if (!ctx.given("path.gauge_top") || !(p.gauge_top > p.gauge_bottom))
     ctx.fail_given(ctx.given("path.gauge_top") ? "path.gauge_top" : "path.control",
                    "path.control gauge needs path.gauge_top above path.gauge_bottom (got " +
-                       shortest_text(p.gauge_bottom) + " and " + shortest_text(p.gauge_top) +
-                       ")");
+                       shortest_text(p.gauge_bottom) + " and " + shortest_text(p.gauge_top) + ")");
   const double spacing = s.specimen.height / (2.0 * s.specimen.ny);
-  for (const auto& [key, y] : {std::pair{"path.gauge_bottom", p.gauge_bottom},
-                               std::pair{"path.gauge_top", p.gauge_top}}) {
+  for (const auto& [key, y] :
+       {std::pair{"path.gauge_bottom", p.gauge_bottom}, std::pair{"path.gauge_top", p.gauge_top}}) {
     const double line = y / spacing;
     if (y > s.specimen.height || std::abs(line - std::round(line)) > 1e-9 * (2.0 * s.specimen.ny))
       ctx.fail_given(key, "must lie on a node line of the mesh, a multiple of height / (2 ny) = " +
@@ -281,17 +278,17 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
   // The name becomes a folder name (the default output folder out/<name>).
   if (s.name.empty() || s.name == "." || s.name == ".." ||
       s.name.find_first_of("/\\") != std::string::npos)
-    ctx.fail_given("name", "must be usable as a folder name (not empty, no '/'), got '" +
-                               s.name + "'");
+    ctx.fail_given("name",
+                   "must be usable as a folder name (not empty, no '/'), got '" + s.name + "'");
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);
   check_gauge(s, ctx);
   // The correction acceptance with no correction test would be the equilibrium one in disguise.
   if (s.solver.acceptance == Acceptance::correction && s.solver.correction_rtol == 0.0)
-    ctx.fail_given(ctx.given("solver.correction_rtol") ? "solver.correction_rtol"
-                                                       : "solver.acceptance",
-                   "the correction acceptance needs solver.correction_rtol > 0 (got 0)");
+    ctx.fail_given(
+        ctx.given("solver.correction_rtol") ? "solver.correction_rtol" : "solver.acceptance",
+        "the correction acceptance needs solver.correction_rtol > 0 (got 0)");
 
   const auto& [ix, iy] = s.localisation.element;
   if (ix >= s.specimen.nx || iy >= s.specimen.ny)
@@ -311,8 +308,9 @@ YAML::Node parse_document(const std::string& text, const std::string& label) {
   if (documents.empty() || documents.front().IsNull())
     throw SceneError(label, 0, "", "the scene is empty");
   if (documents.size() > 1)
-    throw SceneError(label, 0, "", "holds " + std::to_string(documents.size()) +
-                                       " YAML documents; a scene is one");
+    throw SceneError(
+        label, 0, "",
+        "holds " + std::to_string(documents.size()) + " YAML documents; a scene is one");
   if (!documents.front().IsMap())
     throw SceneError(label, line_of(documents.front()), "",
                      "a scene must be a map of sections, got " + describe(documents.front()));
@@ -338,8 +336,8 @@ Scene load_scene_file(const std::string& path, const Overrides& overrides) {
     throw SceneError(path, 0, "", "cannot read the scene file: it is a directory");
   std::ifstream in(path);
   if (!in)
-    throw SceneError(path, 0, "", std::string("cannot read the scene file: ") +
-                                      std::strerror(errno));
+    throw SceneError(path, 0, "",
+                     std::string("cannot read the scene file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw SceneError(path, 0, "", "cannot read the scene file: read error");

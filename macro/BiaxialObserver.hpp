@@ -40,9 +40,9 @@ struct StepSnapshot {
 
 /// A load-step attempt that did not converge (it is rolled back and retried smaller).
 struct FailedAttempt {
-  int step = 0;              ///< the step being attempted (state.step + 1)
-  double increment = 0.0;    ///< the increment that failed
-  std::string reason;        ///< SNES's reason and the failed gp, if any
+  int step = 0;                         ///< the step being attempted (state.step + 1)
+  double increment = 0.0;               ///< the increment that failed
+  std::string reason;                   ///< SNES's reason and the failed gp, if any
   std::vector<NewtonIterate> iterates;  ///< what Newton did before giving up
 };
 
@@ -57,7 +57,8 @@ class BiaxialObserver {
 /// Forwards every call to several observers in order (borrowed, they must outlive it).
 class ObserverList : public BiaxialObserver {
  public:
-  explicit ObserverList(std::vector<BiaxialObserver*> observers) : observers_(std::move(observers)) {}
+  explicit ObserverList(std::vector<BiaxialObserver*> observers)
+      : observers_(std::move(observers)) {}
   void on_step(const StepSnapshot& s) override {
     for (auto* o : observers_) o->on_step(s);
   }

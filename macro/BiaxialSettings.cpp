@@ -30,41 +30,44 @@ Choice choose(const std::string& what, const std::string& name,
 }  // namespace
 
 BiaxialLoading loading_from_name(const std::string& name) {
-  return choose<BiaxialLoading>("loading", name, {{"compression", BiaxialLoading::compression},
-                                                  {"extension", BiaxialLoading::extension}});
+  return choose<BiaxialLoading>(
+      "loading", name,
+      {{"compression", BiaxialLoading::compression}, {"extension", BiaxialLoading::extension}});
 }
 
 PlatenFriction platen_from_name(const std::string& name) {
-  return choose<PlatenFriction>("platen", name,
-                                {{"smooth", PlatenFriction::smooth}, {"rough", PlatenFriction::rough}});
+  return choose<PlatenFriction>(
+      "platen", name, {{"smooth", PlatenFriction::smooth}, {"rough", PlatenFriction::rough}});
 }
 
 LineSearch line_search_from_name(const std::string& name) {
-  return choose<LineSearch>("line search", name, {{"bt", LineSearch::bt},
-                                                  {"basic", LineSearch::basic},
-                                                  {"l2", LineSearch::l2}});
+  return choose<LineSearch>(
+      "line search", name,
+      {{"bt", LineSearch::bt}, {"basic", LineSearch::basic}, {"l2", LineSearch::l2}});
 }
 
 CorrectionReference correction_reference_from_name(const std::string& name) {
-  return choose<CorrectionReference>("correction reference", name,
-                                     {{"displacement", CorrectionReference::displacement},
-                                      {"step", CorrectionReference::step}});
+  return choose<CorrectionReference>(
+      "correction reference", name,
+      {{"displacement", CorrectionReference::displacement}, {"step", CorrectionReference::step}});
 }
 
 Acceptance acceptance_from_name(const std::string& name) {
-  return choose<Acceptance>("acceptance", name, {{"equilibrium", Acceptance::equilibrium},
-                                                 {"correction", Acceptance::correction}});
+  return choose<Acceptance>(
+      "acceptance", name,
+      {{"equilibrium", Acceptance::equilibrium}, {"correction", Acceptance::correction}});
 }
 
 StepPredictor predictor_from_name(const std::string& name) {
-  return choose<StepPredictor>("predictor", name, {{"axial", StepPredictor::axial},
-                                                   {"secant", StepPredictor::secant}});
+  return choose<StepPredictor>(
+      "predictor", name, {{"axial", StepPredictor::axial}, {"secant", StepPredictor::secant}});
 }
 
 PathControl path_control_from_name(const std::string& name) {
-  return choose<PathControl>("path control", name, {{"platen", PathControl::platen},
-                                                    {"lateral", PathControl::lateral},
-                                                    {"gauge", PathControl::gauge}});
+  return choose<PathControl>("path control", name,
+                             {{"platen", PathControl::platen},
+                              {"lateral", PathControl::lateral},
+                              {"gauge", PathControl::gauge}});
 }
 
 void PathFollowing::validate(const BiaxialSettings& specimen) const {

@@ -72,8 +72,8 @@ struct LoadStepping {
   double initial_increment = 1e-3;
   double min_increment = 1e-6;  ///< below this the run stops (checkpointable state)
   double max_increment = 5e-3;
-  double growth_factor = 1.5;   ///< after a step with <= easy_iterations Newton iterations per solve
-  double cut_factor = 0.5;      ///< after a failed step
+  double growth_factor = 1.5;  ///< after a step with <= easy_iterations Newton iterations per solve
+  double cut_factor = 0.5;     ///< after a failed step
   int easy_iterations = 4;
   int max_iterations = 12;
   int tangent_every = 1;        ///< see NewtonSettings
@@ -95,8 +95,8 @@ struct LoadStepping {
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
   [[nodiscard]] NewtonSettings newton() const {
-    return {residual_rtol, residual_atol, correction_rtol, max_iterations, line_search,
-            tangent_every, correction_reference, acceptance};
+    return {residual_rtol, residual_atol, correction_rtol,      max_iterations,
+            line_search,   tangent_every, correction_reference, acceptance};
   }
 };
 

@@ -40,11 +40,10 @@ Eigen::VectorXd axial_predictor(const StructuredMesh& mesh, const Eigen::VectorX
 // uniform axial field does not know; the last increment does.
 Eigen::VectorXd secant_predictor(const MacroState& state, const Eigen::VectorXd& u,
                                  double level_change) {
-  const Eigen::Map<const Eigen::VectorXd> previous(state.previous_displacements.data(),
-                                                   u.size());
+  const Eigen::Map<const Eigen::VectorXd> previous(state.previous_displacements.data(), u.size());
   const std::size_t rows = state.curve.size();
-  const double last_change = state.curve[rows - 1].axial_strain -
-                             (rows > 1 ? state.curve[rows - 2].axial_strain : 0.0);
+  const double last_change =
+      state.curve[rows - 1].axial_strain - (rows > 1 ? state.curve[rows - 2].axial_strain : 0.0);
   return u + (level_change / last_change) * (u - previous);
 }
 
@@ -60,8 +59,8 @@ BiaxialTest::BiaxialTest(const BiaxialSettings& settings, const LoadStepping& st
       path_(path),
       mesh_(settings.width, settings.height, settings.nx, settings.ny),
       problem_(mesh_),
-      reference_area_(enclosed_area(mesh_, mesh_.boundary_loop(),
-                                    Eigen::VectorXd::Zero(mesh_.dof_count()))) {
+      reference_area_(
+          enclosed_area(mesh_, mesh_.boundary_loop(), Eigen::VectorXd::Zero(mesh_.dof_count()))) {
   stepping_.validate();
   path_.validate(settings_);
   if (path_following()) measure_ = control_measure(mesh_, path_, sign());
@@ -128,17 +127,15 @@ void BiaxialTest::check_start(const MaterialPoints& points, const MacroState& st
                                 std::to_string(mesh_.gauss_point_count()) + " Gauss points");
   }
   if (state.displacements.size() != static_cast<std::size_t>(mesh_.dof_count())) {
-    throw std::invalid_argument("BiaxialTest: start state has " +
-                                std::to_string(state.displacements.size()) +
-                                " displacements for a mesh of " +
-                                std::to_string(mesh_.dof_count()) + " dofs");
+    throw std::invalid_argument(
+        "BiaxialTest: start state has " + std::to_string(state.displacements.size()) +
+        " displacements for a mesh of " + std::to_string(mesh_.dof_count()) + " dofs");
   }
   if (!state.previous_displacements.empty() &&
       state.previous_displacements.size() != state.displacements.size()) {
-    throw std::invalid_argument("BiaxialTest: start state has " +
-                                std::to_string(state.previous_displacements.size()) +
-                                " previous displacements for a mesh of " +
-                                std::to_string(mesh_.dof_count()) + " dofs");
+    throw std::invalid_argument(
+        "BiaxialTest: start state has " + std::to_string(state.previous_displacements.size()) +
+        " previous displacements for a mesh of " + std::to_string(mesh_.dof_count()) + " dofs");
   }
   if (!(state.increment > 0.0)) {
     throw std::invalid_argument("BiaxialTest: start state has a non-positive increment");
@@ -162,9 +159,8 @@ void BiaxialTest::solve_attempt(SnesNewton& newton, StepAttempt& attempt,
 // overloaded. Under path following each pass keeps the step's control target, so the platen
 // gives way as the bonds break. A failed solve, or bonds still overloaded after
 // max_rupture_passes, fails the attempt, which the caller then cuts like any other.
-void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points,
-                                  StepAttempt& attempt, const Eigen::VectorXd& u_n,
-                                  double level_n) const {
+void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, StepAttempt& attempt,
+                                  const Eigen::VectorXd& u_n, double level_n) const {
   if (stepping_.max_rupture_passes == 0) return;
   for (;;) {
     const std::int64_t broken = points.break_overloaded_bonds();
@@ -200,8 +196,9 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     const DirichletConditions bc = boundary_conditions(attempt.level);
     const bool secant = stepping_.predictor == StepPredictor::secant &&
                         state.previous_displacements.size() == static_cast<std::size_t>(u.size());
-    attempt.u = secant ? secant_predictor(state, u, sign() * (attempt.level - level))
-                       : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
+    attempt.u =
+        secant ? secant_predictor(state, u, sign() * (attempt.level - level))
+               : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
     if (path_following()) attempt.control = {rates_, platen_measure(mesh_, sign()).form, target};
     solve_attempt(newton, attempt, u, level);
@@ -322,16 +319,16 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
   NewtonSettings newton_settings = stepping_.newton();
   newton_settings.path_following = path_following();
   SnesNewton newton(problem_, points, newton_settings);
-  Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(state.displacements.data(),
-                                                        mesh_.dof_count());
+  Eigen::VectorXd u =
+      Eigen::Map<const Eigen::VectorXd>(state.displacements.data(), mesh_.dof_count());
   double level = sign() * state.axial_strain;
   while (level < settings_.final_axial_strain) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t dem_steps0 = newton.dem_steps(), dem_evaluations0 = newton.dem_evaluations();
     const std::int64_t implicit0 = newton.implicit_evaluations(),
                        iterations0 = newton.implicit_iterations(), fallbacks0 = newton.fallbacks();
-    const bool path_step = path_following() &&
-                           state.previous_displacements.size() == static_cast<std::size_t>(u.size());
+    const bool path_step = path_following() && state.previous_displacements.size() ==
+                                                   static_cast<std::size_t>(u.size());
     StepAttempt attempt = path_step ? solve_path_step(newton, points, observer, state, u, level)
                                     : solve_step(newton, points, observer, state, u, level);
     if (!attempt.report.converged) {
@@ -344,17 +341,19 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     points.commit();
     u = attempt.u;
     level = attempt.level;
-    const StepCost cost{seconds_since(t0), newton.dem_steps() - dem_steps0,
+    const StepCost cost{seconds_since(t0),
+                        newton.dem_steps() - dem_steps0,
                         newton.dem_evaluations() - dem_evaluations0,
                         newton.implicit_evaluations() - implicit0,
-                        newton.implicit_iterations() - iterations0, newton.fallbacks() - fallbacks0};
+                        newton.implicit_iterations() - iterations0,
+                        newton.fallbacks() - fallbacks0};
     const CurveRow row = record_step(attempt, newton, cost, state);
-    observer.on_step({row, state, mesh_, u, newton.deformation_gradients(), newton.responses(),
-                      attempt.report});
+    observer.on_step(
+        {row, state, mesh_, u, newton.deformation_gradients(), newton.responses(), attempt.report});
   }
   status.outcome = RunOutcome::completed;
-  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +
-                   " in " + std::to_string(state.step) + " steps";
+  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) + " in " +
+                   std::to_string(state.step) + " steps";
   observer.on_stop(status);
   return status;
 }

@@ -30,11 +30,11 @@ namespace csm::macro {
 
 /// One load step's solve: the load level tried, the last iterate and what Newton did.
 struct StepAttempt {
-  double level = 0.0;      ///< axial strain magnitude (found by the solve under path following)
+  double level = 0.0;  ///< axial strain magnitude (found by the solve under path following)
   Eigen::VectorXd u;
-  NewtonReport report;     ///< of the last solve; its iterations count every pass's
-  int rupture_passes = 0;  ///< solves after the first, each after a rupture pass
-  bool path_step = false;  ///< the step prescribed the control measure, not the platen
+  NewtonReport report;        ///< of the last solve; its iterations count every pass's
+  int rupture_passes = 0;     ///< solves after the first, each after a rupture pass
+  bool path_step = false;     ///< the step prescribed the control measure, not the platen
   ControlConstraint control;  ///< under path following: what the step prescribes
   int negative_pivots = 0;    ///< of the accepted state (SnesNewton::negative_pivots)
 };
@@ -81,11 +81,9 @@ class BiaxialTest {
   StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
                          MacroState& state, const Eigen::VectorXd& u, double level) const;
   /// A step that prescribes the control measure: state.control_increment of control strain.
-  StepAttempt solve_path_step(SnesNewton& newton, MaterialPoints& points,
-                              BiaxialObserver& observer, MacroState& state,
-                              const Eigen::VectorXd& u, double level) const;
-  [[nodiscard]] std::string stop_message(const MacroState& state,
-                                         const StepAttempt& attempt) const;
+  StepAttempt solve_path_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
+                              MacroState& state, const Eigen::VectorXd& u, double level) const;
+  [[nodiscard]] std::string stop_message(const MacroState& state, const StepAttempt& attempt) const;
   /// What a load step cost, failed attempts included (CurveRow's last three columns).
   struct StepCost {
     double wall_s = 0.0;

@@ -29,8 +29,7 @@ std::vector<int> node_line(const StructuredMesh& mesh, double y) {
 }
 }  // namespace
 
-ControlMeasure control_measure(const StructuredMesh& mesh, const PathFollowing& path,
-                               double sign) {
+ControlMeasure control_measure(const StructuredMesh& mesh, const PathFollowing& path, double sign) {
   ControlMeasure m;
   switch (path.control) {
     case PathControl::lateral:
@@ -43,7 +42,8 @@ ControlMeasure control_measure(const StructuredMesh& mesh, const PathFollowing& 
       add_mean(m, node_line(mesh, path.gauge_bottom), 1, sign);
       m.length = path.gauge_top - path.gauge_bottom;
       return m;
-    case PathControl::platen: break;
+    case PathControl::platen:
+      break;
   }
   throw std::invalid_argument("control_measure: the platen control prescribes the platen itself");
 }

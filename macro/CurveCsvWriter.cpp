@@ -21,14 +21,15 @@ CurveCsvWriter::~CurveCsvWriter() { std::fclose(file_); }
 
 std::string CurveCsvWriter::format(const CurveRow& r) {
   char line[512];
-  std::snprintf(line, sizeof line,
-                "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%lld,%lld,%.17g,%d,%d,%d,%lld,%lld,"
-                "%lld",
-                r.step, r.axial_strain, r.q, r.p, r.sigma1, r.sigma3, r.volumetric_strain,
-                r.newton_iterations, r.wall_s, static_cast<long long>(r.dem_steps),
-                static_cast<long long>(r.dem_evaluations), r.residual_ratio, r.equilibrium,
-                r.rupture_passes, r.negative_pivots, static_cast<long long>(r.implicit_evaluations),
-                static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks));
+  std::snprintf(
+      line, sizeof line,
+      "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%lld,%lld,%.17g,%d,%d,%d,%lld,%lld,"
+      "%lld",
+      r.step, r.axial_strain, r.q, r.p, r.sigma1, r.sigma3, r.volumetric_strain,
+      r.newton_iterations, r.wall_s, static_cast<long long>(r.dem_steps),
+      static_cast<long long>(r.dem_evaluations), r.residual_ratio, r.equilibrium, r.rupture_passes,
+      r.negative_pivots, static_cast<long long>(r.implicit_evaluations),
+      static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks));
   return line;
 }
 

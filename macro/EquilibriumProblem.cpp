@@ -45,7 +45,8 @@ Eigen::VectorXd EquilibriumProblem::internal_force(const std::vector<PointRespon
   Eigen::VectorXd f = Eigen::VectorXd::Zero(mesh_.dof_count());
   for (int e = 0; e < mesh_.element_count(); ++e) {
     std::array<Tensor2, 4> piola;
-    for (std::size_t k = 0; k < 4; ++k) piola[k] = points[4 * static_cast<std::size_t>(e) + k].piola;
+    for (std::size_t k = 0; k < 4; ++k)
+      piola[k] = points[4 * static_cast<std::size_t>(e) + k].piola;
     const ElementVector fe = Q8Element::internal_force(geometry(e), piola);
     for (int a = 0; a < 8; ++a) {
       f.segment<2>(2 * mesh_.element(e)[static_cast<std::size_t>(a)]) += fe.segment<2>(2 * a);
@@ -58,8 +59,10 @@ Eigen::VectorXd EquilibriumProblem::external_force(const Eigen::VectorXd& u) con
   Eigen::VectorXd f = Eigen::VectorXd::Zero(mesh_.dof_count());
   for (const PressureLoad& load : loads_) {
     for (const QuadraticEdge& edge : load.edges) {
-      const EdgeVector fe = FollowerPressure::edge_force(load.pressure, current_edge(mesh_, edge, u));
-      for (int n = 0; n < 3; ++n) f.segment<2>(2 * edge[static_cast<std::size_t>(n)]) += fe.segment<2>(2 * n);
+      const EdgeVector fe =
+          FollowerPressure::edge_force(load.pressure, current_edge(mesh_, edge, u));
+      for (int n = 0; n < 3; ++n)
+        f.segment<2>(2 * edge[static_cast<std::size_t>(n)]) += fe.segment<2>(2 * n);
     }
   }
   return f;
@@ -69,7 +72,8 @@ std::vector<PetscInt> EquilibriumProblem::nonzeros_per_row() const {
   std::vector<std::set<int>> neighbours(static_cast<std::size_t>(mesh_.node_count()));
   for (int e = 0; e < mesh_.element_count(); ++e) {
     for (int a : mesh_.element(e)) {
-      neighbours[static_cast<std::size_t>(a)].insert(mesh_.element(e).begin(), mesh_.element(e).end());
+      neighbours[static_cast<std::size_t>(a)].insert(mesh_.element(e).begin(),
+                                                     mesh_.element(e).end());
     }
   }
   std::vector<PetscInt> nnz(static_cast<std::size_t>(mesh_.dof_count()));
@@ -86,7 +90,8 @@ PetscErrorCode EquilibriumProblem::assemble_tangent(const std::vector<PointRespo
   PetscCall(MatZeroEntries(J));
   for (int e = 0; e < mesh_.element_count(); ++e) {
     std::array<Tangent4, 4> tangent;
-    for (std::size_t k = 0; k < 4; ++k) tangent[k] = points[4 * static_cast<std::size_t>(e) + k].tangent;
+    for (std::size_t k = 0; k < 4; ++k)
+      tangent[k] = points[4 * static_cast<std::size_t>(e) + k].tangent;
     const RowMajor16 Ke = Q8Element::stiffness(geometry(e), tangent);
     std::array<PetscInt, 16> dofs;
     for (std::size_t a = 0; a < 8; ++a) {

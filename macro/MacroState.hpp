@@ -12,11 +12,11 @@ namespace csm::macro {
 /// One converged load step of the biaxial test, geomechanics signs (compression positive).
 struct CurveRow {
   int step = 0;
-  double axial_strain = 0.0;  ///< -u_y(top)/height: > 0 in compression, < 0 in extension
-  double q = 0.0;             ///< sigma1 - sigma3 (< 0 in extension)
-  double p = 0.0;             ///< (sigma1 + sigma3)/2, the 2D mean stress of the plane
-  double sigma1 = 0.0;        ///< axial stress: -(platen reaction)/(current top width), Pa
-  double sigma3 = 0.0;        ///< the confining pressure, Pa
+  double axial_strain = 0.0;       ///< -u_y(top)/height: > 0 in compression, < 0 in extension
+  double q = 0.0;                  ///< sigma1 - sigma3 (< 0 in extension)
+  double p = 0.0;                  ///< (sigma1 + sigma3)/2, the 2D mean stress of the plane
+  double sigma1 = 0.0;             ///< axial stress: -(platen reaction)/(current top width), Pa
+  double sigma3 = 0.0;             ///< the confining pressure, Pa
   double volumetric_strain = 0.0;  ///< -(A - A0)/A0 from the deformed boundary
   int newton_iterations = 0;       ///< of the converged attempt, its rupture passes included
   double wall_s = 0.0;             ///< wall time of the step, failed attempts included
@@ -51,13 +51,13 @@ struct MacroState {
   /// The displacements one converged step earlier (empty before the second step): with the
   /// curve they give the last step's increment, which the secant predictor extrapolates.
   std::vector<double> previous_displacements;
-  double axial_strain = 0.0;          ///< signed, as in CurveRow
-  double increment = 0.0;             ///< next increment to try (axial strain magnitude)
+  double axial_strain = 0.0;  ///< signed, as in CurveRow
+  double increment = 0.0;     ///< next increment to try (axial strain magnitude)
   /// Under path following: the next control-strain increment to try (0: the last step's
   /// change of the measure).
   double control_increment = 0.0;
-  int step = 0;                       ///< converged steps so far
-  std::vector<CurveRow> curve;        ///< one row per converged step
+  int step = 0;                 ///< converged steps so far
+  std::vector<CurveRow> curve;  ///< one row per converged step
 };
 
 }  // namespace csm::macro

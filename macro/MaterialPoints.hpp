@@ -6,8 +6,8 @@
 /// (or, when the VEs are set to `dem.trial_start: last_trial`, from the step's last trial, so
 /// that damage done by one Newton iterate stays for the next), `commit` adopts the last trial
 /// of every gp, `rollback` discards the trials. A repeated call at the same F may answer from
-/// the last trial (a tangent asked after the stress). Implementations: analytical materials in macro/
-/// (for testing the FEM alone), the local and MPI farms of DEM volume elements in comm/.
+/// the last trial (a tangent asked after the stress). Implementations: analytical materials in
+/// macro/ (for testing the FEM alone), the local and MPI farms of DEM volume elements in comm/.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -24,13 +24,13 @@ using Tangent4 = Eigen::Matrix4d;
 /// Micro statistics of one gp's trial (zeros for analytical materials).
 struct MicroStatistics {
   double void_ratio = 0.0;
-  double coordination = 0.0;            ///< contacts per grain, Z
-  double cohesive_coordination = 0.0;   ///< bonded contacts per grain, Zc
-  std::int64_t broken_bonds = 0;        ///< bonds broken since preparation
-  double unbalanced_force_ratio = 0.0;  ///< at the end of the trial
-  std::int64_t dem_steps = 0;           ///< DEM steps spent on this trial (tangent included)
-  bool converged = true;                ///< equilibrium reached within the step budget
-  double wall_s = 0.0;                  ///< wall time of this trial
+  double coordination = 0.0;             ///< contacts per grain, Z
+  double cohesive_coordination = 0.0;    ///< bonded contacts per grain, Zc
+  std::int64_t broken_bonds = 0;         ///< bonds broken since preparation
+  double unbalanced_force_ratio = 0.0;   ///< at the end of the trial
+  std::int64_t dem_steps = 0;            ///< DEM steps spent on this trial (tangent included)
+  bool converged = true;                 ///< equilibrium reached within the step budget
+  double wall_s = 0.0;                   ///< wall time of this trial
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
   bool implicit = false;  ///< answered by the implicit increment (dem.solver implicit or auto)
   bool fallback = false;  ///< the implicit increment failed and dynamic relaxation answered
@@ -38,8 +38,8 @@ struct MicroStatistics {
 
 /// The response of one gp to a trial deformation gradient.
 struct PointResponse {
-  Tensor2 cauchy = Tensor2::Zero();  ///< σ, tension positive (Pa)
-  Tensor2 piola = Tensor2::Zero();   ///< P = J σ F⁻ᵀ (Pa)
+  Tensor2 cauchy = Tensor2::Zero();     ///< σ, tension positive (Pa)
+  Tensor2 piola = Tensor2::Zero();      ///< P = J σ F⁻ᵀ (Pa)
   Tangent4 tangent = Tangent4::Zero();  ///< A = ∂P/∂F, valid when has_tangent
   bool has_tangent = false;
   MicroStatistics stats;

@@ -8,9 +8,8 @@
 /// the reactions included). Measured against the reactions alone the test would fail whenever
 /// the axial reaction passes through zero, as it does in extension; the confining pressure
 /// keeps ‖f_boundary‖ away from zero.
-#include <petscsys.h>
-
 #include <Eigen/Core>
+#include <petscsys.h>
 
 #include <vector>
 

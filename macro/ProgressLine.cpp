@@ -6,8 +6,7 @@
 
 namespace csm::macro {
 
-std::string progress_line(const CurveRow& row, const MacroState& state,
-                          double final_axial_strain) {
+std::string progress_line(const CurveRow& row, const MacroState& state, double final_axial_strain) {
   double elapsed = 0.0;
   for (const CurveRow& r : state.curve) elapsed += r.wall_s;
   const double done = std::abs(row.axial_strain);

@@ -70,8 +70,9 @@ ElementGeometry Q8Element::geometry(const NodalCoordinates& X) {
     const Eigen::Matrix2d J0 = X.transpose() * dN_dxi;  // J0(i, alpha) = dX_i/dxi_alpha
     const double det = J0.determinant();
     if (!(det > 0.0)) {
-      throw std::invalid_argument("Q8Element: det J0 <= 0 at a Gauss point (inverted or "
-                                  "degenerate element in the reference mesh)");
+      throw std::invalid_argument(
+          "Q8Element: det J0 <= 0 at a Gauss point (inverted or "
+          "degenerate element in the reference mesh)");
     }
     auto& gp = geometry[static_cast<std::size_t>(k)];
     gp.dN_dX = dN_dxi * J0.inverse();

@@ -15,7 +15,7 @@
 namespace csm::macro {
 
 using ShapeValues = Eigen::Matrix<double, 8, 1>;
-using ShapeGradients = Eigen::Matrix<double, 8, 2>;  ///< row a: dN_a/d(xi, eta) or d/dX
+using ShapeGradients = Eigen::Matrix<double, 8, 2>;    ///< row a: dN_a/d(xi, eta) or d/dX
 using NodalCoordinates = Eigen::Matrix<double, 8, 2>;  ///< row a: node a's (x, y) or (u_x, u_y)
 using ElementVector = Eigen::Matrix<double, 16, 1>;
 using ElementMatrix = Eigen::Matrix<double, 16, 16>;

@@ -15,9 +15,12 @@ namespace csm::macro {
 namespace {
 const char* line_search_type(LineSearch type) {
   switch (type) {
-    case LineSearch::basic: return SNESLINESEARCHBASIC;
-    case LineSearch::l2: return SNESLINESEARCHL2;
-    case LineSearch::bt: break;
+    case LineSearch::basic:
+      return SNESLINESEARCHBASIC;
+    case LineSearch::l2:
+      return SNESLINESEARCHL2;
+    case LineSearch::bt:
+      break;
   }
   return SNESLINESEARCHBT;
 }
@@ -89,8 +92,8 @@ PetscErrorCode SnesNewton::configure(const NewtonSettings& settings) {
   PetscCall(SNESSetConvergenceTest(snes_, &SnesNewton::converged, this, nullptr));
   // PETSc rebuilds the Jacobian at iterations i with i % lag == 0 of each solve: a lag beyond
   // the iteration limit builds it once per solve.
-  const PetscInt lag = settings.tangent_every > 0 ? settings.tangent_every
-                                                  : settings.max_iterations + 1;
+  const PetscInt lag =
+      settings.tangent_every > 0 ? settings.tangent_every : settings.max_iterations + 1;
   PetscCall(SNESSetLagJacobian(snes_, lag));
   SNESLineSearch ls = nullptr;
   PetscCall(SNESGetLineSearch(snes_, &ls));
@@ -229,12 +232,14 @@ PetscErrorCode SnesNewton::test_iterate(SNES snes, PetscInt it, PetscReal xnorm,
   const double reference =
       settings_.correction_reference == CorrectionReference::step ? step_norm : xnorm;
   const bool small_correction = it > 0 && snorm < settings_.correction_rtol * reference;
-  const SNESConvergedReason equilibrium_reason =
-      balance.free_norm <= settings_.residual_atol ? SNES_CONVERGED_FNORM_ABS
-                                                   : SNES_CONVERGED_FNORM_RELATIVE;
+  const SNESConvergedReason equilibrium_reason = balance.free_norm <= settings_.residual_atol
+                                                     ? SNES_CONVERGED_FNORM_ABS
+                                                     : SNES_CONVERGED_FNORM_RELATIVE;
   if (settings_.acceptance == Acceptance::correction) {
-    if (in_equilibrium) *reason = equilibrium_reason;
-    else if (small_correction) *reason = SNES_CONVERGED_SNORM_RELATIVE;
+    if (in_equilibrium)
+      *reason = equilibrium_reason;
+    else if (small_correction)
+      *reason = SNES_CONVERGED_SNORM_RELATIVE;
   } else if (in_equilibrium && (settings_.correction_rtol == 0.0 || small_correction)) {
     *reason = equilibrium_reason;
   }
@@ -331,8 +336,10 @@ PetscErrorCode SnesNewton::border(Mat J, Vec platen_column) {
   const LinearMeasure& measure = control_->measure;
   for (std::size_t i = 0; i < measure.dofs.size(); ++i) {
     const auto k = static_cast<std::size_t>(measure.dofs[i]);
-    if (fixed[k]) row.back() += measure.weights[i] * rate_of[k];
-    else row[k] += measure.weights[i];
+    if (fixed[k])
+      row.back() += measure.weights[i] * rate_of[k];
+    else
+      row[k] += measure.weights[i];
   }
   std::vector<PetscInt> columns(row.size());
   for (std::size_t j = 0; j < columns.size(); ++j) columns[j] = static_cast<PetscInt>(j);
@@ -355,14 +362,16 @@ NewtonReport SnesNewton::solve_controlled(const DirichletConditions& bc,
                                           double& lambda, const Eigen::VectorXd& step_start,
                                           double lambda_start) {
   if (!settings_.path_following)
-    throw std::logic_error("SnesNewton::solve_controlled: the solver was set up without "
-                           "path_following");
-  if (control.rates.size() != bc.dofs.size() || control.measure.weights.size() != control.measure.dofs.size())
-    throw std::invalid_argument("SnesNewton::solve_controlled: " +
-                                std::to_string(control.rates.size()) + " rates for " +
-                                std::to_string(bc.dofs.size()) + " Dirichlet dofs, " +
-                                std::to_string(control.measure.weights.size()) + " weights for " +
-                                std::to_string(control.measure.dofs.size()) + " dofs");
+    throw std::logic_error(
+        "SnesNewton::solve_controlled: the solver was set up without "
+        "path_following");
+  if (control.rates.size() != bc.dofs.size() ||
+      control.measure.weights.size() != control.measure.dofs.size())
+    throw std::invalid_argument(
+        "SnesNewton::solve_controlled: " + std::to_string(control.rates.size()) + " rates for " +
+        std::to_string(bc.dofs.size()) + " Dirichlet dofs, " +
+        std::to_string(control.measure.weights.size()) + " weights for " +
+        std::to_string(control.measure.dofs.size()) + " dofs");
   const Eigen::Index n = problem_.mesh().dof_count();
   if (u.size() != n || step_start.size() != n)
     throw std::invalid_argument("SnesNewton::solve_controlled: " + std::to_string(u.size()) +

@@ -48,12 +48,12 @@ enum class Acceptance { equilibrium, correction };
 
 /// Convergence and line search of one Newton solve.
 struct NewtonSettings {
-  double residual_rtol = 1e-8;    ///< |R_free| <= rtol |f_boundary| ...
-  double residual_atol = 1e-6;    ///< ... or <= atol (N/m)
-  double correction_rtol = 0.0;   ///< and |du| < rtol |u| (or rtol |u - u_n|); 0: no such test
+  double residual_rtol = 1e-8;   ///< |R_free| <= rtol |f_boundary| ...
+  double residual_atol = 1e-6;   ///< ... or <= atol (N/m)
+  double correction_rtol = 0.0;  ///< and |du| < rtol |u| (or rtol |u - u_n|); 0: no such test
   int max_iterations = 12;
   LineSearch line_search = LineSearch::bt;
-  int tangent_every = 1;          ///< rebuild the tangent every k iterations; 0: once per solve
+  int tangent_every = 1;  ///< rebuild the tangent every k iterations; 0: once per solve
   CorrectionReference correction_reference = CorrectionReference::displacement;
   Acceptance acceptance = Acceptance::equilibrium;
   /// λ among the unknowns: every solve takes a ControlConstraint (solve_controlled).
@@ -87,7 +87,7 @@ struct ControlConstraint {
 /// One Newton iterate as the convergence test saw it (a row of the log's table).
 struct NewtonIterate {
   int iteration = 0;
-  double residual_ratio = 0.0;    ///< ‖R_free‖/‖f_boundary‖
+  double residual_ratio = 0.0;  ///< ‖R_free‖/‖f_boundary‖
   double correction_ratio = 0.0;  ///< ‖du‖/‖u − u_n‖ of the iteration that led here (0 at 0)
   double step_length = 0.0;       ///< its line-search length λ (0 at iteration 0)
 };
@@ -96,10 +96,10 @@ struct NewtonIterate {
 struct NewtonReport {
   bool converged = false;
   int iterations = 0;
-  std::vector<double> residual_norms;  ///< |R| at iterations 0..iterations
-  std::vector<NewtonIterate> iterates; ///< iterations 0..iterations
-  std::string reason;                  ///< the converged/diverged reason (PETSc's names)
-  std::string failure;                 ///< the first failed gp's message, if any
+  std::vector<double> residual_norms;   ///< |R| at iterations 0..iterations
+  std::vector<NewtonIterate> iterates;  ///< iterations 0..iterations
+  std::string reason;                   ///< the converged/diverged reason (PETSc's names)
+  std::string failure;                  ///< the first failed gp's message, if any
   /// Of a converged solve: ‖R_free‖/‖f_boundary‖ at the accepted iterate, evaluated again
   /// there, and whether it met the equilibrium test (always, under Acceptance::equilibrium).
   double residual_ratio = 0.0;
@@ -196,13 +196,13 @@ class SnesNewton {
   MaterialPoints& points_;
   const DirichletConditions* bc_ = nullptr;
   const ControlConstraint* control_ = nullptr;  ///< of the controlled solve under way
-  Vec rates_ = nullptr;  ///< work vector: the Dirichlet rates of the controlled solve
+  Vec rates_ = nullptr;          ///< work vector: the Dirichlet rates of the controlled solve
   Vec platen_column_ = nullptr;  ///< work vector: K·rates
   SNES snes_ = nullptr;
   Mat J_ = nullptr;
   Vec x_ = nullptr;
   Vec r_ = nullptr;
-  Vec step_start_ = nullptr;  ///< u_n of the solve under way
+  Vec step_start_ = nullptr;   ///< u_n of the solve under way
   Vec step_so_far_ = nullptr;  ///< work vector u − u_n
   NewtonSettings settings_;
   std::vector<NewtonIterate> iterates_;  ///< of the solve under way

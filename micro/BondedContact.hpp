@@ -8,11 +8,11 @@
 ///   ζ = −fn/fnc + (|ft|/ftc)^nf + (|M|/Mc)^nf > 1  ⇒  the bond breaks, for good.
 /// An unbonded contact carries no tension (it is lost when the overlap vanishes), obeys Coulomb
 /// |ft| ≤ μ·fn and the rolling cap |M| ≤ ℓr·fn.
+#include "micro/ContactParameters.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-
-#include "micro/ContactParameters.hpp"
 
 namespace csm::micro {
 
@@ -22,8 +22,15 @@ enum class ContactOutcome : std::uint8_t { active, lost };
 /// The contact law constants with the reciprocals the rupture test uses (built once per run).
 struct BondedContactLaw {
   explicit BondedContactLaw(const ContactParameters& p)
-      : kn(p.kn), kt(p.kt), kr(p.kr), mu(p.mu), lr(p.lr), nf(p.nf), inv_fnc(1.0 / p.fnc),
-        inv_ftc(1.0 / p.ftc), inv_Mc(p.Mc > 0.0 ? 1.0 / p.Mc : 0.0) {}
+      : kn(p.kn),
+        kt(p.kt),
+        kr(p.kr),
+        mu(p.mu),
+        lr(p.lr),
+        nf(p.nf),
+        inv_fnc(1.0 / p.fnc),
+        inv_ftc(1.0 / p.ftc),
+        inv_Mc(p.Mc > 0.0 ? 1.0 / p.Mc : 0.0) {}
 
   /// |x|^nf, with the common nf = 1 and nf = 2 without pow.
   [[nodiscard]] double power(double x) const {
@@ -43,8 +50,8 @@ struct BondedContactLaw {
   /// θ_j − θ_i over the step. Returns the elastic normal force in `fn`; sets `broke` when an
   /// intact bond failed in this step. With `hold_bonds` set, an intact bond never breaks here,
   /// whatever ζ: the macro side then decides the ruptures between its solves (VolumePoint).
-  ContactOutcome update(double overlap, double dut, double dtheta, std::uint8_t& bonded,
-                        double& ft, double& M, double& fn, bool& broke) const {
+  ContactOutcome update(double overlap, double dut, double dtheta, std::uint8_t& bonded, double& ft,
+                        double& M, double& fn, bool& broke) const {
     fn = kn * overlap;
     ft -= kt * dut;
     M -= kr * dtheta;

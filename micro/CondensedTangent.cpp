@@ -1,9 +1,9 @@
 #include "micro/CondensedTangent.hpp"
 
-#include <Eigen/LU>
-
 #include "micro/ContactLinearisation.hpp"
 #include "micro/GrainStiffness.hpp"
+
+#include <Eigen/LU>
 
 namespace csm::micro {
 namespace {

@@ -11,13 +11,13 @@
 /// contact (fn/d, ft/d) and of the branch vectors' change. It is objective: a rigid spin of the
 /// cell turns every force with it, so A:(W·F) = W·P. Deterministic: the same VE gives the same
 /// bits (KLU's LU on a matrix assembled in stored contact order).
-#include <Eigen/Core>
-
-#include <optional>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
 
 namespace csm::micro {
 

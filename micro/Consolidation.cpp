@@ -1,11 +1,11 @@
 #include "micro/Consolidation.hpp"
 
+#include "micro/MixedControl.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "micro/MixedControl.hpp"
-#include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
 
@@ -25,8 +25,8 @@ VolumeElement consolidated(VolumeElement ve, double pressure, const ContactParam
   const VeResponse& last = responses.back();
   if (responses.size() != path.size() || !last.converged)
     throw std::runtime_error("consolidation from " + std::to_string(start) + " Pa to " +
-                             std::to_string(pressure) + " Pa did not reach equilibrium: " +
-                             last.failure);
+                             std::to_string(pressure) +
+                             " Pa did not reach equilibrium: " + last.failure);
   const double reached = -0.5 * last.cauchy.trace();
   if (std::fabs(reached - pressure) > 0.01 * pressure)
     throw std::runtime_error("consolidation reached " + std::to_string(reached) +

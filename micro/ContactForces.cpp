@@ -1,12 +1,12 @@
 #include "micro/ContactForces.hpp"
 
+#include "micro/PeriodicCell.hpp"
+#include "micro/UnbalancedForce.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <utility>
-
-#include "micro/PeriodicCell.hpp"
-#include "micro/UnbalancedForce.hpp"
 
 namespace csm::micro {
 namespace {
@@ -59,7 +59,8 @@ ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& paramet
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping, NeighbourList list)
-    : ve_(ve), law_(parameters),
+    : ve_(ve),
+      law_(parameters),
       damping_coefficient_(2.0 * viscous_damping * std::sqrt(parameters.kn)),
       list_(std::move(list)) {
   if (list_.skin() != kSkinFraction * ve.mean_radius())
@@ -195,8 +196,8 @@ void ContactForces::apply_contact_law(PairSums& sums) {
     double fn = 0.0;
     bool broke = false;
     PairState& s = state[p];
-    const auto outcome = law.update(t.overlap[k], t.dut[k], t.dtheta[k], s.bonded, s.ft,
-                                    s.moment, fn, broke);
+    const auto outcome =
+        law.update(t.overlap[k], t.dut[k], t.dtheta[k], s.bonded, s.ft, s.moment, fn, broke);
     broken += broke ? 1 : 0;
     if (outcome == ContactOutcome::lost) {
       s.active = 0;

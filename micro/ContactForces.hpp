@@ -9,19 +9,19 @@
 ///   Δu_t = [ω_n (r_i + r_j) − ω_i r_i − ω_j r_j]·dt,   Δθ_r = (ω_j − ω_i)·dt.
 /// Contributions are summed in the sorted (i, j) order of the contacts, whatever the list, so
 /// results are bit-for-bit reproducible across list rebuilds and restarts.
-#include <Eigen/Core>
-
-#include <cstdint>
-#include <memory>
-#include <utility>
-#include <vector>
-
 #include "micro/BondedContact.hpp"
 #include "micro/ContactParameters.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/TouchingPairs.hpp"
 #include "micro/VectorClones.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
 
 namespace csm::micro {
 
@@ -93,8 +93,8 @@ class ContactForces {
     std::uint8_t active = 0, bonded = 0;
   };
   using GrainPair = std::pair<std::int32_t, std::int32_t>;  ///< (i, j), i < j
-  std::vector<GrainPair> pairs_;  ///< candidate pairs, sorted
-  std::vector<PairState> state_;  ///< and their states
+  std::vector<GrainPair> pairs_;                            ///< candidate pairs, sorted
+  std::vector<PairState> state_;                            ///< and their states
   std::vector<double> mass_;  ///< of each grain, for the dashpot's effective mass
   // Per-grain work arrays.
   std::vector<double> ux_, uy_, fx_, fy_, torque_;

@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-
 namespace csm::micro {
 namespace {
 
@@ -14,7 +13,7 @@ ContactStatus status_of(bool bonded, double fn, double ft, const ContactParamete
   if (bonded) return ContactStatus::bonded;
   if (fn <= 0.0) return ContactStatus::open;
   return std::fabs(ft) >= (1.0 - kCapMargin) * p.mu * fn ? ContactStatus::sliding
-                                                          : ContactStatus::sticking;
+                                                         : ContactStatus::sticking;
 }
 
 /// C of one contact from its frame, radii, forces and status (the header's formulas). Rows and
@@ -28,8 +27,8 @@ Eigen::Matrix4d response_matrix(const LinearisedContact& c, double d, double ri,
   const Row dfn = -p.kn * along_n;
   const double rho = ri + rj;
   const Row slip = Row(rho / d * t.x(), rho / d * t.y(), -ri, -rj);
-  const Row dft = c.status == ContactStatus::sliding ? Row(p.mu * sign_of(ft) * dfn)
-                                                     : Row(-p.kt * slip);
+  const Row dft =
+      c.status == ContactStatus::sliding ? Row(p.mu * sign_of(ft) * dfn) : Row(-p.kt * slip);
   const Row dM = c.rolling_capped ? Row(p.lr * sign_of(M) * dfn) : Row(0.0, 0.0, p.kr, -p.kr);
   const Row normal_part = dfn - ft / d * along_t, tangential_part = dft + fn / d * along_t;
   Eigen::Matrix4d C;
@@ -59,8 +58,8 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
     const double fn = contact.kn * (ri + rj - d), ft = stored.ft[k], M = stored.moment[k];
     c.status = status_of(stored.bonded[k] != 0, fn, ft, contact);
     if (c.status == ContactStatus::open) continue;
-    c.rolling_capped = c.status != ContactStatus::bonded &&
-                       std::fabs(M) >= (1.0 - kCapMargin) * contact.lr * fn;
+    c.rolling_capped =
+        c.status != ContactStatus::bonded && std::fabs(M) >= (1.0 - kCapMargin) * contact.lr * fn;
     if (caps && c.status != ContactStatus::bonded) {
       c.status = (*caps)[k].sliding ? ContactStatus::sliding : ContactStatus::sticking;
       c.rolling_capped = (*caps)[k].rolling_capped;

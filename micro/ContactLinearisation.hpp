@@ -16,13 +16,13 @@
 /// contact's C is not symmetric; it assumes the sliding goes on (the consistent tangent of the
 /// status, P(F) being only directionally differentiable where a status changes). Viscous
 /// damping is left out: the tangent is that of the relaxed, quasi-static VE.
+#include "micro/ContactParameters.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <vector>
-
-#include "micro/ContactParameters.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 
@@ -33,7 +33,7 @@ enum class ContactStatus : std::uint8_t { bonded, sticking, sliding, open };
 struct LinearisedContact {
   std::int32_t i = 0, j = 0;
   ContactStatus status = ContactStatus::open;
-  bool rolling_capped = false;     ///< unbonded with |M| on the rolling cap ℓr·fn
+  bool rolling_capped = false;  ///< unbonded with |M| on the rolling cap ℓr·fn
   Eigen::Vector2d branch = Eigen::Vector2d::Zero();            ///< l, current (m)
   Eigen::Vector2d reference_branch = Eigen::Vector2d::Zero();  ///< L = F⁻¹·l (m)
   Eigen::Vector2d force = Eigen::Vector2d::Zero();             ///< f on j (N/m)

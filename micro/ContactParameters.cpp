@@ -6,9 +6,9 @@ namespace csm::micro {
 
 ContactParameters ContactParameters::from_dimensionless(double kappa, double kn_over_kt, double mu,
                                                         double normal_strength,
-                                                        double shear_strength,
-                                                        double rolling_lever, double nf,
-                                                        double sigma0, double mean_radius) {
+                                                        double shear_strength, double rolling_lever,
+                                                        double nf, double sigma0,
+                                                        double mean_radius) {
   require_positive(sigma0, "preparation pressure sigma0");
   require_positive(mean_radius, "mean radius");
   require_positive(kn_over_kt, "kn/kt");

@@ -7,15 +7,15 @@ namespace csm::micro {
 /// Forces are per unit thickness: fnc, ftc in N/m, kn and kt (force per overlap) in Pa; moments
 /// are N·m/m = N, so Mc and kr (moment per radian) are in N.
 struct ContactParameters {
-  double kn = 0.0;     ///< normal stiffness, N/m per m of overlap (Pa)
-  double kt = 0.0;     ///< tangential stiffness (Pa)
-  double kr = 0.0;     ///< rolling stiffness, moment per radian of relative rotation (N)
-  double mu = 0.0;     ///< Coulomb friction coefficient of unbonded contacts
-  double fnc = 0.0;    ///< normal (tensile) bond strength (N/m)
-  double ftc = 0.0;    ///< tangential bond strength (N/m)
-  double Mc = 0.0;     ///< rolling bond strength (N)
-  double lr = 0.0;     ///< rolling lever arm ℓr: |M| ≤ ℓr·fn once unbonded (m)
-  double nf = 2.0;     ///< exponent of the shear and rolling terms of the rupture criterion
+  double kn = 0.0;   ///< normal stiffness, N/m per m of overlap (Pa)
+  double kt = 0.0;   ///< tangential stiffness (Pa)
+  double kr = 0.0;   ///< rolling stiffness, moment per radian of relative rotation (N)
+  double mu = 0.0;   ///< Coulomb friction coefficient of unbonded contacts
+  double fnc = 0.0;  ///< normal (tensile) bond strength (N/m)
+  double ftc = 0.0;  ///< tangential bond strength (N/m)
+  double Mc = 0.0;   ///< rolling bond strength (N)
+  double lr = 0.0;   ///< rolling lever arm ℓr: |M| ≤ ℓr·fn once unbonded (m)
+  double nf = 2.0;   ///< exponent of the shear and rolling terms of the rupture criterion
 
   /// The paper's dimensionless Table 1 (DESIGN.md normalisation) turned into SI values:
   ///   kn = κ·σ0, kt = kn/(kn/kt), fnc = normal_strength·σ0·⟨a⟩, ftc = shear_strength·σ0·⟨a⟩,
@@ -31,7 +31,7 @@ struct ContactParameters {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & kn & kt & kr & mu & fnc & ftc & Mc & lr & nf;
+    ar& kn& kt& kr& mu& fnc& ftc& Mc& lr& nf;
   }
 };
 

@@ -9,10 +9,10 @@
 /// This is the spatial operator C_ijkl = (1/A) Σ_c [kn (n⊗l)(n⊗l) + kt (t⊗l)(t⊗l)] of DESIGN.md
 /// pulled back, A_ijkn = J C_imkl F⁻¹_nl F⁻¹_jm: the geometric stress terms of dσ (σ dLᵀ from
 /// f ⊗ dl, −σ tr dL from dA) cancel exactly against those of d(J F⁻ᵀ).
-#include <Eigen/Core>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
 
 namespace csm::micro {
 

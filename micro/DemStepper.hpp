@@ -1,15 +1,15 @@
 #pragma once
 /// One DEM step of a VE with Gear dynamics or FIRE relaxation, the cell moved to a given H
 /// (owns the integrator's constants and FIRE's adaptive state; the VE owns the grains).
-#include <Eigen/Core>
-
-#include <optional>
-
 #include "micro/ContactForces.hpp"
 #include "micro/FireRelaxation.hpp"
 #include "micro/GearPredictorCorrector.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
 
 namespace csm::micro {
 

@@ -6,12 +6,12 @@
 /// toward the force, v ← (1−α)v + α|v|F̂, while the power F·v stays positive, the step growing
 /// to dt_max; on a negative power the grains stop, the step halves and α resets. Rotations join
 /// the global vectors as r·ω and T/r, so every degree of freedom is a length rate and a force.
+#include "micro/InverseMasses.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 
 #include <vector>
-
-#include "micro/InverseMasses.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 

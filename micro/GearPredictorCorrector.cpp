@@ -1,10 +1,10 @@
 #include "micro/GearPredictorCorrector.hpp"
 
+#include "micro/VectorClones.hpp"
+
 #include <Eigen/LU>
 
 #include <cmath>
-
-#include "micro/VectorClones.hpp"
 
 namespace csm::micro {
 namespace {
@@ -40,8 +40,8 @@ struct CorrectorCoefficients {
 };
 
 /// The corrector of one degree of freedom of one grain, from its acceleration a(F).
-inline void correct_value(const CorrectorCoefficients& c, double acceleration, double& r,
-                          double& v, double& a, double& b) {
+inline void correct_value(const CorrectorCoefficients& c, double acceleration, double& r, double& v,
+                          double& a, double& b) {
   const double delta = acceleration - a;
   r += c.c0 * delta;
   v += c.c1 * delta;
@@ -56,9 +56,8 @@ CSM_VECTOR_CLONES
 void correct_translations(std::size_t n, const Eigen::Matrix2d& H, double c, double dt,
                           double* __restrict sx, double* __restrict vx, double* __restrict ax,
                           double* __restrict bx, double* __restrict sy, double* __restrict vy,
-                          double* __restrict ay, double* __restrict by,
-                          const double* __restrict fx, const double* __restrict fy,
-                          const double* __restrict inv_mass) {
+                          double* __restrict ay, double* __restrict by, const double* __restrict fx,
+                          const double* __restrict fy, const double* __restrict inv_mass) {
   const Eigen::Matrix2d G = H.inverse();
   const double H00 = H(0, 0), H01 = H(0, 1), H10 = H(1, 0), H11 = H(1, 1);
   const double G00 = G(0, 0), G01 = G(0, 1), G10 = G(1, 0), G11 = G(1, 1);
@@ -74,13 +73,12 @@ void correct_translations(std::size_t n, const Eigen::Matrix2d& H, double c, dou
 /// The corrector of the rotations at the angular accelerations T/I of the damped torques.
 CSM_VECTOR_CLONES
 void correct_rotations(std::size_t n, double c, double dt, double* __restrict theta,
-                       double* __restrict omega, double* __restrict alpha,
-                       double* __restrict beta, const double* __restrict torque,
-                       const double* __restrict inv_inertia) {
+                       double* __restrict omega, double* __restrict alpha, double* __restrict beta,
+                       const double* __restrict torque, const double* __restrict inv_inertia) {
   const CorrectorCoefficients coefficients(dt);
   for (std::size_t k = 0; k < n; ++k)
-    correct_value(coefficients, damped(torque[k], omega[k], c) * inv_inertia[k], theta[k],
-                  omega[k], alpha[k], beta[k]);
+    correct_value(coefficients, damped(torque[k], omega[k], c) * inv_inertia[k], theta[k], omega[k],
+                  alpha[k], beta[k]);
 }
 
 }  // namespace
@@ -103,8 +101,8 @@ void GearPredictorCorrector::correct(GrainArrays& g, const Eigen::Matrix2d& H,
   correct_translations(n, H, damping_, dt_, g.sx.data(), g.vx.data(), g.ax.data(), g.bx.data(),
                        g.sy.data(), g.vy.data(), g.ay.data(), g.by.data(), fx.data(), fy.data(),
                        inverse_.mass.data());
-  correct_rotations(n, damping_, dt_, g.theta.data(), g.omega.data(), g.alpha.data(),
-                    g.beta.data(), torque.data(), inverse_.inertia.data());
+  correct_rotations(n, damping_, dt_, g.theta.data(), g.omega.data(), g.alpha.data(), g.beta.data(),
+                    torque.data(), inverse_.inertia.data());
 }
 
 }  // namespace csm::micro

@@ -9,12 +9,12 @@
 /// The reduced acceleration is H⁻¹F/m: the cell's own acceleration is not fed back on the grains
 /// (quasi-static driving, the usual periodic-DEM simplification). On the harmonic oscillator the
 /// scheme is stable for ω·dt < √2 (amplification matrix, see docs/micro.md).
+#include "micro/InverseMasses.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 
 #include <vector>
-
-#include "micro/InverseMasses.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 

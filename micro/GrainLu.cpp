@@ -29,8 +29,8 @@ bool GrainLu::factorise(const Eigen::SparseMatrix<double>& K, bool reuse) {
   // klu_refactor keeps the pivots and reports a zero one; a failed refactorisation falls
   // through to a fresh factorisation.
   reused_ = reuse && same_pattern(K) &&
-            klu_refactor(const_cast<int*>(p), const_cast<int*>(i), const_cast<double*>(K.valuePtr()),
-                         symbolic_, numeric_, &common_) == 1;
+            klu_refactor(const_cast<int*>(p), const_cast<int*>(i),
+                         const_cast<double*>(K.valuePtr()), symbolic_, numeric_, &common_) == 1;
   if (reused_) return true;
   clear();
   const int n = static_cast<int>(K.cols());

@@ -10,7 +10,6 @@
 /// only on the committed state and that step's iterates, on any rank count and after a restart.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-
 #include <klu.h>
 
 #include <vector>

@@ -56,8 +56,7 @@ int exclude_rattlers(std::vector<LinearisedContact>& contacts, std::size_t grain
   return rattlers;
 }
 
-int exclude_floating_clusters(std::vector<LinearisedContact>& contacts,
-                              std::size_t grain_count) {
+int exclude_floating_clusters(std::vector<LinearisedContact>& contacts, std::size_t grain_count) {
   // Union–find of the grains over the touching contacts, roots the lowest grain of a cluster.
   std::vector<std::size_t> root(grain_count);
   for (std::size_t g = 0; g < grain_count; ++g) root[g] = g;
@@ -73,8 +72,8 @@ int exclude_floating_clusters(std::vector<LinearisedContact>& contacts,
   }
   std::vector<int> size(grain_count, 0);
   for (std::size_t g = 0; g < grain_count; ++g) ++size[find(g)];
-  const auto largest = static_cast<std::size_t>(
-      std::max_element(size.begin(), size.end()) - size.begin());
+  const auto largest =
+      static_cast<std::size_t>(std::max_element(size.begin(), size.end()) - size.begin());
   for (LinearisedContact& c : contacts)
     if (find(static_cast<std::size_t>(c.i)) != largest) c.status = ContactStatus::open;
   int floating = 0;
@@ -85,7 +84,8 @@ int exclude_floating_clusters(std::vector<LinearisedContact>& contacts,
 
 GrainStiffness::GrainStiffness(const VolumeElement& ve,
                                const std::vector<LinearisedContact>& contacts)
-    : grains_(ve.grain_count()), rotation_scale_(ve.mean_radius()),
+    : grains_(ve.grain_count()),
+      rotation_scale_(ve.mean_radius()),
       F_inverse_(ve.deformation_gradient().inverse()) {
   B_.setZero();
   B_(0, 0) = B_(1, 1) = -1.0;
@@ -98,7 +98,8 @@ GrainStiffness::GrainStiffness(const VolumeElement& ve,
   for (const LinearisedContact& c : contacts) {
     if (c.status == ContactStatus::open) continue;
     const Eigen::Matrix<double, 6, 6> local = grain_block(c);
-    for (int a = 0; a < 6; ++a) diagonal(static_cast<Eigen::Index>(unknown_of(c, a))) += local(a, a);
+    for (int a = 0; a < 6; ++a)
+      diagonal(static_cast<Eigen::Index>(unknown_of(c, a))) += local(a, a);
   }
   const std::vector<int> count = contact_counts(contacts, grains_);
   choose_free_unknowns(count, diagonal);
@@ -132,8 +133,8 @@ Eigen::Matrix<double, 6, 6> GrainStiffness::grain_block(const LinearisedContact&
 
 void GrainStiffness::choose_free_unknowns(const std::vector<int>& count,
                                           const Eigen::VectorXd& diagonal) {
-  const auto pinned = static_cast<std::size_t>(
-      std::max_element(count.begin(), count.end()) - count.begin());
+  const auto pinned =
+      static_cast<std::size_t>(std::max_element(count.begin(), count.end()) - count.begin());
   const double floor = kZeroDiagonal * (diagonal.size() ? diagonal.cwiseAbs().maxCoeff() : 0.0);
   free_index_.assign(3 * grains_, -1);
   free_count_ = 0;
@@ -157,6 +158,5 @@ Eigen::Matrix4d GrainStiffness::cell_kinematics(const LinearisedContact& c) cons
   B_F.row(3) = B_F.row(2);
   return B_F;
 }
-
 
 }  // namespace csm::micro

@@ -17,13 +17,13 @@
 /// open status by exclude_rattlers and exclude_floating_clusters) and any unknown whose diagonal
 /// vanishes (a grain's rotation when all its contacts slide on both caps). Fixed unknowns stay
 /// zero.
+#include "micro/ContactLinearisation.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #include <vector>
-
-#include "micro/ContactLinearisation.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 
@@ -66,7 +66,7 @@ class GrainStiffness {
   [[nodiscard]] Eigen::Matrix<double, 6, 6> grain_block(const LinearisedContact& c) const;
 
   std::size_t grains_ = 0;
-  double rotation_scale_ = 1.0;            ///< ⟨a⟩
+  double rotation_scale_ = 1.0;  ///< ⟨a⟩
   Eigen::Matrix2d F_inverse_ = Eigen::Matrix2d::Identity();
   ContactKinematics B_ = ContactKinematics::Zero();
   std::vector<int> free_index_;

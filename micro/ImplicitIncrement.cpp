@@ -1,5 +1,11 @@
 #include "micro/ImplicitIncrement.hpp"
 
+#include "micro/CellRamp.hpp"
+#include "micro/ContactLinearisation.hpp"
+#include "micro/GrainStiffness.hpp"
+#include "micro/IncrementForces.hpp"
+#include "micro/PeriodicCell.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -8,12 +14,6 @@
 #include <optional>
 #include <string>
 #include <utility>
-
-#include "micro/CellRamp.hpp"
-#include "micro/ContactLinearisation.hpp"
-#include "micro/GrainStiffness.hpp"
-#include "micro/IncrementForces.hpp"
-#include "micro/PeriodicCell.hpp"
 
 namespace csm::micro {
 namespace {
@@ -64,7 +64,8 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
   };
   std::vector<int> contacts(n, 0);
   for (const auto& c : forces.touching()) {
-    const auto i = static_cast<std::size_t>(c.pair.first), j = static_cast<std::size_t>(c.pair.second);
+    const auto i = static_cast<std::size_t>(c.pair.first),
+               j = static_cast<std::size_t>(c.pair.second);
     ++contacts[i];
     ++contacts[j];
     if (c.bonded && left_out[i] && left_out[j]) {
@@ -93,7 +94,8 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
   }
   const Eigen::Matrix2d H_inverse = end.cell.inverse();
   for (const auto& c : forces.touching()) {
-    const auto i = static_cast<std::size_t>(c.pair.first), j = static_cast<std::size_t>(c.pair.second);
+    const auto i = static_cast<std::size_t>(c.pair.first),
+               j = static_cast<std::size_t>(c.pair.second);
     const bool move_i = left_out[i] && contacts[i] == 1, move_j = left_out[j] && contacts[j] == 1;
     if (c.bonded || c.fn <= 0.0 || !(move_i || move_j)) continue;
     const Eigen::Vector2d l = end.branch(i, j);
@@ -157,8 +159,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
     }
     const bool after_correction = std::exchange(corrected, false);
     if (after_correction && ratio > last_ratio && ratio > s.force_tolerance &&
-        halvings < kMaxStepHalvings &&
-        corrections < s.implicit_max_iterations) {
+        halvings < kMaxStepHalvings && corrections < s.implicit_max_iterations) {
       ve.grains = before;
       apply_correction(ve, *K, q, std::ldexp(1.0, -++halvings));
       corrected = true;
@@ -280,8 +281,7 @@ bool solve_controlled(VolumeElement& ve, Eigen::Matrix2d F, const StressControl&
 
 VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
                               const ContactParameters& contact, const DynamicsSettings& dynamics,
-                              GrainLu& factors, const StressControl* control,
-                              NeighbourList* list) {
+                              GrainLu& factors, const StressControl* control, NeighbourList* list) {
   VeResponse r;
   r.path = SolverPath::implicit;
   if (!F.allFinite() || F.determinant() <= 0.0) {
@@ -291,12 +291,14 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
   NeighbourList own(0.0);
   NeighbourList& candidates = list ? *list : own;
   // The DEM's skin (ContactForces), so a list carried between the two solvers stays valid.
-  if (candidates.skin() != 0.1 * ve.mean_radius()) candidates = NeighbourList(0.1 * ve.mean_radius());
+  if (candidates.skin() != 0.1 * ve.mean_radius())
+    candidates = NeighbourList(0.1 * ve.mean_radius());
   IncrementContext ctx{contact, dynamics, factors, candidates, 0, {}, {}};
   stop_grains(ve.grains);
   const Eigen::Matrix2d H0 = ve.reference_cell;
   const CellRamp ramp(ve.cell, F * H0);
-  const int parts = std::max(1, static_cast<int>(std::ceil(ramp.size() / dynamics.implicit_substep)));
+  const int parts =
+      std::max(1, static_cast<int>(std::ceil(ramp.size() / dynamics.implicit_substep)));
   bool ok = true;
   for (int k = 1; k <= parts && ok; ++k) {
     const Eigen::Matrix2d H = ramp.at(static_cast<double>(k) / parts);

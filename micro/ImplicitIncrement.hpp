@@ -30,8 +30,6 @@
 /// Stress-controlled components (StressControl) are found per sub-increment by a secant
 /// iteration on the controlled F_k, each trial solved from the sub-increment's start, to within
 /// 10·stress_tolerance of max(|target|, ‖σ‖), as the dynamic servo's test.
-#include <Eigen/Core>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
@@ -39,6 +37,8 @@
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
 
 namespace csm::micro {
 

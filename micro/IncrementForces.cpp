@@ -1,10 +1,10 @@
 #include "micro/IncrementForces.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "micro/PeriodicCell.hpp"
 #include "micro/UnbalancedForce.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace csm::micro {
 namespace {

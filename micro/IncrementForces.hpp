@@ -27,17 +27,17 @@
 /// next opens) is left open, the contact counterpart of the anti-cycling rule, until
 /// release_grazing_contacts() lets it touch again once (the solve does so at an equilibrium in
 /// which it overlaps). Sums run in sorted (i, j) order.
+#include "micro/BondedContact.hpp"
+#include "micro/ContactLinearisation.hpp"
+#include "micro/ContactParameters.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <map>
 #include <utility>
 #include <vector>
-
-#include "micro/BondedContact.hpp"
-#include "micro/ContactLinearisation.hpp"
-#include "micro/ContactParameters.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 
@@ -77,8 +77,8 @@ class IncrementForces {
   struct PairStatus {
     GrainPair pair;
     bool bonded = false, sliding = false, rolling_capped = false;  ///< as assumed
-    bool wants_sliding = false, wants_rolling_cap = false;  ///< trial forces beyond the caps
-    double fn = 0.0;  ///< compression positive (N/m)
+    bool wants_sliding = false, wants_rolling_cap = false;         ///< trial forces beyond the caps
+    double fn = 0.0;                                               ///< compression positive (N/m)
   };
   [[nodiscard]] const std::vector<PairStatus>& touching() const { return touching_; }
 

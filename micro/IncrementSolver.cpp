@@ -1,9 +1,9 @@
 #include "micro/IncrementSolver.hpp"
 
+#include "micro/ImplicitIncrement.hpp"
+
 #include <optional>
 #include <utility>
-
-#include "micro/ImplicitIncrement.hpp"
 
 namespace csm::micro {
 

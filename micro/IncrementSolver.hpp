@@ -1,8 +1,6 @@
 #pragma once
 /// One evaluation's way to equilibrium by the VE's `dynamics.solver` (stateless function; the
 /// caller owns the VE, advanced in place, and the LU factors the implicit increment may reuse).
-#include <Eigen/Core>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
@@ -10,6 +8,8 @@
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
 
 namespace csm::micro {
 

@@ -1,9 +1,9 @@
 #pragma once
 /// Per-grain inverse mass 1/m and inverse rotational inertia 1/I (I = ½mr², disks per unit
 /// thickness) of a VE, computed once by the integrator that owns them.
-#include <vector>
-
 #include "micro/VolumeElement.hpp"
+
+#include <vector>
 
 namespace csm::micro {
 

@@ -1,10 +1,10 @@
 #include "micro/MixedControl.hpp"
 
-#include <cmath>
-
 #include "micro/ContactTangent.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/IncrementSolver.hpp"
+
+#include <cmath>
 
 namespace csm::micro {
 

@@ -6,15 +6,15 @@
 /// A stress-controlled component F_k is adjusted by the proportional servo of StressControl,
 /// with the compliance 1/A_kk of the contact tangent at the start of the row (the contact
 /// operator is stiffer than the VE, so the servo under-corrects and stays stable), or, under
-/// the implicit solver, by its secant iteration from that compliance (ImplicitIncrement.hpp). F22 imposed
-/// with s11 = −σ3 (and F12 = F21 = 0) is the drained biaxial test of one VE.
-#include <array>
-#include <vector>
-
+/// the implicit solver, by its secant iteration from that compliance (ImplicitIncrement.hpp). F22
+/// imposed with s11 = −σ3 (and F12 = F21 = 0) is the drained biaxial test of one VE.
 #include "micro/ContactParameters.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <array>
+#include <vector>
 
 namespace csm::micro {
 

@@ -1,5 +1,9 @@
 #include "micro/NeighbourList.hpp"
 
+#include "micro/PeriodicCell.hpp"
+#include "micro/Require.hpp"
+#include "micro/VectorClones.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -7,10 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-
-#include "micro/PeriodicCell.hpp"
-#include "micro/Require.hpp"
-#include "micro/VectorClones.hpp"
 
 namespace csm::micro {
 namespace {
@@ -43,9 +43,8 @@ int bin_of(double s, int n) {
 
 bool NeighbourList::needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& grains) const {
   if (builds_ == 0 || sx_build_.size() != grains.size()) return true;
-  const double max_sq = max_squared_displacement(grains.size(), H, grains.sx.data(),
-                                                 grains.sy.data(), sx_build_.data(),
-                                                 sy_build_.data());
+  const double max_sq = max_squared_displacement(
+      grains.size(), H, grains.sx.data(), grains.sy.data(), sx_build_.data(), sy_build_.data());
   const double cell_change = (H * H_build_inverse_ - Eigen::Matrix2d::Identity()).norm();
   return 2.0 * std::sqrt(max_sq) + cell_change * cutoff_ > skin_;
 }
@@ -53,11 +52,11 @@ bool NeighbourList::needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& g
 void NeighbourList::build(const Eigen::Matrix2d& H, const GrainArrays& grains) {
   const double r_max = *std::max_element(grains.radius.begin(), grains.radius.end());
   cutoff_ = 2.0 * r_max + skin_;
-  require(cutoff_ < unambiguous_range(H),
-          "NeighbourList: the periodic cell (narrowest width " +
-              std::to_string(2.0 * unambiguous_range(H)) +
-              " m) is too small for grains of radius " + std::to_string(r_max) +
-              " m: need a width above 2·(2 r_max + skin)");
+  require(cutoff_ < unambiguous_range(H), "NeighbourList: the periodic cell (narrowest width " +
+                                              std::to_string(2.0 * unambiguous_range(H)) +
+                                              " m) is too small for grains of radius " +
+                                              std::to_string(r_max) +
+                                              " m: need a width above 2·(2 r_max + skin)");
   pairs_.clear();
   const int n1 = static_cast<int>(cell_width_across(H, 1) / cutoff_);
   const int n2 = static_cast<int>(cell_width_across(H, 0) / cutoff_);

@@ -6,13 +6,13 @@
 /// the 3×3 stencil stays complete however the cell shears. The list is valid until the grains'
 /// fluctuations plus the cell's deformation since the build could have closed the skin:
 ///   2·max_g |H (s_g − s_g^build)| + ‖H H_build⁻¹ − I‖_F · cutoff > skin.
+#include "micro/VolumeElement.hpp"
+
 #include <Eigen/Core>
 
 #include <cstdint>
 #include <utility>
 #include <vector>
-
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 

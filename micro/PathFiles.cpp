@@ -1,10 +1,10 @@
 #include "micro/PathFiles.hpp"
 
+#include "micro/Require.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
-
-#include "micro/Require.hpp"
 
 namespace csm::micro {
 namespace {
@@ -54,7 +54,8 @@ bool next_line(std::istream& in, std::string& line, int& number) {
 std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
   std::string line;
   int number = 0;
-  require(next_line(in, line, number), source + ": empty path file (need a header F11,F12,F21,F22)");
+  require(next_line(in, line, number),
+          source + ": empty path file (need a header F11,F12,F21,F22)");
   const auto header = split(line);
   static const char* kComponents[4] = {"11", "12", "21", "22"};
   require(header.size() == 4, source + ":" + std::to_string(number) +
@@ -83,9 +84,11 @@ Packing read_packing(std::istream& in, const std::string& source) {
   int number = 0;
   require(next_line(in, line, number), source + ": empty packing file");
   const std::string prefix = "# cell";
-  require(trim(line).rfind(prefix, 0) == 0,
-          source + ":" + std::to_string(number) + ": the first line must be '# cell H11,H12,H21,H22'");
-  const auto h = numbers(trim(line).substr(prefix.size()), 4, source + ":" + std::to_string(number));
+  require(
+      trim(line).rfind(prefix, 0) == 0,
+      source + ":" + std::to_string(number) + ": the first line must be '# cell H11,H12,H21,H22'");
+  const auto h =
+      numbers(trim(line).substr(prefix.size()), 4, source + ":" + std::to_string(number));
   Packing packing;
   packing.cell << h[0], h[1], h[2], h[3];
   require(packing.cell.determinant() > 0.0,

@@ -1,13 +1,13 @@
 #pragma once
 /// Readers of the text inputs of `csm ve` (stateless functions): the mixed-control path
 /// PATH.csv and the packing file PACK.csv of DESIGN.md. Errors name the source and the line.
+#include "micro/MixedControl.hpp"
+
 #include <Eigen/Core>
 
 #include <istream>
 #include <string>
 #include <vector>
-
-#include "micro/MixedControl.hpp"
 
 namespace csm::micro {
 

@@ -1,5 +1,11 @@
 #include "micro/Preparation.hpp"
 
+#include "micro/ContactForces.hpp"
+#include "micro/DemStepper.hpp"
+#include "micro/PeriodicCell.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+#include "micro/Require.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -8,12 +14,6 @@
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include "micro/ContactForces.hpp"
-#include "micro/DemStepper.hpp"
-#include "micro/PeriodicCell.hpp"
-#include "micro/QuasiStaticDriver.hpp"
-#include "micro/Require.hpp"
 
 namespace csm::micro {
 namespace {
@@ -96,10 +96,10 @@ VolumeElement compacted(const VolumeElement& gas, ContactParameters contact, dou
 /// would spend the whole compaction budget (or blow up) before any other check sees it.
 void require_stable_compaction(const ContactParameters& contact, const DynamicsSettings& dynamics) {
   const double limit = max_time_step_factor(contact);
-  require(dynamics.time_step_factor < limit,
-          "prepare_volume_element: time_step_factor " + std::to_string(dynamics.time_step_factor) +
-              " is at or beyond the Gear stability limit " + std::to_string(limit) +
-              " of the compaction");
+  require(dynamics.time_step_factor < limit, "prepare_volume_element: time_step_factor " +
+                                                 std::to_string(dynamics.time_step_factor) +
+                                                 " is at or beyond the Gear stability limit " +
+                                                 std::to_string(limit) + " of the compaction");
 }
 
 /// Weak bonds cannot hold a packing compacted at a friction above the contact friction: at fixed
@@ -112,9 +112,9 @@ void require_pressure_kept(const VeResponse& relaxed, const VolumeElement& ve,
   throw std::runtime_error(
       "prepare_volume_element: compacted at friction " + std::to_string(compaction_friction) +
       " and bonded, the VE relaxed at contact friction " + std::to_string(contact.mu) +
-      " to a mean stress of " + std::to_string(pressure) + " Pa instead of sigma0 = " +
-      std::to_string(prep.pressure) + " Pa (" + std::to_string(ve.bonded_count()) +
-      " bonds left, Z = " + std::to_string(ve.coordination()) +
+      " to a mean stress of " + std::to_string(pressure) +
+      " Pa instead of sigma0 = " + std::to_string(prep.pressure) + " Pa (" +
+      std::to_string(ve.bonded_count()) + " bonds left, Z = " + std::to_string(ve.coordination()) +
       "): its bonds cannot hold it; use stronger bonds, or compact at a friction no higher than "
       "the contact friction (adjust_friction off)");
 }
@@ -144,10 +144,10 @@ VolumeElement search_friction(const VolumeElement& gas, const PreparationSetting
   report.compaction_friction = best_mu;
   if (std::fabs(miss(best)) > prep.coordination_tolerance)
     throw std::runtime_error("prepare_volume_element: no compaction friction in [0, " +
-                             std::to_string(kMaxFriction) + "] reaches Z = " +
-                             std::to_string(prep.target_coordination) + " within " +
-                             std::to_string(prep.coordination_tolerance) + " (best Z = " +
-                             std::to_string(best.coordination()) + " at friction " +
+                             std::to_string(kMaxFriction) +
+                             "] reaches Z = " + std::to_string(prep.target_coordination) +
+                             " within " + std::to_string(prep.coordination_tolerance) +
+                             " (best Z = " + std::to_string(best.coordination()) + " at friction " +
                              std::to_string(best_mu) + ")");
   return best;
 }
@@ -162,7 +162,8 @@ VolumeElement random_gas(const PackingSettings& packing, double initial_solid_fr
   ve.grains.resize(static_cast<std::size_t>(packing.count));
   double solid = 0.0;
   for (auto& r : ve.grains.radius) {
-    r = packing.mean_radius * (1.0 - packing.radius_spread + 2.0 * packing.radius_spread * uniform(rng));
+    r = packing.mean_radius *
+        (1.0 - packing.radius_spread + 2.0 * packing.radius_spread * uniform(rng));
     solid += std::numbers::pi * r * r;
   }
   const double side = std::sqrt(solid / initial_solid_fraction);
@@ -184,8 +185,7 @@ VolumeElement random_gas(const PackingSettings& packing, double initial_solid_fr
 VolumeElement prepare_volume_element(const PackingSettings& packing,
                                      const PreparationSettings& preparation,
                                      const ContactParameters& contact,
-                                     const DynamicsSettings& dynamics,
-                                     PreparationReport* report) {
+                                     const DynamicsSettings& dynamics, PreparationReport* report) {
   preparation.validate();
   contact.validate();
   dynamics.validate();
@@ -193,11 +193,10 @@ VolumeElement prepare_volume_element(const PackingSettings& packing,
   PreparationReport local;
   PreparationReport& rep = report ? *report : local;
   const VolumeElement gas = random_gas(packing, preparation.initial_solid_fraction);
-  VolumeElement ve =
-      preparation.adjust_friction
-          ? search_friction(gas, preparation, contact, dynamics, rep)
-          : compacted(gas, contact, preparation.compaction_friction, dynamics,
-                      preparation.pressure, rep);
+  VolumeElement ve = preparation.adjust_friction
+                         ? search_friction(gas, preparation, contact, dynamics, rep)
+                         : compacted(gas, contact, preparation.compaction_friction, dynamics,
+                                     preparation.pressure, rep);
   if (!preparation.adjust_friction) rep.compaction_friction = preparation.compaction_friction;
   rep.coordination = ve.coordination();
   {
@@ -212,8 +211,7 @@ VolumeElement prepare_volume_element(const PackingSettings& packing,
   const VeResponse relaxed = drive_to(ve, Eigen::Matrix2d::Identity(), contact, relax);
   rep.dem_steps += relaxed.dem_steps;
   if (!relaxed.converged)
-    throw std::runtime_error("prepare_volume_element: bonded VE did not relax: " +
-                             relaxed.failure);
+    throw std::runtime_error("prepare_volume_element: bonded VE did not relax: " + relaxed.failure);
   require_pressure_kept(relaxed, ve, preparation, contact, rep.compaction_friction);
   ve.set_reference_to_current();
   ve.broken_bonds = 0;
@@ -234,9 +232,9 @@ VolumeElement volume_element_from_packing(const Eigen::Matrix2d& H,
   ve.grains.resize(disks.size());
   const Eigen::Matrix2d H_inverse = H.inverse();
   for (std::size_t g = 0; g < disks.size(); ++g) {
-    require(disks[g].allFinite() && disks[g].z() > 0.0,
-            "volume_element_from_packing: disk " + std::to_string(g) +
-                " needs finite x, y and a radius > 0");
+    require(disks[g].allFinite() && disks[g].z() > 0.0, "volume_element_from_packing: disk " +
+                                                            std::to_string(g) +
+                                                            " needs finite x, y and a radius > 0");
     const Eigen::Vector2d s = H_inverse * disks[g].head<2>();
     ve.grains.sx[g] = s.x();
     ve.grains.sy[g] = s.y();

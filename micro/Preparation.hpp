@@ -6,13 +6,13 @@
 /// mapped to [0, 1) by the top 53 bits of each draw (no standard-library distributions), and the
 /// DEM is deterministic, so the same settings give the same VE bit for bit on every machine
 /// with IEEE doubles and the same compiler flags.
-#include <Eigen/Core>
-
-#include <vector>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <vector>
 
 namespace csm::micro {
 

@@ -1,5 +1,10 @@
 #include "micro/QuasiStaticDriver.hpp"
 
+#include "micro/CellRamp.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/DemStepper.hpp"
+#include "micro/GearPredictorCorrector.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -7,11 +12,6 @@
 #include <cmath>
 #include <string>
 #include <utility>
-
-#include "micro/CellRamp.hpp"
-#include "micro/ContactForces.hpp"
-#include "micro/DemStepper.hpp"
-#include "micro/GearPredictorCorrector.hpp"
 
 namespace csm::micro {
 namespace {
@@ -31,8 +31,7 @@ Eigen::Matrix2d servo_cell(const Eigen::Matrix2d& H_ramp, const StressControl& c
   return F * H0;
 }
 
-bool servo_settled(const StressControl* control, const Eigen::Matrix2d& stress,
-                   double tolerance) {
+bool servo_settled(const StressControl* control, const Eigen::Matrix2d& stress, double tolerance) {
   if (!control) return true;
   for (int k = 0; k < 4; ++k) {
     if (!control->controlled[k]) continue;
@@ -53,7 +52,10 @@ class EquilibriumTest {
   /// times the mean radius (the force of a 1e-4 overlap).
   EquilibriumTest(const DynamicsSettings& s, const StressControl* control,
                   const Eigen::Matrix2d& stress, double stress_floor, double mean_radius)
-      : s_(s), control_(control), window_stress_(stress), stress_floor_(stress_floor),
+      : s_(s),
+        control_(control),
+        window_stress_(stress),
+        stress_floor_(stress_floor),
         force_floor_(stress_floor * mean_radius) {}
 
   /// Called after step k (1-based) of a run whose ramp has n_ramp steps.
@@ -144,8 +146,7 @@ VeResponse measure(VolumeElement& ve, const ContactParameters& contact, bool hol
 }
 
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
-                    const DynamicsSettings& s, const StressControl* control,
-                    NeighbourList* list) {
+                    const DynamicsSettings& s, const StressControl* control, NeighbourList* list) {
   const auto start = std::chrono::steady_clock::now();
   VeResponse r;
   const auto finish = [&](VeResponse out) {
@@ -186,8 +187,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     stepper.step(ve, forces, H);
     if (!finite(forces.stress()) || !ve.cell.allFinite()) {
       r.dem_steps = k;
-      return finish(failed(r, "non-finite stress or cell during the DEM run (step " +
-                                  std::to_string(k) + ")"));
+      return finish(failed(
+          r, "non-finite stress or cell during the DEM run (step " + std::to_string(k) + ")"));
     }
     r.converged = equilibrium.passed(k, n_ramp, forces);
   }

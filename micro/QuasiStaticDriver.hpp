@@ -10,15 +10,15 @@
 /// (relative to ‖σ‖, or to the skeleton floor 1e-4·kn when ‖σ‖ is below it) and the unbalanced
 /// force ratio (against the mean contact force, or the floor's 1e-4·kn·⟨a⟩ when that is larger)
 /// is below force_tolerance, or max_steps are spent.
-#include <Eigen/Core>
-
-#include <array>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
 
 namespace csm::micro {
 
@@ -27,9 +27,9 @@ namespace csm::micro {
 /// Held to within 10·stress_tolerance of max(|target|, ‖σ‖) at equilibrium.
 struct StressControl {
   std::array<bool, 4> controlled{false, false, false, false};
-  Eigen::Matrix2d target = Eigen::Matrix2d::Zero();   ///< Pa, tension positive
+  Eigen::Matrix2d target = Eigen::Matrix2d::Zero();      ///< Pa, tension positive
   Eigen::Vector4d compliance = Eigen::Vector4d::Zero();  ///< estimate of ∂F_k/∂σ_k (1/Pa)
-  double gain = 0.1;                                  ///< fraction of the error corrected per step
+  double gain = 0.1;  ///< fraction of the error corrected per step
 };
 
 /// Largest time_step_factor α accepted for Gear: ω_max·dt < √2 with a Gershgorin bound of the

@@ -18,31 +18,31 @@ enum class VeSolver : int { dynamic = 0, implicit = 1, automatic = 2 };
 /// How one evaluation drives the DEM: time step, damping, loading rate and equilibrium test.
 struct DynamicsSettings {
   Integrator integrator = Integrator::gear;
-  double time_step_factor = 0.1;      ///< α in dt = α·√(m_min/kn)
-  double local_damping = 0.7;         ///< Cundall's non-viscous damping coefficient, in [0, 1)
-  double viscous_damping = 0.0;       ///< normal contact dashpot, fraction of critical
-  double inertial_number = 1.0e-3;    ///< I = ε̇·⟨a⟩·√(ρ/σ) of the imposed increments
-  int min_steps_per_increment = 10;   ///< ramp length at least (also the FIRE ramp length)
-  int hold_window = 10;               ///< steps over which the stress must be steady
-  double stress_tolerance = 1.0e-4;   ///< stress change over the window / max(‖σ‖, 1e-4·kn)
-  double force_tolerance = 1.0e-3;    ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
-  std::int64_t max_steps = 20000;     ///< DEM step budget of one evaluation (ramp + hold)
+  double time_step_factor = 0.1;     ///< α in dt = α·√(m_min/kn)
+  double local_damping = 0.7;        ///< Cundall's non-viscous damping coefficient, in [0, 1)
+  double viscous_damping = 0.0;      ///< normal contact dashpot, fraction of critical
+  double inertial_number = 1.0e-3;   ///< I = ε̇·⟨a⟩·√(ρ/σ) of the imposed increments
+  int min_steps_per_increment = 10;  ///< ramp length at least (also the FIRE ramp length)
+  int hold_window = 10;              ///< steps over which the stress must be steady
+  double stress_tolerance = 1.0e-4;  ///< stress change over the window / max(‖σ‖, 1e-4·kn)
+  double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
+  std::int64_t max_steps = 20000;    ///< DEM step budget of one evaluation (ramp + hold)
   TrialStart trial_start = TrialStart::committed;
   /// Whether the bonds a trial overloads stay intact (the macro side breaks them between its
   /// solves, VolumePoint::break_overloaded_bonds) instead of breaking within the DEM run.
   bool hold_ruptures = false;
   VeSolver solver = VeSolver::dynamic;
-  int implicit_max_iterations = 40;   ///< Newton corrections of one implicit sub-increment
-  double implicit_substep = 5.0e-4;   ///< largest |ΔF − I| of one implicit sub-increment
+  int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
+  double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & integrator & time_step_factor & local_damping & viscous_damping & inertial_number;
-    ar & min_steps_per_increment & hold_window & stress_tolerance & force_tolerance & max_steps;
-    ar & trial_start & hold_ruptures & solver & implicit_max_iterations & implicit_substep;
+    ar& integrator& time_step_factor& local_damping& viscous_damping& inertial_number;
+    ar& min_steps_per_increment& hold_window& stress_tolerance& force_tolerance& max_steps;
+    ar& trial_start& hold_ruptures& solver& implicit_max_iterations& implicit_substep;
   }
 };
 
@@ -63,7 +63,7 @@ struct TangentSettings {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & kind & scheme & perturbation;
+    ar& kind& scheme& perturbation;
   }
 };
 
@@ -80,12 +80,12 @@ struct PackingSettings {
 
 /// Isotropic compaction to σ0 with a compaction friction chosen to reach a target coordination.
 struct PreparationSettings {
-  double pressure = 7.0e6;               ///< σ0, Pa, compression positive
-  double target_coordination = 3.05;     ///< Z aimed at
-  double coordination_tolerance = 0.1;   ///< |Z − target| accepted
-  double compaction_friction = 0.35;     ///< friction during compaction (first guess if adjusted)
-  bool adjust_friction = true;           ///< search the compaction friction for the target Z
-  double initial_solid_fraction = 0.3;   ///< of the random gas the compaction starts from
+  double pressure = 7.0e6;              ///< σ0, Pa, compression positive
+  double target_coordination = 3.05;    ///< Z aimed at
+  double coordination_tolerance = 0.1;  ///< |Z − target| accepted
+  double compaction_friction = 0.35;    ///< friction during compaction (first guess if adjusted)
+  bool adjust_friction = true;          ///< search the compaction friction for the target Z
+  double initial_solid_fraction = 0.3;  ///< of the random gas the compaction starts from
 
   void validate() const;
 };

@@ -1,8 +1,8 @@
 #include "micro/TouchingPairs.hpp"
 
-#include <cmath>
-
 #include "micro/VectorClones.hpp"
+
+#include <cmath>
 
 namespace csm::micro {
 namespace {
@@ -11,12 +11,11 @@ namespace {
 /// the arrays are distinct, so it vectorises the loop without run-time alias checks.
 CSM_VECTOR_CLONES
 void contact_kinematics(std::size_t m, double w, double dt, const double* __restrict lx,
-                        const double* __restrict ly,
-                        const double* __restrict ri, const double* __restrict rj,
-                        const double* __restrict vx, const double* __restrict vy,
-                        const double* __restrict omega_i, const double* __restrict omega_j,
-                        double* __restrict nx, double* __restrict ny,
-                        double* __restrict overlap, double* __restrict dut,
+                        const double* __restrict ly, const double* __restrict ri,
+                        const double* __restrict rj, const double* __restrict vx,
+                        const double* __restrict vy, const double* __restrict omega_i,
+                        const double* __restrict omega_j, double* __restrict nx,
+                        double* __restrict ny, double* __restrict overlap, double* __restrict dut,
                         double* __restrict dtheta, double* __restrict vn) {
   for (std::size_t k = 0; k < m; ++k) {
     const double d = std::sqrt(lx[k] * lx[k] + ly[k] * ly[k]);
@@ -35,8 +34,8 @@ void contact_kinematics(std::size_t m, double w, double dt, const double* __rest
 }  // namespace
 
 void TouchingPairs::kinematics(double w, double dt) {
-  contact_kinematics(count, w, dt, lx, ly, ri, rj, vx, vy, omega_i, omega_j, nx, ny, overlap,
-                     dut, dtheta, vn);
+  contact_kinematics(count, w, dt, lx, ly, ri, rj, vx, vy, omega_i, omega_j, nx, ny, overlap, dut,
+                     dtheta, vn);
 }
 
 }  // namespace csm::micro

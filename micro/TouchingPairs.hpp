@@ -28,8 +28,8 @@ struct TouchingPairs {
   // Gathered: branch l = x_j − x_i (nearest image), radii, relative velocity of j's centre,
   // spins. |l|² is computed again by kinematics(): a store less per candidate in the scalar
   // gathering costs more than two products in the vector pass (measured).
-  double lx[kCapacity], ly[kCapacity], ri[kCapacity], rj[kCapacity], vx[kCapacity],
-      vy[kCapacity], omega_i[kCapacity], omega_j[kCapacity];
+  double lx[kCapacity], ly[kCapacity], ri[kCapacity], rj[kCapacity], vx[kCapacity], vy[kCapacity],
+      omega_i[kCapacity], omega_j[kCapacity];
   // Computed by kinematics().
   double nx[kCapacity], ny[kCapacity], overlap[kCapacity], dut[kCapacity], dtheta[kCapacity],
       vn[kCapacity];

@@ -14,8 +14,7 @@ inline double unbalanced_force_ratio(const std::vector<double>& fx, const std::v
                                      double force_floor) {
   if (contacts == 0 || contact_force_sum == 0.0) return 0.0;
   double resultant = 0.0;
-  for (std::size_t k = 0; k < fx.size(); ++k)
-    resultant += std::sqrt(fx[k] * fx[k] + fy[k] * fy[k]);
+  for (std::size_t k = 0; k < fx.size(); ++k) resultant += std::sqrt(fx[k] * fx[k] + fy[k] * fy[k]);
   const double mean_resultant = resultant / static_cast<double>(fx.size());
   const double mean_contact = contact_force_sum / static_cast<double>(contacts);
   return mean_resultant / std::max(mean_contact, force_floor);

@@ -22,12 +22,12 @@ struct VeResponse {
   double cohesive_coordination = 0.0;  ///< Zc = 2·bonded/N
   std::int64_t broken_bonds = 0;       ///< since bonding
   double unbalanced_force_ratio = 0.0;
-  std::int64_t dem_steps = 0;          ///< DEM steps of this evaluation (tangent included)
+  std::int64_t dem_steps = 0;            ///< DEM steps of this evaluation (tangent included)
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
   SolverPath path = SolverPath::dynamic;
   bool converged = false;
   double wall_s = 0.0;
-  std::string failure;                 ///< why converged is false; empty otherwise
+  std::string failure;  ///< why converged is false; empty otherwise
 };
 
 }  // namespace csm::micro

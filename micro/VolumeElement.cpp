@@ -1,19 +1,19 @@
 #include "micro/VolumeElement.hpp"
 
+#include "micro/PeriodicCell.hpp"
+#include "micro/Require.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <numbers>
 #include <string>
 
-#include "micro/PeriodicCell.hpp"
-#include "micro/Require.hpp"
-
 namespace csm::micro {
 
 void GrainArrays::resize(std::size_t n) {
-  for (auto* column : {&radius, &sx, &sy, &vx, &vy, &ax, &ay, &bx, &by, &theta, &omega, &alpha,
-                       &beta})
+  for (auto* column :
+       {&radius, &sx, &sy, &vx, &vy, &ax, &ay, &bx, &by, &theta, &omega, &alpha, &beta})
     column->assign(n, 0.0);
 }
 
@@ -84,9 +84,9 @@ Eigen::Matrix2d VolumeElement::deformation_gradient() const {
 
 void VolumeElement::check_consistency() const {
   const std::size_t n = grains.size();
-  for (const auto* column : {&grains.sx, &grains.sy, &grains.vx, &grains.vy, &grains.ax,
-                             &grains.ay, &grains.bx, &grains.by, &grains.theta, &grains.omega,
-                             &grains.alpha, &grains.beta})
+  for (const auto* column :
+       {&grains.sx, &grains.sy, &grains.vx, &grains.vy, &grains.ax, &grains.ay, &grains.bx,
+        &grains.by, &grains.theta, &grains.omega, &grains.alpha, &grains.beta})
     require(column->size() == n, "VolumeElement: grain columns differ in length");
   const std::size_t m = contacts.size();
   require(contacts.j.size() == m && contacts.bonded.size() == m && contacts.ft.size() == m &&

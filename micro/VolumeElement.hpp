@@ -7,6 +7,8 @@
 /// rotation θ (the grain's spin relative to the cell's affine spin). Contacts are kept sorted by
 /// (i, j) with i < j, each with its tangential spring force (a scalar in the contact's local
 /// frame n, t) and rolling moment, so the state is objective and a copy continues bit-for-bit.
+#include "micro/FlatState.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <boost/serialization/vector.hpp>
@@ -14,17 +16,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "micro/FlatState.hpp"
-
 namespace csm::micro {
 
 /// Grain arrays, one entry per grain (SoA).
 struct GrainArrays {
   std::vector<double> radius;
-  std::vector<double> sx, sy;    ///< reduced position
-  std::vector<double> vx, vy;    ///< reduced velocity ds/dt (fluctuation only: s is affine-invariant)
-  std::vector<double> ax, ay;    ///< reduced acceleration
-  std::vector<double> bx, by;    ///< reduced jerk (third Gear value)
+  std::vector<double> sx, sy;  ///< reduced position
+  std::vector<double> vx, vy;  ///< reduced velocity ds/dt (fluctuation only: s is affine-invariant)
+  std::vector<double> ax, ay;  ///< reduced acceleration
+  std::vector<double> bx, by;  ///< reduced jerk (third Gear value)
   std::vector<double> theta, omega, alpha, beta;  ///< rotation and its derivatives, fluctuation
 
   [[nodiscard]] std::size_t size() const { return radius.size(); }
@@ -32,7 +32,7 @@ struct GrainArrays {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & radius & sx & sy & vx & vy & ax & ay & bx & by & theta & omega & alpha & beta;
+    ar& radius& sx& sy& vx& vy& ax& ay& bx& by& theta& omega& alpha& beta;
   }
 };
 
@@ -49,7 +49,7 @@ struct ContactArrays {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & i & j & bonded & ft & moment;
+    ar& i& j& bonded& ft& moment;
   }
 };
 
@@ -59,9 +59,9 @@ class VolumeElement {
   Eigen::Matrix2d cell = Eigen::Matrix2d::Identity();            ///< H, m
   Eigen::Matrix2d reference_cell = Eigen::Matrix2d::Identity();  ///< H0: F = H·H0⁻¹
   double density = 0.0;                                          ///< ρ, kg/m³
-  double time = 0.0;               ///< simulated time since creation, s
-  std::int64_t steps = 0;          ///< DEM steps since creation
-  std::int64_t broken_bonds = 0;   ///< bonds broken since bonding
+  double time = 0.0;              ///< simulated time since creation, s
+  std::int64_t steps = 0;         ///< DEM steps since creation
+  std::int64_t broken_bonds = 0;  ///< bonds broken since bonding
   GrainArrays grains;
   ContactArrays contacts;
 
@@ -96,9 +96,9 @@ class VolumeElement {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & cell(0, 0) & cell(0, 1) & cell(1, 0) & cell(1, 1);
-    ar & reference_cell(0, 0) & reference_cell(0, 1) & reference_cell(1, 0) & reference_cell(1, 1);
-    ar & density & time & steps & broken_bonds & grains & contacts;
+    ar& cell(0, 0) & cell(0, 1) & cell(1, 0) & cell(1, 1);
+    ar& reference_cell(0, 0) & reference_cell(0, 1) & reference_cell(1, 0) & reference_cell(1, 1);
+    ar& density& time& steps& broken_bonds& grains& contacts;
   }
 };
 

@@ -1,12 +1,12 @@
 // flatten/unflatten of VolumeElement: the column set of FlatState format version 1.
+#include "micro/FlatColumns.hpp"
+#include "micro/Require.hpp"
+#include "micro/VolumeElement.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstring>
 #include <string>
-
-#include "micro/FlatColumns.hpp"
-#include "micro/Require.hpp"
-#include "micro/VolumeElement.hpp"
 
 namespace csm::micro {
 namespace {
@@ -15,13 +15,12 @@ namespace {
 template <class Ve>
 auto grain_columns(Ve& ve) {
   auto& g = ve.grains;
-  return std::array{std::pair{"radius", &g.radius}, std::pair{"sx", &g.sx},
-                    std::pair{"sy", &g.sy},         std::pair{"vx", &g.vx},
-                    std::pair{"vy", &g.vy},         std::pair{"ax", &g.ax},
-                    std::pair{"ay", &g.ay},         std::pair{"bx", &g.bx},
-                    std::pair{"by", &g.by},         std::pair{"theta", &g.theta},
-                    std::pair{"omega", &g.omega},   std::pair{"alpha", &g.alpha},
-                    std::pair{"beta", &g.beta}};
+  return std::array{
+      std::pair{"radius", &g.radius}, std::pair{"sx", &g.sx},       std::pair{"sy", &g.sy},
+      std::pair{"vx", &g.vx},         std::pair{"vy", &g.vy},       std::pair{"ax", &g.ax},
+      std::pair{"ay", &g.ay},         std::pair{"bx", &g.bx},       std::pair{"by", &g.by},
+      std::pair{"theta", &g.theta},   std::pair{"omega", &g.omega}, std::pair{"alpha", &g.alpha},
+      std::pair{"beta", &g.beta}};
 }
 
 /// The one-row table `ve`: cell, reference cell, density, time.

@@ -1,22 +1,21 @@
 #include "micro/VolumePoint.hpp"
 
-#include <algorithm>
-#include <chrono>
-#include <cstring>
-#include <stdexcept>
-
 #include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/IncrementSolver.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
 namespace csm::micro {
 
 VolumePoint::VolumePoint(VolumeElement committed, const ContactParameters& contact,
                          const DynamicsSettings& dynamics, const TangentSettings& tangent)
-    : committed_(std::move(committed)), contact_(contact), dynamics_(dynamics),
-      tangent_(tangent) {
+    : committed_(std::move(committed)), contact_(contact), dynamics_(dynamics), tangent_(tangent) {
   contact_.validate();
   dynamics_.validate();
   tangent_.validate();
@@ -36,8 +35,8 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     r.dem_steps = 0;
   } else {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
-    const bool from_trial = dynamics_.trial_start == TrialStart::last_trial && trial_ &&
-                            trial_response_.converged;
+    const bool from_trial =
+        dynamics_.trial_start == TrialStart::last_trial && trial_ && trial_response_.converged;
     VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : committed_);
     NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
     r = relax(trial, F, list);

@@ -16,19 +16,19 @@
 /// F and the step's ruptures), `break_overloaded_bonds` adds the bonds with ζ > 1 at the last
 /// trial to the step's ruptures, which every later trial of the step breaks before it is
 /// driven; `commit` adopts them with the trial, `rollback` forgets them (a cut step finds its own).
-#include <Eigen/Core>
-
-#include <cstdint>
-#include <optional>
-#include <utility>
-#include <vector>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
 
 namespace csm::micro {
 
@@ -73,7 +73,7 @@ class VolumePoint {
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar & committed_ & contact_ & dynamics_ & tangent_;
+    ar& committed_& contact_& dynamics_& tangent_;
     if (Archive::is_loading::value) rollback();
   }
 
@@ -105,7 +105,7 @@ class VolumePoint {
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};
   Eigen::Matrix2d trial_F_ = Eigen::Matrix2d::Identity();  ///< the F the trial was driven to
-  VeResponse trial_response_;                               ///< and its answer
+  VeResponse trial_response_;                              ///< and its answer
   ContactParameters contact_;
   DynamicsSettings dynamics_;
   TangentSettings tangent_;

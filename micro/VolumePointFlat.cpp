@@ -1,10 +1,10 @@
 // flatten/unflatten of VolumePoint: the committed VE's columns plus the settings as one-row
 // columns of the `ve` table, so a checkpointed point is self-contained.
-#include <array>
-#include <string_view>
-
 #include "micro/FlatColumns.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <array>
+#include <string_view>
 
 namespace csm::micro {
 namespace {
@@ -85,8 +85,7 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
     const auto solver = get("dynamics_solver");
     require(solver >= 0 && solver <= 2, "unflatten: dynamics_solver must be 0, 1 or 2");
     p.dynamics_.solver = static_cast<VeSolver>(solver);
-    p.dynamics_.implicit_max_iterations =
-        static_cast<int>(get("dynamics_implicit_max_iterations"));
+    p.dynamics_.implicit_max_iterations = static_cast<int>(get("dynamics_implicit_max_iterations"));
   }
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);

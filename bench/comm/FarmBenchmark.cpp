@@ -5,7 +5,6 @@
 #include "tests/comm/DamagePoint.hpp"
 
 #include <CLI/CLI.hpp>
-
 #include <sys/resource.h>
 
 #include <chrono>
@@ -69,8 +68,8 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
   farm.write_checkpoint(o.checkpoint, {"bench scene", "bench"}, macro);
   const double wall = seconds(start);
   const double bytes = double(std::filesystem::file_size(o.checkpoint));
-  std::printf("checkpoint write: %zu states, %.2f MB, %.3f s, %.3f ms per state (%.1f kB each)\n", o.gps, bytes / 1e6,
-              wall, 1e3 * wall / double(o.gps), bytes / double(o.gps) / 1e3);
+  std::printf("checkpoint write: %zu states, %.2f MB, %.3f s, %.3f ms per state (%.1f kB each)\n",
+              o.gps, bytes / 1e6, wall, 1e3 * wall / double(o.gps), bytes / double(o.gps) / 1e3);
 }
 
 /// Each rank's CPU time over the farm phase, against its share of the evaluations: a waiting
@@ -82,8 +81,8 @@ void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
   if (rank != 0) return;
   const double share = double(o.gps) * (o.iterations + 1) * o.cost_s / ranks;
   for (int r = 0; r < ranks; ++r)
-    std::printf("rank %d: %.3f s CPU for about %.3f s of evaluations and %.1f s of master idling\n", r,
-                all[std::size_t(r)], share, o.idle_s);
+    std::printf("rank %d: %.3f s CPU for about %.3f s of evaluations and %.1f s of master idling\n",
+                r, all[std::size_t(r)], share, o.idle_s);
 }
 
 int run(const BenchOptions& o) {
@@ -117,8 +116,8 @@ int run(const BenchOptions& o) {
   csm::comm::check_mpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
   const double wall = seconds(start);
   if (rank == 0)
-    std::printf("checkpoint read on %d ranks: %.3f s, %.3f ms per state (rank 0 read %zu)\n", ranks, wall,
-                1e3 * wall * ranks / double(o.gps), read);
+    std::printf("checkpoint read on %d ranks: %.3f s, %.3f ms per state (rank 0 read %zu)\n", ranks,
+                wall, 1e3 * wall * ranks / double(o.gps), read);
   if (rank == 0) std::filesystem::remove(o.checkpoint);
   return 0;
 }

@@ -41,8 +41,8 @@ void write_lammps_data(const micro::VolumeElement& ve, std::ostream& out) {
     Eigen::Vector2d s = to_box * Eigen::Vector2d(g.sx[k], g.sy[k]);
     s = s.array() - s.array().floor();
     const Eigen::Vector2d x = B * s;
-    out << k + 1 << " 1 " << 2.0 * g.radius[k] << ' ' << ve.density << ' ' << x.x() << ' '
-        << x.y() << " 0\n";
+    out << k + 1 << " 1 " << 2.0 * g.radius[k] << ' ' << ve.density << ' ' << x.x() << ' ' << x.y()
+        << " 0\n";
   }
 }
 

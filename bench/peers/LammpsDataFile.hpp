@@ -9,9 +9,9 @@
 /// LAMMPS's pressures read per unit thickness, as csm's stresses do. The density column holds
 /// ρ; read_data turns it into a sphere's mass, so the input must reset the masses to disks'
 /// ρπr² with `set ... density/disc` (gran2d-ve400.in does).
-#include <ostream>
-
 #include "micro/VolumeElement.hpp"
+
+#include <ostream>
 
 namespace csm::bench {
 

@@ -12,6 +12,12 @@
 // lengthening) from rest. csm is timed twice on it: frictional (bonds removed, no rolling: LAMMPS's
 // physics) and bonded with the paper's rolling resistance (csm's real workload, every contact
 // bonded at the end of the preparation).
+#include "LammpsDataFile.hpp"
+#include "PreparedVe.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/DemStepper.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -24,12 +30,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "LammpsDataFile.hpp"
-#include "PreparedVe.hpp"
-#include "micro/ContactForces.hpp"
-#include "micro/DemStepper.hpp"
-#include "micro/QuasiStaticDriver.hpp"
-
 namespace {
 
 using csm::micro::ContactParameters;
@@ -39,9 +39,9 @@ using csm::micro::VolumeElement;
 struct Options {
   std::string out;
   long steps = 50000;
-  double strain_per_step = 1e-8;  ///< ε̇·dt: 5e-4 of pure shear over the default steps
-  int repeats = 3;                ///< the fastest of this many timed runs is reported
-  double normal_damping = 0.3;    ///< LAMMPS's normal dashpot, fraction of critical (see .in)
+  double strain_per_step = 1e-8;     ///< ε̇·dt: 5e-4 of pure shear over the default steps
+  int repeats = 3;                   ///< the fastest of this many timed runs is reported
+  double normal_damping = 0.3;       ///< LAMMPS's normal dashpot, fraction of critical (see .in)
   double compaction_friction = 0.1;  ///< of the shared packing's preparation
 };
 
@@ -82,8 +82,8 @@ Timing time_steps(VolumeElement ve, const ContactParameters& contact, const Opti
   Timing t;
   t.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  t.coordination = 2.0 * static_cast<double>(forces.contact_count()) /
-                   static_cast<double>(ve.grain_count());
+  t.coordination =
+      2.0 * static_cast<double>(forces.contact_count()) / static_cast<double>(ve.grain_count());
   return t;
 }
 
@@ -117,14 +117,14 @@ void report(const char* variant, const Timing& t, const VolumeElement& ve, const
             std::ostream& csv) {
   const double particle_steps =
       static_cast<double>(o.steps) * static_cast<double>(ve.grain_count());
-  std::printf("csm %s: %ld steps x %zu grains, fastest of %d: wall %.4f s, CPU %.4f s: "
-              "%.2f ns per particle-step (wall), %.2f (CPU), Z at the end %.3f\n",
-              variant, o.steps, ve.grain_count(), o.repeats, t.seconds, t.cpu_seconds,
-              1e9 * t.seconds / particle_steps, 1e9 * t.cpu_seconds / particle_steps,
-              t.coordination);
+  std::printf(
+      "csm %s: %ld steps x %zu grains, fastest of %d: wall %.4f s, CPU %.4f s: "
+      "%.2f ns per particle-step (wall), %.2f (CPU), Z at the end %.3f\n",
+      variant, o.steps, ve.grain_count(), o.repeats, t.seconds, t.cpu_seconds,
+      1e9 * t.seconds / particle_steps, 1e9 * t.cpu_seconds / particle_steps, t.coordination);
   char row[256];
-  std::snprintf(row, sizeof row, "%s,%ld,%zu,%.6f,%.6f,%.4f\n", variant, o.steps,
-                ve.grain_count(), t.seconds, t.cpu_seconds, t.coordination);
+  std::snprintf(row, sizeof row, "%s,%ld,%zu,%.6f,%.6f,%.4f\n", variant, o.steps, ve.grain_count(),
+                t.seconds, t.cpu_seconds, t.coordination);
   csv << row << std::flush;
 }
 
@@ -151,8 +151,8 @@ void write_lammps_parameters(const VolumeElement& ve, const ContactParameters& c
                 "variable gamma_n equal %.17g\nvariable rho equal %.17g\n"
                 "variable dt equal %.17g\nvariable skin equal %.17g\n"
                 "variable erate equal %.17g\nvariable steps equal %ld\n",
-                contact.kn, contact.kt, contact.mu, gamma_n, ve.density, dt,
-                0.1 * ve.mean_radius(), o.strain_per_step / dt, o.steps);
+                contact.kn, contact.kt, contact.mu, gamma_n, ve.density, dt, 0.1 * ve.mean_radius(),
+                o.strain_per_step / dt, o.steps);
   out << line;
 }
 
@@ -190,12 +190,12 @@ int main(int argc, char** argv) {
       write_lammps_parameters(ve, frictional_contact, o, parameters);
     }
     csv << "variant,steps,grains,wall_s,cpu_s,coordination\n";
-    std::printf("VE: %zu grains, cell %.6g x %.6g m (off-diagonal %.3g, %.3g), Z = %.3f, "
-                "dt = %.4g s\n",
-                ve.grain_count(), ve.cell(0, 0), ve.cell(1, 1), ve.cell(0, 1), ve.cell(1, 0),
-                ve.coordination(),
-                csm::micro::DynamicsSettings{}.time_step_factor *
-                    csm::micro::time_step(ve, contact, 1.0));
+    std::printf(
+        "VE: %zu grains, cell %.6g x %.6g m (off-diagonal %.3g, %.3g), Z = %.3f, "
+        "dt = %.4g s\n",
+        ve.grain_count(), ve.cell(0, 0), ve.cell(1, 1), ve.cell(0, 1), ve.cell(1, 0),
+        ve.coordination(),
+        csm::micro::DynamicsSettings{}.time_step_factor * csm::micro::time_step(ve, contact, 1.0));
     report("frictional", fastest(frictional, frictional_contact, o), frictional, o, csv);
     report("bonded+rolling", fastest(ve, contact, o), ve, o, csv);
   } catch (const std::exception& e) {

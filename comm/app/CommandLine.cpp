@@ -50,8 +50,9 @@ void add_prepare(CLI::App& app, PrepareOptions& options) {
 
 void add_ve(CLI::App& app, VeOptions& options) {
   CLI::App* ve = app.add_subcommand(
-      "ve", "drive one volume element along a deformation path (from the scene: its packing 0 "
-            "at loading.confining_pressure, consolidated from preparation.pressure as in csm run)");
+      "ve",
+      "drive one volume element along a deformation path (from the scene: its packing 0 "
+      "at loading.confining_pressure, consolidated from preparation.pressure as in csm run)");
   add_scene(*ve, options.scene);
   ve->add_option("--path", options.path_csv,
                  "CSV path, header F11,F12,F21,F22 (any component may be a stress target s11..)")
@@ -73,8 +74,9 @@ void add_ve(CLI::App& app, VeOptions& options) {
 void describe_command_line(CLI::App& app, Invocation& invocation) {
   app.description(kDescription);
   app.footer(kFooter);
-  app.set_version_flag("--version", [] { return version_text(); },
-                       "print csm's version and its libraries' versions, then exit");
+  app.set_version_flag(
+      "--version", [] { return version_text(); },
+      "print csm's version and its libraries' versions, then exit");
   app.require_subcommand(1);
   add_run(app, invocation.run);
   add_check(app, invocation.check);

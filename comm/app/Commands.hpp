@@ -11,8 +11,8 @@ namespace csm::app {
 /// Exit statuses of csm, the same on every rank.
 enum ExitStatus : int {
   kSuccess = 0,
-  kRunFailed = 1,   ///< the computation started but could not finish (e.g. below the minimum step)
-  kBadInput = 2,    ///< bad command line, scene or input file: nothing was computed or written
+  kRunFailed = 1,  ///< the computation started but could not finish (e.g. below the minimum step)
+  kBadInput = 2,   ///< bad command line, scene or input file: nothing was computed or written
 };
 
 /// The scene every subcommand starts from, and its `--set key.path=value` overrides.
@@ -29,8 +29,8 @@ struct CheckOptions {
 /// `csm run SCENE [--out DIR] [--set ...] [--restart CKPT.h5]`
 struct RunOptions {
   SceneOptions scene;
-  std::string out_dir;   ///< "" until resolved: then out/<scene name>
-  std::string restart;   ///< checkpoint to continue from, "" = start afresh
+  std::string out_dir;  ///< "" until resolved: then out/<scene name>
+  std::string restart;  ///< checkpoint to continue from, "" = start afresh
 };
 
 /// `csm prepare SCENE --out VE.h5 [--set ...]`
@@ -42,10 +42,10 @@ struct PrepareOptions {
 /// `csm ve SCENE --path PATH.csv --out DIR [--ve VE.h5 | --packing PACK.csv [--bond-touching]]`
 struct VeOptions {
   SceneOptions scene;
-  std::string path_csv;     ///< the F / stress path, one row per increment
-  std::string out_dir;      ///< receives ve.csv
-  std::string ve_file;      ///< a prepared VE (csm prepare output), "" = from the scene
-  std::string packing_csv;  ///< a packing used as given, "" = from the scene
+  std::string path_csv;        ///< the F / stress path, one row per increment
+  std::string out_dir;         ///< receives ve.csv
+  std::string ve_file;         ///< a prepared VE (csm prepare output), "" = from the scene
+  std::string packing_csv;     ///< a packing used as given, "" = from the scene
   bool bond_touching = false;  ///< with --packing: bond every pair closer than 1e-6 <a>
   bool tangent = false;        ///< also write tangent.csv: A = ∂P/∂F of tangent.kind per row
 };

@@ -33,8 +33,9 @@ bool VeFault::fires(const macro::Tensor2& committed_F) const {
 
 void VeFault::apply(macro::PointResponse& response) const {
   if (raise)
-    throw std::runtime_error("injected VE failure (CSM_INJECT_VE_FAILURE): committed |F22 - 1| above " +
-                             std::to_string(strain));
+    throw std::runtime_error(
+        "injected VE failure (CSM_INJECT_VE_FAILURE): committed |F22 - 1| above " +
+        std::to_string(strain));
   response.cauchy(0, 0) = std::numeric_limits<double>::quiet_NaN();
   response.piola(0, 0) = std::numeric_limits<double>::quiet_NaN();
 }

@@ -14,8 +14,8 @@ namespace csm::app {
 
 /// The parsed CSM_INJECT_VE_FAILURE.
 struct VeFault {
-  bool raise = true;     ///< throw (true) or answer NaN (false)
-  double strain = 0.0;   ///< committed |F22 - 1| above which it fires
+  bool raise = true;    ///< throw (true) or answer NaN (false)
+  double strain = 0.0;  ///< committed |F22 - 1| above which it fires
 
   [[nodiscard]] bool fires(const macro::Tensor2& committed_F) const;
   /// Throws (raise) or makes `response` non-finite.

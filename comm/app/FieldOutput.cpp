@@ -41,7 +41,9 @@ output::MeshView mesh_view(const macro::StructuredMesh& mesh) {
 
 output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s) {
   const macro::StructuredMesh& mesh = s.mesh;
-  const auto u = [&](int n) { return Eigen::Vector2d(s.displacements(2 * n), s.displacements(2 * n + 1)); };
+  const auto u = [&](int n) {
+    return Eigen::Vector2d(s.displacements(2 * n), s.displacements(2 * n + 1));
+  };
   output::FieldSnapshot f;
   f.step = s.row.step;
   f.axial_strain = s.row.axial_strain;
@@ -54,9 +56,9 @@ output::FieldSnapshot field_snapshot(const macro::StepSnapshot& s) {
   gp.resize(n_gp);
   for (int e = 0; e < mesh.element_count(); ++e)
     for (int k = 0; k < 4; ++k)
-      gp.current.row(4 * e + k) =
-          at_gauss_point(mesh.element(e), k, [&](int n) { return Eigen::Vector2d(mesh.node(n) + u(n)); })
-              .transpose();
+      gp.current.row(4 * e + k) = at_gauss_point(mesh.element(e), k, [&](int n) {
+                                    return Eigen::Vector2d(mesh.node(n) + u(n));
+                                  }).transpose();
   gp.F = s.deformation_gradients;
   for (Eigen::Index g = 0; g < n_gp; ++g) {
     const macro::PointResponse& r = s.responses[std::size_t(g)];

@@ -6,8 +6,8 @@
 #include "config/SceneFile.hpp"
 
 #include <filesystem>
-#include <stdexcept>
 #include <fstream>
+#include <stdexcept>
 
 namespace csm::app {
 namespace {
@@ -32,8 +32,9 @@ bool absent(const fs::path& file, const std::string& command) {
   std::error_code ec;
   if (!fs::exists(file, ec)) return true;
   const std::string name = file.string();
-  report_error(command, name + " exists already and would be overwritten; move it away or choose "
-                               "another --out");
+  report_error(command, name +
+                            " exists already and would be overwritten; move it away or choose "
+                            "another --out");
   return false;
 }
 
@@ -93,8 +94,7 @@ bool check_ve_inputs(const VeOptions& options, const config::Scene& scene) {
     return false;
   const bool from_scene = options.ve_file.empty() && options.packing_csv.empty();
   if (from_scene && !cache_readable(scene, "ve")) return false;
-  return usable_folder(options.out_dir, "ve") &&
-         absent(fs::path(options.out_dir) / "ve.csv", "ve");
+  return usable_folder(options.out_dir, "ve") && absent(fs::path(options.out_dir) / "ve.csv", "ve");
 }
 
 }  // namespace csm::app

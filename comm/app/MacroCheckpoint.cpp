@@ -114,7 +114,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
   state.increment = load[1];
   // Checkpoints written before path following lack it: the next controlled step then takes
   // the last step's change of the measure.
-  if (section.reals.count("path") != 0) state.control_increment = require(section.reals, "path", 1)[0];
+  if (section.reals.count("path") != 0)
+    state.control_increment = require(section.reals, "path", 1)[0];
   state.step = static_cast<int>(require(section.ints, "step", 1)[0]);
   const std::size_t rows = require(section.ints, "curve_step", 0).size();
   state.curve.resize(rows);

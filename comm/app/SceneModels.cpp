@@ -33,8 +33,8 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.residual_atol = p.residual_atol;
   s.correction_rtol = p.correction_rtol;
   s.line_search = macro::line_search_from_name(std::string(config::name_of(p.line_search)));
-  s.correction_reference = macro::correction_reference_from_name(
-      std::string(config::name_of(p.correction_reference)));
+  s.correction_reference =
+      macro::correction_reference_from_name(std::string(config::name_of(p.correction_reference)));
   s.acceptance = macro::acceptance_from_name(std::string(config::name_of(p.acceptance)));
   s.max_rupture_passes = p.max_rupture_passes;
   s.path_dependent_trials = scene.dem.trial_start == config::TrialStart::last_trial;
@@ -68,8 +68,8 @@ micro::ContactParameters contact_parameters(const config::Scene& scene,
 micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   const config::DemParams& d = scene.dem;
   micro::DynamicsSettings s;
-  s.integrator = d.integrator == config::Integrator::gear ? micro::Integrator::gear
-                                                          : micro::Integrator::fire;
+  s.integrator =
+      d.integrator == config::Integrator::gear ? micro::Integrator::gear : micro::Integrator::fire;
   s.time_step_factor = d.time_step_factor;
   s.local_damping = d.local_damping;
   s.viscous_damping = d.viscous_damping;
@@ -83,9 +83,15 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
                                                                  : micro::TrialStart::last_trial;
   s.hold_ruptures = scene.solver.max_rupture_passes > 0;
   switch (d.solver) {
-    case config::DemSolver::dynamic: s.solver = micro::VeSolver::dynamic; break;
-    case config::DemSolver::implicit: s.solver = micro::VeSolver::implicit; break;
-    case config::DemSolver::automatic: s.solver = micro::VeSolver::automatic; break;
+    case config::DemSolver::dynamic:
+      s.solver = micro::VeSolver::dynamic;
+      break;
+    case config::DemSolver::implicit:
+      s.solver = micro::VeSolver::implicit;
+      break;
+    case config::DemSolver::automatic:
+      s.solver = micro::VeSolver::automatic;
+      break;
   }
   s.implicit_max_iterations = d.implicit_max_iterations;
   s.implicit_substep = d.implicit_substep;
@@ -95,9 +101,15 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
 micro::TangentSettings tangent_settings(const config::Scene& scene) {
   micro::TangentSettings s;
   switch (scene.tangent.kind) {
-    case config::TangentKind::numerical: s.kind = micro::TangentKind::numerical; break;
-    case config::TangentKind::contact: s.kind = micro::TangentKind::contact; break;
-    case config::TangentKind::condensed: s.kind = micro::TangentKind::condensed; break;
+    case config::TangentKind::numerical:
+      s.kind = micro::TangentKind::numerical;
+      break;
+    case config::TangentKind::contact:
+      s.kind = micro::TangentKind::contact;
+      break;
+    case config::TangentKind::condensed:
+      s.kind = micro::TangentKind::condensed;
+      break;
   }
   s.scheme = scene.tangent.scheme == config::DifferenceScheme::forward
                  ? micro::DifferenceScheme::forward

@@ -23,15 +23,15 @@ bool same_packings(const config::Scene& a, const config::Scene& b) {
   config::PreparationParams pa = a.preparation, pb = b.preparation;
   pa.cache.clear();
   pb.cache.clear();
-  const bool same_count = distinct_seeds(a) == distinct_seeds(b) &&
-                          (!distinct_seeds(a) || elements(a) == elements(b));
+  const bool same_count =
+      distinct_seeds(a) == distinct_seeds(b) && (!distinct_seeds(a) || elements(a) == elements(b));
   return a.grains == b.grains && pa == pb && a.contact == b.contact && same_count;
 }
 
 SceneVolumes::SceneVolumes(const config::Scene& scene) : scene_(scene) {
   if (scene_.preparation.cache.empty()) return;
   cache_ = std::make_unique<comm::CheckpointReader>(MPI_COMM_SELF, scene_.preparation.cache,
-                                                     packing_count());
+                                                    packing_count());
   const config::Scene prepared = config::load_scene_text(cache_->header().scene);
   if (!same_packings(prepared, scene_))
     throw CacheMismatch("preparation.cache '" + scene_.preparation.cache +
@@ -57,9 +57,9 @@ const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
   micro::PackingSettings grains = packing_settings(scene_);
   grains.seed += k;
   return packings_
-      .emplace(k, micro::prepare_volume_element(grains, preparation_settings(scene_),
-                                                contact_parameters(scene_),
-                                                dynamics_settings(scene_)))
+      .emplace(k,
+               micro::prepare_volume_element(grains, preparation_settings(scene_),
+                                             contact_parameters(scene_), dynamics_settings(scene_)))
       .first->second;
 }
 

@@ -20,8 +20,8 @@ void check_consistent(const MeshView& mesh) {
     throw std::invalid_argument("mesh view: nx and ny must be positive");
   const Eigen::Index elements = Eigen::Index(mesh.nx) * mesh.ny;
   require_length("mesh elements", mesh.element_count(), elements);
-  require_length("mesh nodes", mesh.node_count(), (2 * mesh.nx + 1) * (2 * mesh.ny + 1) -
-                                                      Eigen::Index(mesh.nx) * mesh.ny);
+  require_length("mesh nodes", mesh.node_count(),
+                 (2 * mesh.nx + 1) * (2 * mesh.ny + 1) - Eigen::Index(mesh.nx) * mesh.ny);
   require_length("mesh gauss_points", mesh.gp_count(), 4 * elements);
   if (mesh.elements.size() > 0 &&
       (mesh.elements.minCoeff() < 0 || mesh.elements.maxCoeff() >= mesh.node_count()))

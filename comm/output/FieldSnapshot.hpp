@@ -28,7 +28,7 @@ using GpCounts = Eigen::Matrix<std::int64_t, Eigen::Dynamic, 1>;
 struct MeshView {
   int nx = 0;
   int ny = 0;
-  Points nodes;         ///< reference node coordinates (m)
+  Points nodes;  ///< reference node coordinates (m)
   Connectivity elements;
   Points gauss_points;  ///< reference gp coordinates (m), 4 per element
 
@@ -47,14 +47,14 @@ struct LoadingView {
 
 /// The per-gp state of one output step, in gp-id order.
 struct GaussPointFields {
-  Points current;                        ///< current gp coordinates (m)
-  std::vector<Eigen::Matrix2d> F;        ///< deformation gradient
-  std::vector<Eigen::Matrix2d> cauchy;   ///< Cauchy stress, tension positive (Pa)
+  Points current;                       ///< current gp coordinates (m)
+  std::vector<Eigen::Matrix2d> F;       ///< deformation gradient
+  std::vector<Eigen::Matrix2d> cauchy;  ///< Cauchy stress, tension positive (Pa)
   GpScalars void_ratio;
-  GpScalars coordination;                ///< Z, contacts per grain
-  GpScalars cohesive_coordination;       ///< Zc, bonded contacts per grain
+  GpScalars coordination;           ///< Z, contacts per grain
+  GpScalars cohesive_coordination;  ///< Zc, bonded contacts per grain
   GpCounts broken_bonds;
-  GpScalars cost_s;                      ///< wall time of the gp's VE in this step (s)
+  GpScalars cost_s;  ///< wall time of the gp's VE in this step (s)
 
   /// Sizes the per-gp arrays (current, the scalars, the counts) for n gps; F and cauchy are
   /// filled by push_back.

@@ -85,12 +85,14 @@ std::vector<std::string> link_names(hid_t group) {
   check(H5Gget_info(group, &info), "group information");
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0,
-                                              H5P_DEFAULT);
+    const ssize_t length =
+        H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     check(herr_t(length < 0 ? -1 : 0), "link name length");
     std::string name(std::size_t(length) + 1, '\0');
     check(herr_t(H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(),
-                                    name.size(), H5P_DEFAULT) < 0 ? -1 : 0),
+                                    name.size(), H5P_DEFAULT) < 0
+                     ? -1
+                     : 0),
           "link name");
     name.resize(std::size_t(length));
     names.push_back(name);

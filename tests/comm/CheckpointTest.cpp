@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
 namespace csm::comm {
 namespace {
@@ -22,8 +22,9 @@ using testing::DamageSettings;
 class CheckpointFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("csm_ckpt_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("csm_ckpt_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     path_ = dir_ / "ckpt.h5";
@@ -90,10 +91,13 @@ bool sameBits(const micro::FlatState& a, const micro::FlatState& b) {
   for (std::size_t c = 0; c < a.reals.size(); ++c) {
     const auto &x = a.reals[c], &y = b.reals[c];
     if (x.name != y.name || x.table != y.table || x.values.size() != y.values.size()) return false;
-    if (!x.values.empty() && std::memcmp(x.values.data(), y.values.data(), 8 * x.values.size()) != 0) return false;
+    if (!x.values.empty() &&
+        std::memcmp(x.values.data(), y.values.data(), 8 * x.values.size()) != 0)
+      return false;
   }
   for (std::size_t c = 0; c < a.ints.size(); ++c)
-    if (a.ints[c].name != b.ints[c].name || a.ints[c].table != b.ints[c].table || a.ints[c].values != b.ints[c].values)
+    if (a.ints[c].name != b.ints[c].name || a.ints[c].table != b.ints[c].table ||
+        a.ints[c].values != b.ints[c].values)
       return false;
   return true;
 }
@@ -108,9 +112,11 @@ TEST_F(CheckpointFile, RoundTripIsBitExact) {
   EXPECT_EQ(reader.header().scene, "mesh: {nx: 5}\n");
   EXPECT_EQ(reader.header().git_hash, "abc123");
   EXPECT_EQ(reader.macro().ints.at("step"), std::vector<std::int64_t>{7});
-  EXPECT_EQ(reader.macro().reals.at("displacement"), (std::vector<double>{0.5, -1.0 / 3.0, 1e-300}));
+  EXPECT_EQ(reader.macro().reals.at("displacement"),
+            (std::vector<double>{0.5, -1.0 / 3.0, 1e-300}));
   EXPECT_TRUE(reader.macro().reals.at("empty").empty());
-  for (std::size_t gp = 0; gp < 5; ++gp) EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
+  for (std::size_t gp = 0; gp < 5; ++gp)
+    EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
   // The restored point continues like the original: same committed history.
   const DamagePoint restored = DamagePoint::unflatten(reader.state(4));
   EXPECT_EQ(restored.history().size(), 4u);
@@ -157,7 +163,8 @@ TEST_F(CheckpointFile, GpCountMismatchIsRefused) {
     CheckpointReader reader(MPI_COMM_SELF, path_, 6);
     FAIL() << "accepted 5 gps for a scene of 6";
   } catch (const CheckpointError& e) {
-    EXPECT_NE(std::string(e.what()).find("holds 5 gps but the scene has 6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("holds 5 gps but the scene has 6"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -209,7 +216,8 @@ TEST_F(CheckpointFile, ColumnNamesTheLayoutCannotCarryAreRefused) {
 std::vector<std::string> datasetPaths(hid_t file) {
   std::vector<std::string> paths;
   auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
-    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    if (info->type == H5O_TYPE_DATASET)
+      static_cast<std::vector<std::string>*>(data)->emplace_back(name);
     return 0;
   };
   H5Ovisit(file, H5_INDEX_NAME, H5_ITER_INC, collect, &paths);
@@ -258,8 +266,8 @@ TEST_F(CheckpointFile, EveryDatasetCarriesAChecksum) {
       const hid_t layout = H5Dget_create_plist(dataset);
       unsigned flags = 0, config = 0;
       std::size_t values = 0;
-      const bool checksummed =
-          H5Pget_filter_by_id2(layout, H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0, nullptr, &config) >= 0;
+      const bool checksummed = H5Pget_filter_by_id2(layout, H5Z_FILTER_FLETCHER32, &flags, &values,
+                                                    nullptr, 0, nullptr, &config) >= 0;
       EXPECT_TRUE(checksummed || H5Dget_storage_size(dataset) == 0) << name;
       H5Pclose(layout);
       H5Dclose(dataset);
@@ -299,11 +307,13 @@ void dropChecksums(hid_t file) {
   for (const std::string& name : datasetPaths(file)) {
     const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
     const hid_t type = H5Dget_type(dataset), space = H5Dget_space(dataset);
-    std::vector<unsigned char> bytes(H5Tget_size(type) * static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    std::vector<unsigned char> bytes(H5Tget_size(type) *
+                                     static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
     if (!bytes.empty()) H5Dread(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
     H5Dclose(dataset);
     H5Ldelete(file, name.c_str(), H5P_DEFAULT);
-    const hid_t plain = H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t plain =
+        H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (!bytes.empty()) H5Dwrite(plain, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
     H5Dclose(plain);
     H5Sclose(space);
@@ -328,7 +338,8 @@ TEST_F(CheckpointFile, VersionTwoWithoutChecksumsIsReadWithAWarning) {
   CheckpointReader reader(MPI_COMM_SELF, path_, 5);
   const std::string warning = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(warning.find("carries no checksums"), std::string::npos) << warning;
-  for (std::size_t gp = 0; gp < 5; ++gp) EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
+  for (std::size_t gp = 0; gp < 5; ++gp)
+    EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
 }
 
 TEST_F(CheckpointFile, VersionThreeWithoutChecksumsIsRefused) {

@@ -67,7 +67,8 @@ class DamagePoint {
           for (int k = 0; k < 2; ++k)
             for (int l = 0; l < 2; ++l)
               r.tangent(2 * i + j, 2 * k + l) =
-                  scale * (s_.lambda * (i == j) * (k == l) + s_.mu * ((i == k) * (j == l) + (i == l) * (j == k)));
+                  scale * (s_.lambda * (i == j) * (k == l) +
+                           s_.mu * ((i == k) * (j == l) + (i == l) * (j == k)));
     }
     r.stats.void_ratio = d;
     r.stats.coordination = trial_kappa_;
@@ -113,7 +114,8 @@ class DamagePoint {
                {StateTable::grain, "x", grain_x_},
                {StateTable::grain, "r", grain_r_},
                {StateTable::contact, "kappa_history", history_}};
-    f.ints = {{StateTable::ve, "gp", {gp_}}, {StateTable::ve, "failure", {static_cast<std::int64_t>(s_.failure)}}};
+    f.ints = {{StateTable::ve, "gp", {gp_}},
+              {StateTable::ve, "failure", {static_cast<std::int64_t>(s_.failure)}}};
     return f;
   }
 
@@ -167,8 +169,8 @@ class DamagePoint {
         return false;
       case FailureMode::raise:
         if (trial_kappa_ > s_.failure_level)
-          throw std::runtime_error("injected failure: kappa " + std::to_string(trial_kappa_) + " above " +
-                                   std::to_string(s_.failure_level));
+          throw std::runtime_error("injected failure: kappa " + std::to_string(trial_kappa_) +
+                                   " above " + std::to_string(s_.failure_level));
         return false;
       case FailureMode::not_converged:
         if (trial_kappa_ - kappa_ <= s_.failure_level) return false;
@@ -177,7 +179,8 @@ class DamagePoint {
         r.failure = "injected non-convergence: strain increment too large";
         return true;
       case FailureMode::hang:
-        while (trial_kappa_ > s_.failure_level) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        while (trial_kappa_ > s_.failure_level)
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
         return false;
     }
     return false;
@@ -188,7 +191,8 @@ class DamagePoint {
       if (c.name == name) return c.values;
     throw std::invalid_argument("DamagePoint::unflatten: missing column " + name);
   }
-  static const std::vector<std::int64_t>& integer(const micro::FlatState& f, const std::string& name) {
+  static const std::vector<std::int64_t>& integer(const micro::FlatState& f,
+                                                  const std::string& name) {
     for (const auto& c : f.ints)
       if (c.name == name) return c.values;
     throw std::invalid_argument("DamagePoint::unflatten: missing column " + name);

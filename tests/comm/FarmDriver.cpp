@@ -7,7 +7,6 @@
 #include "tests/comm/DamagePoint.hpp"
 
 #include <CLI/CLI.hpp>
-
 #include <sys/resource.h>
 
 #include <chrono>
@@ -99,7 +98,8 @@ void appendCurveRow(Farm& farm, std::size_t n, Loading& load) {
     p12 += r.piola(0, 1);
     damage += r.stats.void_ratio;
   }
-  load.curve.insert(load.curve.end(), {double(load.step), load.lambda, p11, p22, p12, damage / double(n)});
+  load.curve.insert(load.curve.end(),
+                    {double(load.step), load.lambda, p11, p22, p12, damage / double(n)});
 }
 
 std::vector<int> rotated(const std::vector<int>& owner, int ranks) {
@@ -134,14 +134,16 @@ void writeResults(const DriverOptions& o, Farm& farm, const Loading& load) {
   if (!file) throw std::runtime_error("cannot write " + o.out);
   for (std::size_t row = 0; row < load.curve.size() / kCurveColumns; ++row) {
     std::fprintf(file, "curve");
-    for (std::size_t c = 0; c < kCurveColumns; ++c) std::fprintf(file, " %a", load.curve[row * kCurveColumns + c]);
+    for (std::size_t c = 0; c < kCurveColumns; ++c)
+      std::fprintf(file, " %a", load.curve[row * kCurveColumns + c]);
     std::fprintf(file, "\n");
   }
   for (std::size_t gp = 0; gp < o.gps; ++gp) {
     std::fprintf(file, "gp %zu", gp);
     for (int i = 0; i < 4; ++i) std::fprintf(file, " %a", out[gp].cauchy.data()[i]);
     for (int i = 0; i < 16; ++i) std::fprintf(file, " %a", out[gp].tangent.data()[i]);
-    std::fprintf(file, " %a %lld\n", out[gp].stats.void_ratio, static_cast<long long>(out[gp].stats.broken_bonds));
+    std::fprintf(file, " %a %lld\n", out[gp].stats.void_ratio,
+                 static_cast<long long>(out[gp].stats.broken_bonds));
   }
   std::fclose(file);
 }
@@ -166,7 +168,8 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
     load.lambda += load.increment;
     ++load.step;
     appendCurveRow(farm, o.gps, load);
-    if (o.rotate && ranks > 1) std::cerr << "migrated " << farm.migrate(rotated(farm.owners(), ranks)) << " gps\n";
+    if (o.rotate && ranks > 1)
+      std::cerr << "migrated " << farm.migrate(rotated(farm.owners(), ranks)) << " gps\n";
     if (load.step == o.checkpoint_at)
       farm.write_checkpoint(o.checkpoint, {scene, "test"}, macroOf(load));
   }
@@ -188,9 +191,11 @@ int checkIdleCost(const DriverOptions& o, double worker_cpu) {
   csm::comm::check_mpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD),
                        "MPI_Reduce");
   if (csm::comm::rank_of(MPI_COMM_WORLD) != 0) return 0;
-  std::cerr << "largest worker CPU time " << largest << " s over a run with " << o.idle_s << " s of master idling\n";
+  std::cerr << "largest worker CPU time " << largest << " s over a run with " << o.idle_s
+            << " s of master idling\n";
   if (largest <= o.max_idle_cpu) return 0;
-  std::cerr << "farm driver: a waiting worker used " << largest << " s of CPU (limit " << o.max_idle_cpu << ")\n";
+  std::cerr << "farm driver: a waiting worker used " << largest << " s of CPU (limit "
+            << o.max_idle_cpu << ")\n";
   return 1;
 }
 
@@ -201,7 +206,8 @@ int run(const DriverOptions& o) {
   settings.watchdog_s = o.watchdog_s;
   settings.log = &std::cerr;
   std::unique_ptr<csm::comm::CheckpointReader> reader;
-  if (!o.restart.empty()) reader = std::make_unique<csm::comm::CheckpointReader>(MPI_COMM_WORLD, o.restart, o.gps);
+  if (!o.restart.empty())
+    reader = std::make_unique<csm::comm::CheckpointReader>(MPI_COMM_WORLD, o.restart, o.gps);
   auto make = [&](std::size_t gp) {
     return reader ? DamagePoint::unflatten(reader->state(gp)) : DamagePoint(gp, settingsFor(o, gp));
   };

@@ -16,7 +16,8 @@ TEST(GpPartition, FallbackGraphLinksElementsAndNeighbours) {
   // gp 5 sees elements 0, 1 and 2 minus itself: 11.
   EXPECT_EQ(graph[5].size(), 11u);
   for (std::size_t a = 0; a < graph.size(); ++a)
-    for (std::size_t b : graph[a]) EXPECT_NE(std::find(graph[b].begin(), graph[b].end(), a), graph[b].end());
+    for (std::size_t b : graph[a])
+      EXPECT_NE(std::find(graph[b].begin(), graph[b].end(), a), graph[b].end());
 }
 
 TEST(GpPartition, ImbalanceIsMaxOverMean) {

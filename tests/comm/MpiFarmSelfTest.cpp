@@ -5,7 +5,6 @@
 #include "tests/comm/DamagePoint.hpp"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 namespace csm::comm {
@@ -42,8 +41,8 @@ TEST(MpiFarmSelf, MatchesTheLocalFarmBitForBit) {
 }
 
 TEST(MpiFarmSelf, CheckpointRestartsALocalFarm) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("csm_farm_self_" + std::to_string(::getpid()) + ".h5");
+  const std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                     ("csm_farm_self_" + std::to_string(::getpid()) + ".h5");
   std::filesystem::remove(path);
   MpiFarm<DamagePoint> mpi(MPI_COMM_SELF, 4, makePoint);
   std::vector<macro::PointResponse> before, after;
@@ -53,7 +52,8 @@ TEST(MpiFarmSelf, CheckpointRestartsALocalFarm) {
   macro.ints["step"] = {1};
   mpi.write_checkpoint(path, {"scene", "hash"}, macro);
   CheckpointReader reader(MPI_COMM_SELF, path, 4);
-  LocalFarm<DamagePoint> restarted(4, [&](std::size_t gp) { return DamagePoint::unflatten(reader.state(gp)); });
+  LocalFarm<DamagePoint> restarted(
+      4, [&](std::size_t gp) { return DamagePoint::unflatten(reader.state(gp)); });
   mpi.evaluate(shear(4, 1e-3), false, before);  // unloading: the committed damage shows
   restarted.evaluate(shear(4, 1e-3), false, after);
   for (std::size_t gp = 0; gp < 4; ++gp) EXPECT_EQ(before[gp].cauchy, after[gp].cauchy);
@@ -65,7 +65,8 @@ TEST(MpiFarmSelf, BadSettingsAreRefused) {
   FarmSettings settings;
   settings.rebalance_threshold = 0.5;
   EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, makePoint, settings), std::invalid_argument);
-  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, makePoint, {}, GpGraph(3)), std::invalid_argument);
+  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, makePoint, {}, GpGraph(3)),
+               std::invalid_argument);
 }
 
 TEST(MpiFarmSelf, FactoryFailureNamesTheGp) {

@@ -19,7 +19,9 @@ macro::PointResponse sampleResponse() {
   return r;
 }
 
-bool sameBits(const double* a, const double* b, int n) { return std::memcmp(a, b, sizeof(double) * n) == 0; }
+bool sameBits(const double* a, const double* b, int n) {
+  return std::memcmp(a, b, sizeof(double) * n) == 0;
+}
 
 TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   const macro::PointResponse in = sampleResponse();
@@ -56,7 +58,8 @@ TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
 }
 
 TEST(ResponseRecord, ReasonsRoundTripWithSpacesAndEmptyTexts) {
-  const ReasonList in{{3, "VE out of budget after 2000 steps"}, {17, ""}, {4000000000ULL, "a 12 b\nc"}};
+  const ReasonList in{
+      {3, "VE out of budget after 2000 steps"}, {17, ""}, {4000000000ULL, "a 12 b\nc"}};
   EXPECT_EQ(unpack_reasons(pack_reasons(in)), in);
   EXPECT_TRUE(unpack_reasons("").empty());
   EXPECT_THROW((void)unpack_reasons("3 50 short"), std::runtime_error);

@@ -12,9 +12,7 @@ using testing::kMinimalScene;
 
 Scene with(const Overrides& overrides) { return load_scene_text(kMinimalScene, overrides); }
 
-TEST(SceneOverride, ReplacesAGivenKey) {
-  EXPECT_EQ(with({"specimen.nx=3"}).specimen.nx, 3);
-}
+TEST(SceneOverride, ReplacesAGivenKey) { EXPECT_EQ(with({"specimen.nx=3"}).specimen.nx, 3); }
 
 TEST(SceneOverride, CreatesAMissingSection) {
   const Scene s = with({"contact.friction=0.25", "dem.integrator=fire"});
@@ -67,9 +65,7 @@ TEST(SceneOverride, UnknownKeyIsNamedWithAHint) {
   EXPECT_EQ(rejection({"nosuch.key=1"}).key(), "nosuch.key");
 }
 
-TEST(SceneOverride, SectionIsNotAKey) {
-  EXPECT_EQ(rejection({"contact=1"}).key(), "contact");
-}
+TEST(SceneOverride, SectionIsNotAKey) { EXPECT_EQ(rejection({"contact=1"}).key(), "contact"); }
 
 TEST(SceneOverride, SameKeyTwiceIsRejected) {
   EXPECT_EQ(rejection({"contact.friction=0.3", "contact.friction=0.4"}).key(), "contact.friction");

@@ -59,8 +59,8 @@ const Malformed kCases[] = {
     appended("ZeroImplicitSubstep", "dem:\n  implicit_substep: 0\n", "dem.implicit_substep", 11),
     appended("NumberForBool", "output:\n  vtk: 2\n", "output.vtk", 11),
     appended("NoValue", "contact:\n  friction:\n", "contact.friction", 11),
-    appended("MinAboveInitialIncrement", "solver:\n  min_increment: 0.01\n",
-             "solver.min_increment", 11),
+    appended("MinAboveInitialIncrement", "solver:\n  min_increment: 0.01\n", "solver.min_increment",
+             11),
     appended("InitialAboveDefaultMax", "solver:\n  initial_increment: 0.01\n",
              "solver.initial_increment", 11),
     appended("MaxBelowInitial", "solver:\n  initial_increment: 0.002\n  max_increment: 0.001\n",
@@ -81,8 +81,7 @@ const Malformed kCases[] = {
     appended("ElementOutsideMesh", "localisation:\n  element: [2, 0]\n", "localisation.element",
              11),
     appended("ElementNotAPair", "localisation:\n  element: [1]\n", "localisation.element", 11),
-    appended("ElementNegative", "localisation:\n  element: [0, -1]\n", "localisation.element",
-             11),
+    appended("ElementNegative", "localisation:\n  element: [0, -1]\n", "localisation.element", 11),
     appended("DuplicateKey", "contact:\n  friction: 0.5\n  friction: 0.6\n", "contact.friction",
              12),
     appended("EmptyName", "name: \"\"\n", "name", 10),
@@ -163,8 +162,7 @@ TEST(SceneRejectionFile, FileErrorsNameTheFile) {
     load_scene_file(path);
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path + ":11: contact.friction: must be in [0, 10], got -1");
+    EXPECT_EQ(std::string(e.what()), path + ":11: contact.friction: must be in [0, 10], got -1");
   }
 }
 

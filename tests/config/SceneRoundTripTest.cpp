@@ -28,11 +28,11 @@ INSTANTIATE_TEST_SUITE_P(Scenes, SceneRoundTrip,
 
 TEST(SceneRoundTripDoubles, AwkwardValuesKeepTheirBits) {
   Scene s = load_scene_text(testing::kMinimalScene);
-  s.contact.friction = 0.1 + 0.2;                  // 0.30000000000000004
+  s.contact.friction = 0.1 + 0.2;  // 0.30000000000000004
   s.specimen.width = 1.0 / 3.0;
   s.grains.mean_radius = 4.9406564584124654e-324;  // the smallest subnormal
   s.loading.confining_pressure = std::nextafter(7.0e6, 8.0e6);
-  s.grains.seed = 9007199254740993;                // 2^53 + 1: not a double
+  s.grains.seed = 9007199254740993;  // 2^53 + 1: not a double
   s.name = "needs: quoting # here";
   s.preparation.cache = "true";
   EXPECT_EQ(load_scene_text(to_yaml(s)), s);

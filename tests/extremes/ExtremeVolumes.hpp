@@ -1,18 +1,18 @@
 #pragma once
 /// Small prepared VEs at an extreme material setting, and the drained biaxial path that loads them.
-#include <Eigen/Core>
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdint>
-#include <vector>
-
 #include "micro/ContactParameters.hpp"
 #include "micro/MixedControl.hpp"
 #include "micro/Preparation.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VeResponse.hpp"
 #include "micro/VolumeElement.hpp"
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace csm::micro::extremes {
 
@@ -27,8 +27,8 @@ struct Material {
   double strength = 6.0;
 
   [[nodiscard]] ContactParameters contact() const {
-    return ContactParameters::from_dimensionless(kappa, 1.0, friction, strength, strength, 0.1,
-                                                 2.0, sigma0, kRadius);
+    return ContactParameters::from_dimensionless(kappa, 1.0, friction, strength, strength, 0.1, 2.0,
+                                                 sigma0, kRadius);
   }
 };
 

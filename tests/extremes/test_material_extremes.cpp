@@ -1,15 +1,15 @@
 // Material extremes on ≤ 50-grain VEs: confining pressure 0.5–50 MPa, contact stiffness level
 // κ = 1e2–1e5, bonds too weak to survive (zero cohesion) and frictionless grains. Each VE is
 // prepared as a scene prepares it and loaded along the drained biaxial path of `csm ve`.
-#include <gtest/gtest.h>
-
-#include <cstdio>
-#include <string>
-
 #include "ExtremeVolumes.hpp"
 #include "micro/PeriodicCell.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
 
 namespace csm::micro::extremes {
 namespace {
@@ -126,7 +126,8 @@ TEST(ZeroCohesion, EveryBondBrokenContactsFrictionalNoTension) {
   }
   expect_cohesionless_contacts(ve, m.contact());
   const double sin_phi = plateau_sin_phi(path);
-  std::printf("zero cohesion, mu 0.5: plateau sin(phi) = %.4f over 4-12 %% axial strain\n", sin_phi);
+  std::printf("zero cohesion, mu 0.5: plateau sin(phi) = %.4f over 4-12 %% axial strain\n",
+              sin_phi);
   EXPECT_GT(sin_phi, 0.2);  // measured 0.271; 2D disk packings at μ = 0.5: 0.25–0.4
   EXPECT_LT(sin_phi, m.friction);
 }

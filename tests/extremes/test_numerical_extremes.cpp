@@ -1,16 +1,16 @@
 // Numerical extremes on a 30-grain VE: the DEM time step at and beyond the Gear stability limit
 // (refused), FIRE started beyond its own largest step (cut), and strain increments from 1e-6
 // to 1e-2 imposed on a Gauss point.
+#include "ExtremeVolumes.hpp"
+#include "micro/ContactTangent.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+#include "micro/VolumePoint.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
 #include <string>
-
-#include "ExtremeVolumes.hpp"
-#include "micro/ContactTangent.hpp"
-#include "micro/QuasiStaticDriver.hpp"
-#include "micro/VolumePoint.hpp"
 
 namespace csm::micro::extremes {
 namespace {
@@ -62,8 +62,9 @@ TEST(TimeStepLimit, PreparationRefusesBeforeCompacting) {
     prepared(30, Material{}, s);
     ADD_FAILURE() << "a preparation at time_step_factor 0.3 was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_TRUE(mentions(e.what(), "time_step_factor 0.300000 is at or beyond the Gear stability "
-                                   "limit 0.220942"))
+    EXPECT_TRUE(mentions(e.what(),
+                         "time_step_factor 0.300000 is at or beyond the Gear stability "
+                         "limit 0.220942"))
         << e.what();
   }
   // Refused up front: the unstable compaction used to run its 5e6-step budget (30 s) first.

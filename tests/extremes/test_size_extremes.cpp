@@ -1,14 +1,14 @@
 // Size and strain extremes: VEs of 20 grains and fewer (down to the smallest periodic cell that
 // fits the neighbour search), and a VE driven drained to 15 % axial strain, far into softening.
+#include "ExtremeVolumes.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-
-#include "ExtremeVolumes.hpp"
-#include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro::extremes {
 namespace {
@@ -89,12 +89,13 @@ TEST(FarSoftening, DrainedToFifteenPercentAxialStrain) {
   }
   const auto q_at = [&](std::size_t k) { return axial_deviator(path[k].cauchy); };
   double peak = 0.0, after = 1e300;
-  for (std::size_t k = 0; k < 10; ++k) peak = std::max(peak, q_at(k));      // first 2 %
-  for (std::size_t k = 10; k < 30; ++k) after = std::min(after, q_at(k));   // 2–6 %
-  std::printf("15 %%: peak q_a/sigma0 %.3f in the first 2 %%, lowest %.3f in 2-6 %%, %.3f at 15 %%, "
-              "%lld bonds broken of %lld\n",
-              peak / m.sigma0, after / m.sigma0, q_at(74) / m.sigma0,
-              static_cast<long long>(broken), static_cast<long long>(bonds));
+  for (std::size_t k = 0; k < 10; ++k) peak = std::max(peak, q_at(k));     // first 2 %
+  for (std::size_t k = 10; k < 30; ++k) after = std::min(after, q_at(k));  // 2–6 %
+  std::printf(
+      "15 %%: peak q_a/sigma0 %.3f in the first 2 %%, lowest %.3f in 2-6 %%, %.3f at 15 %%, "
+      "%lld bonds broken of %lld\n",
+      peak / m.sigma0, after / m.sigma0, q_at(74) / m.sigma0, static_cast<long long>(broken),
+      static_cast<long long>(bonds));
   EXPECT_GT(broken, 0);
   EXPECT_LT(after, 0.5 * peak);  // measured 1.138 → 0.065
 }

@@ -31,8 +31,7 @@ class UniaxialBarPoints : public MaterialPoints {
       const auto [sigma, modulus] =
           special(gp) ? axial(gp, e) : std::pair{bulk_modulus_ * e, bulk_modulus_};
       PointResponse& r = out[gp];
-      r.piola << kLateral * (F[gp](0, 0) - 1.0), kShear * F[gp](0, 1), kShear * F[gp](1, 0),
-          -sigma;
+      r.piola << kLateral * (F[gp](0, 0) - 1.0), kShear * F[gp](0, 1), kShear * F[gp](1, 0), -sigma;
       r.cauchy = r.piola * F[gp].transpose() / F[gp].determinant();
       r.has_tangent = want_tangent;
       r.tangent = Tangent4::Zero();
@@ -66,8 +65,11 @@ class SofteningBarPoints : public UniaxialBarPoints {
   SofteningBarPoints(std::size_t count, int nx, int special_row, double young, double strength,
                      double ultimate)
       : UniaxialBarPoints(count, nx, special_row, young),
-        young_(young), strength_(strength), ultimate_(ultimate),
-        committed_(count, 0.0), trial_(count, 0.0) {}
+        young_(young),
+        strength_(strength),
+        ultimate_(ultimate),
+        committed_(count, 0.0),
+        trial_(count, 0.0) {}
 
   /// The envelope σ(κ) of monotonic loading.
   [[nodiscard]] double envelope(double kappa) const {
@@ -104,7 +106,8 @@ class FibreBundlePoints : public UniaxialBarPoints {
         fibre_modulus_(young / static_cast<double>(strengths.size())),
         strengths_(std::move(strengths)),
         committed_(count, std::vector<char>(strengths_.size(), 1)),
-        trial_(committed_), last_e_(count, 0.0) {}
+        trial_(committed_),
+        last_e_(count, 0.0) {}
 
   void commit() override { committed_ = trial_; }
   void rollback() override { trial_ = committed_; }
@@ -123,8 +126,8 @@ class FibreBundlePoints : public UniaxialBarPoints {
   }
   /// The fibres left intact at a shortening e after every overloaded one broke.
   [[nodiscard]] int intact_at(double e) const {
-    return static_cast<int>(std::count_if(strengths_.begin(), strengths_.end(),
-                                          [e](double s) { return s >= e; }));
+    return static_cast<int>(
+        std::count_if(strengths_.begin(), strengths_.end(), [e](double s) { return s >= e; }));
   }
   [[nodiscard]] double fibre_modulus() const { return fibre_modulus_; }
 

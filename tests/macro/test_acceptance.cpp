@@ -3,10 +3,10 @@
 #include "macro/BiaxialTest.hpp"
 #include "macro/LinearElasticPoints.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <gtest/gtest.h>
 
 namespace csm::macro {
 namespace {
@@ -20,7 +20,8 @@ class StiffTangentPoints : public MaterialPoints {
  public:
   StiffTangentPoints(MaterialPoints& inner, double factor) : inner_(inner), factor_(factor) {}
   [[nodiscard]] std::size_t size() const override { return inner_.size(); }
-  void evaluate(const std::vector<Tensor2>& F, bool tangent, std::vector<PointResponse>& out) override {
+  void evaluate(const std::vector<Tensor2>& F, bool tangent,
+                std::vector<PointResponse>& out) override {
     inner_.evaluate(F, tangent, out);
     for (PointResponse& r : out) r.tangent *= factor_;
   }
@@ -33,8 +34,13 @@ class StiffTangentPoints : public MaterialPoints {
 };
 
 BiaxialSettings specimen(BiaxialLoading loading, double final_strain) {
-  return {.width = 0.01, .height = 0.02, .nx = 2, .ny = 2, .loading = loading,
-          .confining_pressure = kSigma3, .final_axial_strain = final_strain};
+  return {.width = 0.01,
+          .height = 0.02,
+          .nx = 2,
+          .ny = 2,
+          .loading = loading,
+          .confining_pressure = kSigma3,
+          .final_axial_strain = final_strain};
 }
 
 /// One 1 % compression step of the specimen, the step's Dirichlet values in the first iterate.
@@ -44,7 +50,7 @@ struct OneStep {
   DirichletConditions bc = test.boundary_conditions(0.01);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(test.mesh().dof_count());
   LinearElasticPoints elastic{static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
-                              -kSigma3 * Tensor2::Identity()};
+                              -kSigma3* Tensor2::Identity()};
   OneStep() {
     problem.add_pressure({test.mesh().left_edges(), kSigma3});
     problem.add_pressure({test.mesh().right_edges(), kSigma3});
@@ -190,10 +196,12 @@ TEST(Acceptance, TheTestHoldsWhereTheAxialReactionPassesThroughZero) {
   const StiffRun run(BiaxialLoading::extension, 0.002);
   expect_every_row_in_equilibrium(run, 1e-6);
   const auto& rows = run.recorder.rows;
-  const auto nearest = static_cast<std::size_t>(
-      std::min_element(rows.begin(), rows.end(), [](const CurveRow& a, const CurveRow& b) {
-        return std::abs(a.sigma1) < std::abs(b.sigma1);
-      }) - rows.begin());
+  const auto nearest =
+      static_cast<std::size_t>(std::min_element(rows.begin(), rows.end(),
+                                                [](const CurveRow& a, const CurveRow& b) {
+                                                  return std::abs(a.sigma1) < std::abs(b.sigma1);
+                                                }) -
+                               rows.begin());
   std::printf("  sigma1 nearest zero: %.3e Pa at axial strain %.4f, ratio %.2e\n",
               rows[nearest].sigma1, rows[nearest].axial_strain, rows[nearest].residual_ratio);
   EXPECT_LT(std::abs(rows[nearest].sigma1), 0.05 * kSigma3);

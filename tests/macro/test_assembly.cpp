@@ -23,7 +23,8 @@ void distort_interior(StructuredMesh& mesh, double fraction, unsigned seed) {
   std::uniform_real_distribution<double> d(-fraction, fraction);
   const Vector2 size(mesh.width() / mesh.nx(), mesh.height() / mesh.ny());
   for (int n = 0; n < mesh.node_count(); ++n) {
-    if (boundary.count(n) == 0) mesh.set_node(n, mesh.node(n) + Vector2(d(rng) * size(0), d(rng) * size(1)));
+    if (boundary.count(n) == 0)
+      mesh.set_node(n, mesh.node(n) + Vector2(d(rng) * size(0), d(rng) * size(1)));
   }
 }
 
@@ -50,11 +51,13 @@ TEST(EquilibriumProblem, PreallocationIsExact) {
   EXPECT_EQ(nnz[2 * static_cast<std::size_t>(e[0])], 2 * 21);
   EXPECT_EQ(nnz[2 * static_cast<std::size_t>(e[4])], 2 * 13);
   AssembledTangent t;
-  ASSERT_EQ(MatCreateSeqAIJ(PETSC_COMM_SELF, mesh.dof_count(), mesh.dof_count(), 0, nnz.data(), &t.J), 0);
+  ASSERT_EQ(
+      MatCreateSeqAIJ(PETSC_COMM_SELF, mesh.dof_count(), mesh.dof_count(), 0, nnz.data(), &t.J), 0);
   ASSERT_EQ(MatSetOption(t.J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), 0);
   NeoHookeanPoints points(static_cast<std::size_t>(mesh.gauss_point_count()), kElastic);
   std::vector<PointResponse> responses;
-  points.evaluate(problem.deformation_gradients(Eigen::VectorXd::Zero(mesh.dof_count())), true, responses);
+  points.evaluate(problem.deformation_gradients(Eigen::VectorXd::Zero(mesh.dof_count())), true,
+                  responses);
   ASSERT_EQ(problem.assemble_tangent(responses, t.J), 0);
   MatInfo info;
   ASSERT_EQ(MatGetInfo(t.J, MAT_LOCAL, &info), 0);
@@ -87,7 +90,8 @@ TEST(EquilibriumProblem, TangentMatchesFiniteDifferencesOfResidual) {
   points.evaluate(problem.deformation_gradients(u), true, responses);
   AssembledTangent t;
   const auto nnz = problem.nonzeros_per_row();
-  ASSERT_EQ(MatCreateSeqAIJ(PETSC_COMM_SELF, mesh.dof_count(), mesh.dof_count(), 0, nnz.data(), &t.J), 0);
+  ASSERT_EQ(
+      MatCreateSeqAIJ(PETSC_COMM_SELF, mesh.dof_count(), mesh.dof_count(), 0, nnz.data(), &t.J), 0);
   ASSERT_EQ(problem.assemble_tangent(responses, t.J), 0);
   const Eigen::MatrixXd K = dense(t.J, mesh.dof_count());
   const double h = 1e-7;
@@ -155,8 +159,10 @@ TEST(PatchTest, ConstantStrainReproducedOnDistortedMesh) {
   }
   const Tensor2 eps = 0.5 * (H + H.transpose());
   const Tensor2 sigma = kElastic.lambda * eps.trace() * Tensor2::Identity() + 2 * kElastic.mu * eps;
-  for (const PointResponse& r : newton.responses()) EXPECT_NEAR((r.cauchy - sigma).norm(), 0.0, 1e-4);
-  for (const Tensor2& F : newton.deformation_gradients()) EXPECT_NEAR((F - Tensor2::Identity() - H).norm(), 0.0, 1e-13);
+  for (const PointResponse& r : newton.responses())
+    EXPECT_NEAR((r.cauchy - sigma).norm(), 0.0, 1e-4);
+  for (const Tensor2& F : newton.deformation_gradients())
+    EXPECT_NEAR((F - Tensor2::Identity() - H).norm(), 0.0, 1e-13);
   EXPECT_EQ(newton.stale_jacobians(), 0);
 }
 

@@ -44,7 +44,8 @@ struct Expected {
 // sigma1 = sigma3 - sigma_yy with J sigma_yy = mu (ly^2 - 1) + lambda ln J.
 Expected neo_hookean(double ly, double sigma3) {
   const double mu = kElastic.mu, lambda = kElastic.lambda;
-  const double lx = solve_scalar([&](double x) { return mu * (x * x - 1) + lambda * std::log(x * ly); }, 1.0);
+  const double lx =
+      solve_scalar([&](double x) { return mu * (x * x - 1) + lambda * std::log(x * ly); }, 1.0);
   const double J = lx * ly;
   const double syy = (mu * (ly * ly - 1) + lambda * std::log(J)) / J;
   return {sigma3 - syy, lx, -(J - 1)};
@@ -82,7 +83,8 @@ LoadStepping stepping() {
 }
 
 template <class Points>
-void check_against(const BiaxialSettings& settings, const std::function<Expected(double, double)>& closed_form) {
+void check_against(const BiaxialSettings& settings,
+                   const std::function<Expected(double, double)>& closed_form) {
   BiaxialTest test(settings, stepping());
   Points points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
                 -settings.confining_pressure * Tensor2::Identity());
@@ -157,7 +159,8 @@ TEST(BiaxialTest, RoughPlatensStiffenAndKeepSymmetry) {
   for (auto platen : {PlatenFriction::smooth, PlatenFriction::rough}) {
     settings.platen = platen;
     BiaxialTest test(settings, stepping());
-    NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+    NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                            -7e6 * Tensor2::Identity());
     Recorder recorder;
     ASSERT_EQ(test.run(points, recorder).outcome, RunOutcome::completed);
     q[platen == PlatenFriction::rough ? 1 : 0] = recorder.rows.back().q;

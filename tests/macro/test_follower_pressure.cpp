@@ -33,7 +33,8 @@ TEST(FollowerPressure, LoadStiffnessMatchesFiniteDifferences) {
     EdgeCoordinates xp = x, xm = x;
     xp(j / 2, j % 2) += h;
     xm(j / 2, j % 2) -= h;
-    const EdgeVector fd = -(FollowerPressure::edge_force(p, xp) - FollowerPressure::edge_force(p, xm)) / (2 * h);
+    const EdgeVector fd =
+        -(FollowerPressure::edge_force(p, xp) - FollowerPressure::edge_force(p, xm)) / (2 * h);
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(K(i, j), fd(i), 1e-7 * p) << i << "," << j;
   }
   EXPECT_GT(K.norm(), p);  // not trivially zero
@@ -44,7 +45,8 @@ TEST(SpecimenMeasures, EnclosedAreaOfQuadraticBoundary) {
   const StructuredMesh mesh(2.0, 1.0, 2, 1);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(mesh.dof_count());
   EXPECT_NEAR(enclosed_area(mesh, mesh.boundary_loop(), u), 2.0, 1e-14);
-  for (int n = 0; n < mesh.node_count(); ++n) u.segment<2>(2 * n) = Eigen::Vector2d(0.1, -0.2).cwiseProduct(mesh.node(n));
+  for (int n = 0; n < mesh.node_count(); ++n)
+    u.segment<2>(2 * n) = Eigen::Vector2d(0.1, -0.2).cwiseProduct(mesh.node(n));
   EXPECT_NEAR(enclosed_area(mesh, mesh.boundary_loop(), u), 2.2 * 0.8, 1e-14);
   // Right face bulged: its mid node moved out by d; the parabola adds 2/3 d * height.
   u.setZero();

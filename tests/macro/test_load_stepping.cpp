@@ -1,8 +1,8 @@
 // Adaptive load stepping: cutback on a failed point, stop below the minimum step, restart.
+#include "SmallSpecimen.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/FailingPointWrapper.hpp"
 #include "macro/NeoHookeanPoints.hpp"
-#include "SmallSpecimen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,14 +48,16 @@ LoadStepping cutback_stepping() {
 // moves it by ~0.0046 (fails), a step of 0.002 by ~0.0023 (passes).
 TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
   BiaxialTest test(small_specimen(), cutback_stepping());
-  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                         -7e6 * Tensor2::Identity());
   FailingPointWrapper points(inner, 0, 0.003);
   Attempts attempts;
   const RunStatus status = test.run(points, attempts);
   ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
   const std::vector<double> expected = {-0.004, 0.002, -0.004, 0.002, -0.004, 0.002, 0.002};
   ASSERT_EQ(attempts.increments.size(), expected.size());
-  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15) << k;
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15) << k;
   EXPECT_EQ(status.state.axial_strain, 0.008);  // the trimmed last step lands exactly
   EXPECT_EQ(status.state.step, 4);
   EXPECT_TRUE(attempts.stopped);
@@ -70,7 +72,8 @@ class CostlyPoints : public MaterialPoints {
   void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
                 std::vector<PointResponse>& out) override {
     inner_.evaluate(F_trial, want_tangent, out);
-    for (std::size_t gp = 0; gp < out.size(); ++gp) out[gp].stats.dem_steps = static_cast<std::int64_t>(gp);
+    for (std::size_t gp = 0; gp < out.size(); ++gp)
+      out[gp].stats.dem_steps = static_cast<std::int64_t>(gp);
     ++calls_;
   }
   void commit() override {
@@ -89,7 +92,8 @@ class CostlyPoints : public MaterialPoints {
 // The same cutback sequence as above: each row carries the DEM work of its step's attempts.
 TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
   BiaxialTest test(small_specimen(), cutback_stepping());
-  NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                           -7e6 * Tensor2::Identity());
   FailingPointWrapper failing(elastic, 0, 0.003);
   CostlyPoints points(failing);
   Attempts attempts;
@@ -110,7 +114,8 @@ TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
   stepping.max_increment = 0.004;
   stepping.min_increment = 1e-3;
   BiaxialTest test(small_specimen(), stepping);
-  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+  NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                         -7e6 * Tensor2::Identity());
   FailingPointWrapper points(inner, 3, 1e-5);
   Attempts attempts;
   const RunStatus status = test.run(points, attempts);
@@ -119,7 +124,8 @@ TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
   EXPECT_NE(status.message.find("gp 3"), std::string::npos) << status.message;
   const std::vector<double> expected = {-0.004, -0.002, -0.001};
   ASSERT_EQ(attempts.increments.size(), expected.size());
-  for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15);
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15);
   EXPECT_EQ(status.state.step, 0);
   EXPECT_EQ(status.state.increment, 0.0005);
   // The stopped state is a valid start: with a healthy material it completes, its increment
@@ -145,7 +151,8 @@ TEST(LoadStepping, RestartFromMacroStateIsBitForBit) {
   stepping.growth_factor = 1.3;
   stepping.residual_rtol = 1e-10;
   auto make_points = [](const BiaxialTest& t) {
-    return NeoHookeanPoints(static_cast<std::size_t>(t.mesh().gauss_point_count()), kElastic, -7e6 * Tensor2::Identity());
+    return NeoHookeanPoints(static_cast<std::size_t>(t.mesh().gauss_point_count()), kElastic,
+                            -7e6 * Tensor2::Identity());
   };
   BiaxialTest full(settings, stepping);
   NeoHookeanPoints full_points = make_points(full);
@@ -169,7 +176,8 @@ TEST(LoadStepping, RestartFromMacroStateIsBitForBit) {
     }
   }
   ASSERT_EQ(rest.u.size(), whole.u.size());
-  for (Eigen::Index i = 0; i < whole.u.size(); ++i) EXPECT_TRUE(same_bits(rest.u(i), whole.u(i))) << i;
+  for (Eigen::Index i = 0; i < whole.u.size(); ++i)
+    EXPECT_TRUE(same_bits(rest.u(i), whole.u(i))) << i;
   EXPECT_EQ(rest.states.back().curve.size(), whole.rows.size());
 }
 

@@ -3,9 +3,8 @@
 #include "macro/LinearElasticPoints.hpp"
 #include "macro/NeoHookeanPoints.hpp"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/LU>
+#include <gtest/gtest.h>
 
 namespace csm::macro {
 namespace {
@@ -27,7 +26,8 @@ void expect_tangent_matches_fd(const AnalyticalPoints& points, const Tensor2& F)
       Tensor2 Fp = F, Fm = F;
       Fp(k, l) += h;
       Fm(k, l) -= h;
-      const Tensor2 dP = (points.respond(Fp, false).piola - points.respond(Fm, false).piola) / (2 * h);
+      const Tensor2 dP =
+          (points.respond(Fp, false).piola - points.respond(Fm, false).piola) / (2 * h);
       for (int i = 0; i < 2; ++i) {
         for (int j = 0; j < 2; ++j) {
           EXPECT_NEAR(r.tangent(2 * i + j, 2 * k + l), dP(i, j), 1e-6 * kElastic.mu)
@@ -50,7 +50,8 @@ TEST(NeoHookeanPoints, TangentMatchesFiniteDifferencesWithPrestress) {
 }
 
 TEST(LinearElasticPoints, TangentMatchesFiniteDifferencesWithPrestress) {
-  expect_tangent_matches_fd(LinearElasticPoints(1, kElastic, prestress(-7e6, 0.0, -7e6)), sample_F());
+  expect_tangent_matches_fd(LinearElasticPoints(1, kElastic, prestress(-7e6, 0.0, -7e6)),
+                            sample_F());
   expect_tangent_matches_fd(LinearElasticPoints(1, kElastic), sample_F());
 }
 
@@ -68,7 +69,8 @@ TEST(NeoHookeanPoints, StressesAgainstClosedForm) {
   const NeoHookeanPoints plain(1, kElastic);
   const double a = 1.02, b = 0.95;
   const PointResponse d = plain.respond(Eigen::Vector2d(a, b).asDiagonal().toDenseMatrix(), false);
-  EXPECT_NEAR(d.cauchy(0, 0), (kElastic.mu * (a * a - 1) + kElastic.lambda * std::log(a * b)) / (a * b), 1e-3);
+  EXPECT_NEAR(d.cauchy(0, 0),
+              (kElastic.mu * (a * a - 1) + kElastic.lambda * std::log(a * b)) / (a * b), 1e-3);
   EXPECT_NEAR(d.cauchy(0, 1), 0.0, 1e-6);
 }
 

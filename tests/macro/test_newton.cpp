@@ -3,10 +3,10 @@
 #include "macro/FailingPointWrapper.hpp"
 #include "macro/NeoHookeanPoints.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 namespace csm::macro {
 namespace {
@@ -36,7 +36,8 @@ TEST(SnesNewton, QuadraticConvergenceWithNeoHookean) {
   stepping.correction_rtol = 0.0;
   stepping.line_search = LineSearch::basic;
   BiaxialTest test(settings, stepping);
-  NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic, -5e7 * Tensor2::Identity());
+  NeoHookeanPoints points(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                          -5e7 * Tensor2::Identity());
   NewtonRecorder recorder;
   const RunStatus status = test.run(points, recorder);
   ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
@@ -78,7 +79,9 @@ struct SingleSolve {
     problem.add_pressure({test.mesh().right_edges(), settings.confining_pressure});
     for (std::size_t d = 0; d < bc.dofs.size(); ++d) u(bc.dofs[d]) = bc.values[d];
   }
-  [[nodiscard]] std::size_t points() const { return static_cast<std::size_t>(test.mesh().gauss_point_count()); }
+  [[nodiscard]] std::size_t points() const {
+    return static_cast<std::size_t>(test.mesh().gauss_point_count());
+  }
 };
 
 TEST(SnesNewton, EveryLineSearchConvergesWithoutStaleJacobians) {
@@ -177,7 +180,8 @@ class BrokenPoints : public MaterialPoints {
  public:
   BrokenPoints(MaterialPoints& inner, bool throws) : inner_(inner), throws_(throws) {}
   [[nodiscard]] std::size_t size() const override { return inner_.size(); }
-  void evaluate(const std::vector<Tensor2>& F, bool tangent, std::vector<PointResponse>& out) override {
+  void evaluate(const std::vector<Tensor2>& F, bool tangent,
+                std::vector<PointResponse>& out) override {
     if (throws_) throw std::runtime_error("worker 3 lost gp 5");
     inner_.evaluate(F, tangent, out);
     out[5].piola(1, 1) = std::nan("");

@@ -4,13 +4,12 @@
 #include "macro/ProgressLine.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
-
-#include <unistd.h>
 
 namespace csm::macro {
 namespace {
@@ -25,7 +24,8 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
-  const auto dir = std::filesystem::temp_directory_path() / ("csm_macro_csv_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("csm_macro_csv_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "curve.csv").string();
@@ -51,9 +51,10 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   EXPECT_EQ(first,
             "1,0.10000000000000001,2,3,4,5,6,3,0.5,12345678901,800,0.00025000000000000001,1,0,0,"
             "0,0,0");
-  EXPECT_EQ(second,
-            "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0,0.25,0,0,0,"
-            "0,0,0");
+  EXPECT_EQ(
+      second,
+      "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0,0.25,0,0,0,"
+      "0,0,0");
   const std::string message = error_of([&] { CurveCsvWriter again(path); });
   EXPECT_NE(message.find("refusing to overwrite"), std::string::npos) << message;
   std::filesystem::remove_all(dir);
@@ -87,7 +88,8 @@ TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
   status.message = "reached the end";
   reporter.on_stop(status);
   EXPECT_EQ(out.str(),
-            "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget\n" +
+            "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE "
+            "out of budget\n" +
                 progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
   EXPECT_NE(out.str().find("left ~2 s"), std::string::npos) << out.str();
 }
@@ -103,18 +105,18 @@ TEST(ProgressReporter, WritesTheNewtonTableOfEachStepAndFailedAttempt) {
   const Eigen::VectorXd u;
   NewtonReport report;
   report.iterates = {{0, 0.25, 0.0, 0.0}, {1, 3.5e-4, 0.125, 1.0}};
-  reporter.on_failed_attempt({1, 0.04, "DIVERGED_MAX_IT", {{0, 0.5, 0.0, 0.0}, {1, 0.75, 2.0, 0.5}}});
+  reporter.on_failed_attempt(
+      {1, 0.04, "DIVERGED_MAX_IT", {{0, 0.5, 0.0, 0.0}, {1, 0.75, 2.0, 0.5}}});
   reporter.on_step({state.curve[0], state, mesh, u, {}, {}, report});
   const std::string header = "  Newton  |R_free|/|f_bnd|  |du|/|u-u_n|  lambda\n";
-  EXPECT_EQ(out.str(),
-            header +
-                "       0       5.0000e-01             -       -\n"
-                "       1       7.5000e-01    2.0000e+00     0.5\n"
-                "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_MAX_IT\n" +
-                header +
-                "       0       2.5000e-01             -       -\n"
-                "       1       3.5000e-04    1.2500e-01       1\n" +
-                progress_line(state.curve[0], state, 0.04) + "\n");
+  EXPECT_EQ(out.str(), header +
+                           "       0       5.0000e-01             -       -\n"
+                           "       1       7.5000e-01    2.0000e+00     0.5\n"
+                           "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_MAX_IT\n" +
+                           header +
+                           "       0       2.5000e-01             -       -\n"
+                           "       1       3.5000e-04    1.2500e-01       1\n" +
+                           progress_line(state.curve[0], state, 0.04) + "\n");
 }
 
 TEST(Settings, ValidationNamesTheField) {

@@ -1,10 +1,10 @@
 // Path following by indirect displacement control: a strip of bars in series whose weak bar
 // softens (a snap-back in closed form), and a brittle fibre bundle in series with elastic bars
 // (a sawtooth with a snap-back at every rupture), traced through their equilibrium paths.
+#include "UniaxialBars.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/EquilibriumProblem.hpp"
 #include "macro/LinearElasticPoints.hpp"
-#include "UniaxialBars.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,10 +18,10 @@ namespace {
 using testing::FibreBundlePoints;
 using testing::SofteningBarPoints;
 
-constexpr int kBars = 4;             // elements in series, one element wide
-constexpr double kLength = 0.01;     // m, of each bar (element height) and the strip's width
-constexpr int kSpecialRow = 1;       // the weak bar / the bundle: element row 1
-constexpr double kYoung = 1e9;       // Pa, every bar's axial modulus
+constexpr int kBars = 4;          // elements in series, one element wide
+constexpr double kLength = 0.01;  // m, of each bar (element height) and the strip's width
+constexpr int kSpecialRow = 1;    // the weak bar / the bundle: element row 1
+constexpr double kYoung = 1e9;    // Pa, every bar's axial modulus
 
 /// The unconfined strip, 1 × 4 elements of 10 mm, compressed to `final_strain`.
 BiaxialSettings strip(double final_strain) {
@@ -69,8 +69,10 @@ struct BarRows : BiaxialObserver {
     int top_count = 0, bottom_count = 0;
     for (int n = 0; n < s.mesh.node_count(); ++n) {
       const double y = s.mesh.node(n)(1);
-      if (std::abs(y - (kSpecialRow + 1) * kLength) < 1e-12) top += s.displacements(2 * n + 1), ++top_count;
-      if (std::abs(y - kSpecialRow * kLength) < 1e-12) bottom += s.displacements(2 * n + 1), ++bottom_count;
+      if (std::abs(y - (kSpecialRow + 1) * kLength) < 1e-12)
+        top += s.displacements(2 * n + 1), ++top_count;
+      if (std::abs(y - kSpecialRow * kLength) < 1e-12)
+        bottom += s.displacements(2 * n + 1), ++bottom_count;
     }
     rows.push_back({s.row, -(top / top_count - bottom / bottom_count) / kLength});
   }
@@ -85,9 +87,9 @@ double strip_shortening(double sigma, double e) {
   return (kBars - 1) * kLength * sigma / kYoung + kLength * e;
 }
 
-// The weak bar (peak 0.95 MPa at e0 = 9.5e-4, off the steps' grid of 1e-4; zero at 3 e0) softens while the three others unload:
-// with (eu − e0)/e0 = 2 < 3 bars − 1 the strip snaps back. Every accepted row must lie on
-// F(e_w) = σ(e_w)·w, u = 3 L σ/E + L e_w.
+// The weak bar (peak 0.95 MPa at e0 = 9.5e-4, off the steps' grid of 1e-4; zero at 3 e0) softens
+// while the three others unload: with (eu − e0)/e0 = 2 < 3 bars − 1 the strip snaps back. Every
+// accepted row must lie on F(e_w) = σ(e_w)·w, u = 3 L σ/E + L e_w.
 TEST(PathFollowing, TheSofteningStripFollowsItsSnapBackToZeroLoad) {
   const double strength = 0.95e6, e0 = strength / kYoung, ultimate = 3.0 * e0;
   BiaxialTest test(strip(1.0e-3), tight_stepping(), gauge_on_special_bar());
@@ -102,8 +104,9 @@ TEST(PathFollowing, TheSofteningStripFollowsItsSnapBackToZeroLoad) {
     const auto& [row, e] = observed.rows[r];
     const double sigma = points.envelope(e);
     EXPECT_NEAR(force(row) / peak_force, sigma / strength, 1e-6) << "row " << r;
-    EXPECT_NEAR(shortening(row) / peak_shortening,
-                strip_shortening(sigma, e) / peak_shortening, 1e-6) << "row " << r;
+    EXPECT_NEAR(shortening(row) / peak_shortening, strip_shortening(sigma, e) / peak_shortening,
+                1e-6)
+        << "row " << r;
     EXPECT_EQ(row.equilibrium, 1);
     if (e < e0) EXPECT_EQ(row.negative_pivots, 0) << "row " << r << " before the peak";
     if (e > e0 && e < ultimate) EXPECT_GE(row.negative_pivots, 1) << "row " << r << " softening";
@@ -115,10 +118,10 @@ TEST(PathFollowing, TheSofteningStripFollowsItsSnapBackToZeroLoad) {
   EXPECT_GE(status.state.axial_strain, 1.0e-3);
 }
 
-// Five fibres of modulus E/5 breaking at 1.05, 1.15, ... 1.45e-3 (off the steps' grid), in series with three elastic
-// bars: at every accepted row the intact fibres are those stronger than the bundle's strain
-// (every overloaded one broken by the rupture passes), F = n(e)·E/5·e·w, u = 3 L σ/E + L e.
-// Each rupture drops the force at a fixed gauge strain and moves the platen back.
+// Five fibres of modulus E/5 breaking at 1.05, 1.15, ... 1.45e-3 (off the steps' grid), in series
+// with three elastic bars: at every accepted row the intact fibres are those stronger than the
+// bundle's strain (every overloaded one broken by the rupture passes), F = n(e)·E/5·e·w, u = 3 L
+// σ/E + L e. Each rupture drops the force at a fixed gauge strain and moves the platen back.
 TEST(PathFollowing, TheFibreBundleTracesItsSawtooth) {
   const std::vector<double> strengths = {1.05e-3, 1.15e-3, 1.25e-3, 1.35e-3, 1.45e-3};
   BiaxialTest test(strip(1.2e-3), tight_stepping(), gauge_on_special_bar());

@@ -36,8 +36,10 @@ TEST(Q8Element, GradientsMatchFiniteDifferences) {
   for (int trial = 0; trial < 20; ++trial) {
     const double xi = d(rng), eta = d(rng);
     const ShapeGradients G = Q8Element::shape_gradients(xi, eta);
-    const ShapeValues dxi = (Q8Element::shape(xi + h, eta) - Q8Element::shape(xi - h, eta)) / (2 * h);
-    const ShapeValues deta = (Q8Element::shape(xi, eta + h) - Q8Element::shape(xi, eta - h)) / (2 * h);
+    const ShapeValues dxi =
+        (Q8Element::shape(xi + h, eta) - Q8Element::shape(xi - h, eta)) / (2 * h);
+    const ShapeValues deta =
+        (Q8Element::shape(xi, eta + h) - Q8Element::shape(xi, eta - h)) / (2 * h);
     for (int a = 0; a < 8; ++a) {
       EXPECT_NEAR(G(a, 0), dxi(a), 1e-9);
       EXPECT_NEAR(G(a, 1), deta(a), 1e-9);
@@ -62,7 +64,8 @@ TEST(Q8Element, GeometryOfARectangle) {
   H << 0.01, -0.02, 0.03, 0.005;
   const NodalCoordinates u = X * H.transpose();
   for (const auto& gp : g) {
-    EXPECT_NEAR((Q8Element::deformation_gradient(gp, u) - Tensor2::Identity() - H).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((Q8Element::deformation_gradient(gp, u) - Tensor2::Identity() - H).norm(), 0.0,
+                1e-15);
   }
   X.col(0) *= -1.0;  // mirrored: clockwise node order, det J0 < 0
   EXPECT_THROW(Q8Element::geometry(X), std::invalid_argument);
@@ -74,8 +77,9 @@ TEST(StructuredMesh, CountsNumberingAndFaces) {
   EXPECT_EQ(mesh.gauss_point_count(), 24);
   // Element (1, 2): corners counterclockwise from bottom-left, then mid-sides 0-1, 1-2, 2-3, 3-0.
   const ElementNodes& n = mesh.element(mesh.element_id(1, 2));
-  const std::array<Vector2, 8> expected = {Vector2(1, 2), Vector2(2, 2), Vector2(2, 3), Vector2(1, 3),
-                                           Vector2(1.5, 2), Vector2(2, 2.5), Vector2(1.5, 3), Vector2(1, 2.5)};
+  const std::array<Vector2, 8> expected = {Vector2(1, 2),   Vector2(2, 2),   Vector2(2, 3),
+                                           Vector2(1, 3),   Vector2(1.5, 2), Vector2(2, 2.5),
+                                           Vector2(1.5, 3), Vector2(1, 2.5)};
   for (std::size_t a = 0; a < 8; ++a) EXPECT_EQ((mesh.node(n[a]) - expected[a]).norm(), 0.0) << a;
   EXPECT_EQ((mesh.element_centroid(5) - Vector2(1.5, 2.5)).norm(), 0.0);
   EXPECT_EQ(mesh.bottom_nodes().size(), 5u);
@@ -85,7 +89,8 @@ TEST(StructuredMesh, CountsNumberingAndFaces) {
   // The boundary loop is closed and counterclockwise: each edge starts where the last ended.
   const auto loop = mesh.boundary_loop();
   ASSERT_EQ(loop.size(), 10u);
-  for (std::size_t k = 0; k < loop.size(); ++k) EXPECT_EQ(loop[k][2], loop[(k + 1) % loop.size()][0]);
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    EXPECT_EQ(loop[k][2], loop[(k + 1) % loop.size()][0]);
   EXPECT_EQ(mesh.boundary_nodes().size(), 2u * (5 + 7) - 4);
   EXPECT_THROW(StructuredMesh(1.0, 1.0, 0, 2), std::invalid_argument);
   EXPECT_THROW(StructuredMesh(-1.0, 1.0, 1, 2), std::invalid_argument);

@@ -1,8 +1,8 @@
 // The rupture passes of a load step: re-solves after bonds break at the converged state, never
 // a step accepted with bonds still overloaded.
+#include "SmallSpecimen.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/NeoHookeanPoints.hpp"
-#include "SmallSpecimen.hpp"
 
 #include <gtest/gtest.h>
 
@@ -136,7 +136,6 @@ TEST(RupturePasses, AStepWithBondsStillOverloadedIsNeverAccepted) {
     EXPECT_NE(reason.find("RUPTURE_PASSES_EXHAUSTED"), std::string::npos) << reason;
   EXPECT_EQ(points.committed_broken(), 0);
 }
-
 
 // A step is easy on the iterations of each of its solves: two rupture passes of one or two
 // iterations each do not stop the increment from growing (1, 2, then 4e-3 to land on 7e-3).

@@ -1,21 +1,21 @@
 #pragma once
 /// Small hand-built VEs and parameter sets shared by the micro tests.
-#include <Eigen/Core>
-
-#include <numbers>
-#include <vector>
-
 #include "micro/ContactForces.hpp"
 #include "micro/ContactParameters.hpp"
 #include "micro/Preparation.hpp"
 #include "micro/Settings.hpp"
 #include "micro/VolumeElement.hpp"
 
+#include <Eigen/Core>
+
+#include <numbers>
+#include <vector>
+
 namespace csm::micro::testing {
 
-constexpr double kRadius = 1.0e-4;      // m
-constexpr double kDensity = 2650.0;     // kg/m³
-constexpr double kSigma0 = 7.0e6;       // Pa
+constexpr double kRadius = 1.0e-4;   // m
+constexpr double kDensity = 2650.0;  // kg/m³
+constexpr double kSigma0 = 7.0e6;    // Pa
 
 /// The DESIGN.md Table 1 reading at σ0 = 7 MPa, ⟨a⟩ = kRadius.
 inline ContactParameters table1(double nf = 2.0) {
@@ -43,8 +43,8 @@ inline VolumeElement disks(const Eigen::Matrix2d& H, const std::vector<Eigen::Ve
 /// Two equal disks on the x axis at centre distance d, in a large square cell.
 inline VolumeElement two_disks(double d) {
   const Eigen::Matrix2d H = 40.0 * kRadius * Eigen::Matrix2d::Identity();
-  return disks(H, {{10 * kRadius, 10 * kRadius, kRadius},
-                   {10 * kRadius + d, 10 * kRadius, kRadius}});
+  return disks(H,
+               {{10 * kRadius, 10 * kRadius, kRadius}, {10 * kRadius + d, 10 * kRadius, kRadius}});
 }
 
 /// A regular hexagonal lattice of touching equal disks, nx columns × 2·ny rows, periodic.

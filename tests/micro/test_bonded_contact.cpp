@@ -1,10 +1,10 @@
 // The bonded contact law on two disks in a periodic cell, driven kinematically: the grains'
 // positions and spins are prescribed and the contact forces read back after every step.
+#include "MicroTestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "MicroTestSupport.hpp"
 
 namespace csm::micro {
 namespace {
@@ -44,7 +44,7 @@ TEST_P(RuptureExponent, ShearBreaksWhereZetaReachesOneThenSlidesAtCoulomb) {
   const ContactParameters p = testing::table1(nf);
   const double fn = 0.5 * p.fnc;  // compression strengthens the bond: ζ = −0.5 + (ft/ftc)^nf
   DiskPair pair(p, fn / p.kn, true);
-  const double dft = p.ftc / 400.0;                  // tangential force per step
+  const double dft = p.ftc / 400.0;                         // tangential force per step
   const double omega = dft / (2.0 * p.kt * kRadius * kDt);  // both spin alike: pure sliding
   const double ft_break = p.ftc * std::pow(1.5, 1.0 / nf);
   int k = 0;

@@ -1,20 +1,20 @@
 // The condensed (consistent) VE tangent against closed forms and differences of the relaxed VE.
+#include "MicroTestSupport.hpp"
+#include "micro/CondensedTangent.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/ContactLinearisation.hpp"
+#include "micro/ContactTangent.hpp"
+#include "micro/GrainStiffness.hpp"
+#include "micro/Preparation.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+#include "micro/VolumePoint.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
-
-#include "MicroTestSupport.hpp"
-#include "micro/CondensedTangent.hpp"
-#include "micro/ContactForces.hpp"
-#include "micro/ContactLinearisation.hpp"
-#include "micro/GrainStiffness.hpp"
-#include "micro/ContactTangent.hpp"
-#include "micro/Preparation.hpp"
-#include "micro/QuasiStaticDriver.hpp"
-#include "micro/VolumePoint.hpp"
 
 namespace csm::micro {
 namespace {
@@ -59,16 +59,15 @@ VolumeElement honeycomb(int k) {
 /// relative to the affine field, and each grain turns with the cell (the fluctuation rotations
 /// vanish: Σ_k t_k·ε·n_k = 0 for a symmetric ε over three bonds 120° apart). Bond k then
 /// stretches by a_k = n_k·(d ε n_k + u) and slips by s_k = t_k·(d ε n_k + u), the force on B is
-/// f_k = −kn a_k n_k − kt s_k t_k, and B's balance Σ_k f_k = 0 with Σ_k n_k n_kᵀ = Σ_k t_k t_kᵀ = 3I/2
-/// gives
+/// f_k = −kn a_k n_k − kt s_k t_k, and B's balance Σ_k f_k = 0 with Σ_k n_k n_kᵀ = Σ_k t_k t_kᵀ =
+/// 3I/2 gives
 ///   u = −(2d/3) Σ_k (kn (n_k·ε n_k) n_k + kt (t_k·ε n_k) t_k) / (kn + kt).
 /// The stress is σ = −(1/A_c) Σ_k f_k ⊗ d n_k with A_c = (3√3/2) d², and at zero stress
 /// A = ∂P/∂F = ∂σ/∂G. The affine answer (u = 0) is the contact operator's on sym(G).
 Eigen::Matrix4d honeycomb_moduli(const ContactParameters& p) {
   const double d = 2.0 * kRadius, s3 = std::sqrt(3.0), area = 1.5 * s3 * d * d;
-  const std::array<Eigen::Vector2d, 3> normals{Eigen::Vector2d(0.0, 1.0),
-                                              Eigen::Vector2d(0.5 * s3, -0.5),
-                                              Eigen::Vector2d(-0.5 * s3, -0.5)};
+  const std::array<Eigen::Vector2d, 3> normals{
+      Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.5 * s3, -0.5), Eigen::Vector2d(-0.5 * s3, -0.5)};
   Eigen::Matrix4d A;
   for (int col = 0; col < 4; ++col) {
     const Eigen::Matrix2d G = unit(col), eps = 0.5 * (G + G.transpose());
@@ -133,16 +132,16 @@ TEST(ContactLinearisation, IsTheDerivativeOfTheDemContactLawInEveryStatus) {
     ContactStatus status;
     bool capped;
   };
-  const Case cases[] = {{"bonded", true, 0.4 * p.ftc, -0.3 * p.Mc, ContactStatus::bonded, false},
-                        {"sticking", false, -0.3 * p.mu * fn, 0.3 * p.lr * fn,
-                         ContactStatus::sticking, false},
-                        {"sliding on both caps", false, p.mu * fn, p.lr * fn,
-                         ContactStatus::sliding, true}};
+  const Case cases[] = {
+      {"bonded", true, 0.4 * p.ftc, -0.3 * p.Mc, ContactStatus::bonded, false},
+      {"sticking", false, -0.3 * p.mu * fn, 0.3 * p.lr * fn, ContactStatus::sticking, false},
+      {"sliding on both caps", false, p.mu * fn, p.lr * fn, ContactStatus::sliding, true}};
   for (const Case& k : cases) {
     VolumeElement ve = testing::two_disks(d);
     ve.grains.sy[1] += 0.3 * kRadius / ve.cell(1, 1);  // a tilted contact: n has both components
     const double tilted = (ve.cell * Eigen::Vector2d(ve.grains.sx[1] - ve.grains.sx[0],
-                                                     ve.grains.sy[1] - ve.grains.sy[0])).norm();
+                                                     ve.grains.sy[1] - ve.grains.sy[0]))
+                              .norm();
     const double k_fn = p.kn * (2 * kRadius - tilted);
     ve.contacts.push_back(0, 1, k.bonded, k.ft * k_fn / fn, k.M * k_fn / fn);
     const std::vector<LinearisedContact> c = linearise_contacts(ve, p);
@@ -172,21 +171,21 @@ TEST(GrainStiffness, RattlersGoRepeatedlyAndFloatingClustersGoWhole) {
   // A triangle 0-1-2 carries the load; grain 3 touches it once (a rattler), grain 4 touches only
   // 3 (a rattler once 3 is gone); 5-6-7 is a bonded chain floating in a pore; 8 is bonded to 0.
   std::vector<LinearisedContact> contacts{
-      graph_edge(0, 1, S::sticking), graph_edge(1, 2, S::sliding), graph_edge(0, 2, S::sticking),
+      graph_edge(0, 1, S::sticking), graph_edge(1, 2, S::sliding),  graph_edge(0, 2, S::sticking),
       graph_edge(2, 3, S::sticking), graph_edge(3, 4, S::sticking), graph_edge(5, 6, S::bonded),
-      graph_edge(6, 7, S::bonded), graph_edge(0, 8, S::bonded)};
+      graph_edge(6, 7, S::bonded),   graph_edge(0, 8, S::bonded)};
   EXPECT_EQ(exclude_rattlers(contacts, 9), 2);
   EXPECT_EQ(exclude_floating_clusters(contacts, 9), 3);
-  const std::vector<S> expected{S::sticking, S::sliding, S::sticking, S::open, S::open,
-                                S::open,     S::open,    S::bonded};
+  const std::vector<S> expected{S::sticking, S::sliding, S::sticking, S::open,
+                                S::open,     S::open,    S::open,     S::bonded};
   for (std::size_t k = 0; k < contacts.size(); ++k)
     EXPECT_EQ(contacts[k].status, expected[k]) << "contact " << k;
 }
 
 TEST(CondensedTangent, HoneycombGivesTheRelaxedClosedFormAndTheContactOperatorDoesNot) {
   // kn ≠ kt: with kn = kt each bond is an isotropic spring, Σ_k ε·n_k = 0, and B does not move.
-  const ContactParameters p = ContactParameters::from_dimensionless(
-      750.0, 2.0, 0.5, 6.0, 6.0, 0.1, 2.0, testing::kSigma0, kRadius);
+  const ContactParameters p = ContactParameters::from_dimensionless(750.0, 2.0, 0.5, 6.0, 6.0, 0.1,
+                                                                    2.0, testing::kSigma0, kRadius);
   VolumeElement ve = honeycomb(3);
   testing::bond_touching(ve, p);
   ASSERT_EQ(ve.contacts.size(), 27u);
@@ -251,10 +250,12 @@ TEST(CondensedTangent, MatchesCentralDifferencesOfTheRelaxedVeAtFrozenStatus) {
   ASSERT_TRUE(A.has_value());
   const Eigen::Matrix4d reference = central_differences(ve, p, hold, 1e-5);
   const double misfit = (*A - reference).cwiseAbs().maxCoeff() / reference.norm();
-  const double contact = (contact_tangent(ve, p) - reference).cwiseAbs().maxCoeff() /
-                         reference.norm();
-  std::printf("100-grain bonded VE at 7 MPa: condensed vs central differences %.3g of |A|, "
-              "contact operator %.3g\n", misfit, contact);
+  const double contact =
+      (contact_tangent(ve, p) - reference).cwiseAbs().maxCoeff() / reference.norm();
+  std::printf(
+      "100-grain bonded VE at 7 MPa: condensed vs central differences %.3g of |A|, "
+      "contact operator %.3g\n",
+      misfit, contact);
   EXPECT_LT(misfit, 1e-4) << *A << "\nreference\n" << reference;
   EXPECT_GT(contact, 0.1);
 }
@@ -269,7 +270,8 @@ double spin_misfit(const Eigen::Matrix4d& A, const VolumeElement& ve, const Eige
 TEST(CondensedTangent, KeptPivotsGiveTheFreshTangentOfTheNextStateOfThePattern) {
   const ContactParameters p = testing::table1();
   const DynamicsSettings hold = testing::quasi_static();
-  const VolumeElement rest = relaxed_at(testing::prepared_ve(), Eigen::Matrix2d::Identity(), p, hold);
+  const VolumeElement rest =
+      relaxed_at(testing::prepared_ve(), Eigen::Matrix2d::Identity(), p, hold);
   Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
   F(1, 1) -= 1e-5;
   const VolumeElement pressed = relaxed_at(rest, F, p, hold);
@@ -317,10 +319,10 @@ TEST(CondensedTangent, IsObjectiveAtRestAndAfterShearWhereTheContactOperatorIsNo
 /// The prepared VE of the paper scene fbs02-compression.yaml: 400 grains, seed 1, Table 1 as
 /// calibrated there (normal strength 3, shear strength 12, rolling lever 2), at 7 MPa.
 struct PaperVolume {
-  ContactParameters contact = ContactParameters::from_dimensionless(
-      750.0, 1.0, 0.5, 3.0, 12.0, 2.0, 2.0, testing::kSigma0, 1.3e-4);
-  VolumeElement ve = prepare_volume_element(PackingSettings{}, PreparationSettings{}, contact,
-                                            DynamicsSettings{});
+  ContactParameters contact = ContactParameters::from_dimensionless(750.0, 1.0, 0.5, 3.0, 12.0, 2.0,
+                                                                    2.0, testing::kSigma0, 1.3e-4);
+  VolumeElement ve =
+      prepare_volume_element(PackingSettings{}, PreparationSettings{}, contact, DynamicsSettings{});
 };
 
 TEST(CondensedTangent, MatchesPlainCentralDifferencesOnThePreparedPaperVe) {
@@ -342,9 +344,10 @@ TEST(CondensedTangent, MatchesPlainCentralDifferencesOnThePreparedPaperVe) {
   const auto A = condensed_tangent(relaxed, paper.contact);
   ASSERT_TRUE(A.has_value());
   const double misfit = (*A - reference.tangent).cwiseAbs().maxCoeff() / reference.tangent.norm();
-  std::printf("paper VE (%zu contacts, all bonded): condensed vs central differences %.3g of |A|, "
-              "A2222 %.4g against %.4g GPa\n", relaxed.contacts.size(), misfit, (*A)(3, 3) * 1e-9,
-              reference.tangent(3, 3) * 1e-9);
+  std::printf(
+      "paper VE (%zu contacts, all bonded): condensed vs central differences %.3g of |A|, "
+      "A2222 %.4g against %.4g GPa\n",
+      relaxed.contacts.size(), misfit, (*A)(3, 3) * 1e-9, reference.tangent(3, 3) * 1e-9);
   EXPECT_LT(misfit, 1e-2) << *A << "\nreference\n" << reference.tangent;
 }
 

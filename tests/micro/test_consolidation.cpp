@@ -1,10 +1,9 @@
 // Isotropic consolidation of a prepared, bonded VE to another confining pressure.
+#include "MicroTestSupport.hpp"
 #include "micro/Consolidation.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 
 #include <gtest/gtest.h>
-
-#include "MicroTestSupport.hpp"
 
 namespace csm::micro {
 namespace {
@@ -24,16 +23,18 @@ TEST(Consolidation, ReachesThePressureAndMakesItTheReference) {
     EXPECT_NEAR(mean_pressure(ve), pressure, 1e-4 * pressure) << pressure;
     EXPECT_TRUE(ve.deformation_gradient().isApprox(Eigen::Matrix2d::Identity(), 1e-14));
     const double volume_change = ve.cell.determinant() / prepared.cell.determinant() - 1.0;
-    if (pressure < testing::kSigma0) EXPECT_GT(volume_change, 0.0);
-    else EXPECT_LT(volume_change, 0.0);
+    if (pressure < testing::kSigma0)
+      EXPECT_GT(volume_change, 0.0);
+    else
+      EXPECT_LT(volume_change, 0.0);
     EXPECT_EQ(ve.broken_bonds, prepared.broken_bonds);
   }
 }
 
 TEST(Consolidation, RefusesANonPositivePressure) {
-  EXPECT_THROW(consolidated(testing::prepared_ve(), 0.0, testing::table1(),
-                            testing::quasi_static()),
-               std::invalid_argument);
+  EXPECT_THROW(
+      consolidated(testing::prepared_ve(), 0.0, testing::table1(), testing::quasi_static()),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 // The Gear predictor-corrector on an undamped two-disk oscillator (a bonded normal spring):
 // period 2π√(m_eff/kn) and amplitude conserved.
+#include "MicroTestSupport.hpp"
+#include "micro/GearPredictorCorrector.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "MicroTestSupport.hpp"
-#include "micro/GearPredictorCorrector.hpp"
-#include "micro/QuasiStaticDriver.hpp"
 
 namespace csm::micro {
 namespace {
@@ -77,8 +77,8 @@ TEST(GearPredictorCorrector, ViscousContactDampingDecaysAtItsDampingRatio) {
   const double u = (ve.grains.sx[1] - ve.grains.sx[0]) * W - 2.0 * kRadius;
   const double udot = (ve.grains.vx[1] - ve.grains.vx[0]) * W;
   // Energy-based amplitude of the damped oscillator relative to its initial 2V/ω.
-  const double amplitude = std::sqrt(u * u + std::pow((udot + beta * omega * u) / omega, 2) /
-                                                 (1.0 - beta * beta));
+  const double amplitude =
+      std::sqrt(u * u + std::pow((udot + beta * omega * u) / omega, 2) / (1.0 - beta * beta));
   EXPECT_NEAR(amplitude / (2.0 * V / omega * std::sqrt(1.0 / (1.0 - beta * beta))),
               std::exp(-beta * omega * t), 2e-3);
 }
@@ -92,8 +92,8 @@ TEST(GearPredictorCorrector, TimeStepAtTheStabilityLimitIsRefused) {
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.failure.find("stability limit"), std::string::npos) << r.failure;
   // kt = kn: the rotational Gershgorin bound rules, √2/√(6·(4 + 2√2)).
-  EXPECT_NEAR(max_time_step_factor(p), std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0))),
-              1e-12);
+  EXPECT_NEAR(max_time_step_factor(p),
+              std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0))), 1e-12);
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 // The hold test: its stress part relative to the VE's stress, or to the skeleton floor 1e-4·kn
 // once a VE has lost its load-bearing skeleton; its force part against the mean contact force,
 // or the floor's contact force 1e-4·kn·⟨a⟩.
-#include <gtest/gtest.h>
-
 #include "MicroTestSupport.hpp"
 #include "micro/ContactForces.hpp"
 #include "micro/QuasiStaticDriver.hpp"
+
+#include <gtest/gtest.h>
 
 namespace csm::micro {
 namespace {

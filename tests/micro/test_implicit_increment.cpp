@@ -1,15 +1,15 @@
 // The implicit VE increment against closed forms, the analytic Coulomb limit, the dynamic
 // relaxation, and its fallback.
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <cstdio>
-
 #include "MicroTestSupport.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/ImplicitIncrement.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
 
 namespace csm::micro {
 namespace {
@@ -76,10 +76,11 @@ TEST(ImplicitIncrement, BondedLatticeGivesTheClosedFormGrainsAndStressInOneSolve
                                std::fabs(ve.grains.sy[g] - start.grains.sy[g])});
     worst_rotation = std::max(worst_rotation, std::fabs(ve.grains.theta[g] - (mean_turn - phi)));
   }
-  std::printf("hexagonal lattice, shear %.0e: theta %.6e (closed form %.6e), sigma12 %.8e Pa "
-              "(closed form %.8e), %lld corrections\n", gamma, ve.grains.theta[0],
-              mean_turn - phi, r.cauchy(0, 1), sigma(0, 1),
-              static_cast<long long>(r.implicit_iterations));
+  std::printf(
+      "hexagonal lattice, shear %.0e: theta %.6e (closed form %.6e), sigma12 %.8e Pa "
+      "(closed form %.8e), %lld corrections\n",
+      gamma, ve.grains.theta[0], mean_turn - phi, r.cauchy(0, 1), sigma(0, 1),
+      static_cast<long long>(r.implicit_iterations));
   EXPECT_LT(worst_position, 1e-13);  // reduced coordinates: affine
   EXPECT_LT(worst_rotation, 1e-12 * std::fabs(mean_turn - phi) + 1e-16);
   EXPECT_LT((r.cauchy - sigma).norm(), 1e-9 * sigma.norm()) << r.cauchy << "\n" << sigma;
@@ -118,9 +119,9 @@ TEST(ImplicitIncrement, FrictionalLatticePastCoulombSlidesAtTheAnalyticForce) {
     const Eigen::Vector2d n = l.normalized(), t(-n.y(), n.x());
     return Eigen::Vector2d(fn * n + ft * t);
   };
-  const Eigen::Matrix2d sigma = -(force(lx, fn_x, ft_x) * lx.transpose() +
-                                  force(ly, fn_y, ft_y) * ly.transpose()) *
-                                static_cast<double>(side * side) / ve.area();
+  const Eigen::Matrix2d sigma =
+      -(force(lx, fn_x, ft_x) * lx.transpose() + force(ly, fn_y, ft_y) * ly.transpose()) *
+      static_cast<double>(side * side) / ve.area();
   double worst_y = 0.0, worst_x = 0.0;
   for (std::size_t c = 0; c < ve.contacts.size(); ++c) {
     const auto i = static_cast<std::size_t>(ve.contacts.i[c]),
@@ -131,9 +132,11 @@ TEST(ImplicitIncrement, FrictionalLatticePastCoulombSlidesAtTheAnalyticForce) {
     (along_y ? worst_y : worst_x) =
         std::max(along_y ? worst_y : worst_x, std::fabs(ft - (along_y ? ft_y : ft_x)));
   }
-  std::printf("square lattice past Coulomb: ft_y %.6f N/m (mu fn_y %.6f), sigma12 %.6e Pa "
-              "(analytic %.6e), %lld corrections\n", ve.contacts.ft[1], ft_y, r.cauchy(0, 1),
-              sigma(0, 1), static_cast<long long>(r.implicit_iterations));
+  std::printf(
+      "square lattice past Coulomb: ft_y %.6f N/m (mu fn_y %.6f), sigma12 %.6e Pa "
+      "(analytic %.6e), %lld corrections\n",
+      ve.contacts.ft[1], ft_y, r.cauchy(0, 1), sigma(0, 1),
+      static_cast<long long>(r.implicit_iterations));
   EXPECT_LT(worst_y, 1e-9 * ft_y);
   EXPECT_LT(worst_x, 1e-9 * ft_y);
   EXPECT_LT((r.cauchy - sigma).norm(), 1e-8 * sigma.norm()) << r.cauchy << "\n" << sigma;
@@ -161,9 +164,11 @@ TEST(ImplicitIncrement, AgreesWithTheDynamicRelaxationOnAnElasticIncrement) {
   VolumeElement rest = testing::prepared_ve();
   const double change = (d.cauchy - measure(rest, p).cauchy).norm();
   const double misfit = (n.cauchy - d.cauchy).norm();
-  std::printf("100-grain VE, elastic increment: |sigma_implicit - sigma_dynamic| = %.3g of the "
-              "stress change (%lld DEM steps, %lld corrections)\n", misfit / change,
-              static_cast<long long>(d.dem_steps), static_cast<long long>(n.implicit_iterations));
+  std::printf(
+      "100-grain VE, elastic increment: |sigma_implicit - sigma_dynamic| = %.3g of the "
+      "stress change (%lld DEM steps, %lld corrections)\n",
+      misfit / change, static_cast<long long>(d.dem_steps),
+      static_cast<long long>(n.implicit_iterations));
   EXPECT_EQ(n.broken_bonds, d.broken_bonds);
   EXPECT_LT(misfit, 1e-4 * change);
 }
@@ -191,10 +196,11 @@ TEST(ImplicitIncrement, CascadeFallsBackOnTheDynamicRelaxationFromTheSameStart) 
   const VeResponse a = by_auto.evaluate(F, false);
   const VeResponse d = by_dem.evaluate(F, false);
   ASSERT_TRUE(a.converged) << a.failure;
-  std::printf("cascade: %lld bonds broken, %lld implicit corrections, then %lld DEM steps; "
-              "unbalanced force ratio %.2e\n", static_cast<long long>(a.broken_bonds),
-              static_cast<long long>(a.implicit_iterations), static_cast<long long>(a.dem_steps),
-              a.unbalanced_force_ratio);
+  std::printf(
+      "cascade: %lld bonds broken, %lld implicit corrections, then %lld DEM steps; "
+      "unbalanced force ratio %.2e\n",
+      static_cast<long long>(a.broken_bonds), static_cast<long long>(a.implicit_iterations),
+      static_cast<long long>(a.dem_steps), a.unbalanced_force_ratio);
   EXPECT_EQ(a.path, SolverPath::fallback);
   EXPECT_EQ(d.path, SolverPath::dynamic);
   EXPECT_GT(a.implicit_iterations, 0);

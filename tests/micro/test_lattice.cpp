@@ -1,11 +1,11 @@
 // Regular lattices of bonded disks driven through VolumePoint: closed-form elastic response.
-#include <gtest/gtest.h>
-
-#include <cmath>
-
 #include "MicroTestSupport.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace csm::micro {
 namespace {
@@ -17,7 +17,8 @@ using testing::kRadius;
 ///   C_ijkl = (d²/A_g) Σ_θ [kn n_i n_j n_k n_l + kt t_i n_j t_k n_l].
 /// With Σ_θ n_i n_j n_k n_l = (3/8)(δ_ij δ_kl + δ_ik δ_jl + δ_il δ_jk), Σ_θ n_j n_l = (3/2)δ_jl and
 /// t_i t_k = δ_ik − n_i n_k:
-///   C_ijkl = (√3/4)[kn(δ_ij δ_kl + δ_ik δ_jl + δ_il δ_jk) + kt(3δ_ik δ_jl − δ_ij δ_kl − δ_il δ_jk)],
+///   C_ijkl = (√3/4)[kn(δ_ij δ_kl + δ_ik δ_jl + δ_il δ_jk) + kt(3δ_ik δ_jl − δ_ij δ_kl − δ_il
+///   δ_jk)],
 /// so for a symmetric strain σ = λ tr(ε) I + 2μ ε with λ = (√3/4)(kn − kt), μ = (√3/4)(kn + kt).
 double hexagonal_modulus(const ContactParameters& p, int i, int j, int k, int l) {
   const auto d = [](int a, int b) { return a == b ? 1.0 : 0.0; };
@@ -52,9 +53,11 @@ TEST(HexagonalLattice, SmallStrainStressMatchesClosedFormModuli) {
   ASSERT_TRUE(r.converged) << r.failure;
   const double lambda = std::sqrt(3.0) / 4.0 * (p.kn - p.kt);
   const double mu = std::sqrt(3.0) / 4.0 * (p.kn + p.kt);
-  const Eigen::Matrix2d expected = lambda * eps.trace() * Eigen::Matrix2d::Identity() + 2 * mu * eps;
-  EXPECT_LT((r.cauchy - expected).norm(), 1e-4 * expected.norm())
-      << "got\n" << r.cauchy << "\nexpected\n" << expected;
+  const Eigen::Matrix2d expected =
+      lambda * eps.trace() * Eigen::Matrix2d::Identity() + 2 * mu * eps;
+  EXPECT_LT((r.cauchy - expected).norm(), 1e-4 * expected.norm()) << "got\n"
+                                                                  << r.cauchy << "\nexpected\n"
+                                                                  << expected;
   EXPECT_EQ(r.broken_bonds, 0);
 }
 

@@ -1,8 +1,8 @@
 // The mixed-control driver on a prepared VE: a drained biaxial path holds σ11 at −σ0.
-#include <gtest/gtest.h>
-
 #include "MicroTestSupport.hpp"
 #include "micro/MixedControl.hpp"
+
+#include <gtest/gtest.h>
 
 namespace csm::micro {
 namespace {

@@ -1,14 +1,14 @@
 // The Verlet list in sheared and stretched periodic cells, and VEs read from packings.
+#include "MicroTestSupport.hpp"
+#include "micro/ContactForces.hpp"
+#include "micro/NeighbourList.hpp"
+#include "micro/PeriodicCell.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include "MicroTestSupport.hpp"
-#include "micro/ContactForces.hpp"
-#include "micro/NeighbourList.hpp"
-#include "micro/PeriodicCell.hpp"
 
 namespace csm::micro {
 namespace {
@@ -111,8 +111,9 @@ TEST(ContactForces, ACarriedListGivesTheForcesOfAFreshOne) {
 }
 
 TEST(NeighbourList, RefusesACellTooSmallForAUniqueImage) {
-  VolumeElement ve = testing::disks(3.0 * kRadius * Eigen::Matrix2d::Identity(),
-                                    {{0.5 * kRadius, kRadius, kRadius}, {2 * kRadius, kRadius, kRadius}});
+  VolumeElement ve =
+      testing::disks(3.0 * kRadius * Eigen::Matrix2d::Identity(),
+                     {{0.5 * kRadius, kRadius, kRadius}, {2 * kRadius, kRadius, kRadius}});
   NeighbourList list(0.1 * kRadius);
   EXPECT_THROW(list.build(ve.cell, ve.grains), std::invalid_argument);
 }
@@ -122,9 +123,9 @@ TEST(Packing, TouchingPairsAreBondedAndOverlapsBecomeContacts) {
   const Eigen::Matrix2d H = 20.0 * kRadius * Eigen::Matrix2d::Identity();
   const double r = kRadius;
   const std::vector<Eigen::Vector3d> xyr{{5 * r, 5 * r, r},
-                                         {7 * r + 0.5e-6 * r, 5 * r, r},   // gap 0.5e-6 r
-                                         {9 * r + 3e-6 * r, 5 * r, r},     // gap 2.5e-6 r
-                                         {5 * r, 7 * r - 1e-3 * r, r}};    // overlap 1e-3 r
+                                         {7 * r + 0.5e-6 * r, 5 * r, r},  // gap 0.5e-6 r
+                                         {9 * r + 3e-6 * r, 5 * r, r},    // gap 2.5e-6 r
+                                         {5 * r, 7 * r - 1e-3 * r, r}};   // overlap 1e-3 r
   const VolumeElement bonded = volume_element_from_packing(H, xyr, p, 2650.0, true);
   ASSERT_EQ(bonded.contacts.size(), 2u);
   EXPECT_EQ(bonded.contacts.i[0], 0);

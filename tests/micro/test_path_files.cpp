@@ -1,9 +1,9 @@
 // Readers of PATH.csv and of packing files: accepted forms and named errors.
+#include "micro/PathFiles.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
-
-#include "micro/PathFiles.hpp"
 
 namespace csm::micro {
 namespace {

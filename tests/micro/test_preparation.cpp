@@ -1,9 +1,9 @@
 // Preparation of a small VE: σ0 within 1 %, Z within 0.1 of its target, deterministic.
-#include <gtest/gtest.h>
-
 #include "MicroTestSupport.hpp"
 #include "micro/Preparation.hpp"
 #include "micro/QuasiStaticDriver.hpp"
+
+#include <gtest/gtest.h>
 
 namespace csm::micro {
 namespace {

@@ -1,15 +1,14 @@
 // Boost.Serialization and flatten/unflatten round trips: a restored VE continues bit-for-bit.
-#include <gtest/gtest.h>
-
-#include <boost/archive/binary_iarchive.hpp>
-#include <boost/archive/binary_oarchive.hpp>
-
-#include <cstring>
-#include <sstream>
-
 #include "MicroTestSupport.hpp"
 #include "micro/QuasiStaticDriver.hpp"
 #include "micro/VolumePoint.hpp"
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <sstream>
 
 namespace csm::micro {
 namespace {

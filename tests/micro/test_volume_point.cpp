@@ -1,13 +1,13 @@
 // Trial/commit semantics, determinism, budget and objectivity of VolumePoint on a prepared VE.
+#include "MicroTestSupport.hpp"
+#include "micro/ContactTangent.hpp"
+#include "micro/VolumePoint.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
-
-#include "MicroTestSupport.hpp"
-#include "micro/ContactTangent.hpp"
-#include "micro/VolumePoint.hpp"
 
 namespace csm::micro {
 namespace {
@@ -125,8 +125,9 @@ TEST(VolumePoint, LastTrialStartContinuesFromTheStepsLastIterate) {
   stepwise.commit();
   const VeResponse committed_then_driven = stepwise.evaluate(axial(8e-4), false);
   ASSERT_TRUE(continued.converged && committed_then_driven.converged);
-  EXPECT_EQ(std::memcmp(continued.cauchy.data(), committed_then_driven.cauchy.data(),
-                        sizeof(double) * 4), 0);
+  EXPECT_EQ(
+      std::memcmp(continued.cauchy.data(), committed_then_driven.cauchy.data(), sizeof(double) * 4),
+      0);
 
   VolumePoint fresh(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
   VolumePoint direct = fresh;
@@ -146,8 +147,7 @@ TEST(VolumePoint, OutOfBudgetReportsNonConvergenceWithoutNaN) {
   const VeResponse r = point.evaluate(axial(1e-3), true);
   EXPECT_FALSE(r.converged);
   EXPECT_FALSE(r.has_tangent);
-  EXPECT_NE(r.failure.find("no equilibrium within max_steps = 15"), std::string::npos)
-      << r.failure;
+  EXPECT_NE(r.failure.find("no equilibrium within max_steps = 15"), std::string::npos) << r.failure;
   EXPECT_TRUE(r.cauchy.allFinite());
   EXPECT_EQ(r.dem_steps, 15);
 }
@@ -191,7 +191,8 @@ TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
               (turned.cauchy - expected).norm() / rest.cauchy.norm(),
               static_cast<long long>(turned.dem_steps));
   EXPECT_LT((turned.cauchy - expected).norm(), 1e-6 * rest.cauchy.norm())
-      << turned.cauchy << "\nexpected\n" << expected;
+      << turned.cauchy << "\nexpected\n"
+      << expected;
   EXPECT_EQ(turned.broken_bonds, rest.broken_bonds);
   EXPECT_EQ(turned.coordination, rest.coordination);
   EXPECT_NEAR(turned.void_ratio, rest.void_ratio, 1e-12);
@@ -208,7 +209,8 @@ TEST(VolumePoint, FireAndGearRelaxToTheSameStressIncrement) {
   const VeResponse by_gear = gear_point.evaluate(axial(1e-4), false);
   const VeResponse by_fire = fire_point.evaluate(axial(1e-4), false);
   ASSERT_TRUE(rest.converged && by_gear.converged && by_fire.converged) << by_fire.failure;
-  const Eigen::Matrix2d d_gear = by_gear.cauchy - rest.cauchy, d_fire = by_fire.cauchy - rest.cauchy;
+  const Eigen::Matrix2d d_gear = by_gear.cauchy - rest.cauchy,
+                        d_fire = by_fire.cauchy - rest.cauchy;
   std::printf("gear %lld steps, fire %lld steps, |dsigma| %.4g, difference %.3g\n",
               static_cast<long long>(by_gear.dem_steps), static_cast<long long>(by_fire.dem_steps),
               d_gear.norm(), (d_gear - d_fire).norm() / d_gear.norm());

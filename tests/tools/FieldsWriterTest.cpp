@@ -119,11 +119,13 @@ TEST_F(FieldsWriterTest, LoadingIsWrittenOnceIntoANewFile) {
 }
 
 TEST_F(FieldsWriterTest, EveryDatasetCarriesAChecksum) {
-  FieldsWriter(path, mesh, FieldsFileMode::create).write(test::synthetic_snapshot(band, mesh, 7, 0.02, 0.001));
+  FieldsWriter(path, mesh, FieldsFileMode::create)
+      .write(test::synthetic_snapshot(band, mesh, 7, 0.02, 0.001));
   h5::H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open");
   std::vector<std::string> names;
   auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
-    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    if (info->type == H5O_TYPE_DATASET)
+      static_cast<std::vector<std::string>*>(data)->emplace_back(name);
     return 0;
   };
   H5Ovisit(file.get(), H5_INDEX_NAME, H5_ITER_INC, collect, &names);
@@ -133,7 +135,8 @@ TEST_F(FieldsWriterTest, EveryDatasetCarriesAChecksum) {
     h5::H5Id layout(H5Dget_create_plist(set.get()), "layout of " + name);
     unsigned flags = 0, config = 0;
     std::size_t values = 0;
-    EXPECT_GE(H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0, nullptr, &config),
+    EXPECT_GE(H5Pget_filter_by_id2(layout.get(), H5Z_FILTER_FLETCHER32, &flags, &values, nullptr, 0,
+                                   nullptr, &config),
               0)
         << name;
   }
@@ -149,7 +152,8 @@ TEST_F(FieldsWriterTest, RefusesToOverwriteAnExistingFile) {
 }
 
 TEST_F(FieldsWriterTest, AppendKeepsEarlierStepsAndRefusesARepeatedStep) {
-  FieldsWriter(path, mesh, FieldsFileMode::create).write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0));
+  FieldsWriter(path, mesh, FieldsFileMode::create)
+      .write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0));
   FieldsWriter restarted(path, mesh, FieldsFileMode::append);
   restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
   EXPECT_THROW(restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001)),

@@ -20,7 +20,8 @@ TEST(StrainMeasures, GreenLagrangeOfSimpleShear) {
 
 TEST(StrainMeasures, GreenLagrangeIsBlindToRotation) {
   const double a = 0.7;
-  const Eigen::Matrix2d R = (Eigen::Matrix2d() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a)).finished();
+  const Eigen::Matrix2d R =
+      (Eigen::Matrix2d() << std::cos(a), -std::sin(a), std::sin(a), std::cos(a)).finished();
   EXPECT_LT(green_lagrange(R).norm(), 1e-15);
 }
 

@@ -24,8 +24,8 @@ struct BandFrame {
 
 BandFrame band_frame(const SyntheticBand& band) {
   const double a = band.angle_deg * std::numbers::pi / 180.0;
-  return {Eigen::Vector2d(0.5 * band.width, 0.5 * band.height), Eigen::Vector2d(std::cos(a), std::sin(a)),
-          Eigen::Vector2d(-std::sin(a), std::cos(a))};
+  return {Eigen::Vector2d(0.5 * band.width, 0.5 * band.height),
+          Eigen::Vector2d(std::cos(a), std::sin(a)), Eigen::Vector2d(-std::sin(a), std::cos(a))};
 }
 
 /// h'(s)/h'(0) for h = tanh(s/w)/2: the band profile, 1 on the axis.
@@ -34,10 +34,11 @@ double band_profile(double s, double w) {
   return 1.0 / (c * c);
 }
 
-Eigen::Vector2d displacement(const SyntheticBand& band, const BandFrame& f, const Eigen::Vector2d& X,
-                             double compression, double slip) {
+Eigen::Vector2d displacement(const SyntheticBand& band, const BandFrame& f,
+                             const Eigen::Vector2d& X, double compression, double slip) {
   const double s = (X - f.centre).dot(f.n);
-  return Eigen::Vector2d(0.0, -compression * X.y()) + slip * 0.5 * std::tanh(s / band.half_width) * f.t;
+  return Eigen::Vector2d(0.0, -compression * X.y()) +
+         slip * 0.5 * std::tanh(s / band.half_width) * f.t;
 }
 
 }  // namespace
@@ -60,8 +61,8 @@ output::MeshView structured_q8_mesh(const SyntheticBand& band) {
     for (int ix = 0; ix < band.nx; ++ix) {
       const int e = iy * band.nx + ix, i = 2 * ix, r = 2 * iy;
       mesh.elements.row(e) << number.id(i, r), number.id(i + 2, r), number.id(i + 2, r + 2),
-          number.id(i, r + 2), number.id(i + 1, r), number.id(i + 2, r + 1), number.id(i + 1, r + 2),
-          number.id(i, r + 1);
+          number.id(i, r + 2), number.id(i + 1, r), number.id(i + 2, r + 1),
+          number.id(i + 1, r + 2), number.id(i, r + 1);
       for (int k = 0; k < 4; ++k)
         mesh.gauss_points.row(4 * e + k) << (i + 1 + xi[k][0]) * hx, (r + 1 + xi[k][1]) * hy;
     }
@@ -91,7 +92,8 @@ output::FieldSnapshot synthetic_snapshot(const SyntheticBand& band, const output
     F(1, 1) -= compression;
     F += slip / (2.0 * band.half_width) * profile * f.t * f.n.transpose();
     gp.F.push_back(F);
-    gp.cauchy.push_back((Eigen::Matrix2d() << -7e6, 1e6 * profile, 1e6 * profile, -7e6 - s.q).finished());
+    gp.cauchy.push_back(
+        (Eigen::Matrix2d() << -7e6, 1e6 * profile, 1e6 * profile, -7e6 - s.q).finished());
     const double damage = slip > 0.0 ? profile : 0.0;
     gp.void_ratio(i) = 0.24 + 0.06 * damage;
     gp.coordination(i) = 3.05 - 0.5 * damage;

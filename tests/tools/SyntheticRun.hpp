@@ -11,8 +11,8 @@ namespace csm::test {
 
 /// The specimen and band geometry of a synthetic run.
 struct SyntheticBand {
-  double width = 0.05;        ///< specimen width (m)
-  double height = 0.1;        ///< specimen height (m)
+  double width = 0.05;  ///< specimen width (m)
+  double height = 0.1;  ///< specimen height (m)
   int nx = 5;
   int ny = 10;
   double angle_deg = 51.0;    ///< band direction to the horizontal

@@ -52,7 +52,8 @@ TEST_F(VtuWriterTest, RestartKeepsTheListedStepsAndNewRunRefusesThem) {
       .write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0));
   EXPECT_THROW(VtuWriter(directory.path(), mesh, FieldsFileMode::create), std::runtime_error);
   VtuWriter restarted(directory.path(), mesh, FieldsFileMode::append);
-  EXPECT_THROW(restarted.write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0)), std::runtime_error);
+  EXPECT_THROW(restarted.write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0)),
+               std::runtime_error);
   restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
   const std::string pvd = read_text(directory.path() / "mesh.pvd");
   EXPECT_EQ(count(pvd, "<DataSet"), 2u);
@@ -67,19 +68,23 @@ TEST_F(VtuWriterTest, RestartMovesLaterStepFilesAside) {
   }
   VtuWriter restarted(directory.path(), mesh, FieldsFileMode::append, 1);
   EXPECT_EQ(count(read_text(directory.path() / "mesh.pvd"), "<DataSet"), 1u);
-  EXPECT_TRUE(std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/mesh_000003.vtu"));
-  EXPECT_TRUE(std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/gauss_points_000002.vtu"));
+  EXPECT_TRUE(
+      std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/mesh_000003.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(directory.path() /
+                                      "vtu/superseded_after_000001/gauss_points_000002.vtu"));
   restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
   EXPECT_EQ(count(read_text(directory.path() / "gauss_points.pvd"), "<DataSet"), 2u);
 }
 
 TEST_F(VtuWriterTest, RestartMovesAsideAStepFileTheKilledRunNeverListed) {
-  VtuWriter(directory.path(), mesh, FieldsFileMode::create).write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0));
+  VtuWriter(directory.path(), mesh, FieldsFileMode::create)
+      .write(test::synthetic_snapshot(band, mesh, 1, 0.01, 0));
   // A kill after step 2's .vtu files and before its .pvd entries.
   for (const char* name : {"vtu/mesh_000002.vtu", "vtu/gauss_points_000002.vtu"})
     std::ofstream(directory.path() / name) << "<VTKFile/>";
   VtuWriter restarted(directory.path(), mesh, FieldsFileMode::append, 1);
-  EXPECT_TRUE(std::filesystem::exists(directory.path() / "vtu/superseded_after_000001/gauss_points_000002.vtu"));
+  EXPECT_TRUE(std::filesystem::exists(directory.path() /
+                                      "vtu/superseded_after_000001/gauss_points_000002.vtu"));
   restarted.write(test::synthetic_snapshot(band, mesh, 2, 0.02, 0.001));
   EXPECT_EQ(count(read_text(directory.path() / "mesh.pvd"), "<DataSet"), 2u);
 }
