@@ -36,36 +36,48 @@ add_test(NAME run.sigkill_then_restart
 set_tests_properties(run.sigkill_then_restart PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 300
                      PROCESSORS 2)
 
-# The same with the paper scenes' solver: the condensed tangent, trials from the committed state
-# with the rupture passes, and path following by the lateral expansion, to 0.8 % (two snap-backs
-# of the smoke VEs): 1, 2 and 3 ranks and the restarts from step 3 give the same curve.
-set(paper_solver --set tangent.kind=condensed --set dem.trial_start=committed
-                 --set solver.max_rupture_passes=10 --set path.control=lateral
-                 --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
-foreach(np 1 2 3)
-  add_test(NAME run.paper_solver_np${np}
-           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
-                   --out ${out}/paper${np} ${paper_solver})
-  set_tests_properties(run.paper_solver_np${np} PROPERTIES FIXTURES_SETUP paper_np${np}
-                       TIMEOUT 300 PROCESSORS 2)
-  add_test(NAME run.paper_solver_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/paper${np})
-  set_tests_properties(run.paper_solver_np${np}_clean PROPERTIES FIXTURES_SETUP paper_np${np})
-  set_tests_properties(run.paper_solver_np${np} PROPERTIES DEPENDS run.paper_solver_np${np}_clean)
-endforeach()
-foreach(np 2 3)
-  add_test(NAME run.paper_solver_ranks_1_${np}_identical
-           COMMAND ${same} ${out}/paper1/curve.csv ${out}/paper${np}/curve.csv)
-  set_tests_properties(run.paper_solver_ranks_1_${np}_identical PROPERTIES
-                       FIXTURES_REQUIRED "paper_np1;paper_np${np}")
-endforeach()
-foreach(np 1 3)
-  add_test(NAME run.paper_solver_restart_np2_to_np${np}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- ${np} ${csm} ${smoke}
-                   ${out}/paper_restart${np} ${out}/paper2/checkpoint_0003.h5
-                   ${out}/paper2/curve.csv ${paper_solver})
-  set_tests_properties(run.paper_solver_restart_np2_to_np${np} PROPERTIES
-                       FIXTURES_REQUIRED paper_np2 TIMEOUT 300 PROCESSORS 2)
-endforeach()
+# rank_variant(NAME CHECKPOINT SETTINGS...): the smoke scene with SETTINGS (--set ...) on 1, 2
+# and 3 ranks into NAME_np1..3 (fixtures of the same names), the 2- and 3-rank curves against
+# the 1-rank one, and restarts of the 2-rank run from its CHECKPOINT on 1 and on 3 ranks.
+function(rank_variant name checkpoint)
+  foreach(np 1 2 3)
+    add_test(NAME run.${name}_np${np}
+             COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
+                     --out ${out}/${name}_np${np} ${ARGN})
+    set_tests_properties(run.${name}_np${np} PROPERTIES FIXTURES_SETUP ${name}_np${np}
+                         TIMEOUT 300 PROCESSORS 2)
+    add_test(NAME run.${name}_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/${name}_np${np})
+    set_tests_properties(run.${name}_np${np}_clean PROPERTIES FIXTURES_SETUP ${name}_np${np})
+    set_tests_properties(run.${name}_np${np} PROPERTIES DEPENDS run.${name}_np${np}_clean)
+  endforeach()
+  foreach(np 2 3)
+    add_test(NAME run.${name}_ranks_1_${np}_identical
+             COMMAND ${same} ${out}/${name}_np1/curve.csv ${out}/${name}_np${np}/curve.csv)
+    set_tests_properties(run.${name}_ranks_1_${np}_identical PROPERTIES
+                         FIXTURES_REQUIRED "${name}_np1;${name}_np${np}")
+  endforeach()
+  foreach(np 1 3)
+    add_test(NAME run.${name}_restart_np2_to_np${np}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- ${np} ${csm}
+                     ${smoke} ${out}/${name}_restart${np} ${out}/${name}_np2/${checkpoint}
+                     ${out}/${name}_np2/curve.csv ${ARGN})
+    set_tests_properties(run.${name}_restart_np2_to_np${np} PROPERTIES
+                         FIXTURES_REQUIRED ${name}_np2 TIMEOUT 300 PROCESSORS 2)
+  endforeach()
+endfunction()
+
+# The paper scenes' solver: the condensed tangent, trials from the committed state with the
+# rupture passes, and path following by the lateral expansion, to 0.8 % (two snap-backs of the
+# smoke VEs).
+rank_variant(paper_solver checkpoint_0003.h5
+             --set tangent.kind=condensed --set dem.trial_start=committed
+             --set solver.max_rupture_passes=10 --set path.control=lateral
+             --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
+
+# The implicit VE increment (dem.solver auto: the implicit increment, and dynamic relaxation
+# where it does not converge; condensed tangent): the implicit solves, their kept KLU pivots and
+# the fallbacks are deterministic functions of a gp's committed state and its trials.
+rank_variant(implicit checkpoint_0002.h5 --set dem.solver=auto --set tangent.kind=condensed)
 
 # The independent check of the acceptance test: tools/check_equilibrium recomputes every step's
 # residual ratio of the 2-rank run from its fields.h5 (no C++ involved) and requires curve.csv's
@@ -83,33 +95,3 @@ add_test(NAME run.restart_from_an_older_checkpoint
                  ${csm} ${smoke} ${out}/older ${out}/np2/checkpoint_0002.h5 ${out}/np2/curve.csv)
 set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_REQUIRED smoke_np2
                      TIMEOUT 300 PROCESSORS 2)
-
-# The same on 1, 2 and 3 ranks and after a restart with the implicit VE increment
-# (dem.solver auto: the implicit increment, and dynamic relaxation where it does not converge;
-# condensed tangent): the implicit solves, their kept KLU pivots and the fallbacks are
-# deterministic functions of a gp's committed state and its trials.
-set(implicit --set dem.solver=auto --set tangent.kind=condensed)
-foreach(np 1 2 3)
-  add_test(NAME run.smoke_implicit_np${np}
-           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
-                   --out ${out}/implicit_np${np} ${implicit})
-  set_tests_properties(run.smoke_implicit_np${np} PROPERTIES FIXTURES_SETUP smoke_implicit_np${np}
-                       TIMEOUT 300 PROCESSORS 2)
-  add_test(NAME run.smoke_implicit_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/implicit_np${np})
-  set_tests_properties(run.smoke_implicit_np${np}_clean PROPERTIES FIXTURES_SETUP smoke_implicit_np${np})
-  set_tests_properties(run.smoke_implicit_np${np} PROPERTIES DEPENDS run.smoke_implicit_np${np}_clean)
-endforeach()
-add_test(NAME run.implicit_ranks_1_2_identical
-         COMMAND ${same} ${out}/implicit_np1/curve.csv ${out}/implicit_np2/curve.csv)
-add_test(NAME run.implicit_ranks_1_3_identical
-         COMMAND ${same} ${out}/implicit_np1/curve.csv ${out}/implicit_np3/curve.csv)
-set_tests_properties(run.implicit_ranks_1_2_identical PROPERTIES
-                     FIXTURES_REQUIRED "smoke_implicit_np1;smoke_implicit_np2")
-set_tests_properties(run.implicit_ranks_1_3_identical PROPERTIES
-                     FIXTURES_REQUIRED "smoke_implicit_np1;smoke_implicit_np3")
-add_test(NAME run.implicit_restart_np2_to_np3
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restarted_run.sh ${CSM_MPIEXEC} -- 3 ${csm} ${smoke}
-                 ${out}/implicit_restart3 ${out}/implicit_np2/checkpoint_0002.h5
-                 ${out}/implicit_np2/curve.csv ${implicit})
-set_tests_properties(run.implicit_restart_np2_to_np3 PROPERTIES
-                     FIXTURES_REQUIRED smoke_implicit_np2 TIMEOUT 300 PROCESSORS 2)
