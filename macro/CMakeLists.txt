@@ -14,8 +14,10 @@ add_library(csm_macro
   ProgressLine.cpp
   Q8Element.cpp
   SnesNewton.cpp
+  SnesNewtonControl.cpp
   SpecimenMeasures.cpp
   StructuredMesh.cpp
+  TangentInertia.cpp
 )
 target_include_directories(csm_macro PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(csm_macro PUBLIC Eigen3::Eigen PkgConfig::PETSC MPI::MPI_C)

@@ -1,8 +1,11 @@
+// SnesNewton, the SNES callbacks, the evaluation cache and the acceptance test: one class whose
+// parts share the solver's state, hence over 250 lines (its path-following half is in
+// SnesNewtonControl.cpp, the tangent's inertia in TangentInertia.cpp).
 #include "macro/SnesNewton.hpp"
 
 #include "macro/PetscCheck.hpp"
-
-#include <Eigen/SparseCholesky>
+#include "macro/PetscVectors.hpp"
+#include "macro/TangentInertia.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,23 +26,6 @@ const char* line_search_type(LineSearch type) {
       break;
   }
   return SNESLINESEARCHBT;
-}
-
-Eigen::VectorXd to_eigen(Vec v) {
-  PetscInt n = 0;
-  petsc_check(VecGetLocalSize(v, &n), "VecGetLocalSize");
-  const PetscScalar* a = nullptr;
-  petsc_check(VecGetArrayRead(v, &a), "VecGetArrayRead");
-  Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(a, n);
-  petsc_check(VecRestoreArrayRead(v, &a), "VecRestoreArrayRead");
-  return out;
-}
-
-void copy_to(const Eigen::VectorXd& values, Vec v) {
-  PetscScalar* a = nullptr;
-  petsc_check(VecGetArray(v, &a), "VecGetArray");
-  Eigen::Map<Eigen::VectorXd>(a, values.size()) = values;
-  petsc_check(VecRestoreArray(v, &a), "VecRestoreArray");
 }
 
 bool finite_response(const PointResponse& r) {
@@ -125,12 +111,6 @@ SnesNewton::~SnesNewton() {
   (void)VecDestroy(&step_so_far_);
   (void)VecDestroy(&rates_);
   (void)VecDestroy(&platen_column_);
-}
-
-double LinearMeasure::of(const Eigen::VectorXd& u) const {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < dofs.size(); ++i) sum += weights[i] * u(dofs[i]);
-  return sum;
 }
 
 bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
@@ -311,96 +291,12 @@ PetscErrorCode SnesNewton::jacobian(SNES snes, Vec x, Mat J) {
   PetscFunctionReturn(0);
 }
 
-// The bordered Newton system of the controlled solve, with δu_d = rate_d·δλ on the Dirichlet
-// dofs: a free row i gains Σ_d K_id·rate_d in λ's column (what the eliminated columns carried),
-// a Dirichlet row reads δu_d − rate_d·δλ, and the constraint's row is its weights on the free
-// dofs, its weights on the Dirichlet dofs folding into λ's diagonal as Σ_d weight_d·rate_d.
-// Every entry of the border is set, zeros included, so the pattern stays that of configure().
-PetscErrorCode SnesNewton::border(Mat J, Vec platen_column) {
-  PetscFunctionBeginUser;
-  const PetscInt n = problem_.mesh().dof_count();
-  std::vector<double> rate_of(static_cast<std::size_t>(n), 0.0);
-  std::vector<char> fixed(static_cast<std::size_t>(n), 0);
-  for (std::size_t d = 0; d < bc_->dofs.size(); ++d) {
-    fixed[static_cast<std::size_t>(bc_->dofs[d])] = 1;
-    rate_of[static_cast<std::size_t>(bc_->dofs[d])] = control_->rates[d];
-  }
-  const PetscScalar* column = nullptr;
-  PetscCall(VecGetArrayRead(platen_column, &column));
-  for (PetscInt i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    PetscCall(MatSetValue(J, i, n, fixed[k] ? -rate_of[k] : column[i], INSERT_VALUES));
-  }
-  PetscCall(VecRestoreArrayRead(platen_column, &column));
-  std::vector<PetscScalar> row(static_cast<std::size_t>(n) + 1, 0.0);
-  const LinearMeasure& measure = control_->measure;
-  for (std::size_t i = 0; i < measure.dofs.size(); ++i) {
-    const auto k = static_cast<std::size_t>(measure.dofs[i]);
-    if (fixed[k])
-      row.back() += measure.weights[i] * rate_of[k];
-    else
-      row[k] += measure.weights[i];
-  }
-  std::vector<PetscInt> columns(row.size());
-  for (std::size_t j = 0; j < columns.size(); ++j) columns[j] = static_cast<PetscInt>(j);
-  PetscCall(MatSetValues(J, 1, &n, n + 1, columns.data(), row.data(), INSERT_VALUES));
-  PetscCall(MatAssemblyBegin(J, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(J, MAT_FINAL_ASSEMBLY));
-  PetscFunctionReturn(0);
-}
-
 NewtonReport SnesNewton::solve(const DirichletConditions& bc, Eigen::VectorXd& u,
                                const Eigen::VectorXd& step_start) {
   if (settings_.path_following)
     throw std::logic_error("SnesNewton::solve: a path-following solver needs a ControlConstraint");
   control_ = nullptr;
   return run_snes(bc, u, step_start);
-}
-
-NewtonReport SnesNewton::solve_controlled(const DirichletConditions& bc,
-                                          const ControlConstraint& control, Eigen::VectorXd& u,
-                                          double& lambda, const Eigen::VectorXd& step_start,
-                                          double lambda_start) {
-  if (!settings_.path_following)
-    throw std::logic_error(
-        "SnesNewton::solve_controlled: the solver was set up without "
-        "path_following");
-  if (control.rates.size() != bc.dofs.size() ||
-      control.measure.weights.size() != control.measure.dofs.size())
-    throw std::invalid_argument(
-        "SnesNewton::solve_controlled: " + std::to_string(control.rates.size()) + " rates for " +
-        std::to_string(bc.dofs.size()) + " Dirichlet dofs, " +
-        std::to_string(control.measure.weights.size()) + " weights for " +
-        std::to_string(control.measure.dofs.size()) + " dofs");
-  const Eigen::Index n = problem_.mesh().dof_count();
-  if (u.size() != n || step_start.size() != n)
-    throw std::invalid_argument("SnesNewton::solve_controlled: " + std::to_string(u.size()) +
-                                " and " + std::to_string(step_start.size()) +
-                                " displacements for " + std::to_string(n) + " dofs");
-  control_ = &control;
-  Eigen::VectorXd rates = Eigen::VectorXd::Zero(n + 1);
-  for (std::size_t d = 0; d < bc.dofs.size(); ++d) rates(bc.dofs[d]) = control.rates[d];
-  copy_to(rates, rates_);
-  Eigen::VectorXd x(n + 1), start(n + 1);
-  x << u, lambda;
-  start << step_start, lambda_start;
-  NewtonReport report = run_snes(bc, x, start);
-  u = x.head(n);
-  lambda = x(n);
-  if (report.converged && !meets_constraint(x)) {
-    report.converged = false;
-    report.reason = "CONSTRAINT_NOT_MET";
-    report.failure = "the control measure misses its target by " +
-                     std::to_string(std::abs(control.measure.of(u) - control.target)) + " m";
-  }
-  control_ = nullptr;
-  return report;
-}
-
-bool SnesNewton::meets_constraint(const Eigen::VectorXd& x) const {
-  const Eigen::VectorXd u = displacements_of(x);
-  return std::abs(control_->measure.of(u) - control_->target) <=
-         1e-9 * (u.norm() + std::abs(control_->target));
 }
 
 NewtonReport SnesNewton::run_snes(const DirichletConditions& bc, Eigen::VectorXd& x,
@@ -470,32 +366,7 @@ NewtonReport SnesNewton::run_snes(const DirichletConditions& bc, Eigen::VectorXd
 int SnesNewton::negative_pivots(const DirichletConditions& bc, const Eigen::VectorXd& u) {
   if (!evaluate_at(u, true)) return -1;
   petsc_check(problem_.assemble_tangent(responses_, J_), "assemble_tangent");
-  const auto n = static_cast<Eigen::Index>(u.size());
-  std::vector<Eigen::Index> free_index(static_cast<std::size_t>(n), 0);
-  for (const PetscInt d : bc.dofs) free_index[static_cast<std::size_t>(d)] = -1;
-  Eigen::Index free_count = 0;
-  for (Eigen::Index& i : free_index) i = i < 0 ? -1 : free_count++;
-  std::vector<Eigen::Triplet<double>> entries;
-  for (PetscInt i = 0; i < n; ++i) {
-    const Eigen::Index fi = free_index[static_cast<std::size_t>(i)];
-    PetscInt count = 0;
-    const PetscInt* columns = nullptr;
-    const PetscScalar* values = nullptr;
-    petsc_check(MatGetRow(J_, i, &count, &columns, &values), "MatGetRow");
-    for (PetscInt k = 0; k < count && fi >= 0; ++k) {
-      if (columns[k] >= n) continue;
-      const Eigen::Index fj = free_index[static_cast<std::size_t>(columns[k])];
-      if (fj < 0) continue;
-      entries.emplace_back(fi, fj, 0.5 * values[k]);
-      entries.emplace_back(fj, fi, 0.5 * values[k]);
-    }
-    petsc_check(MatRestoreRow(J_, i, &count, &columns, &values), "MatRestoreRow");
-  }
-  Eigen::SparseMatrix<double> symmetric(free_count, free_count);
-  symmetric.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(symmetric);
-  if (ldlt.info() != Eigen::Success || !ldlt.vectorD().allFinite()) return -1;
-  return static_cast<int>((ldlt.vectorD().array() < 0.0).count());
+  return negative_eigenvalues_of_symmetric_part(J_, problem_.mesh().dof_count(), bc.dofs);
 }
 
 }  // namespace csm::macro
