@@ -24,12 +24,10 @@ double LinearMeasure::of(const Eigen::VectorXd& u) const {
 PetscErrorCode SnesNewton::border(Mat J, Vec platen_column) {
   PetscFunctionBeginUser;
   const PetscInt n = problem_.mesh().dof_count();
-  std::vector<double> rate_of(static_cast<std::size_t>(n), 0.0);
   std::vector<char> fixed(static_cast<std::size_t>(n), 0);
-  for (std::size_t d = 0; d < bc_->dofs.size(); ++d) {
-    fixed[static_cast<std::size_t>(bc_->dofs[d])] = 1;
-    rate_of[static_cast<std::size_t>(bc_->dofs[d])] = control_->rates[d];
-  }
+  for (const PetscInt d : bc_->dofs) fixed[static_cast<std::size_t>(d)] = 1;
+  const PetscScalar* rate_of = nullptr;  // rates_: the solve's rates, by dof (solve_controlled)
+  PetscCall(VecGetArrayRead(rates_, &rate_of));
   const PetscScalar* column = nullptr;
   PetscCall(VecGetArrayRead(platen_column, &column));
   for (PetscInt i = 0; i < n; ++i) {
@@ -46,6 +44,7 @@ PetscErrorCode SnesNewton::border(Mat J, Vec platen_column) {
     else
       row[k] += measure.weights[i];
   }
+  PetscCall(VecRestoreArrayRead(rates_, &rate_of));
   std::vector<PetscInt> columns(row.size());
   for (std::size_t j = 0; j < columns.size(); ++j) columns[j] = static_cast<PetscInt>(j);
   PetscCall(MatSetValues(J, 1, &n, n + 1, columns.data(), row.data(), INSERT_VALUES));
