@@ -97,7 +97,8 @@ await_rows() {
 
 # One whole-job kill: the first inside the write of a random early checkpoint (held open 1 s),
 # the others after a random number of steps plus a random part of a step. Returns 1 if the run
-# ended before the kill came (a miss on a loaded machine; the caller tries again).
+# ended, or wrote its last row, before the kill came (a miss on a loaded machine; the caller
+# tries again).
 kill_once() {
   local i=$1 np=$2 target
   rm -rf "$run" "$run.log"
@@ -121,7 +122,9 @@ kill_once() {
     sleep "$delay"
     moment="$delay s after step $target"
   fi
-  kill_job
+  kill_job || return 1
+  # A kill after the last row (while the run closes its files) leaves nothing to restart.
+  [ "$(rows "$run")" -lt "$steps" ]
 }
 
 lost=0 misses=0
@@ -135,7 +138,6 @@ for i in $(seq "$kills"); do
     wait "$job" || true
   done
   done_rows=$(rows "$run")
-  [ "$done_rows" -lt "$steps" ] || { echo "FAIL: kill $i came after the last step" >&2; exit 1; }
   echo "kill $i: SIGKILL of the job on $np ranks $moment, $done_rows of $steps steps done"
   restart_and_compare "$run" $((np % 3 + 1)) "$done_rows"
 done
