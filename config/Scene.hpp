@@ -7,6 +7,9 @@
 /// ranges and defaults are declared once, in config/SceneSchema.hpp; docs/scene-reference.md
 /// explains them to users. The values below are the defaults of the optional keys; REQUIRED keys
 /// have no default and carry a placeholder here.
+///
+/// Over 250 lines on purpose: one struct per section of the file, side by side, is the list a
+/// reader checks a scene against; each struct is short.
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,7 @@
 // Reading a scene: parse the YAML, apply the overrides, walk the schema section by section,
-// then fill the derived defaults and check the constraints between keys.
+// then fill the derived defaults and check the constraints between keys (SceneConstraints.cpp).
+#include "config/ReadContext.hpp"
+#include "config/SceneConstraints.hpp"
 #include "config/SceneError.hpp"
 #include "config/SceneFile.hpp"
 #include "config/SceneOverrides.hpp"
@@ -37,38 +39,6 @@ std::string describe(const YAML::Node& node) {
   if (node.Tag() == "!") return "the quoted string '" + node.Scalar() + "'";
   return "'" + node.Scalar() + "'";
 }
-
-int line_of(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-
-/// What the walk knows besides the document: where the text came from, which keys an override
-/// set, and which keys were given (with their lines), for defaults and cross-key messages.
-class ReadContext {
- public:
-  ReadContext(std::string label, std::map<std::string, std::string> overridden)
-      : label_(std::move(label)), overridden_(std::move(overridden)) {}
-
-  [[noreturn]] void fail(const std::string& path, const YAML::Node& node,
-                         const std::string& detail) const {
-    fail_at(path, line_of(node), detail);
-  }
-  [[noreturn]] void fail_given(const std::string& path, const std::string& detail) const {
-    const auto it = given_.find(path);
-    fail_at(path, it == given_.end() ? 0 : it->second, detail);
-  }
-  void note_given(const std::string& path, const YAML::Node& node) { given_[path] = line_of(node); }
-  [[nodiscard]] bool given(const std::string& path) const { return given_.count(path) > 0; }
-
- private:
-  [[noreturn]] void fail_at(const std::string& path, int line, const std::string& detail) const {
-    const auto it = overridden_.find(path);
-    if (it != overridden_.end()) throw SceneError("--set " + it->second, 0, path, detail);
-    throw SceneError(label_, line, path, detail);
-  }
-
-  std::string label_;
-  std::map<std::string, std::string> overridden_;
-  std::map<std::string, int> given_;
-};
 
 /// A scalar written as a number, flag or name: a quoted string is text, never a number.
 void require_plain_scalar(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
@@ -230,73 +200,6 @@ class SectionReader {
   std::string prefix_;
   ReadContext& ctx_;
 };
-
-/// min_increment <= initial_increment <= max_increment. The message blames the key the file gave,
-/// so a user who only set initial_increment is pointed at it.
-void order_increments(const SolverParams& solver, const ReadContext& ctx) {
-  const auto blame = [&](const std::string& bound) {
-    return ctx.given(bound) ? bound : std::string("solver.initial_increment");
-  };
-  const std::string values = " (min " + shortest_text(solver.min_increment) + ", initial " +
-                             shortest_text(solver.initial_increment) + ", max " +
-                             shortest_text(solver.max_increment) + ")";
-  if (solver.min_increment > solver.initial_increment)
-    ctx.fail_given(blame("solver.min_increment"),
-                   "solver.min_increment must not exceed solver.initial_increment" + values);
-  if (solver.max_increment < solver.initial_increment)
-    ctx.fail_given(blame("solver.max_increment"),
-                   "solver.max_increment must not be below solver.initial_increment" + values);
-}
-
-/// The gauge of path.control gauge: two node lines, the upper above the lower, in the specimen.
-void check_gauge(const Scene& s, const ReadContext& ctx) {
-  const PathParams& p = s.path;
-  if (p.min_increment > p.max_increment)
-    ctx.fail_given(ctx.given("path.min_increment") ? "path.min_increment" : "path.max_increment",
-                   "path.min_increment must not exceed path.max_increment (min " +
-                       shortest_text(p.min_increment) + ", max " + shortest_text(p.max_increment) +
-                       ")");
-  if (p.control != PathControl::gauge) return;
-  if (!ctx.given("path.gauge_top") || !(p.gauge_top > p.gauge_bottom))
-    ctx.fail_given(ctx.given("path.gauge_top") ? "path.gauge_top" : "path.control",
-                   "path.control gauge needs path.gauge_top above path.gauge_bottom (got " +
-                       shortest_text(p.gauge_bottom) + " and " + shortest_text(p.gauge_top) + ")");
-  const double spacing = s.specimen.height / (2.0 * s.specimen.ny);
-  for (const auto& [key, y] :
-       {std::pair{"path.gauge_bottom", p.gauge_bottom}, std::pair{"path.gauge_top", p.gauge_top}}) {
-    const double line = y / spacing;
-    if (y > s.specimen.height || std::abs(line - std::round(line)) > 1e-9 * (2.0 * s.specimen.ny))
-      ctx.fail_given(key, "must lie on a node line of the mesh, a multiple of height / (2 ny) = " +
-                              shortest_text(spacing) + " m up to the height " +
-                              shortest_text(s.specimen.height) + " m, got " + shortest_text(y));
-  }
-}
-
-/// The defaults that depend on other keys, then the constraints that involve several keys.
-void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
-  if (!ctx.given("name")) s.name = default_name;
-  // The name becomes a folder name (the default output folder out/<name>).
-  if (s.name.empty() || s.name == "." || s.name == ".." ||
-      s.name.find_first_of("/\\") != std::string::npos)
-    ctx.fail_given("name",
-                   "must be usable as a folder name (not empty, no '/'), got '" + s.name + "'");
-  if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
-
-  order_increments(s.solver, ctx);
-  check_gauge(s, ctx);
-  // The correction acceptance with no correction test would be the equilibrium one in disguise.
-  if (s.solver.acceptance == Acceptance::correction && s.solver.correction_rtol == 0.0)
-    ctx.fail_given(
-        ctx.given("solver.correction_rtol") ? "solver.correction_rtol" : "solver.acceptance",
-        "the correction acceptance needs solver.correction_rtol > 0 (got 0)");
-
-  const auto& [ix, iy] = s.localisation.element;
-  if (ix >= s.specimen.nx || iy >= s.specimen.ny)
-    ctx.fail_given("localisation.element",
-                   "[" + std::to_string(ix) + ", " + std::to_string(iy) +
-                       "] lies outside the mesh of " + std::to_string(s.specimen.nx) + " x " +
-                       std::to_string(s.specimen.ny) + " elements (0-based indices)");
-}
 
 YAML::Node parse_document(const std::string& text, const std::string& label) {
   std::vector<YAML::Node> documents;

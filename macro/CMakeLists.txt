@@ -2,6 +2,7 @@
 add_library(csm_macro
   AnalyticalPoints.cpp
   BiaxialSettings.cpp
+  BiaxialStep.cpp
   BiaxialTest.cpp
   ControlMeasure.cpp
   CurveCsvWriter.cpp

@@ -33,8 +33,7 @@ using ElementGeometry = std::array<GaussPointGeometry, 4>;
 Eigen::Vector4d flatten(const Tensor2& T);
 
 struct Q8Element {
-  static constexpr int nodes = 8;
-  static constexpr int gauss_points = 4;
+  static constexpr int kNodes = 8;
 
   /// Natural coordinates of node a (corners at +-1, mid-sides at 0).
   static Eigen::Vector2d node_natural(int a);

@@ -8,6 +8,7 @@ add_library(csm_micro
   ContactTangent.cpp
   GrainLu.cpp
   ImplicitIncrement.cpp
+  LeftOutGrains.cpp
   IncrementSolver.cpp
   IncrementForces.cpp
   GrainStiffness.cpp

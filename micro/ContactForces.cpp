@@ -1,3 +1,7 @@
+// ContactForces: the DEM kernel's contact pass (the Verlet list, the touching pairs, the contact
+// law, the force and torque sums) and its by-products (unbalanced force, bonding, stored
+// contacts). Over 250 lines on purpose: the hot loop and its helpers stay in one translation
+// unit so that the compiler inlines them (the kernel's speed in docs/PERFORMANCE.md).
 #include "micro/ContactForces.hpp"
 
 #include "micro/PeriodicCell.hpp"

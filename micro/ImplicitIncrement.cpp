@@ -1,16 +1,17 @@
+// The implicit VE increment: Newton on the grains' equilibrium, sub-increment by sub-increment,
+// with the contact status updated after each solve (the grains K leaves out: LeftOutGrains.cpp).
 #include "micro/ImplicitIncrement.hpp"
 
 #include "micro/CellRamp.hpp"
 #include "micro/ContactLinearisation.hpp"
 #include "micro/GrainStiffness.hpp"
 #include "micro/IncrementForces.hpp"
-#include "micro/PeriodicCell.hpp"
+#include "micro/LeftOutGrains.hpp"
 
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,10 +28,6 @@ constexpr double kKeptFactorsContraction = 0.25;
 /// spring reaching its cap), and a full Newton step across a kink can chatter between two sides.
 constexpr int kMaxStepHalvings = 6;
 
-/// A rattler pressed by its one contact is moved this far beyond it (fraction of ⟨a⟩), so that
-/// the contact is lost rather than left touching at zero overlap.
-constexpr double kRattlerClearance = 1.0e-9;
-
 /// What one implicit solve shares over its sub-increments.
 struct IncrementContext {
   const ContactParameters& contact;
@@ -45,71 +42,6 @@ struct IncrementContext {
 void stop_grains(GrainArrays& g) {
   for (auto* v : {&g.vx, &g.vy, &g.ax, &g.ay, &g.bx, &g.by, &g.omega, &g.alpha, &g.beta})
     std::fill(v->begin(), v->end(), 0.0);
-}
-
-/// Grains without a contact in K (rattlers, floating clusters) keep their shape and orientation
-/// in real space: each cluster of them (joined by bonds) follows its first grain,
-/// which keeps its reduced position (the affine motion, and any earlier push), and a grain with
-/// a single unbonded contact that presses it is moved out of that contact. Returns whether a
-/// grain moved.
-bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
-                           const std::vector<bool>& left_out, const IncrementForces& forces,
-                           double spin) {
-  const std::size_t n = end.grain_count();
-  std::vector<std::size_t> root(n);
-  std::iota(root.begin(), root.end(), std::size_t{0});
-  const auto find = [&root](std::size_t g) {
-    while (root[g] != g) g = root[g] = root[root[g]];
-    return g;
-  };
-  std::vector<int> contacts(n, 0);
-  for (const auto& c : forces.touching()) {
-    const auto i = static_cast<std::size_t>(c.pair.first),
-               j = static_cast<std::size_t>(c.pair.second);
-    ++contacts[i];
-    ++contacts[j];
-    if (c.bonded && left_out[i] && left_out[j]) {
-      const std::size_t a = find(i), b = find(j);
-      root[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  const Eigen::Matrix2d to_end = end.cell.inverse() * start.cell;
-  auto& g = end.grains;
-  bool moved = false;
-  const auto move_to = [&moved](double& coordinate, double value) {
-    moved = moved || coordinate != value;
-    coordinate = value;
-  };
-  const auto& g0 = start.grains;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!left_out[k]) continue;
-    move_to(g.theta[k], g0.theta[k] - spin);
-    const std::size_t r = find(k);
-    if (r == k) continue;  // the first grain of its cluster stays where it is
-    double dsx = g0.sx[k] - g0.sx[r], dsy = g0.sy[k] - g0.sy[r];
-    const double wrap_x = nearest_integer(dsx), wrap_y = nearest_integer(dsy);
-    const Eigen::Vector2d shape = to_end * Eigen::Vector2d(dsx - wrap_x, dsy - wrap_y);
-    move_to(g.sx[k], g.sx[r] + wrap_x + shape.x());
-    move_to(g.sy[k], g.sy[r] + wrap_y + shape.y());
-  }
-  const Eigen::Matrix2d H_inverse = end.cell.inverse();
-  for (const auto& c : forces.touching()) {
-    const auto i = static_cast<std::size_t>(c.pair.first),
-               j = static_cast<std::size_t>(c.pair.second);
-    const bool move_i = left_out[i] && contacts[i] == 1, move_j = left_out[j] && contacts[j] == 1;
-    if (c.bonded || c.fn <= 0.0 || !(move_i || move_j)) continue;
-    const Eigen::Vector2d l = end.branch(i, j);
-    const double overlap = g.radius[i] + g.radius[j] - l.norm();
-    if (overlap <= 0.0) continue;
-    const double gap = overlap + kRattlerClearance * end.mean_radius();
-    const Eigen::Vector2d away = H_inverse * (l.normalized() * gap);
-    const std::size_t pushed = move_j ? j : i;
-    const double sign = move_j ? 1.0 : -1.0;
-    g.sx[pushed] += sign * away.x();
-    g.sy[pushed] += sign * away.y();
-    moved = true;
-  }
-  return moved;
 }
 
 /// Moves the free grains of `ve` by `fraction` of the correction q of K's unknowns.

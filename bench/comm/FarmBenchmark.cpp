@@ -53,7 +53,7 @@ void throughput(const BenchOptions& o, Farm& farm, int ranks) {
 }
 
 /// CPU time (user + system) of this process so far.
-double cpuSeconds() {
+double cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
@@ -74,7 +74,7 @@ void checkpoint(const BenchOptions& o, Farm& farm) {
 
 /// Each rank's CPU time over the farm phase, against its share of the evaluations: a waiting
 /// rank that spun would add the master's idle time to its own.
-void reportCpu(double cpu, const BenchOptions& o, int rank, int ranks) {
+void report_cpu(double cpu, const BenchOptions& o, int rank, int ranks) {
   std::vector<double> all(std::size_t(ranks), 0.0);
   csm::comm::check_mpi(
       MPI_Gather(&cpu, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, 0, MPI_COMM_WORLD), "MPI_Gather");
@@ -90,7 +90,7 @@ int run(const BenchOptions& o) {
   DamageSettings s;
   s.cost_s = o.cost_s;
   s.grains = o.grains;
-  const double cpu_start = cpuSeconds();
+  const double cpu_start = cpu_seconds();
   {
     Farm farm(MPI_COMM_WORLD, o.gps, [&](std::size_t gp) { return DamagePoint(gp, s); });
     if (!farm.is_master()) {
@@ -103,7 +103,7 @@ int run(const BenchOptions& o) {
       farm.stop();
     }
   }
-  reportCpu(cpuSeconds() - cpu_start, o, rank, ranks);
+  report_cpu(cpu_seconds() - cpu_start, o, rank, ranks);
   // Restart read: every rank opens the file and reads the states of a block of gps.
   csm::comm::check_mpi(MPI_Barrier(MPI_COMM_WORLD), "MPI_Barrier");
   const auto start = std::chrono::steady_clock::now();

@@ -11,7 +11,7 @@ Eigen::Vector2d at_gauss_point(const macro::ElementNodes& nodes, int k, NodalVal
   const Eigen::Vector2d xi = macro::Q8Element::gauss_natural(k);
   const macro::ShapeValues N = macro::Q8Element::shape(xi.x(), xi.y());
   Eigen::Vector2d v = Eigen::Vector2d::Zero();
-  for (int a = 0; a < macro::Q8Element::nodes; ++a) v += N(a) * at(nodes[std::size_t(a)]);
+  for (int a = 0; a < macro::Q8Element::kNodes; ++a) v += N(a) * at(nodes[std::size_t(a)]);
   return v;
 }
 

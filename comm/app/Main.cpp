@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <array>
 #include <csignal>
+#include <exception>
+#include <string>
 #include <string_view>
 
 namespace {
@@ -41,6 +43,14 @@ int parse_and_run(int argc, char** argv) {
   return csm::app::dispatch(app, invocation);
 }
 
+/// The commands turn every expected failure into a status; an exception that still arrives here
+/// is a bug or an exhausted resource. The other ranks may wait in a collective, so it ends the job.
+int internal_error(const std::string& what) {
+  csm::app::report_error_any_rank("", "internal error: " + what);
+  csm::app::abort_if_parallel(csm::app::kRunFailed);
+  return csm::app::kRunFailed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,7 +60,14 @@ int main(int argc, char** argv) {
   // the checkpoint reports naming the file, instead of killing the job with SIGXFSZ.
   std::signal(SIGXFSZ, SIG_IGN);
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  const int local = parse_and_run(argc, argv);
+  int local = csm::app::kRunFailed;
+  try {
+    local = parse_and_run(argc, argv);
+  } catch (const std::exception& e) {
+    local = internal_error(e.what());
+  } catch (...) {
+    local = internal_error("an exception of unknown type");
+  }
   int status = local;
   MPI_Allreduce(&local, &status, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
   MPI_Finalize();

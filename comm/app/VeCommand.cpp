@@ -1,5 +1,6 @@
 // csm ve: drive one volume element along a mixed-control path (PATH.csv) and write ve.csv, the
-// material-point test researchers calibrate with.
+// material-point test researchers calibrate with. Just over 250 lines: the three sources of the
+// VE and the path's driving loop share the command's options, and read best in one place.
 //
 // The VE comes from the scene (its packing 0, prepared or read from preparation.cache, at the
 // test's confining pressure as csm run's Gauss points start: consolidated from σ0 to σ3 when

@@ -1,4 +1,6 @@
 // The checkpoint layout on one rank: bit-exact round trip, and refusal of damaged files.
+// Over 250 lines on purpose: one fixture (a written checkpoint) and every way of damaging it;
+// the byte-level helpers sit next to the tests that use them.
 #include "comm/Checkpoint.hpp"
 #include "tests/comm/DamagePoint.hpp"
 
@@ -74,7 +76,7 @@ class CheckpointFile : public ::testing::Test {
     H5Fclose(file);
   }
 
-  void expectRefused(const std::string& fragment) const {
+  void expect_refused(const std::string& fragment) const {
     try {
       CheckpointReader reader(MPI_COMM_SELF, path_, 5);
       FAIL() << "a damaged checkpoint was accepted";
@@ -86,7 +88,7 @@ class CheckpointFile : public ::testing::Test {
   fs::path dir_, path_;
 };
 
-bool sameBits(const micro::FlatState& a, const micro::FlatState& b) {
+bool same_bits(const micro::FlatState& a, const micro::FlatState& b) {
   if (a.reals.size() != b.reals.size() || a.ints.size() != b.ints.size()) return false;
   for (std::size_t c = 0; c < a.reals.size(); ++c) {
     const auto &x = a.reals[c], &y = b.reals[c];
@@ -116,7 +118,7 @@ TEST_F(CheckpointFile, RoundTripIsBitExact) {
             (std::vector<double>{0.5, -1.0 / 3.0, 1e-300}));
   EXPECT_TRUE(reader.macro().reals.at("empty").empty());
   for (std::size_t gp = 0; gp < 5; ++gp)
-    EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
+    EXPECT_TRUE(same_bits(reader.state(gp), flat[gp])) << "gp " << gp;
   // The restored point continues like the original: same committed history.
   const DamagePoint restored = DamagePoint::unflatten(reader.state(4));
   EXPECT_EQ(restored.history().size(), 4u);
@@ -126,7 +128,7 @@ TEST_F(CheckpointFile, PreparedStatesAreReadWithoutAnExpectedCount) {
   write(states());
   CheckpointReader reader(MPI_COMM_SELF, path_, std::nullopt);
   EXPECT_EQ(reader.gp_count(), 5u);
-  EXPECT_TRUE(sameBits(reader.state(3), states()[3]));
+  EXPECT_TRUE(same_bits(reader.state(3), states()[3]));
   EXPECT_THROW((void)reader.state(5), CheckpointError);
 }
 
@@ -139,7 +141,7 @@ TEST_F(CheckpointFile, StaleTemporaryOfACrashedWriteIsReplaced) {
   write(flat);
   EXPECT_FALSE(fs::exists(path_.string() + ".tmp"));
   CheckpointReader reader(MPI_COMM_SELF, path_, 5);
-  EXPECT_TRUE(sameBits(reader.state(2), flat[2]));
+  EXPECT_TRUE(same_bits(reader.state(2), flat[2]));
 }
 
 TEST_F(CheckpointFile, ExistingFileIsNotOverwritten) {
@@ -152,10 +154,10 @@ TEST_F(CheckpointFile, ExistingFileIsNotOverwritten) {
 TEST_F(CheckpointFile, TruncatedFileIsRefused) {
   write(states());
   fs::resize_file(path_, fs::file_size(path_) / 2);
-  expectRefused("truncated");
+  expect_refused("truncated");
 }
 
-TEST_F(CheckpointFile, MissingFileIsRefused) { expectRefused("does not exist"); }
+TEST_F(CheckpointFile, MissingFileIsRefused) { expect_refused("does not exist"); }
 
 TEST_F(CheckpointFile, GpCountMismatchIsRefused) {
   write(states());
@@ -176,13 +178,13 @@ TEST_F(CheckpointFile, WrongVersionIsRefused) {
     H5Awrite(attribute, H5T_NATIVE_INT64, &version);
     H5Aclose(attribute);
   });
-  expectRefused("format version 99");
+  expect_refused("format version 99");
 }
 
 TEST_F(CheckpointFile, MissingDatasetIsRefused) {
   write(states());
   tamper([](hid_t file) { H5Ldelete(file, "points/grain/r", H5P_DEFAULT); });
-  expectRefused("missing dataset 'points/grain/r'");
+  expect_refused("missing dataset 'points/grain/r'");
 }
 
 TEST_F(CheckpointFile, InconsistentOffsetsAreRefused) {
@@ -193,7 +195,7 @@ TEST_F(CheckpointFile, InconsistentOffsetsAreRefused) {
     H5Dwrite(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, offsets);
     H5Dclose(dataset);
   });
-  expectRefused("inconsistent row offsets in points/contact at gp 2");
+  expect_refused("inconsistent row offsets in points/contact at gp 2");
 }
 
 TEST_F(CheckpointFile, StatesWithDifferentColumnsAreRefused) {
@@ -213,7 +215,7 @@ TEST_F(CheckpointFile, ColumnNamesTheLayoutCannotCarryAreRefused) {
 }
 
 /// Every dataset of an HDF5 file, by path.
-std::vector<std::string> datasetPaths(hid_t file) {
+std::vector<std::string> dataset_paths(hid_t file) {
   std::vector<std::string> paths;
   auto collect = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
     if (info->type == H5O_TYPE_DATASET)
@@ -226,7 +228,7 @@ std::vector<std::string> datasetPaths(hid_t file) {
 
 /// File offset and size of a dataset's first stored bytes: its first chunk, or its contiguous
 /// data; size 0 for a dataset that stores nothing.
-std::pair<haddr_t, hsize_t> rawBytes(hid_t dataset) {
+std::pair<haddr_t, hsize_t> raw_bytes(hid_t dataset) {
   const hid_t layout = H5Dget_create_plist(dataset);
   const bool chunked = H5Pget_layout(layout) == H5D_CHUNKED;
   H5Pclose(layout);
@@ -241,7 +243,7 @@ std::pair<haddr_t, hsize_t> rawBytes(hid_t dataset) {
 }
 
 /// Flips three bytes in the middle of the `length` bytes at `offset` of the file.
-void flipBytes(const fs::path& path, haddr_t offset, hsize_t length) {
+void flip_bytes(const fs::path& path, haddr_t offset, hsize_t length) {
   std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
   const auto middle = static_cast<std::streamoff>(offset + length / 2);
   for (std::streamoff k = 0; k < 3; ++k) {
@@ -253,7 +255,7 @@ void flipBytes(const fs::path& path, haddr_t offset, hsize_t length) {
 }
 
 /// Opens the file and reads every gp, as a restart does.
-void readEverything(const fs::path& path) {
+void read_everything(const fs::path& path) {
   CheckpointReader reader(MPI_COMM_SELF, path, 5);
   for (std::size_t gp = 0; gp < reader.gp_count(); ++gp) (void)reader.state(gp);
 }
@@ -261,7 +263,7 @@ void readEverything(const fs::path& path) {
 TEST_F(CheckpointFile, EveryDatasetCarriesAChecksum) {
   write(states());
   tamper([](hid_t file) {
-    for (const std::string& name : datasetPaths(file)) {
+    for (const std::string& name : dataset_paths(file)) {
       const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
       const hid_t layout = H5Dget_create_plist(dataset);
       unsigned flags = 0, config = 0;
@@ -281,9 +283,9 @@ TEST_F(CheckpointFile, ThreeFlippedBytesInAnyDatasetAreRefusedNamingIt) {
   fs::copy_file(path_, pristine);
   std::vector<std::pair<std::string, std::pair<haddr_t, hsize_t>>> targets;
   tamper([&](hid_t file) {
-    for (const std::string& name : datasetPaths(file)) {
+    for (const std::string& name : dataset_paths(file)) {
       const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
-      const auto where = rawBytes(dataset);
+      const auto where = raw_bytes(dataset);
       if (where.second > 0) targets.emplace_back(name, where);
       H5Dclose(dataset);
     }
@@ -291,9 +293,9 @@ TEST_F(CheckpointFile, ThreeFlippedBytesInAnyDatasetAreRefusedNamingIt) {
   ASSERT_GE(targets.size(), 20u);  // scene, 6 index arrays, 12 columns, the macro arrays
   for (const auto& [name, where] : targets) {
     fs::copy_file(pristine, path_, fs::copy_options::overwrite_existing);
-    flipBytes(path_, where.first, where.second);
+    flip_bytes(path_, where.first, where.second);
     try {
-      readEverything(path_);
+      read_everything(path_);
       ADD_FAILURE() << "three flipped bytes in " << name << " were accepted";
     } catch (const CheckpointError& e) {
       EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
@@ -303,8 +305,8 @@ TEST_F(CheckpointFile, ThreeFlippedBytesInAnyDatasetAreRefusedNamingIt) {
 }
 
 /// Rewrites every dataset of the file contiguous and without checksum, as version 2 wrote them.
-void dropChecksums(hid_t file) {
-  for (const std::string& name : datasetPaths(file)) {
+void drop_checksums(hid_t file) {
+  for (const std::string& name : dataset_paths(file)) {
     const hid_t dataset = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
     const hid_t type = H5Dget_type(dataset), space = H5Dget_space(dataset);
     std::vector<unsigned char> bytes(H5Tget_size(type) *
@@ -321,7 +323,7 @@ void dropChecksums(hid_t file) {
   }
 }
 
-void setVersion(hid_t file, std::int64_t version) {
+void set_version(hid_t file, std::int64_t version) {
   const hid_t attribute = H5Aopen(file, "format_version", H5P_DEFAULT);
   H5Awrite(attribute, H5T_NATIVE_INT64, &version);
   H5Aclose(attribute);
@@ -331,21 +333,21 @@ TEST_F(CheckpointFile, VersionTwoWithoutChecksumsIsReadWithAWarning) {
   const auto flat = states();
   write(flat);
   tamper([](hid_t file) {
-    dropChecksums(file);
-    setVersion(file, 2);
+    drop_checksums(file);
+    set_version(file, 2);
   });
   ::testing::internal::CaptureStderr();
   CheckpointReader reader(MPI_COMM_SELF, path_, 5);
   const std::string warning = ::testing::internal::GetCapturedStderr();
   EXPECT_NE(warning.find("carries no checksums"), std::string::npos) << warning;
   for (std::size_t gp = 0; gp < 5; ++gp)
-    EXPECT_TRUE(sameBits(reader.state(gp), flat[gp])) << "gp " << gp;
+    EXPECT_TRUE(same_bits(reader.state(gp), flat[gp])) << "gp " << gp;
 }
 
 TEST_F(CheckpointFile, VersionThreeWithoutChecksumsIsRefused) {
   write(states());
-  tamper(dropChecksums);
-  expectRefused("carries no checksum");
+  tamper(drop_checksums);
+  expect_refused("carries no checksum");
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ class DamagePoint {
     macro::PointResponse r;
     if (misbehaves(r)) return r;
     const double d = damage(trial_kappa_);
-    const double scale = (1.0 - d) * (1.0 + 1e-3 * grainMean());
+    const double scale = (1.0 - d) * (1.0 + 1e-3 * grain_mean());
     r.cauchy = scale * (s_.lambda * eps.trace() * macro::Tensor2::Identity() + 2.0 * s_.mu * eps);
     r.piola = r.cauchy;
     if (want_tangent) {
@@ -148,7 +148,7 @@ class DamagePoint {
     return k <= s_.kappa0 ? 0.0 : 1.0 - (s_.kappa0 / k) * std::exp(-(k - s_.kappa0) / s_.kappa_f);
   }
 
-  [[nodiscard]] double grainMean() const {
+  [[nodiscard]] double grain_mean() const {
     double sum = 0.0;
     for (std::size_t g = 0; g < grain_x_.size(); ++g) sum += grain_x_[g] * grain_r_[g];
     return grain_x_.empty() ? 0.0 : sum / double(grain_x_.size());

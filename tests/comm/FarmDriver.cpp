@@ -3,6 +3,7 @@
 // points, forced migrations, checkpoint and restart. Rank 0 writes the curve (one row per
 // converged step, in hexadecimal floats so that equality means equal bits) and the final
 // per-gp responses; a run that ends otherwise exits non-zero with the reason on stderr.
+// Just over 250 lines: one program, its options and its loop.
 #include "comm/MpiFarm.hpp"
 #include "tests/comm/DamagePoint.hpp"
 
@@ -49,7 +50,7 @@ struct Loading {
 constexpr std::size_t kCurveColumns = 6;
 
 /// Each gp's loading direction: gps 8..11 form a "band" loaded in shear, the rest compressed.
-csm::macro::Tensor2 trialF(std::size_t gp, double lambda) {
+csm::macro::Tensor2 trial_gradient(std::size_t gp, double lambda) {
   const bool band = gp >= 8 && gp < 12;
   csm::macro::Tensor2 G;
   G << -1.0 - 0.01 * double(gp % 5), band ? 0.8 : 0.1, band ? 0.8 : 0.1, 0.3;
@@ -58,11 +59,11 @@ csm::macro::Tensor2 trialF(std::size_t gp, double lambda) {
 
 std::vector<csm::macro::Tensor2> trials(std::size_t n, double lambda) {
   std::vector<csm::macro::Tensor2> F(n);
-  for (std::size_t gp = 0; gp < n; ++gp) F[gp] = trialF(gp, lambda);
+  for (std::size_t gp = 0; gp < n; ++gp) F[gp] = trial_gradient(gp, lambda);
   return F;
 }
 
-DamageSettings settingsFor(const DriverOptions& o, std::size_t gp) {
+DamageSettings settings_for(const DriverOptions& o, std::size_t gp) {
   DamageSettings s;
   s.grains = 2 + gp % 4;
   s.cost_s = (gp >= 8 && gp < 12 ? 4.0 : 1.0) * o.cost_s;  // the band costs more
@@ -77,7 +78,7 @@ DamageSettings settingsFor(const DriverOptions& o, std::size_t gp) {
 }
 
 /// Three trial iterations towards the step's target; false if a point did not converge.
-bool newtonStep(Farm& farm, std::size_t n, const Loading& load) {
+bool newton_step(Farm& farm, std::size_t n, const Loading& load) {
   std::vector<csm::macro::PointResponse> out;
   for (int it = 1; it <= 3; ++it) {
     farm.evaluate(trials(n, load.lambda + load.increment * it / 3.0), it == 1, out);
@@ -87,7 +88,7 @@ bool newtonStep(Farm& farm, std::size_t n, const Loading& load) {
   return true;
 }
 
-void appendCurveRow(Farm& farm, std::size_t n, Loading& load) {
+void append_curve_row(Farm& farm, std::size_t n, Loading& load) {
   std::vector<csm::macro::PointResponse> out;
   farm.evaluate(trials(n, load.lambda), false, out);
   farm.rollback();
@@ -108,7 +109,7 @@ std::vector<int> rotated(const std::vector<int>& owner, int ranks) {
   return next;
 }
 
-csm::comm::MacroSection macroOf(const Loading& load) {
+csm::comm::MacroSection macro_of(const Loading& load) {
   csm::comm::MacroSection macro;
   macro.reals["lambda"] = {load.lambda};
   macro.reals["increment"] = {load.increment};
@@ -117,7 +118,7 @@ csm::comm::MacroSection macroOf(const Loading& load) {
   return macro;
 }
 
-Loading loadingOf(const csm::comm::MacroSection& macro) {
+Loading loading_of(const csm::comm::MacroSection& macro) {
   Loading load;
   load.lambda = macro.reals.at("lambda").at(0);
   load.increment = macro.reals.at("increment").at(0);
@@ -126,7 +127,7 @@ Loading loadingOf(const csm::comm::MacroSection& macro) {
   return load;
 }
 
-void writeResults(const DriverOptions& o, Farm& farm, const Loading& load) {
+void write_results(const DriverOptions& o, Farm& farm, const Loading& load) {
   std::vector<csm::macro::PointResponse> out;
   farm.evaluate(trials(o.gps, load.lambda), true, out);
   farm.rollback();
@@ -158,7 +159,7 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
       farm.evaluate(trials(o.gps, load.lambda + 3.0 * load.increment), false, out);
       farm.rollback();
     }
-    if (!newtonStep(farm, o.gps, load)) {
+    if (!newton_step(farm, o.gps, load)) {
       farm.rollback();
       load.increment *= 0.5;
       std::cerr << "step " << load.step + 1 << " cut to increment " << load.increment << "\n";
@@ -167,17 +168,17 @@ void drive(const DriverOptions& o, Farm& farm, Loading load, const std::string& 
     farm.commit();
     load.lambda += load.increment;
     ++load.step;
-    appendCurveRow(farm, o.gps, load);
+    append_curve_row(farm, o.gps, load);
     if (o.rotate && ranks > 1)
       std::cerr << "migrated " << farm.migrate(rotated(farm.owners(), ranks)) << " gps\n";
     if (load.step == o.checkpoint_at)
-      farm.write_checkpoint(o.checkpoint, {scene, "test"}, macroOf(load));
+      farm.write_checkpoint(o.checkpoint, {scene, "test"}, macro_of(load));
   }
-  writeResults(o, farm, load);
+  write_results(o, farm, load);
 }
 
 /// CPU time (user + system) of this process so far.
-double cpuSeconds() {
+double cpu_seconds() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
@@ -186,7 +187,7 @@ double cpuSeconds() {
 
 /// Fails (status 1) if some worker spent more than max_idle_cpu of CPU while the master idled
 /// idle_s: a worker spinning in its wait for commands would spend about all of it.
-int checkIdleCost(const DriverOptions& o, double worker_cpu) {
+int check_idle_cost(const DriverOptions& o, double worker_cpu) {
   double largest = 0.0;
   csm::comm::check_mpi(MPI_Reduce(&worker_cpu, &largest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD),
                        "MPI_Reduce");
@@ -209,22 +210,23 @@ int run(const DriverOptions& o) {
   if (!o.restart.empty())
     reader = std::make_unique<csm::comm::CheckpointReader>(MPI_COMM_WORLD, o.restart, o.gps);
   auto make = [&](std::size_t gp) {
-    return reader ? DamagePoint::unflatten(reader->state(gp)) : DamagePoint(gp, settingsFor(o, gp));
+    return reader ? DamagePoint::unflatten(reader->state(gp))
+                  : DamagePoint(gp, settings_for(o, gp));
   };
   Farm farm(MPI_COMM_WORLD, o.gps, make, settings);
-  const Loading start = reader ? loadingOf(reader->macro()) : Loading{};
+  const Loading start = reader ? loading_of(reader->macro()) : Loading{};
   reader.reset();  // a collective close, while every rank is still here
-  const double cpu_start = cpuSeconds();
+  const double cpu_start = cpu_seconds();
   if (!farm.is_master()) {
     farm.serve();
-    return o.idle_s > 0.0 ? checkIdleCost(o, cpuSeconds() - cpu_start) : 0;
+    return o.idle_s > 0.0 ? check_idle_cost(o, cpu_seconds() - cpu_start) : 0;
   }
   drive(o, farm, start, scene);
   std::cerr << "farm traffic: " << farm.traffic().bytes_per_gp()
             << " bytes per remote gp evaluation, " << farm.rebalance_count() << " rebalances\n";
   std::this_thread::sleep_for(std::chrono::duration<double>(o.idle_s));  // a long macro solve
   farm.stop();
-  return o.idle_s > 0.0 ? checkIdleCost(o, 0.0) : 0;
+  return o.idle_s > 0.0 ? check_idle_cost(o, 0.0) : 0;
 }
 
 }  // namespace

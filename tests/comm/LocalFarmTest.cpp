@@ -18,7 +18,7 @@ macro::Tensor2 stretch(double e) {
   return F;
 }
 
-LocalFarm<DamagePoint> farmOf(std::size_t n, const DamageSettings& s = {}) {
+LocalFarm<DamagePoint> farm_of(std::size_t n, const DamageSettings& s = {}) {
   return LocalFarm<DamagePoint>(n, [&](std::size_t gp) { return DamagePoint(gp, s); });
 }
 
@@ -36,7 +36,7 @@ TEST(LocalFarm, ElasticResponseMatchesHooke) {
 }
 
 TEST(LocalFarm, TrialsNeverAccumulateHistory) {
-  auto farm = farmOf(2);
+  auto farm = farm_of(2);
   std::vector<macro::PointResponse> fresh, damaged, again;
   farm.evaluate({stretch(5e-4), stretch(5e-4)}, false, fresh);
   farm.evaluate({stretch(2e-2), stretch(2e-2)}, false, damaged);  // a trial far into damage
@@ -50,7 +50,7 @@ TEST(LocalFarm, TrialsNeverAccumulateHistory) {
 }
 
 TEST(LocalFarm, CommitKeepsTheLastTrial) {
-  auto farm = farmOf(1);
+  auto farm = farm_of(1);
   std::vector<macro::PointResponse> out;
   farm.evaluate({stretch(0x1p-6)}, false, out);
   farm.evaluate({stretch(0x1p-8)}, false, out);  // the last trial is the one committed
@@ -66,7 +66,7 @@ TEST(LocalFarm, NonConvergenceIsPassedThrough) {
   DamageSettings s;
   s.failure = FailureMode::not_converged;
   s.failure_level = 1e-3;
-  auto farm = farmOf(3, s);
+  auto farm = farm_of(3, s);
   std::vector<macro::PointResponse> out;
   farm.evaluate({stretch(5e-4), stretch(2e-3), stretch(5e-4)}, false, out);
   EXPECT_TRUE(out[0].ok);
@@ -78,7 +78,7 @@ TEST(LocalFarm, ExceptionBecomesFarmErrorWithGpAndStep) {
   DamageSettings s;
   s.failure = FailureMode::raise;
   s.failure_level = 1e-3;
-  auto farm = farmOf(3, s);
+  auto farm = farm_of(3, s);
   farm.set_load_step(12);
   std::vector<macro::PointResponse> out;
   try {
@@ -92,7 +92,7 @@ TEST(LocalFarm, ExceptionBecomesFarmErrorWithGpAndStep) {
 }
 
 TEST(LocalFarm, WrongBatchSizeIsRefused) {
-  auto farm = farmOf(2);
+  auto farm = farm_of(2);
   std::vector<macro::PointResponse> out;
   EXPECT_THROW(farm.evaluate({stretch(0.0)}, false, out), std::invalid_argument);
 }

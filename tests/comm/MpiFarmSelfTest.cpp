@@ -19,11 +19,11 @@ std::vector<macro::Tensor2> shear(std::size_t n, double gamma) {
   return F;
 }
 
-DamagePoint makePoint(std::size_t gp) { return DamagePoint(gp, DamageSettings{}); }
+DamagePoint make_point(std::size_t gp) { return DamagePoint(gp, DamageSettings{}); }
 
 TEST(MpiFarmSelf, MatchesTheLocalFarmBitForBit) {
-  MpiFarm<DamagePoint> mpi(MPI_COMM_SELF, 6, makePoint);
-  LocalFarm<DamagePoint> local(6, makePoint);
+  MpiFarm<DamagePoint> mpi(MPI_COMM_SELF, 6, make_point);
+  LocalFarm<DamagePoint> local(6, make_point);
   std::vector<macro::PointResponse> a, b;
   for (int step = 1; step <= 3; ++step) {
     mpi.evaluate(shear(6, 1e-3 * step), true, a);
@@ -44,7 +44,7 @@ TEST(MpiFarmSelf, CheckpointRestartsALocalFarm) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("csm_farm_self_" + std::to_string(::getpid()) + ".h5");
   std::filesystem::remove(path);
-  MpiFarm<DamagePoint> mpi(MPI_COMM_SELF, 4, makePoint);
+  MpiFarm<DamagePoint> mpi(MPI_COMM_SELF, 4, make_point);
   std::vector<macro::PointResponse> before, after;
   mpi.evaluate(shear(4, 2e-3), false, before);
   mpi.commit();
@@ -64,15 +64,15 @@ TEST(MpiFarmSelf, CheckpointRestartsALocalFarm) {
 TEST(MpiFarmSelf, BadSettingsAreRefused) {
   FarmSettings settings;
   settings.rebalance_threshold = 0.5;
-  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, makePoint, settings), std::invalid_argument);
-  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, makePoint, {}, GpGraph(3)),
+  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, make_point, settings), std::invalid_argument);
+  EXPECT_THROW(MpiFarm<DamagePoint>(MPI_COMM_SELF, 4, make_point, {}, GpGraph(3)),
                std::invalid_argument);
 }
 
 TEST(MpiFarmSelf, FactoryFailureNamesTheGp) {
   auto failing = [](std::size_t gp) -> DamagePoint {
     if (gp == 2) throw std::runtime_error("no prepared VE");
-    return makePoint(gp);
+    return make_point(gp);
   };
   try {
     MpiFarm<DamagePoint> farm(MPI_COMM_SELF, 4, failing);

@@ -9,7 +9,7 @@
 namespace csm::comm {
 namespace {
 
-macro::PointResponse sampleResponse() {
+macro::PointResponse sample_response() {
   macro::PointResponse r;
   r.cauchy << 1.0 / 3.0, -2.5e6, 7.0e-310, -0.0;
   r.piola << 0.1, 0.2, 0.3, std::numeric_limits<double>::max();
@@ -19,12 +19,12 @@ macro::PointResponse sampleResponse() {
   return r;
 }
 
-bool sameBits(const double* a, const double* b, int n) {
+bool same_bits(const double* a, const double* b, int n) {
   return std::memcmp(a, b, sizeof(double) * n) == 0;
 }
 
 TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
-  const macro::PointResponse in = sampleResponse();
+  const macro::PointResponse in = sample_response();
   std::vector<double> record(record_length(true));
   EXPECT_EQ(record.size(), 37u);
   pack_response(in, PointStatus::not_converged, true, record.data());
@@ -32,9 +32,9 @@ TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   EXPECT_EQ(unpack_response(record.data(), true, out), PointStatus::not_converged);
   EXPECT_FALSE(out.ok);
   EXPECT_TRUE(out.has_tangent);
-  EXPECT_TRUE(sameBits(in.cauchy.data(), out.cauchy.data(), 4));
-  EXPECT_TRUE(sameBits(in.piola.data(), out.piola.data(), 4));
-  EXPECT_TRUE(sameBits(in.tangent.data(), out.tangent.data(), 16));
+  EXPECT_TRUE(same_bits(in.cauchy.data(), out.cauchy.data(), 4));
+  EXPECT_TRUE(same_bits(in.piola.data(), out.piola.data(), 4));
+  EXPECT_TRUE(same_bits(in.tangent.data(), out.tangent.data(), 16));
   EXPECT_EQ(out.stats.broken_bonds, 123456789012LL);
   EXPECT_EQ(out.stats.dem_steps, 4321);
   EXPECT_FALSE(out.stats.converged);
@@ -48,7 +48,7 @@ TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
 TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
   std::vector<double> record(record_length(false));
   EXPECT_EQ(record.size(), 21u);
-  pack_response(sampleResponse(), PointStatus::ok, false, record.data());
+  pack_response(sample_response(), PointStatus::ok, false, record.data());
   macro::PointResponse out;
   EXPECT_EQ(unpack_response(record.data(), false, out), PointStatus::ok);
   EXPECT_TRUE(out.ok);

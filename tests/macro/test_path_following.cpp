@@ -108,8 +108,12 @@ TEST(PathFollowing, TheSofteningStripFollowsItsSnapBackToZeroLoad) {
                 1e-6)
         << "row " << r;
     EXPECT_EQ(row.equilibrium, 1);
-    if (e < e0) EXPECT_EQ(row.negative_pivots, 0) << "row " << r << " before the peak";
-    if (e > e0 && e < ultimate) EXPECT_GE(row.negative_pivots, 1) << "row " << r << " softening";
+    if (e < e0) {
+      EXPECT_EQ(row.negative_pivots, 0) << "row " << r << " before the peak";
+    }
+    if (e > e0 && e < ultimate) {
+      EXPECT_GE(row.negative_pivots, 1) << "row " << r << " softening";
+    }
     if (r > 0 && shortening(row) < shortening(observed.rows[r - 1].curve)) snapped_back = true;
     if (force(row) <= 1e-9 * peak_force) reached_zero = true;
   }

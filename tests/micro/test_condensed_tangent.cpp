@@ -1,4 +1,6 @@
 // The condensed (consistent) VE tangent against closed forms and differences of the relaxed VE.
+// Over 250 lines on purpose: the closed-form honeycomb and the difference checks share the
+// fixtures above the tests, and each test reads against them.
 #include "MicroTestSupport.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactForces.hpp"

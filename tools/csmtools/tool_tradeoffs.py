@@ -1,5 +1,6 @@
 """tradeoffs: the speed-accuracy table of a study folder (jobs/tradeoffs.sh): one run folder
-per variant, each compared with a reference variant.
+per variant, each compared with a reference variant. Over 250 lines because this docstring, 34
+lines, is the table's documentation (--help prints it), and the table's columns share helpers.
 
 A variant is a sub-folder of OUT_DIR holding curve.csv or variant.txt (the job's record of
 its --set overrides and ranks); status.txt (exit status and seconds of the whole csm process,
