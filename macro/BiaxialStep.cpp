@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 namespace csm::macro {
@@ -36,6 +37,13 @@ Eigen::VectorXd secant_predictor(const MacroState& state, const Eigen::VectorXd&
   const double last_change =
       state.curve[rows - 1].axial_strain - (rows > 1 ? state.curve[rows - 2].axial_strain : 0.0);
   return u + (level_change / last_change) * (u - previous);
+}
+
+// Four significant digits: std::to_string's fixed six decimals print an increment of 1e-7 as 0.
+std::string significant(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", x);
+  return text;
 }
 
 std::string failure_text(const NewtonReport& report) {
@@ -162,13 +170,13 @@ std::string BiaxialTest::stop_message(const MacroState& state, const StepAttempt
   const double increment = attempt.path_step ? state.control_increment : state.increment;
   const double minimum = attempt.path_step ? path_.min_increment : stepping_.min_increment;
   const std::string cut = increment < minimum
-                              ? "; the " + what + std::to_string(increment) + " fell below " +
+                              ? "; the " + what + significant(increment) + " fell below " +
                                     (attempt.path_step ? "path.min_increment " : "min_increment ") +
-                                    std::to_string(minimum)
+                                    significant(minimum)
                               : std::string();
   return "load step " + std::to_string(state.step + 1) + " failed (" +
          failure_text(attempt.report) + ")" + cut + ": stopped at axial strain " +
-         std::to_string(state.axial_strain) + " after " + std::to_string(state.step) + " steps";
+         significant(state.axial_strain) + " after " + std::to_string(state.step) + " steps";
 }
 
 }  // namespace csm::macro

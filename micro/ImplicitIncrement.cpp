@@ -39,11 +39,6 @@ struct IncrementContext {
   Eigen::Matrix2d stress = Eigen::Matrix2d::Zero();  ///< at the last sub-increment's equilibrium
 };
 
-void stop_grains(GrainArrays& g) {
-  for (auto* v : {&g.vx, &g.vy, &g.ax, &g.ay, &g.bx, &g.by, &g.omega, &g.alpha, &g.beta})
-    std::fill(v->begin(), v->end(), 0.0);
-}
-
 /// Moves the free grains of `ve` by `fraction` of the correction q of K's unknowns.
 void apply_correction(VolumeElement& ve, const GrainStiffness& K, const Eigen::MatrixXd& q,
                       double fraction) {
@@ -226,7 +221,7 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
   if (candidates.skin() != 0.1 * ve.mean_radius())
     candidates = NeighbourList(0.1 * ve.mean_radius());
   IncrementContext ctx{contact, dynamics, factors, candidates, 0, {}, {}};
-  stop_grains(ve.grains);
+  ve.grains.stop();
   const Eigen::Matrix2d H0 = ve.reference_cell;
   const CellRamp ramp(ve.cell, F * H0);
   const int parts =

@@ -76,12 +76,6 @@ class EquilibriumTest {
   double stress_floor_, force_floor_;
 };
 
-/// FIRE's velocities are fictitious: its relaxed state is left at rest.
-void stop_grains(GrainArrays& g) {
-  for (auto* v : {&g.vx, &g.vy, &g.ax, &g.ay, &g.bx, &g.by, &g.omega, &g.alpha, &g.beta})
-    std::fill(v->begin(), v->end(), 0.0);
-}
-
 void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces& forces) {
   const Eigen::Matrix2d F = ve.deformation_gradient();
   r.deformation_gradient = F;
@@ -194,7 +188,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   }
   forces.store_contacts();
   if (list) *list = forces.release_list();
-  if (s.integrator == Integrator::fire) stop_grains(ve.grains);
+  // FIRE's velocities are fictitious: its relaxed state is left at rest.
+  if (s.integrator == Integrator::fire) ve.grains.stop();
   fill_statistics(r, ve, forces);
   r.dem_steps = k;
   if (!r.converged)

@@ -17,6 +17,11 @@ void GrainArrays::resize(std::size_t n) {
     column->assign(n, 0.0);
 }
 
+void GrainArrays::stop() {
+  for (auto* column : {&vx, &vy, &ax, &ay, &bx, &by, &omega, &alpha, &beta})
+    std::fill(column->begin(), column->end(), 0.0);
+}
+
 void ContactArrays::clear() {
   i.clear();
   j.clear();

@@ -29,6 +29,9 @@ struct GrainArrays {
 
   [[nodiscard]] std::size_t size() const { return radius.size(); }
   void resize(std::size_t n);
+  /// Brings every grain to rest: velocities and the higher Gear derivatives to zero, positions
+  /// and rotations kept.
+  void stop();
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {

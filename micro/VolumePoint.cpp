@@ -38,6 +38,11 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     const bool from_trial =
         dynamics_.trial_start == TrialStart::last_trial && trial_ && trial_response_.converged;
     VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : committed_);
+    // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
+    // the solver's, not the material's, and carried into the next run they make its answer
+    // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
+    // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond the peak").
+    trial.grains.stop();
     NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
     r = relax(trial, F, list);
     trial_ = std::move(trial);
@@ -75,6 +80,7 @@ bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Mat
   const bool central = tangent_.scheme == DifferenceScheme::central;
   const auto perturbed_piola = [&](int k, double sign, Eigen::Matrix2d& out) {
     VolumeElement copy = trial;
+    copy.grains.stop();  // as every trial: from rest
     NeighbourList list = trial_list_;
     Eigen::Matrix2d Fp = F;
     Fp(k / 2, k % 2) += sign * h;

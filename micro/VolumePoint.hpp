@@ -2,7 +2,9 @@
 /// What a Gauss point owns: a committed VE, the last trial, and the settings that drive them.
 ///
 /// `evaluate` drives a copy of the committed VE (or, with TrialStart::last_trial, the last
-/// converged trial of the step) to F·H0 and keeps it as the trial; `commit`
+/// converged trial of the step), brought to rest, to F·H0 and keeps it as the trial: the answer
+/// depends on the committed configuration, never on the velocities a relaxation ended with
+/// (so the committed VE's velocities are kept, but never used by a trial); `commit`
 /// adopts the trial, `rollback` drops it. Evaluation is deterministic: the same committed
 /// state and F give the same bits, so a second call at the bits of the last trial's F reuses
 /// that trial (a Newton solver asks for the stress first and for the tangent only at the

@@ -90,7 +90,7 @@ case $case in
     "$csm" prepare "$scene" --out "$root/$case.h5" --set grains.count=20 || fail "csm prepare"
     run 1 --set preparation.cache="$root/$case.h5" --set dem.time_step_factor=0.3
     expect_message "VE did not reach equilibrium: time_step_factor 0.300000 is at or beyond the Gear stability limit 0.220942"
-    expect_message "stopped at axial strain 0.000000 after 0 steps"
+    expect_message "stopped at axial strain 0 after 0 steps"
     expect_finite ;;
   increment_1e-6)
     run 0 --set loading.final_axial_strain=4e-6 --set solver.initial_increment=1e-6 \

@@ -62,7 +62,17 @@ TEST_P(StiffnessLevel, PreparedAtSigma0AndModulusFollowsKappa) {
   VolumeElement ve = prepared(30, m, fast_compaction);
   const VeResponse start = measure(ve, m.contact());
   EXPECT_NEAR(pressure(start.cauchy), m.sigma0, 0.01 * m.sigma0);
-  VolumePoint point(ve, m.contact(), {}, {});
+  // The stress change is κσ0·h·C/(κσ0) ≈ 4e-4 σ0 at κ = 1e2: both states of the difference are
+  // relaxed from the prepared one at a hold far tighter than the default 1e-4, so that neither
+  // the hold's noise nor the prepared state's own relaxation enters it.
+  DynamicsSettings tight;
+  tight.stress_tolerance = 1e-8;
+  tight.force_tolerance = 1e-7;
+  tight.max_steps = 200000;
+  VolumePoint point(ve, m.contact(), tight, {});
+  const VeResponse rest = point.evaluate(Eigen::Matrix2d::Identity(), false);
+  ASSERT_TRUE(rest.converged) << rest.failure;
+  point.rollback();
   const double h = 1e-5;  // elastic at κ = 1e5 (a bond fails at ~6/κ = 6e-5)
   Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
   F(1, 1) = 1.0 - h;
@@ -70,11 +80,12 @@ TEST_P(StiffnessLevel, PreparedAtSigma0AndModulusFollowsKappa) {
   ASSERT_TRUE(r.converged) << r.failure;
   ASSERT_TRUE(r.cauchy.allFinite());
   EXPECT_EQ(r.broken_bonds, 0);
-  const double modulus = (start.cauchy(1, 1) - r.cauchy(1, 1)) / h;
+  const double modulus = (rest.cauchy(1, 1) - r.cauchy(1, 1)) / h;
   std::printf("kappa %g: prepared p/sigma0 = %.5f, C2222/(kappa sigma0) = %.4f\n", m.kappa,
               pressure(start.cauchy) / m.sigma0, modulus / (m.kappa * m.sigma0));
-  EXPECT_GT(modulus, 0.3 * m.kappa * m.sigma0);  // measured 0.39 (κ = 1e2), 0.45 (κ = 1e5)
-  EXPECT_LT(modulus, 0.6 * m.kappa * m.sigma0);
+  // Measured 0.432 (κ = 1e2) and 0.448 (κ = 1e5): the modulus scales with κ.
+  EXPECT_GT(modulus, 0.38 * m.kappa * m.sigma0);
+  EXPECT_LT(modulus, 0.50 * m.kappa * m.sigma0);
   VolumeElement loaded = ve;
   EXPECT_TRUE(all_converged_and_finite(
       drive_path(loaded, drained_compression(m.sigma0, 1e-3, 5), m.contact(), {})));

@@ -17,7 +17,7 @@ add_test(NAME faults.flipped_fields_refused
                  ${reference} ${out}/flipped_fields --sample 4)
 set_tests_properties(faults.flipped_fields_refused PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120)
 
-# A VE that throws, or answers NaN, at step 3: the checkpoint of step 2, and a restart from it
+# A VE that throws, or answers NaN, after the smoke scene passes 0.15 %: the checkpoint of the last committed step, and a restart from it
 # that ends like the uninterrupted run.
 foreach(kind throw nan)
   add_test(NAME faults.ve_${kind}_keeps_last_step

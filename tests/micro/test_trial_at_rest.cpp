@@ -1,0 +1,81 @@
+// A Gauss point's trial starts from its committed configuration at rest: the velocities and
+// Gear derivatives a dynamic relaxation ended with never change the answer.
+#include "MicroTestSupport.hpp"
+#include "micro/VolumePoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace csm::micro {
+namespace {
+
+Eigen::Matrix2d axial(double strain) {
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= strain;
+  return F;
+}
+
+/// The prepared VE with every grain moving: velocities and higher derivatives of a size a
+/// relaxation leaves behind (reduced units, per second and its powers), varying grain by grain.
+VolumeElement moving(VolumeElement ve) {
+  auto& g = ve.grains;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double phase = static_cast<double>(k);
+    g.vx[k] = 1e-2 * std::sin(phase);
+    g.vy[k] = 1e-2 * std::cos(1.3 * phase);
+    g.ax[k] = 1e2 * std::sin(2.1 * phase);
+    g.ay[k] = -1e2 * std::cos(0.7 * phase);
+    g.bx[k] = 1e6 * std::sin(0.3 * phase);
+    g.by[k] = 1e6 * std::cos(1.9 * phase);
+    g.omega[k] = 1e1 * std::sin(1.1 * phase);
+    g.alpha[k] = 1e5 * std::cos(0.5 * phase);
+    g.beta[k] = 1e9 * std::sin(2.7 * phase);
+  }
+  return ve;
+}
+
+bool same_bits(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b) {
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+}
+
+TEST(TrialAtRest, TheAnswerDoesNotDependOnTheCommittedVelocities) {
+  const VolumeElement still = testing::prepared_ve();
+  VolumePoint at_rest(still, testing::table1(), testing::quasi_static(), {});
+  VolumePoint in_motion(moving(still), testing::table1(), testing::quasi_static(), {});
+  for (const double strain : {0.0, 2e-4, 1e-3}) {
+    const VeResponse a = at_rest.evaluate(axial(strain), true);
+    const VeResponse b = in_motion.evaluate(axial(strain), true);
+    ASSERT_TRUE(a.converged) << a.failure;
+    ASSERT_TRUE(b.converged) << b.failure;
+    EXPECT_TRUE(same_bits(a.piola, b.piola)) << "strain " << strain;
+    EXPECT_EQ(a.dem_steps, b.dem_steps) << "strain " << strain;
+    EXPECT_EQ(a.tangent, b.tangent) << "strain " << strain;
+    at_rest.rollback();
+    in_motion.rollback();
+  }
+  // The committed state itself is left as it was given: only the trial starts at rest.
+  EXPECT_EQ(in_motion.committed().grains.vx, moving(still).grains.vx);
+}
+
+TEST(TrialAtRest, ATrialOfTheLastTrialStartAlsoStartsAtRest) {
+  DynamicsSettings last = testing::quasi_static();
+  last.trial_start = TrialStart::last_trial;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), last, {});
+  ASSERT_TRUE(point.evaluate(axial(5e-4), false).converged);
+  const VolumeElement first = *point.trial();
+  const VeResponse next = point.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(next.converged) << next.failure;
+
+  // The same second run by hand, from the first trial brought to rest.
+  VolumeElement by_hand = first;
+  by_hand.grains.stop();
+  VolumePoint reference(by_hand, testing::table1(), testing::quasi_static(), {});
+  const VeResponse expected = reference.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(expected.converged) << expected.failure;
+  EXPECT_TRUE(same_bits(next.piola, expected.piola));
+}
+
+}  // namespace
+}  // namespace csm::micro
