@@ -174,6 +174,7 @@ struct DemParams {
   DemSolver solver = DemSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
   double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
+  int avalanche_windows = 0;  ///< hold windows after which a trial is the step's start; 0 never
   bool operator==(const DemParams&) const = default;
 };
 

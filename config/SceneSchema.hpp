@@ -113,6 +113,7 @@ void declare(Keys& k, DemParams& p) {
   k("solver", p.solver, any(), kOptional);
   k("implicit_max_iterations", p.implicit_max_iterations, at_least(1), kOptional);
   k("implicit_substep", p.implicit_substep, open_closed(0.0, 0.1), kOptional);
+  k("avalanche_windows", p.avalanche_windows, at_least(0), kOptional);
 }
 
 template <class Keys>

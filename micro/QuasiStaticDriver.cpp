@@ -192,6 +192,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
   if (s.integrator == Integrator::fire) ve.grains.stop();
   fill_statistics(r, ve, forces);
   r.dem_steps = k;
+  r.hold_steps = std::max<std::int64_t>(0, k - n_ramp);
   if (!r.converged)
     r.failure = "no equilibrium within max_steps = " + std::to_string(s.max_steps) +
                 " DEM steps (ramp " + std::to_string(n_ramp) + ", unbalanced force ratio " +

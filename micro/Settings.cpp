@@ -16,6 +16,7 @@ void DynamicsSettings::validate() const {
   require_positive(force_tolerance, "dynamics force_tolerance");
   require(max_steps >= 1, "dynamics max_steps must be >= 1");
   require(implicit_max_iterations >= 1, "dynamics implicit_max_iterations must be >= 1");
+  require(avalanche_windows >= 0, "dynamics avalanche_windows must be >= 0");
   require_positive(implicit_substep, "dynamics implicit_substep");
 }
 

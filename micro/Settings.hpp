@@ -34,6 +34,10 @@ struct DynamicsSettings {
   VeSolver solver = VeSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
   double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
+  /// A trial whose hold (the DEM steps after its ramp) lasted more than this many hold windows
+  /// kept rearranging at a fixed cell: an avalanche, which the later trials of its load step
+  /// start from (VolumePoint). 0: never, every trial starts from the committed state.
+  int avalanche_windows = 0;
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
@@ -43,6 +47,7 @@ struct DynamicsSettings {
     ar& integrator& time_step_factor& local_damping& viscous_damping& inertial_number;
     ar& min_steps_per_increment& hold_window& stress_tolerance& force_tolerance& max_steps;
     ar& trial_start& hold_ruptures& solver& implicit_max_iterations& implicit_substep;
+    ar& avalanche_windows;
   }
 };
 

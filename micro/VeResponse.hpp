@@ -23,6 +23,7 @@ struct VeResponse {
   std::int64_t broken_bonds = 0;       ///< since bonding
   double unbalanced_force_ratio = 0.0;
   std::int64_t dem_steps = 0;            ///< DEM steps of this evaluation (tangent included)
+  std::int64_t hold_steps = 0;           ///< of them, the dynamic relaxation's after its ramp
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
   SolverPath path = SolverPath::dynamic;
   bool converged = false;

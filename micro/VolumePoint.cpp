@@ -37,14 +37,20 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial =
         dynamics_.trial_start == TrialStart::last_trial && trial_ && trial_response_.converged;
-    VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : committed_);
+    const VolumeElement& start_state = step_start_ ? *step_start_ : committed_;
+    VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : start_state);
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
     // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond the peak").
     trial.grains.stop();
-    NeighbourList list = from_trial ? std::move(trial_list_) : committed_list_;
+    NeighbourList list =
+        from_trial ? std::move(trial_list_) : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
+    if (!from_trial && avalanched(r)) {
+      step_start_ = trial;
+      step_start_list_ = list;
+    }
     trial_ = std::move(trial);
     trial_list_ = std::move(list);
     trial_F_ = F;
@@ -60,6 +66,12 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   trial_response_ = r;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+bool VolumePoint::avalanched(const VeResponse& r) const {
+  return dynamics_.avalanche_windows > 0 && r.converged &&
+         r.hold_steps > static_cast<std::int64_t>(dynamics_.avalanche_windows) *
+                            static_cast<std::int64_t>(dynamics_.hold_window);
 }
 
 VeResponse VolumePoint::relax(VolumeElement& ve, const Eigen::Matrix2d& F,

@@ -18,6 +18,13 @@
 /// F and the step's ruptures), `break_overloaded_bonds` adds the bonds with ζ > 1 at the last
 /// trial to the step's ruptures, which every later trial of the step breaks before it is
 /// driven; `commit` adopts them with the trial, `rollback` forgets them (a cut step finds its own).
+///
+/// With `dynamics.avalanche_windows` > 0 a trial whose relaxation kept rearranging at the fixed
+/// cell for more than that many hold windows (an avalanche: the VE passed a fold of its
+/// quasi-static response, where the state it started from ceased to be stable) becomes the
+/// start of the step's later trials, as a rupture does: their answers are then smooth about
+/// the state after the avalanche, where from the committed state they would jump between the
+/// two sides of the fold from one Newton iterate to the next. `commit` and `rollback` end it.
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
@@ -48,6 +55,7 @@ class VolumePoint {
   void commit();
   void rollback() {
     trial_.reset();
+    step_start_.reset();
     step_ruptures_.clear();
     tangent_factors_.clear();
   }
@@ -55,6 +63,8 @@ class VolumePoint {
   /// step's ruptures and returns how many; the next evaluation drives a new trial with them
   /// broken. 0 without a converged trial.
   std::int64_t break_overloaded_bonds();
+  /// Whether a trial of this step avalanched, so that the step's later trials start from it.
+  [[nodiscard]] bool has_step_start() const { return step_start_.has_value(); }
   /// How many bonds the macro side has broken in this step so far.
   [[nodiscard]] std::int64_t step_rupture_count() const {
     return static_cast<std::int64_t>(step_ruptures_.size());
@@ -94,6 +104,9 @@ class VolumePoint {
   /// Drives `ve` (with its Verlet list) to F by the point's solver (IncrementSolver.hpp).
   VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list) const;
 
+  /// Whether a trial's relaxation held for more than dynamics.avalanche_windows windows.
+  [[nodiscard]] bool avalanched(const VeResponse& r) const;
+
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).
   [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
 
@@ -103,6 +116,9 @@ class VolumePoint {
   VolumeElement committed_;
   std::optional<VolumeElement> trial_;
   std::vector<std::pair<std::int32_t, std::int32_t>> step_ruptures_;  ///< sorted (i, j)
+  // The state this step's trials start from once one of them avalanched (and its list).
+  std::optional<VolumeElement> step_start_;
+  NeighbourList step_start_list_{0.0};
   // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};

@@ -52,6 +52,7 @@ FlatState VolumePoint::flatten() const {
   add_int("dynamics_hold_ruptures", dynamics_.hold_ruptures ? 1 : 0);
   add_int("dynamics_solver", static_cast<std::int64_t>(dynamics_.solver));
   add_int("dynamics_implicit_max_iterations", dynamics_.implicit_max_iterations);
+  add_int("dynamics_avalanche_windows", dynamics_.avalanche_windows);
   add_int("tangent_kind", static_cast<std::int64_t>(tangent_.kind));
   add_int("tangent_scheme", static_cast<std::int64_t>(tangent_.scheme));
   return flat;
@@ -87,6 +88,8 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
     p.dynamics_.solver = static_cast<VeSolver>(solver);
     p.dynamics_.implicit_max_iterations = static_cast<int>(get("dynamics_implicit_max_iterations"));
   }
+  if (has_column(flat.ints, StateTable::ve, "dynamics_avalanche_windows"))
+    p.dynamics_.avalanche_windows = static_cast<int>(get("dynamics_avalanche_windows"));
   p.tangent_.kind = static_cast<TangentKind>(kind);
   p.tangent_.scheme = static_cast<DifferenceScheme>(scheme);
   p.contact_.validate();

@@ -94,6 +94,7 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
       break;
   }
   s.implicit_max_iterations = d.implicit_max_iterations;
+  s.avalanche_windows = d.avalanche_windows;
   s.implicit_substep = d.implicit_substep;
   return s;
 }

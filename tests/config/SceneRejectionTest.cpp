@@ -57,6 +57,8 @@ const Malformed kCases[] = {
     appended("ZeroImplicitIterations", "dem:\n  implicit_max_iterations: 0\n",
              "dem.implicit_max_iterations", 11),
     appended("ZeroImplicitSubstep", "dem:\n  implicit_substep: 0\n", "dem.implicit_substep", 11),
+    appended("NegativeAvalancheWindows", "dem:\n  avalanche_windows: -1\n", "dem.avalanche_windows",
+             11),
     appended("NumberForBool", "output:\n  vtk: 2\n", "output.vtk", 11),
     appended("NoValue", "contact:\n  friction:\n", "contact.friction", 11),
     appended("MinAboveInitialIncrement", "solver:\n  min_increment: 0.01\n", "solver.min_increment",

@@ -1,5 +1,6 @@
-// A Gauss point's trial starts from its committed configuration at rest: the velocities and
-// Gear derivatives a dynamic relaxation ended with never change the answer.
+// Where a Gauss point's trial starts: from its committed configuration at rest (the velocities
+// and Gear derivatives a dynamic relaxation ended with never change the answer), or, once a
+// trial of the step avalanched (dem.avalanche_windows), from that trial.
 #include "MicroTestSupport.hpp"
 #include "micro/VolumePoint.hpp"
 
@@ -75,6 +76,53 @@ TEST(TrialAtRest, ATrialOfTheLastTrialStartAlsoStartsAtRest) {
   const VeResponse expected = reference.evaluate(axial(1e-3), false);
   ASSERT_TRUE(expected.converged) << expected.failure;
   EXPECT_TRUE(same_bits(next.piola, expected.piola));
+}
+
+/// A point whose every relaxation that holds longer than one window counts as an avalanche.
+VolumePoint eager_point() {
+  DynamicsSettings eager = testing::quasi_static();
+  eager.avalanche_windows = 1;
+  return VolumePoint(testing::prepared_ve(), testing::table1(), eager, {});
+}
+
+TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollback) {
+  VolumePoint point = eager_point();
+  const VeResponse first = point.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(first.converged) << first.failure;
+  ASSERT_GT(first.hold_steps, testing::quasi_static().hold_window);
+  ASSERT_TRUE(point.has_step_start());
+  const VolumeElement after = *point.trial();
+  const VeResponse next = point.evaluate(axial(1.2e-3), false);
+  ASSERT_TRUE(next.converged) << next.failure;
+
+  // The same trial by hand: from the first trial, at rest, as a committed state.
+  VolumePoint by_hand(after, testing::table1(), testing::quasi_static(), {});
+  const VeResponse expected = by_hand.evaluate(axial(1.2e-3), false);
+  EXPECT_TRUE(same_bits(next.piola, expected.piola));
+
+  // A rollback forgets it: the next trial starts from the committed state again.
+  point.rollback();
+  EXPECT_FALSE(point.has_step_start());
+  VolumePoint fresh(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  EXPECT_TRUE(same_bits(point.evaluate(axial(1.2e-3), false).piola,
+                        fresh.evaluate(axial(1.2e-3), false).piola));
+  point.commit();
+  EXPECT_FALSE(point.has_step_start());
+}
+
+TEST(TrialAtRest, AHoldShorterThanTheAvalancheWindowsChangesNothing) {
+  DynamicsSettings patient = testing::quasi_static();
+  patient.avalanche_windows = 1000000;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), patient, {});
+  VolumePoint plain(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  for (const double strain : {1e-3, 1.2e-3}) {
+    const VeResponse a = point.evaluate(axial(strain), false);
+    ASSERT_TRUE(a.converged) << a.failure;
+    EXPECT_FALSE(point.has_step_start());
+    EXPECT_TRUE(same_bits(a.piola, plain.evaluate(axial(strain), false).piola));
+    EXPECT_GT(a.hold_steps, 0);  // the hold is the part of the run after the ramp
+    EXPECT_LT(a.hold_steps, a.dem_steps);
+  }
 }
 
 }  // namespace
