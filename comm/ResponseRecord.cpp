@@ -8,7 +8,7 @@ namespace csm::comm {
 namespace {
 constexpr std::size_t kHead = 2;    // status, has_tangent
 constexpr std::size_t kStress = 8;  // cauchy, piola (row-major)
-constexpr std::size_t kStats = 11;
+constexpr std::size_t kStats = 12;
 constexpr std::size_t kTangent = 16;
 
 void pack_tensor(const macro::Tensor2& t, double* out) {
@@ -46,6 +46,7 @@ void pack_response(const macro::PointResponse& response, PointStatus status, boo
   stats[8] = static_cast<double>(s.implicit_iterations);
   stats[9] = s.implicit ? 1.0 : 0.0;
   stats[10] = s.fallback ? 1.0 : 0.0;
+  stats[11] = s.avalanche ? 1.0 : 0.0;
   if (!want_tangent) return;
   double* tangent = stats + kStats;
   for (int r = 0; r < 4; ++r)
@@ -72,6 +73,7 @@ PointStatus unpack_response(const double* record, bool want_tangent,
   s.implicit_iterations = static_cast<std::int64_t>(stats[8]);
   s.implicit = stats[9] != 0.0;
   s.fallback = stats[10] != 0.0;
+  s.avalanche = stats[11] != 0.0;
   response.tangent.setZero();
   if (response.has_tangent) {
     const double* tangent = stats + kStats;

@@ -123,6 +123,7 @@ CurveRow BiaxialTest::record_step(const StepAttempt& attempt, const SnesNewton& 
   row.implicit_evaluations = cost.implicit_evaluations;
   row.implicit_iterations = cost.implicit_iterations;
   row.fallbacks = cost.fallbacks;
+  row.avalanches = cost.avalanches;
   row.residual_ratio = attempt.report.residual_ratio;
   // A state that depends on the path of the iterates is no solution for its F, however small
   // its residual: the rows of trials from the last trial are never marked in equilibrium.
@@ -168,7 +169,8 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     const auto t0 = std::chrono::steady_clock::now();
     const std::int64_t dem_steps0 = newton.dem_steps(), dem_evaluations0 = newton.dem_evaluations();
     const std::int64_t implicit0 = newton.implicit_evaluations(),
-                       iterations0 = newton.implicit_iterations(), fallbacks0 = newton.fallbacks();
+                       iterations0 = newton.implicit_iterations(), fallbacks0 = newton.fallbacks(),
+                       avalanches0 = newton.avalanches();
     const bool path_step = path_following() && state.previous_displacements.size() ==
                                                    static_cast<std::size_t>(u.size());
     StepAttempt attempt = path_step ? solve_path_step(newton, points, observer, state, u, level)
@@ -188,7 +190,8 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
                         newton.dem_evaluations() - dem_evaluations0,
                         newton.implicit_evaluations() - implicit0,
                         newton.implicit_iterations() - iterations0,
-                        newton.fallbacks() - fallbacks0};
+                        newton.fallbacks() - fallbacks0,
+                        newton.avalanches() - avalanches0};
     const CurveRow row = record_step(attempt, newton, cost, state);
     observer.on_step(
         {row, state, mesh_, u, newton.deformation_gradients(), newton.responses(), attempt.report});

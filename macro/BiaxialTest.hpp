@@ -89,6 +89,7 @@ class BiaxialTest {
     double wall_s = 0.0;
     std::int64_t dem_steps = 0, dem_evaluations = 0;
     std::int64_t implicit_evaluations = 0, implicit_iterations = 0, fallbacks = 0;
+    std::int64_t avalanches = 0;
   };
   CurveRow record_step(const StepAttempt& attempt, const SnesNewton& newton, const StepCost& cost,
                        MacroState& state) const;

@@ -24,12 +24,13 @@ std::string CurveCsvWriter::format(const CurveRow& r) {
   std::snprintf(
       line, sizeof line,
       "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%lld,%lld,%.17g,%d,%d,%d,%lld,%lld,"
-      "%lld",
+      "%lld,%lld",
       r.step, r.axial_strain, r.q, r.p, r.sigma1, r.sigma3, r.volumetric_strain,
       r.newton_iterations, r.wall_s, static_cast<long long>(r.dem_steps),
       static_cast<long long>(r.dem_evaluations), r.residual_ratio, r.equilibrium, r.rupture_passes,
       r.negative_pivots, static_cast<long long>(r.implicit_evaluations),
-      static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks));
+      static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks),
+      static_cast<long long>(r.avalanches));
   return line;
 }
 

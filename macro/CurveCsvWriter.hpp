@@ -17,7 +17,7 @@ class CurveCsvWriter : public BiaxialObserver {
   static constexpr const char* header =
       "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,dem_steps,"
       "dem_evaluations,residual_ratio,equilibrium,rupture_passes,negative_pivots,"
-      "implicit_evaluations,implicit_iterations,fallbacks";
+      "implicit_evaluations,implicit_iterations,fallbacks,avalanches";
 
   /// Throws std::runtime_error naming the path if it exists or cannot be created.
   explicit CurveCsvWriter(const std::string& path, const std::vector<CurveRow>& previous = {});

@@ -44,6 +44,10 @@ struct CurveRow {
   std::int64_t implicit_evaluations = 0;
   std::int64_t implicit_iterations = 0;
   std::int64_t fallbacks = 0;
+  /// Evaluations that avalanched and became their step's start (dem.avalanche_windows),
+  /// failed attempts included: the accepted state of such a row depends on the iterate that met
+  /// the avalanche, as a rupture set depends on the passes.
+  std::int64_t avalanches = 0;
 };
 
 struct MacroState {

@@ -32,8 +32,9 @@ struct MicroStatistics {
   bool converged = true;                 ///< equilibrium reached within the step budget
   double wall_s = 0.0;                   ///< wall time of this trial
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
-  bool implicit = false;  ///< answered by the implicit increment (dem.solver implicit or auto)
-  bool fallback = false;  ///< the implicit increment failed and dynamic relaxation answered
+  bool implicit = false;   ///< answered by the implicit increment (dem.solver implicit or auto)
+  bool fallback = false;   ///< the implicit increment failed and dynamic relaxation answered
+  bool avalanche = false;  ///< the trial avalanched: its step's later trials start from it
 };
 
 /// The response of one gp to a trial deformation gradient.

@@ -131,6 +131,7 @@ bool SnesNewton::evaluate_at(const Eigen::VectorXd& u, bool want_tangent) {
     implicit_evaluations_ += r.stats.implicit ? 1 : 0;
     implicit_iterations_ += r.stats.implicit_iterations;
     fallbacks_ += r.stats.fallback ? 1 : 0;
+    avalanches_ += r.stats.avalanche ? 1 : 0;
   }
   for (std::size_t gp = 0; gp < responses_.size() && cache_ok_; ++gp) {
     if (!responses_[gp].ok || !finite_response(responses_[gp])) {

@@ -164,6 +164,8 @@ class SnesNewton {
   [[nodiscard]] std::int64_t implicit_evaluations() const { return implicit_evaluations_; }
   [[nodiscard]] std::int64_t implicit_iterations() const { return implicit_iterations_; }
   [[nodiscard]] std::int64_t fallbacks() const { return fallbacks_; }
+  /// Of the gp evaluations so far, those that avalanched (dem.avalanche_windows).
+  [[nodiscard]] std::int64_t avalanches() const { return avalanches_; }
   /// Jacobians requested at a point the cache did not hold (0 with bt and basic line search).
   [[nodiscard]] int stale_jacobians() const { return stale_jacobians_; }
 
@@ -226,6 +228,7 @@ class SnesNewton {
   std::int64_t dem_steps_ = 0;
   std::int64_t dem_evaluations_ = 0;
   std::int64_t implicit_evaluations_ = 0, implicit_iterations_ = 0, fallbacks_ = 0;
+  std::int64_t avalanches_ = 0;
 };
 
 }  // namespace csm::macro

@@ -26,6 +26,7 @@ struct VeResponse {
   std::int64_t hold_steps = 0;           ///< of them, the dynamic relaxation's after its ramp
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
   SolverPath path = SolverPath::dynamic;
+  bool avalanche = false;  ///< the trial avalanched and is its step's start from now (VolumePoint)
   bool converged = false;
   double wall_s = 0.0;
   std::string failure;  ///< why converged is false; empty otherwise

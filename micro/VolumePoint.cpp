@@ -50,6 +50,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     if (!from_trial && avalanched(r)) {
       step_start_ = trial;
       step_start_list_ = list;
+      r.avalanche = true;
     }
     trial_ = std::move(trial);
     trial_list_ = std::move(list);

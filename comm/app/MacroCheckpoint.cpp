@@ -49,6 +49,10 @@ constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 3>
     {"curve_implicit_iterations", &macro::CurveRow::implicit_iterations},
     {"curve_fallbacks", &macro::CurveRow::fallbacks},
 }};
+/// The avalanches, which checkpoints written before csm had them lack (read as 0).
+constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 1> kAvalancheColumn{{
+    {"curve_avalanches", &macro::CurveRow::avalanches},
+}};
 
 template <class T>
 const std::vector<T>& require(const std::map<std::string, std::vector<T>>& arrays,
@@ -102,6 +106,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.ints, kPassesColumn, state.curve);
   store_columns(s.ints, kPivotsColumn, state.curve);
   store_columns(s.ints, kImplicitColumns, state.curve);
+  store_columns(s.ints, kAvalancheColumn, state.curve);
   return s;
 }
 
@@ -138,6 +143,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
     load_columns(section.ints, kPivotsColumn, state.curve);
   if (section.ints.count(kImplicitColumns[0].first) != 0)
     load_columns(section.ints, kImplicitColumns, state.curve);
+  if (section.ints.count(kAvalancheColumn[0].first) != 0)
+    load_columns(section.ints, kAvalancheColumn, state.curve);
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

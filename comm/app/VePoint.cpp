@@ -19,6 +19,7 @@ macro::PointResponse to_point_response(const micro::VeResponse& r) {
   out.stats.implicit_iterations = r.implicit_iterations;
   out.stats.implicit = r.path == micro::SolverPath::implicit;
   out.stats.fallback = r.path == micro::SolverPath::fallback;
+  out.stats.avalanche = r.avalanche;
   out.stats.converged = r.converged;
   out.stats.wall_s = r.wall_s;
   out.ok = r.converged;

@@ -47,14 +47,14 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   EXPECT_EQ(header,
             "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,"
             "dem_steps,dem_evaluations,residual_ratio,equilibrium,rupture_passes,negative_pivots,"
-            "implicit_evaluations,implicit_iterations,fallbacks");
+            "implicit_evaluations,implicit_iterations,fallbacks,avalanches");
   EXPECT_EQ(first,
             "1,0.10000000000000001,2,3,4,5,6,3,0.5,12345678901,800,0.00025000000000000001,1,0,0,"
-            "0,0,0");
+            "0,0,0,0");
   EXPECT_EQ(
       second,
       "2,0.33333333333333331,-10000000,2000000,7000000.125,7000000,-0.002,4,1.25,0,0,0.25,0,0,0,"
-      "0,0,0");
+      "0,0,0,0");
   const std::string message = error_of([&] { CurveCsvWriter again(path); });
   EXPECT_NE(message.find("refusing to overwrite"), std::string::npos) << message;
   std::filesystem::remove_all(dir);

@@ -7,7 +7,8 @@ DEM work is optional, so curves written before it was added still load), residua
 acceptance test; both optional likewise), rupture_passes, and under dem.solver implicit or
 auto implicit_evaluations, implicit_iterations and fallbacks (the gp evaluations the implicit
 increment answered, its Newton corrections, the evaluations that fell back on the DEM; optional
-likewise). Stresses in
+likewise), and avalanches (the evaluations that avalanched under dem.avalanche_windows;
+optional likewise). Stresses in
 Pa, compression positive; q = sigma1 - sigma3 < 0 and axial_strain < 0 in extension; strains
 as fractions.
 """
@@ -22,7 +23,7 @@ WORK_COLUMNS = ("dem_steps", "dem_evaluations")
 # The equilibrium of each accepted step, read when present (older curves lack it).
 EQUILIBRIUM_COLUMNS = ("residual_ratio", "equilibrium")
 # Where the VE work went under the implicit solver, read when present (older curves lack it).
-IMPLICIT_COLUMNS = ("implicit_evaluations", "implicit_iterations", "fallbacks")
+IMPLICIT_COLUMNS = ("implicit_evaluations", "implicit_iterations", "fallbacks", "avalanches")
 
 # The paper's biaxial compression at sigma3 = 7 MPa: peak and residual plateau (Fig. 5a; the
 # plateau is read over 5-7 %, where the paper's curve is flat), the band's inclination to the
