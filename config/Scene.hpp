@@ -173,7 +173,7 @@ struct DemParams {
   TrialStart trial_start = TrialStart::committed;
   DemSolver solver = DemSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
-  double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
+  double implicit_substep = 5.0e-4;  ///< largest |ΔF| of one implicit sub-increment (F = H·H0⁻¹)
   bool operator==(const DemParams&) const = default;
 };
 

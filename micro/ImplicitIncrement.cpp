@@ -60,6 +60,15 @@ void apply_correction(VolumeElement& ve, const GrainStiffness& K, const Eigen::M
   }
 }
 
+/// Whether the touching pairs are `pairs`: a contact that closed or opened since K was built is
+/// a force K does not know, and a kept K would waste the correction that shows it.
+bool same_pairs(const std::vector<IncrementForces::GrainPair>& pairs,
+                const std::vector<IncrementForces::PairStatus>& touching) {
+  return pairs.size() == touching.size() &&
+         std::equal(pairs.begin(), pairs.end(), touching.begin(),
+                    [](const auto& p, const auto& t) { return p == t.pair; });
+}
+
 /// Solves the equilibrium of `ve` moved from its state to the cell H_end; on success `ve` is
 /// the end state, otherwise ctx.failure says why.
 bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, IncrementContext& ctx) {
@@ -72,9 +81,16 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
   const double force_floor = stress_floor * ve.mean_radius();
   std::optional<GrainStiffness> K;
   std::vector<bool> left_out;
+  std::vector<IncrementForces::GrainPair> K_pairs;  // the touching pairs K was built on
+  // The grains K leaves out move after every correction, on the positions it gave their
+  // neighbours, so that no residual holds a force of theirs that K cannot answer.
+  const auto place = [&] {
+    if (ctx.list.needs_rebuild(ve.cell, ve.grains)) ctx.list.build(ve.cell, ve.grains);
+    return place_left_out_grains(ve, start, left_out, forces, spin, ctx.list.pairs());
+  };
   double last_ratio = 0.0;
   std::optional<Eigen::Matrix2d> last_stress;
-  bool placed = false;  // the left-out grains were placed since the last correction
+  bool placed = false;  // the left-out grains were placed since K was built
   GrainArrays before;   // the grains the last correction started from
   Eigen::MatrixXd q;    // and that correction
   int halvings = 0;
@@ -94,6 +110,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
         halvings < kMaxStepHalvings && corrections < s.implicit_max_iterations) {
       ve.grains = before;
       apply_correction(ve, *K, q, std::ldexp(1.0, -++halvings));
+      place();
       corrected = true;
       ++corrections;
       ++ctx.iterations;
@@ -121,19 +138,16 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
                     std::to_string(ratio) + ")";
       return false;
     }
-    if (!K || (!placed && ratio > kKeptFactorsContraction * last_ratio)) {
-      // The first correction of a sub-increment takes the stiffness of its start, at the status
-      // of the last equilibrium: the affine first iterate has not turned the grains yet, and
-      // its trial forces put on their caps contacts that the turned grains relieve again.
-      const bool at_start = corrections == 0 && !K && start.contacts.size() > 0;
+    if (!K || (!placed && (ratio > kKeptFactorsContraction * last_ratio ||
+                           !same_pairs(K_pairs, forces.touching())))) {
       forces.store_contacts(ve);
-      const VolumeElement& state = at_start ? start : ve;
       const std::vector<CapStatus> caps = forces.caps();
-      std::vector<LinearisedContact> linearised =
-          linearise_contacts(state, ctx.contact, at_start ? nullptr : &caps);
+      std::vector<LinearisedContact> linearised = linearise_contacts(ve, ctx.contact, &caps);
       exclude_rattlers(linearised, ve.grain_count());
       exclude_floating_clusters(linearised, ve.grain_count());
-      K.emplace(state, linearised);
+      K.emplace(ve, linearised);
+      K_pairs.clear();
+      for (const auto& c : forces.touching()) K_pairs.push_back(c.pair);
       left_out.assign(ve.grain_count(), true);
       for (const LinearisedContact& c : linearised) {
         if (c.status == ContactStatus::open) continue;
@@ -143,12 +157,10 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
         ctx.failure = "implicit increment: singular grain stiffness";
         return false;
       }
-    }
-    // The grains K leaves out move first, so that the residual of the correction holds no force
-    // of theirs that K cannot answer.
-    if (!placed && place_left_out_grains(ve, start, left_out, forces, spin)) {
-      placed = true;
-      continue;
+      if (place()) {
+        placed = true;
+        continue;
+      }
     }
     placed = false;
     // K·q = R: the correction that balances the linearised out-of-balance forces.
@@ -162,6 +174,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
     q = K->free_count() > 0 ? ctx.factors.solve(residual) : residual;
     before = ve.grains;
     apply_correction(ve, *K, q, 1.0);
+    place();
     corrected = true;
     last_ratio = ratio;
     last_stress = stress;
@@ -229,8 +242,12 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
   stop_grains(ve.grains);
   const Eigen::Matrix2d H0 = ve.reference_cell;
   const CellRamp ramp(ve.cell, F * H0);
+  // Sub-increments of at most implicit_substep in F (of the reference cell, as the macro
+  // increments are given), not in the ramp's H_end·H⁻¹ − I: a macro increment of 5e-4 from a
+  // compressed cell is one sub-increment, not two (up to the rounding of F, 1e-9 of a part).
+  const double size = (F - ve.deformation_gradient()).norm();
   const int parts =
-      std::max(1, static_cast<int>(std::ceil(ramp.size() / dynamics.implicit_substep)));
+      std::max(1, static_cast<int>(std::ceil(size / dynamics.implicit_substep - 1.0e-9)));
   bool ok = true;
   for (int k = 1; k <= parts && ok; ++k) {
     const Eigen::Matrix2d H = ramp.at(static_cast<double>(k) / parts);

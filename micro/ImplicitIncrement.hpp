@@ -4,26 +4,26 @@
 /// function; the caller owns the VE, advanced in place, and the LU factors it may reuse).
 ///
 /// Each sub-increment moves the cell along the dynamic ramp's path (CellRamp.hpp) by at most
-/// `implicit_substep` of |ΔF − I|, grains first affinely, then Newton corrections of their
-/// fluctuations: the residual is the grains' out-of-balance forces and torques with every
-/// spring loaded from the sub-increment's start (IncrementForces.hpp), the matrix the grain
-/// stiffness K of the condensed tangent at the iterate's contact status (GrainStiffness.hpp),
+/// `implicit_substep` of |F_end − F_start| (F = H·H0⁻¹), grains first affinely, then Newton
+/// corrections of their fluctuations: the residual is the grains' out-of-balance forces and torques
+/// with every spring loaded from the sub-increment's start (IncrementForces.hpp), the matrix the
+/// grain stiffness K of the condensed tangent at the iterate's contact status (GrainStiffness.hpp),
 /// factorised by KLU with the pivots kept from the last factorisation (GrainLu.hpp), and kept as
 /// it is (modified Newton) while each correction divides the unbalanced force ratio by at least
-/// 4. The status follows the iterate: contacts stick or slide against their Coulomb and rolling
-/// caps, open, or close among the Verlet list's candidates, by an active set corrected at each
-/// balanced iterate (IncrementForces.hpp). Anti-cycling: a contact whose Coulomb (rolling)
-/// status flips twice in one sub-increment is kept on that cap for the rest of it, a grazing
-/// pair that closed and opened twice is left open (and let touch again once). A correction that
-/// raises the unbalanced force ratio is halved, at most 6 times.
-/// Grains that K leaves out (rattlers, floating clusters) keep their shape and orientation in
-/// real space and follow the affine motion of their cluster's first grain; a rattler pressed
-/// by its one contact is moved out of it. Equilibrium: the DEM's unbalanced force ratio at most
-/// force_tolerance and the last correction's stress change below stress_tolerance·‖σ‖ (floors
-/// as the hold's, QuasiStaticDriver.hpp). Bonds are held during the corrections; without
-/// `hold_ruptures` the bonds with ζ > 1 at a sub-increment's equilibrium break and it is
-/// solved again, until none does (a rupture cascade counts its corrections against the same
-/// budget). More than `implicit_max_iterations` corrections in one sub-increment, a singular K
+/// 4 and no contact has closed or opened since it was built. The status follows the iterate:
+/// contacts stick or slide against their Coulomb and rolling caps, open, or close among the Verlet
+/// list's candidates, by an active set corrected at each balanced iterate (IncrementForces.hpp).
+/// Anti-cycling: a contact whose Coulomb (rolling) status flips twice in one sub-increment is kept
+/// on that cap for the rest of it, a grazing pair that closed and opened twice is left open (and
+/// let touch again once). A correction that raises the unbalanced force ratio is halved, at most 6
+/// times. Grains that K leaves out (rattlers, floating clusters) keep their shape and orientation
+/// in real space and follow the affine motion of their cluster's first grain; after every
+/// correction, a rattler that overlaps one grain is moved out of it. Equilibrium: the DEM's
+/// unbalanced force ratio at most force_tolerance and the last correction's stress change below
+/// stress_tolerance·‖σ‖ (floors as the hold's, QuasiStaticDriver.hpp). Bonds are held during the
+/// corrections; without `hold_ruptures` the bonds with ζ > 1 at a sub-increment's equilibrium break
+/// and it is solved again, until none does (a rupture cascade counts its corrections against the
+/// same budget). More than `implicit_max_iterations` corrections in one sub-increment, a singular K
 /// or a non-finite state end the increment unconverged (the caller may fall back on drive_to
 /// from its own copy of the start).
 ///

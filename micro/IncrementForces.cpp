@@ -9,6 +9,8 @@
 namespace csm::micro {
 namespace {
 
+std::int8_t sign_of(double x) { return x < 0.0 ? -1 : 1; }
+
 bool contains(const std::vector<IncrementForces::GrainPair>& sorted,
               IncrementForces::GrainPair pair) {
   return std::binary_search(sorted.begin(), sorted.end(), pair);
@@ -41,9 +43,9 @@ IncrementForces::IncrementForces(const VolumeElement& start, const ContactParame
     const double fn = law_.kn * (start.grains.radius[pair.first] +
                                  start.grains.radius[pair.second] - start_branch(pair).norm());
     Assumed a;
-    a.sliding = std::fabs(c.ft[k]) >= (1.0 - kCapMargin) * law_.mu * fn;
-    a.rolling_capped = std::fabs(c.moment[k]) >= (1.0 - kCapMargin) * law_.lr * fn;
-    if (a.sliding || a.rolling_capped) assumed_.emplace(pair, a);
+    if (std::fabs(c.ft[k]) >= (1.0 - kCapMargin) * law_.mu * fn) a.slide = sign_of(c.ft[k]);
+    if (std::fabs(c.moment[k]) >= (1.0 - kCapMargin) * law_.lr * fn) a.roll = sign_of(c.moment[k]);
+    if (a.slide != 0 || a.roll != 0) assumed_.emplace(pair, a);
   }
 }
 
@@ -100,18 +102,19 @@ void IncrementForces::compute(const VolumeElement& end, double spin,
     const double overlap = rho - d, fn = law_.kn * overlap;
     const double ft_trial = s.ft - law_.kt * dut;
     const double M_trial = s.moment - law_.kr * (dtheta_j - dtheta_i);
-    PairStatus status{pair, s.bonded != 0, false, false, false, false, fn};
+    PairStatus status{pair, s.bonded != 0, 0, 0, 0, 0, fn};
     s.ft = ft_trial;
     s.moment = M_trial;
     if (!s.bonded) {
-      const auto a = assumed_.find(pair);
-      status.sliding = a != assumed_.end() && a->second.sliding;
-      status.rolling_capped = a != assumed_.end() && a->second.rolling_capped;
+      if (const auto a = assumed_.find(pair); a != assumed_.end()) {
+        status.slide = a->second.slide;
+        status.roll = a->second.roll;
+      }
       const double ft_cap = law_.mu * fn, M_cap = law_.lr * fn;
-      status.wants_sliding = std::fabs(ft_trial) > ft_cap;
-      status.wants_rolling_cap = std::fabs(M_trial) > M_cap;
-      if (status.sliding) s.ft = std::copysign(ft_cap, ft_trial);
-      if (status.rolling_capped) s.moment = std::copysign(M_cap, M_trial);
+      status.wants_slide = std::fabs(ft_trial) > ft_cap ? sign_of(ft_trial) : 0;
+      status.wants_roll = std::fabs(M_trial) > M_cap ? sign_of(M_trial) : 0;
+      if (status.slide != 0) s.ft = status.slide * ft_cap;
+      if (status.roll != 0) s.moment = status.roll * M_cap;
     }
     touching_.push_back(status);
     ft_.push_back(s.ft);
@@ -161,24 +164,25 @@ std::int64_t IncrementForces::break_overloaded_bonds() {
 std::vector<CapStatus> IncrementForces::caps() const {
   std::vector<CapStatus> out(touching_.size());
   for (std::size_t k = 0; k < touching_.size(); ++k)
-    out[k] = CapStatus{touching_[k].sliding, touching_[k].rolling_capped};
+    out[k] = CapStatus{touching_[k].slide != 0, touching_[k].roll != 0};
   return out;
 }
 
 int IncrementForces::update_active_set() {
   int changed = 0;
-  // A flip is a change of the assumed cap; the second flip leaves the contact on its cap.
-  const auto flip = [&changed](bool& assumed, bool wanted, int& flips) {
+  // A flip is a change of the assumed cap or of its direction; the second flip leaves the contact
+  // on the cap it is on (or moves it to the one its trial force wants).
+  const auto flip = [&changed](std::int8_t& assumed, std::int8_t wanted, int& flips) {
     if (flips >= 2 || assumed == wanted) return;
+    if (++flips >= 2 && wanted == 0) return;
     ++changed;
-    assumed = ++flips >= 2 ? true : wanted;
+    assumed = wanted;
   };
   for (const PairStatus& s : touching_) {
-    if (s.bonded || (s.sliding == s.wants_sliding && s.rolling_capped == s.wants_rolling_cap))
-      continue;
+    if (s.bonded || (s.slide == s.wants_slide && s.roll == s.wants_roll)) continue;
     Assumed& a = assumed_[s.pair];
-    flip(a.sliding, s.wants_sliding, a.coulomb_flips);
-    flip(a.rolling_capped, s.wants_rolling_cap, a.rolling_flips);
+    flip(a.slide, s.wants_slide, a.coulomb_flips);
+    flip(a.roll, s.wants_roll, a.rolling_flips);
   }
   return changed;
 }

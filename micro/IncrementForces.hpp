@@ -15,12 +15,15 @@
 /// slip. The law is BondedContactLaw's, with every bond held (the implicit increment breaks bonds
 /// between its solves) and the caps of the unbonded contacts set by an active set instead of
 /// a clamp: a contact assumed sticking carries its trial spring force ft − kt·Δu_t whatever
-/// its size, one assumed sliding μ·fn with the sign of that trial force (and the same for the
-/// rolling moment and its cap ℓr·fn), so that for a given active set the forces are smooth in
-/// the positions and Newton's iteration converges quadratically. The active set starts as the
-/// start state's caps; update_active_set() moves the contacts whose trial forces disagree, and
-/// once all agree the forces are the DEM's return to the caps. Anti-cycling: a contact whose
-/// Coulomb (rolling) status has flipped twice stays on that cap for the rest of the increment.
+/// its size, one assumed sliding ±μ·fn in the direction the active set holds (and the same for
+/// the rolling moment and its cap ℓr·fn), so that for a given active set the forces are smooth
+/// in the positions and Newton's iteration converges quadratically (a direction that followed
+/// the trial force would jump by 2μ·fn wherever that force passes zero, and made the 400-grain
+/// VE cycle between two iterates near rupture: measured). The active set starts as the start
+/// state's caps and directions; update_active_set() moves the contacts whose trial forces
+/// disagree (below the cap, or beyond it in the other direction), and once all agree the forces
+/// are the DEM's return to the caps. Anti-cycling: a contact whose Coulomb (rolling) status has
+/// flipped twice stays on the cap it is on for the rest of the increment.
 /// An unbonded pair whose overlap is gone is lost; a pair starts touching when it overlaps at
 /// the end (a new contact), from no spring force. A pair that has closed and opened again
 /// twice over the iterates (a contact at a grazing gap, which a full Newton step closes and the
@@ -76,9 +79,13 @@ class IncrementForces {
   /// The status of each touching pair at the last compute(), sorted as its pairs().
   struct PairStatus {
     GrainPair pair;
-    bool bonded = false, sliding = false, rolling_capped = false;  ///< as assumed
-    bool wants_sliding = false, wants_rolling_cap = false;         ///< trial forces beyond the caps
-    double fn = 0.0;                                               ///< compression positive (N/m)
+    bool bonded = false;
+    /// The caps assumed, as the direction of the force on them (±1) or 0 below them: a
+    /// contact's force on a cap keeps its assumed sign, so that for a given active set the
+    /// forces are smooth (a trial force through zero would flip a sign-following cap).
+    std::int8_t slide = 0, roll = 0;
+    std::int8_t wants_slide = 0, wants_roll = 0;  ///< the same from the trial forces
+    double fn = 0.0;                              ///< compression positive (N/m)
   };
   [[nodiscard]] const std::vector<PairStatus>& touching() const { return touching_; }
 
@@ -109,7 +116,7 @@ class IncrementForces {
   /// The caps assumed for an unbonded contact and how often each flipped; pairs not listed
   /// stick below both caps.
   struct Assumed {
-    bool sliding = false, rolling_capped = false;
+    std::int8_t slide = 0, roll = 0;  ///< as PairStatus
     int coulomb_flips = 0, rolling_flips = 0;
   };
 

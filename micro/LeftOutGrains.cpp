@@ -16,7 +16,7 @@ constexpr double kRattlerClearance = 1.0e-9;
 
 bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
                            const std::vector<bool>& left_out, const IncrementForces& forces,
-                           double spin) {
+                           double spin, const std::vector<IncrementForces::GrainPair>& candidates) {
   const std::size_t n = end.grain_count();
   std::vector<std::size_t> root(n);
   std::iota(root.begin(), root.end(), std::size_t{0});
@@ -24,13 +24,13 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
     while (root[g] != g) g = root[g] = root[root[g]];
     return g;
   };
-  std::vector<int> contacts(n, 0);
+  std::vector<bool> bonded(n, false);
   for (const auto& c : forces.touching()) {
+    if (!c.bonded) continue;
     const auto i = static_cast<std::size_t>(c.pair.first),
                j = static_cast<std::size_t>(c.pair.second);
-    ++contacts[i];
-    ++contacts[j];
-    if (c.bonded && left_out[i] && left_out[j]) {
+    bonded[i] = bonded[j] = true;
+    if (left_out[i] && left_out[j]) {
       const std::size_t a = find(i), b = find(j);
       root[std::max(a, b)] = std::min(a, b);
     }
@@ -54,16 +54,27 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
     move_to(g.sx[k], g.sx[r] + wrap_x + shape.x());
     move_to(g.sy[k], g.sy[r] + wrap_y + shape.y());
   }
+  // The overlaps of the unbonded left-out grains: one is a push that nothing balances, two or
+  // more a cage, which the next stiffness takes in (the grain then has the contacts of K).
+  const auto loose = [&](std::size_t k) { return left_out[k] && !bonded[k]; };
+  std::vector<int> overlaps(n, 0);
+  std::vector<std::size_t> pressed;
+  for (std::size_t at = 0; at < candidates.size(); ++at) {
+    const auto i = static_cast<std::size_t>(candidates[at].first),
+               j = static_cast<std::size_t>(candidates[at].second);
+    if (!(loose(i) || loose(j)) || end.branch(i, j).norm() >= g.radius[i] + g.radius[j]) continue;
+    ++overlaps[i];
+    ++overlaps[j];
+    pressed.push_back(at);
+  }
   const Eigen::Matrix2d H_inverse = end.cell.inverse();
-  for (const auto& c : forces.touching()) {
-    const auto i = static_cast<std::size_t>(c.pair.first),
-               j = static_cast<std::size_t>(c.pair.second);
-    const bool move_i = left_out[i] && contacts[i] == 1, move_j = left_out[j] && contacts[j] == 1;
-    if (c.bonded || c.fn <= 0.0 || !(move_i || move_j)) continue;
+  for (const std::size_t at : pressed) {
+    const auto i = static_cast<std::size_t>(candidates[at].first),
+               j = static_cast<std::size_t>(candidates[at].second);
+    const bool move_j = loose(j) && overlaps[j] == 1, move_i = loose(i) && overlaps[i] == 1;
+    if (!(move_i || move_j)) continue;
     const Eigen::Vector2d l = end.branch(i, j);
-    const double overlap = g.radius[i] + g.radius[j] - l.norm();
-    if (overlap <= 0.0) continue;
-    const double gap = overlap + kRattlerClearance * end.mean_radius();
+    const double gap = g.radius[i] + g.radius[j] - l.norm() + kRattlerClearance * end.mean_radius();
     const Eigen::Vector2d away = H_inverse * (l.normalized() * gap);
     const std::size_t pushed = move_j ? j : i;
     const double sign = move_j ? 1.0 : -1.0;

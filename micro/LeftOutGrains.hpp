@@ -8,12 +8,14 @@
 namespace csm::micro {
 
 /// Grains without a contact in K (rattlers, floating clusters) keep their shape and orientation
-/// in real space: each cluster of them (joined by bonds) follows its first grain,
-/// which keeps its reduced position (the affine motion, and any earlier push), and a grain with
-/// a single unbonded contact that presses it is moved out of that contact. Returns whether a
-/// grain moved.
+/// in real space: each cluster of them (joined by the bonds of `forces`' last compute) follows
+/// its first grain, which keeps its reduced position (the affine motion, and any earlier push).
+/// A left-out grain without a bond that overlaps exactly one grain among `candidates` (sorted
+/// pairs of a valid Verlet list of `end`) is moved out of it: it is tested on the positions as
+/// they are, after the last correction moved its neighbours, so the next residual holds no force
+/// of it. Returns whether a grain moved.
 bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
                            const std::vector<bool>& left_out, const IncrementForces& forces,
-                           double spin);
+                           double spin, const std::vector<IncrementForces::GrainPair>& candidates);
 
 }  // namespace csm::micro

@@ -33,7 +33,7 @@ struct DynamicsSettings {
   bool hold_ruptures = false;
   VeSolver solver = VeSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
-  double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
+  double implicit_substep = 5.0e-4;  ///< largest |ΔF| of one implicit sub-increment (F = H·H0⁻¹)
 
   /// Throws std::invalid_argument naming the first bad value.
   void validate() const;
