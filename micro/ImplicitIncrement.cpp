@@ -60,15 +60,6 @@ void apply_correction(VolumeElement& ve, const GrainStiffness& K, const Eigen::M
   }
 }
 
-/// Whether the touching pairs are `pairs`: a contact that closed or opened since K was built is
-/// a force K does not know, and a kept K would waste the correction that shows it.
-bool same_pairs(const std::vector<IncrementForces::GrainPair>& pairs,
-                const std::vector<IncrementForces::PairStatus>& touching) {
-  return pairs.size() == touching.size() &&
-         std::equal(pairs.begin(), pairs.end(), touching.begin(),
-                    [](const auto& p, const auto& t) { return p == t.pair; });
-}
-
 /// Solves the equilibrium of `ve` moved from its state to the cell H_end; on success `ve` is
 /// the end state, otherwise ctx.failure says why.
 bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, IncrementContext& ctx) {
@@ -81,7 +72,6 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
   const double force_floor = stress_floor * ve.mean_radius();
   std::optional<GrainStiffness> K;
   std::vector<bool> left_out;
-  std::vector<IncrementForces::GrainPair> K_pairs;  // the touching pairs K was built on
   // The grains K leaves out move after every correction, on the positions it gave their
   // neighbours, so that no residual holds a force of theirs that K cannot answer.
   const auto place = [&] {
@@ -138,16 +128,13 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
                     std::to_string(ratio) + ")";
       return false;
     }
-    if (!K || (!placed && (ratio > kKeptFactorsContraction * last_ratio ||
-                           !same_pairs(K_pairs, forces.touching())))) {
+    if (!K || (!placed && ratio > kKeptFactorsContraction * last_ratio)) {
       forces.store_contacts(ve);
       const std::vector<CapStatus> caps = forces.caps();
       std::vector<LinearisedContact> linearised = linearise_contacts(ve, ctx.contact, &caps);
       exclude_rattlers(linearised, ve.grain_count());
       exclude_floating_clusters(linearised, ve.grain_count());
       K.emplace(ve, linearised);
-      K_pairs.clear();
-      for (const auto& c : forces.touching()) K_pairs.push_back(c.pair);
       left_out.assign(ve.grain_count(), true);
       for (const LinearisedContact& c : linearised) {
         if (c.status == ContactStatus::open) continue;
