@@ -28,6 +28,13 @@ constexpr double kKeptFactorsContraction = 0.25;
 /// spring reaching its cap), and a full Newton step across a kink can chatter between two sides.
 constexpr int kMaxStepHalvings = 6;
 
+/// Where a solve of a sub-increment starts its iteration: the grains and active set of an
+/// earlier solve of the same sub-increment to a nearby cell.
+struct WarmStart {
+  GrainArrays grains;
+  IncrementForces::ActiveSet caps;
+};
+
 /// What one implicit solve shares over its sub-increments.
 struct IncrementContext {
   const ContactParameters& contact;
@@ -61,13 +68,21 @@ void apply_correction(VolumeElement& ve, const GrainStiffness& K, const Eigen::M
 }
 
 /// Solves the equilibrium of `ve` moved from its state to the cell H_end; on success `ve` is
-/// the end state, otherwise ctx.failure says why.
-bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, IncrementContext& ctx) {
+/// the end state, otherwise ctx.failure says why. With a `warm` start holding a solve, the
+/// iteration starts from its grains and active set, otherwise from the affine motion and the
+/// start's caps; the springs are loaded from the start either way. On success `warm` (if given)
+/// holds this solve.
+bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, IncrementContext& ctx,
+                         std::optional<WarmStart>* warm = nullptr) {
   const DynamicsSettings& s = ctx.s;
   const VolumeElement start = ve;
   const double spin = CellRamp(start.cell, H_end).spin();
   IncrementForces forces(start, ctx.contact);
   ve.cell = H_end;
+  if (warm && *warm) {
+    ve.grains = (*warm)->grains;
+    forces.assume((*warm)->caps);
+  }
   const double stress_floor = skeleton_stress_floor(ctx.contact.kn);
   const double force_floor = stress_floor * ve.mean_radius();
   std::optional<GrainStiffness> K;
@@ -120,6 +135,7 @@ bool solve_sub_increment(VolumeElement& ve, const Eigen::Matrix2d& H_end, Increm
     if (balanced) {
       forces.store_contacts(ve);
       ctx.stress = stress;
+      if (warm) *warm = WarmStart{ve.grains, forces.active_set()};
       return true;
     }
     if (corrections == s.implicit_max_iterations) {
@@ -182,15 +198,18 @@ bool servo_met(const StressControl& control, const Eigen::Matrix2d& stress, doub
 }
 
 /// The sub-increment to the cell F·H0 with the controlled components of F found by a secant
-/// iteration per component (the first step from the control's compliance).
+/// iteration per component (the first step from the control's compliance). Each trial is solved
+/// from the sub-increment's start, its iteration started from the last trial's grains and
+/// active set: the same equations, without finding the same statuses again round by round.
 bool solve_controlled(VolumeElement& ve, Eigen::Matrix2d F, const StressControl& control,
                       IncrementContext& ctx) {
   const VolumeElement start = ve;
   Eigen::Vector4d slope_inverse = control.compliance;
   Eigen::Matrix2d last_F = F, last_stress = Eigen::Matrix2d::Zero();
+  std::optional<WarmStart> warm;
   for (int trial = 0; trial < ctx.s.implicit_max_iterations; ++trial) {
     ve = start;
-    if (!solve_sub_increment(ve, F * ve.reference_cell, ctx)) return false;
+    if (!solve_sub_increment(ve, F * ve.reference_cell, ctx, &warm)) return false;
     const Eigen::Matrix2d stress = ctx.stress;
     if (servo_met(control, stress, ctx.s.stress_tolerance)) return true;
     Eigen::Matrix2d next = F;

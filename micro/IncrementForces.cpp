@@ -214,6 +214,23 @@ int IncrementForces::fixed_on_cap() const {
   return n;
 }
 
+IncrementForces::ActiveSet IncrementForces::active_set() const {
+  ActiveSet out;
+  for (const auto& [pair, a] : assumed_)
+    if (a.slide != 0 || a.roll != 0) out.emplace(pair, std::make_pair(a.slide, a.roll));
+  return out;
+}
+
+void IncrementForces::assume(const ActiveSet& caps) {
+  assumed_.clear();
+  for (const auto& [pair, cap] : caps) {
+    Assumed a;
+    a.slide = cap.first;
+    a.roll = cap.second;
+    assumed_.emplace(pair, a);
+  }
+}
+
 void IncrementForces::store_contacts(VolumeElement& end) const {
   auto& c = end.contacts;
   c.clear();

@@ -72,6 +72,14 @@ class IncrementForces {
   /// Contacts kept on a cap by the anti-cycling rule.
   [[nodiscard]] int fixed_on_cap() const;
 
+  /// The caps assumed per unbonded pair, (Coulomb, rolling) as PairStatus's directions; pairs
+  /// below both caps are left out.
+  using ActiveSet = std::map<GrainPair, std::pair<std::int8_t, std::int8_t>>;
+  [[nodiscard]] ActiveSet active_set() const;
+  /// Starts the active set from `caps` (found by an earlier solve of the same increment to a
+  /// nearby cell) instead of the start's caps, the flips counted from zero.
+  void assume(const ActiveSet& caps);
+
   /// Breaks, from the start of the increment on, the intact bonds whose rupture index exceeds 1
   /// at the last compute(); returns how many.
   std::int64_t break_overloaded_bonds();

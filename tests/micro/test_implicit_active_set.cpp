@@ -136,5 +136,38 @@ TEST(ImplicitActiveSet, ElasticIncrementConvergesInAFewCorrections) {
   EXPECT_LT(r.unbalanced_force_ratio, s.force_tolerance);
 }
 
+// Drained: σ11 held at −σ0 by the implicit increment's secant iteration while F22 shortens by
+// 5e-4. Each trial after the first starts from the last one's grains and active set, and the
+// answer is the dynamic servo's to the servo's tolerance.
+TEST(ImplicitActiveSet, StressControlledIncrementWarmStartsItsTrials) {
+  const ContactParameters p = testing::table1();
+  DynamicsSettings dynamic = testing::quasi_static();
+  dynamic.stress_tolerance = 1.0e-6;
+  dynamic.force_tolerance = 1.0e-5;
+  DynamicsSettings implicit = dynamic;
+  implicit.solver = VeSolver::implicit;
+  StressControl control;
+  control.controlled[0] = true;
+  control.target(0, 0) = -testing::kSigma0;
+  control.compliance[0] = 1.0 / p.kn;
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) = 1.0 - 5.0e-4;
+  VolumeElement by_dem = testing::prepared_ve(), by_newton = testing::prepared_ve();
+  const VeResponse d = drive_to(by_dem, F, p, dynamic, &control);
+  GrainLu lu;
+  const VeResponse n = implicit_increment(by_newton, F, p, implicit, lu, &control);
+  ASSERT_TRUE(d.converged) << d.failure;
+  ASSERT_TRUE(n.converged) << n.failure;
+  std::printf(
+      "drained increment: F11 %.9f (dynamic %.9f), sigma22 %.6e (dynamic %.6e) Pa, "
+      "%lld corrections\n",
+      by_newton.deformation_gradient()(0, 0), by_dem.deformation_gradient()(0, 0), n.cauchy(1, 1),
+      d.cauchy(1, 1), static_cast<long long>(n.implicit_iterations));
+  const double servo = 10.0 * implicit.stress_tolerance * n.cauchy.norm();
+  EXPECT_LT(std::fabs(n.cauchy(0, 0) - control.target(0, 0)), servo);
+  EXPECT_LT(std::fabs(n.cauchy(1, 1) - d.cauchy(1, 1)), 2.0 * servo);
+  EXPECT_LE(n.implicit_iterations, 12);
+}
+
 }  // namespace
 }  // namespace csm::micro
