@@ -8,6 +8,7 @@ add_library(csm_micro
   ContactTangent.cpp
   GrainLu.cpp
   ImplicitIncrement.cpp
+  SubIncrement.cpp
   LeftOutGrains.cpp
   IncrementSolver.cpp
   IncrementForces.cpp
