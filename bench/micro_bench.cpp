@@ -158,7 +158,7 @@ const micro::VolumeElement& compressed_ve(int state_index) {
 /// elastic range), at 0.5 % (1, where bonds break: the peak of this fixed-width path is near
 /// 0.6 %), at 1.2 % (2, after the peak), by dynamic relaxation (solver 0) or auto (2: the
 /// implicit increment with its fallback), at the default hold (stress 1e-4, force 1e-3; hold 0)
-/// or a tight one (1e-8 and 1e-7; hold 1).
+/// or a tight one (1e-8 and 1e-7; hold 1: the references of the elastic and rupture states).
 void BM_Increment(benchmark::State& state) {
   const micro::VolumeElement& start = compressed_ve(static_cast<int>(state.range(0)));
   DynamicsSettings s;
@@ -192,6 +192,8 @@ BENCHMARK(BM_Increment)
     ->ArgsProduct({{0, 1, 2}, {0, 2}, {0}})
     ->Args({0, 0, 1})
     ->Args({0, 2, 1})
+    ->Args({1, 0, 1})
+    ->Args({1, 2, 1})
     ->ArgNames({"state", "solver", "hold"})
     ->Unit(benchmark::kMillisecond);
 
