@@ -33,7 +33,7 @@ struct DynamicsSettings {
   bool hold_ruptures = false;
   VeSolver solver = VeSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
-  double implicit_substep = 5.0e-4;  ///< largest |ΔF − I| of one implicit sub-increment
+  double implicit_substep = 5.0e-4;  ///< largest |ΔF| of one implicit sub-increment (F = H·H0⁻¹)
   /// A trial whose hold (the DEM steps after its ramp) lasted more than this many hold windows
   /// kept rearranging at a fixed cell: an avalanche, which the later trials of its load step
   /// start from (VolumePoint). 0: never, every trial starts from the committed state.

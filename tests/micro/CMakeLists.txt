@@ -13,6 +13,7 @@ add_executable(csm_micro_tests
   test_volume_point.cpp
   test_hold_test.cpp
   test_implicit_increment.cpp
+  test_implicit_active_set.cpp
   test_trial_at_rest.cpp)
 target_link_libraries(csm_micro_tests PRIVATE csm_micro GTest::gtest_main)
 target_include_directories(csm_micro_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
