@@ -33,6 +33,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   if (trial_answers(F)) {
     r = trial_response_;
     r.dem_steps = 0;
+    r.avalanche = false;  // counted once, by the evaluation that ran it
   } else {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial =
@@ -42,7 +43,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
-    // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond the peak").
+    // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond 2 %").
     trial.grains.stop();
     NeighbourList list =
         from_trial ? std::move(trial_list_) : (step_start_ ? step_start_list_ : committed_list_);

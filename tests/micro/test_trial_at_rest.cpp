@@ -91,7 +91,11 @@ TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollbac
   ASSERT_TRUE(first.converged) << first.failure;
   ASSERT_GT(first.hold_steps, testing::quasi_static().hold_window);
   ASSERT_TRUE(point.has_step_start());
+  EXPECT_TRUE(first.avalanche);
   const VolumeElement after = *point.trial();
+  const VeResponse again = point.evaluate(axial(1e-3), false);  // the same trial, from memory
+  EXPECT_EQ(again.dem_steps, 0);
+  EXPECT_FALSE(again.avalanche) << "an avalanche is counted once, by the run that met it";
   const VeResponse next = point.evaluate(axial(1.2e-3), false);
   ASSERT_TRUE(next.converged) << next.failure;
 
