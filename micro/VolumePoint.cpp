@@ -38,16 +38,15 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial =
         dynamics_.trial_start == TrialStart::last_trial && trial_ && trial_response_.converged;
-    // The step's start: the committed state, or the trial an avalanche made the start.
     const VolumeElement& start_state = step_start_ ? *step_start_ : committed_;
-    const NeighbourList& start_list = step_start_ ? step_start_list_ : committed_list_;
     VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : start_state);
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
     // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond 2 %").
     trial.grains.stop();
-    NeighbourList list = from_trial ? std::move(trial_list_) : start_list;
+    NeighbourList list =
+        from_trial ? std::move(trial_list_) : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
     if (!from_trial && avalanched(r)) {
       step_start_ = trial;
