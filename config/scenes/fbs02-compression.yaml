@@ -65,7 +65,10 @@ dem:
   # of the VEs' noise").
   stress_tolerance: 1.0e-4
   force_tolerance: 1.0e-3
-  max_steps: 20000
+  # A band VE late in the branch can lose its skeleton: at 6.3 % gp 47, compressed by a further
+  # 1e-5, collapses from 7.5 MPa to 17 kPa over 62 000 DEM steps. 20 000 stopped the run there
+  # (docs/VALIDATION.md, "Beyond 2 %"); a trial of a settled VE ends long before the budget.
+  max_steps: 200000
   # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
   # held intact; the bonds overloaded at a converged solution break in the rupture passes of
   # solver.max_rupture_passes, and the step is solved again.

@@ -47,6 +47,7 @@ TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
   EXPECT_EQ(compression.solver.max_rupture_passes, 20);
   EXPECT_EQ(compression.path.control, PathControl::lateral);
   EXPECT_EQ(compression.dem.avalanche_windows, 50);
+  EXPECT_EQ(compression.dem.max_steps, 200000);
   extension.name = compression.name;
   extension.loading.test = compression.loading.test;
   extension.loading.final_axial_strain = compression.loading.final_axial_strain;
