@@ -11,7 +11,8 @@
 namespace csm::comm {
 
 /// A history-dependent point: trial evaluation from its committed state, commit, rollback, the
-/// rupture pass of a load step (macro::MaterialPoints::break_overloaded_bonds),
+/// rupture pass of a load step (macro::MaterialPoints::break_overloaded_bonds), the permission
+/// to take avalanches as step starts (allow_avalanche_starts),
 /// Boost.Serialization of its committed state (for migration between ranks) and a flat typed
 /// form (for checkpoints). Default-constructible so that an archive can be loaded into it.
 template <class P>
@@ -23,6 +24,7 @@ concept FarmPoint = std::default_initializable<P> && std::movable<P> &&
   p.commit();
   p.rollback();
   { p.break_overloaded_bonds() } -> std::convertible_to<std::int64_t>;
+  p.allow_avalanche_starts();
   { cp.flatten() } -> std::same_as<micro::FlatState>;
   { P::unflatten(flat) } -> std::same_as<P>;
   oa << cp;

@@ -23,7 +23,8 @@ enum class FarmCommand : int {
   migrate = 4,
   checkpoint = 5,
   stop = 6,
-  rupture_pass = 7
+  rupture_pass = 7,
+  avalanche_starts = 8
 };
 
 /// Message tags of the farm (kept apart from anything else on the communicator).

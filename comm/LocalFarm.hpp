@@ -49,6 +49,10 @@ class LocalFarm final : public macro::MaterialPoints {
     return broken;
   }
 
+  void allow_avalanche_starts() override {
+    for (P& p : points_) p.allow_avalanche_starts();
+  }
+
   /// The load step reported in FarmError messages.
   void set_load_step(std::int64_t step) { step_ = step; }
 

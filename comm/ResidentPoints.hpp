@@ -75,6 +75,10 @@ class ResidentPoints final : public PointHost {
     return broken;
   }
 
+  void allow_avalanche_starts() override {
+    for (auto& [gp, point] : points_) point.allow_avalanche_starts();
+  }
+
   [[nodiscard]] std::vector<std::pair<std::size_t, micro::FlatState>> flatten() const override {
     std::vector<std::pair<std::size_t, micro::FlatState>> flat;
     flat.reserve(points_.size());

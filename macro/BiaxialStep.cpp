@@ -92,6 +92,10 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, St
 
 // Tries state.increment, cutting it after each failure, until a step converges or the
 // increment falls below min_increment. The last step is trimmed to land on the final strain.
+// The first attempt keeps DESIGN.md's contract (every trial from the committed state and the
+// step's ruptures); after a failure the points may take avalanches as their step's start
+// (MaterialPoints::allow_avalanche_starts), the one event a solve from the committed state
+// cannot pass (docs/VALIDATION.md, "Beyond 2 %").
 // Under path following the step still prescribes the platen, as the control constraint
 // "measure of the platen = its target".
 StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
@@ -115,6 +119,7 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
+    points.allow_avalanche_starts();
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
                                 attempt.report.iterates});
     state.increment *= stepping_.cut_factor;
@@ -124,7 +129,8 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
 
 // The secant predictor in (u, λ) scaled to the control increment: the measure is linear, so the
 // prediction meets the step's target and the Newton corrections keep it. A measure that did
-// not grow over the last step cannot be extrapolated: the attempt fails, naming it.
+// not grow over the last step cannot be extrapolated: the attempt fails, naming it. Failures
+// are cut, and allow avalanches, as in solve_step.
 StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& points,
                                          BiaxialObserver& observer, MacroState& state,
                                          const Eigen::VectorXd& u, double level) const {
@@ -158,6 +164,7 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
+    points.allow_avalanche_starts();
     observer.on_failed_attempt({state.step + 1, state.control_increment,
                                 failure_text(attempt.report), attempt.report.iterates});
     state.control_increment *= stepping_.cut_factor;

@@ -74,6 +74,11 @@ class MaterialPoints {
   /// start with it broken. Returns the number of bonds broken; materials without bonds break
   /// none. A `rollback` forgets the step's ruptures, a `commit` keeps them.
   virtual std::int64_t break_overloaded_bonds() { return 0; }
+
+  /// After a failed attempt of a load step: until the next `commit`, a trial that avalanches
+  /// (`dem.avalanche_windows`) is the start of its point's later trials in the step. Points
+  /// without avalanches ignore it.
+  virtual void allow_avalanche_starts() {}
 };
 
 }  // namespace csm::macro

@@ -21,8 +21,8 @@ class GrainLu {
   GrainLu();
   ~GrainLu();
   GrainLu(const GrainLu&) : GrainLu() {}
-  GrainLu& operator=(const GrainLu&) {
-    clear();
+  GrainLu& operator=(const GrainLu& other) {
+    if (this != &other) clear();
     return *this;
   }
 

@@ -71,7 +71,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
 }
 
 bool VolumePoint::avalanched(const VeResponse& r) const {
-  return dynamics_.avalanche_windows > 0 && r.converged &&
+  return avalanche_starts_ && dynamics_.avalanche_windows > 0 && r.converged &&
          r.hold_steps > static_cast<std::int64_t>(dynamics_.avalanche_windows) *
                             static_cast<std::int64_t>(dynamics_.hold_window);
 }
@@ -154,6 +154,7 @@ void VolumePoint::commit() {
   committed_ = std::move(*trial_);
   committed_list_ = std::move(trial_list_);
   rollback();
+  avalanche_starts_ = false;
 }
 
 }  // namespace csm::micro

@@ -19,12 +19,16 @@
 /// trial to the step's ruptures, which every later trial of the step breaks before it is
 /// driven; `commit` adopts them with the trial, `rollback` forgets them (a cut step finds its own).
 ///
-/// With `dynamics.avalanche_windows` > 0 a trial whose relaxation kept rearranging at the fixed
-/// cell for more than that many hold windows (an avalanche: the VE passed a fold of its
-/// quasi-static response, where the state it started from ceased to be stable) becomes the
-/// start of the step's later trials, as a rupture does: their answers are then smooth about
-/// the state after the avalanche, where from the committed state they would jump between the
-/// two sides of the fold from one Newton iterate to the next. `commit` and `rollback` end it.
+/// With `dynamics.avalanche_windows` > 0, once the macro side has called
+/// `allow_avalanche_starts` (after a failed attempt of the load step), a trial whose relaxation
+/// kept rearranging at the fixed cell for more than that many hold windows (an avalanche: the
+/// VE passed a fold of its quasi-static response, where the state it started from ceased to be
+/// stable) becomes the start of the step's later trials, as a rupture does: their answers are
+/// then smooth about the state after the avalanche, where from the committed state they would
+/// jump between the two sides of the fold from one Newton iterate to the next. `rollback` drops
+/// the start, `commit` ends the permission too: a step that converges from the committed state
+/// never takes one, so its evaluations are functions of the committed state, F and the step's
+/// ruptures alone.
 #include "micro/ContactParameters.hpp"
 #include "micro/GrainLu.hpp"
 #include "micro/NeighbourList.hpp"
@@ -63,6 +67,9 @@ class VolumePoint {
   /// step's ruptures and returns how many; the next evaluation drives a new trial with them
   /// broken. 0 without a converged trial.
   std::int64_t break_overloaded_bonds();
+  /// From now to the next commit, a trial that avalanches is the start of the step's later
+  /// trials (dynamics.avalanche_windows); called after a failed attempt of the load step.
+  void allow_avalanche_starts() { avalanche_starts_ = true; }
   /// Whether a trial of this step avalanched, so that the step's later trials start from it.
   [[nodiscard]] bool has_step_start() const { return step_start_.has_value(); }
   /// How many bonds the macro side has broken in this step so far.
@@ -86,7 +93,10 @@ class VolumePoint {
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
     ar& committed_& contact_& dynamics_& tangent_;
-    if (Archive::is_loading::value) rollback();
+    if (Archive::is_loading::value) {
+      rollback();
+      avalanche_starts_ = false;
+    }
   }
 
  private:
@@ -119,6 +129,7 @@ class VolumePoint {
   // The state this step's trials start from once one of them avalanched (and its list).
   std::optional<VolumeElement> step_start_;
   NeighbourList step_start_list_{0.0};
+  bool avalanche_starts_ = false;  ///< allow_avalanche_starts() called since the last commit
   // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};

@@ -76,9 +76,10 @@ dem:
   # After the peak a band VE's quasi-static response has folds: past one, it avalanches at a
   # fixed cell (~1900 DEM steps of hold; at step 130, 199 of 200 trials of an increment up to
   # 5e-4 hold for at most 500), and from the committed state the Newton iterates meet it on one
-  # side or the other, so no step converges (the run stopped at 2.05 %). A trial that held for
-  # more than 50 windows (500 steps) is taken as its step's start, as a rupture is
-  # (docs/VALIDATION.md, "Beyond 2 %"); curve.csv's avalanches counts them.
+  # side or the other, so no step converges (the run stopped at 2.05 %). In a step whose first
+  # attempt failed, a trial that held for more than 50 windows (500 steps) is taken as its
+  # step's start, as a rupture is (docs/VALIDATION.md, "Beyond 2 %"); curve.csv's avalanches
+  # counts them.
   avalanche_windows: 50
 
 tangent:

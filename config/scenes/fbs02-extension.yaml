@@ -74,9 +74,9 @@ dem:
   # held intact; the bonds overloaded at a converged solution break in the rupture passes of
   # solver.max_rupture_passes, and the step is solved again.
   trial_start: committed
-  # A trial that held for more than 50 windows (500 DEM steps) avalanched past a fold of the
-  # VE's response and is taken as its step's start, as in fbs02-compression.yaml (the two paper
-  # scenes differ only in the test and its strain); measured only in compression so far.
+  # In a step whose first attempt failed, a trial that held for more than 50 windows (500 DEM
+  # steps) avalanched past a fold of the VE's response and is taken as its step's start, as in
+  # fbs02-compression.yaml (the two paper scenes differ only in the test and its strain).
   avalanche_windows: 50
 
 tangent:

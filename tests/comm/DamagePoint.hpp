@@ -97,6 +97,8 @@ class DamagePoint {
     bond_reported_ = true;
     return 1;
   }
+  /// A damage law has no avalanches.
+  void allow_avalanche_starts() {}
 
   [[nodiscard]] double kappa() const { return kappa_; }
   [[nodiscard]] const std::vector<double>& history() const { return history_; }

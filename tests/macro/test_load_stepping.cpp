@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 
 namespace csm::macro {
 namespace {
@@ -106,6 +107,45 @@ TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
     EXPECT_EQ(attempts.rows[k].dem_evaluations, calls * (gps - 1)) << k;
     EXPECT_EQ(attempts.rows[k].dem_steps, calls * gps * (gps - 1) / 2) << k;
   }
+}
+
+/// Logs the calls the load stepping makes that end or change a step: 'c' commit, 'r' rollback,
+/// 'a' allow_avalanche_starts.
+class StepEventLog : public MaterialPoints {
+ public:
+  explicit StepEventLog(MaterialPoints& inner) : inner_(inner) {}
+  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
+  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                std::vector<PointResponse>& out) override {
+    inner_.evaluate(F_trial, want_tangent, out);
+  }
+  void commit() override {
+    inner_.commit();
+    events += 'c';
+  }
+  void rollback() override {
+    inner_.rollback();
+    events += 'r';
+  }
+  void allow_avalanche_starts() override { events += 'a'; }
+  std::string events;
+
+ private:
+  MaterialPoints& inner_;
+};
+
+// The cutback sequence of CutbackOnAFailedPointThenGrowth: every step's first attempt is made
+// under the committed-state contract, and only a failed attempt lets the points take
+// avalanches as step starts, until the step commits.
+TEST(LoadStepping, AvalanchesAreAllowedOnlyAfterAFailedAttempt) {
+  BiaxialTest test(small_specimen(), cutback_stepping());
+  NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                           -7e6 * Tensor2::Identity());
+  StepEventLog log(elastic);
+  FailingPointWrapper points(log, 0, 0.003);
+  Attempts attempts;
+  ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
+  EXPECT_EQ(log.events, "racracracc");
 }
 
 TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {

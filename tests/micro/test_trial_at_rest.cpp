@@ -1,6 +1,7 @@
 // Where a Gauss point's trial starts: from its committed configuration at rest (the velocities
-// and Gear derivatives a dynamic relaxation ended with never change the answer), or, once a
-// trial of the step avalanched (dem.avalanche_windows), from that trial.
+// and Gear derivatives a dynamic relaxation ended with never change the answer), or, once the
+// macro side allowed it after a failed attempt and a trial of the step avalanched
+// (dem.avalanche_windows), from that trial.
 #include "MicroTestSupport.hpp"
 #include "micro/VolumePoint.hpp"
 
@@ -85,8 +86,22 @@ VolumePoint eager_point() {
   return VolumePoint(testing::prepared_ve(), testing::table1(), eager, {});
 }
 
+TEST(TrialAtRest, WithoutAFailedAttemptEveryTrialStartsFromTheCommittedState) {
+  VolumePoint point = eager_point();
+  VolumePoint plain(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
+  for (const double strain : {1e-3, 1.2e-3}) {
+    const VeResponse a = point.evaluate(axial(strain), false);
+    ASSERT_TRUE(a.converged) << a.failure;
+    ASSERT_GT(a.hold_steps, testing::quasi_static().hold_window);  // long enough to count
+    EXPECT_FALSE(a.avalanche);
+    EXPECT_FALSE(point.has_step_start());
+    EXPECT_TRUE(same_bits(a.piola, plain.evaluate(axial(strain), false).piola));
+  }
+}
+
 TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollback) {
   VolumePoint point = eager_point();
+  point.allow_avalanche_starts();
   const VeResponse first = point.evaluate(axial(1e-3), false);
   ASSERT_TRUE(first.converged) << first.failure;
   ASSERT_GT(first.hold_steps, testing::quasi_static().hold_window);
@@ -104,13 +119,20 @@ TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollbac
   const VeResponse expected = by_hand.evaluate(axial(1.2e-3), false);
   EXPECT_TRUE(same_bits(next.piola, expected.piola));
 
-  // A rollback forgets it: the next trial starts from the committed state again.
+  // A rollback forgets the start, not the permission: the cut attempt's first trial starts
+  // from the committed state and, avalanching, becomes the start again.
   point.rollback();
   EXPECT_FALSE(point.has_step_start());
   VolumePoint fresh(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
-  EXPECT_TRUE(same_bits(point.evaluate(axial(1.2e-3), false).piola,
-                        fresh.evaluate(axial(1.2e-3), false).piola));
+  const VeResponse cut = point.evaluate(axial(1.2e-3), false);
+  EXPECT_TRUE(same_bits(cut.piola, fresh.evaluate(axial(1.2e-3), false).piola));
+  EXPECT_TRUE(cut.avalanche);
+  EXPECT_TRUE(point.has_step_start());
+
+  // A commit ends both: the next step starts under the committed-state contract.
   point.commit();
+  EXPECT_FALSE(point.has_step_start());
+  EXPECT_FALSE(point.evaluate(axial(1.4e-3), false).avalanche);
   EXPECT_FALSE(point.has_step_start());
 }
 
@@ -118,6 +140,7 @@ TEST(TrialAtRest, AHoldShorterThanTheAvalancheWindowsChangesNothing) {
   DynamicsSettings patient = testing::quasi_static();
   patient.avalanche_windows = 1000000;
   VolumePoint point(testing::prepared_ve(), testing::table1(), patient, {});
+  point.allow_avalanche_starts();
   VolumePoint plain(testing::prepared_ve(), testing::table1(), testing::quasi_static(), {});
   for (const double strain : {1e-3, 1.2e-3}) {
     const VeResponse a = point.evaluate(axial(strain), false);

@@ -74,14 +74,16 @@ rank_variant(paper_solver checkpoint_0003.h5
              --set solver.max_rupture_passes=10 --set path.control=lateral
              --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
 
-# The paper solver with avalanches taken as their step's start (dem.avalanche_windows): at 5
-# windows most smoke VEs' trials count as one (48-88 of a step's evaluations), so the step
-# starts, their end at commit and rollback and the restarts are all exercised.
+# The paper solver with avalanches taken as their step's start (dem.avalanche_windows), which
+# only the attempts after a failed one may do: with 2 Newton iterations an attempt, step 6's
+# first attempt fails, and at 5 windows 40 of its cut attempt's smoke VE trials count as
+# avalanches, so the permission, the step starts, their end at commit and the restart from
+# step 3 are all exercised.
 rank_variant(avalanche checkpoint_0003.h5
              --set tangent.kind=condensed --set dem.trial_start=committed
              --set solver.max_rupture_passes=10 --set path.control=lateral
              --set loading.final_axial_strain=0.008 --set checkpoint.every=3
-             --set dem.avalanche_windows=5)
+             --set dem.avalanche_windows=5 --set solver.max_iterations=2)
 
 # The implicit VE increment (dem.solver auto: the implicit increment, and dynamic relaxation
 # where it does not converge; condensed tangent): the implicit solves, their kept KLU pivots and
