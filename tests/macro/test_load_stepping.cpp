@@ -64,29 +64,44 @@ TEST(LoadStepping, CutbackOnAFailedPointThenGrowth) {
   EXPECT_TRUE(attempts.stopped);
 }
 
-/// Reports gp·1 DEM steps for gp g on every evaluation (gp 0: none) and counts the evaluations
-/// of each load step, failed attempts included.
-class CostlyPoints : public MaterialPoints {
+/// Passes every call to the wrapped points (which it does not own); the test wrappers below
+/// override what they observe.
+class ForwardingPoints : public MaterialPoints {
  public:
-  explicit CostlyPoints(MaterialPoints& inner) : inner_(inner) {}
+  explicit ForwardingPoints(MaterialPoints& inner) : inner_(inner) {}
   [[nodiscard]] std::size_t size() const override { return inner_.size(); }
   void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
                 std::vector<PointResponse>& out) override {
     inner_.evaluate(F_trial, want_tangent, out);
+  }
+  void commit() override { inner_.commit(); }
+  void rollback() override { inner_.rollback(); }
+  void allow_avalanche_starts() override { inner_.allow_avalanche_starts(); }
+
+ private:
+  MaterialPoints& inner_;
+};
+
+/// Reports gp·1 DEM steps for gp g on every evaluation (gp 0: none) and counts the evaluations
+/// of each load step, failed attempts included.
+class CostlyPoints : public ForwardingPoints {
+ public:
+  using ForwardingPoints::ForwardingPoints;
+  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                std::vector<PointResponse>& out) override {
+    ForwardingPoints::evaluate(F_trial, want_tangent, out);
     for (std::size_t gp = 0; gp < out.size(); ++gp)
       out[gp].stats.dem_steps = static_cast<std::int64_t>(gp);
     ++calls_;
   }
   void commit() override {
-    inner_.commit();
+    ForwardingPoints::commit();
     calls_per_step.push_back(calls_);
     calls_ = 0;
   }
-  void rollback() override { inner_.rollback(); }
   std::vector<std::int64_t> calls_per_step;
 
  private:
-  MaterialPoints& inner_;
   std::int64_t calls_ = 0;
 };
 
@@ -111,27 +126,22 @@ TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
 
 /// Logs the calls the load stepping makes that end or change a step: 'c' commit, 'r' rollback,
 /// 'a' allow_avalanche_starts.
-class StepEventLog : public MaterialPoints {
+class StepEventLog : public ForwardingPoints {
  public:
-  explicit StepEventLog(MaterialPoints& inner) : inner_(inner) {}
-  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
-  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
-                std::vector<PointResponse>& out) override {
-    inner_.evaluate(F_trial, want_tangent, out);
-  }
+  using ForwardingPoints::ForwardingPoints;
   void commit() override {
-    inner_.commit();
+    ForwardingPoints::commit();
     events += 'c';
   }
   void rollback() override {
-    inner_.rollback();
+    ForwardingPoints::rollback();
     events += 'r';
   }
-  void allow_avalanche_starts() override { events += 'a'; }
+  void allow_avalanche_starts() override {
+    ForwardingPoints::allow_avalanche_starts();
+    events += 'a';
+  }
   std::string events;
-
- private:
-  MaterialPoints& inner_;
 };
 
 // The cutback sequence of CutbackOnAFailedPointThenGrowth: every step's first attempt is made
