@@ -73,7 +73,8 @@ class ReportPageTest(unittest.TestCase):
         self.assertIn(">20.0 MPa (21 rows)</td>", comparison_row(page, "plateau q, mean over 5–7 %"))
         with open(os.path.join(self.run_dir, "post", "shear_band.json"), encoding="utf-8") as f:
             band = json.load(f)
-        self.assertIn(f">{band['inclination_deg']:.1f}° at 3 % (step 3)</td>",
+        self.assertIn(f">{band['inclination_deg']:.1f}° ± {band['resolution_deg']:.0f}° (one gp "
+                      "spacing over the band) at 3 % (step 3)</td>",
                       comparison_row(page, "band inclination to the horizontal"))
         with open(os.path.join(self.run_dir, "post", "band_sections.json"), encoding="utf-8") as f:
             core = json.load(f)["core_max_void_ratio"]

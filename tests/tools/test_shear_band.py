@@ -38,6 +38,17 @@ class BandGeometryTest(unittest.TestCase):
             self.assertAlmostEqual(found.angle_deg, angle, delta=1.0)
             self.assertAlmostEqual(found.inclination_deg, min(angle, 180 - angle), delta=1.0)
 
+    def test_angular_resolution_of_a_grid(self):
+        # A 0.005-spaced grid in the rectangle, the band along its diagonal (chord 0.1118).
+        x, y = np.meshgrid(np.arange(0.0025, 0.05, 0.005), np.arange(0.0025, 0.1, 0.005))
+        points = np.column_stack([x.ravel(), y.ravel()])
+        diagonal = math.degrees(math.atan2(0.1, 0.05))
+        found = band.Band(np.array([0.025, 0.05]), np.array([0.05, 0.1]) / math.hypot(0.05, 0.1),
+                          np.array([-0.1, 0.05]) / math.hypot(0.05, 0.1), diagonal,
+                          (-math.hypot(0.05, 0.1) / 2, math.hypot(0.05, 0.1) / 2), 0.8)
+        self.assertAlmostEqual(band.angular_resolution_deg(found, points),
+                               math.degrees(math.atan2(0.005, math.hypot(0.05, 0.1))), places=10)
+
     def test_chord_of_a_diagonal_line_in_the_rectangle(self):
         centre, direction = np.array([0.025, 0.05]), np.array([0.05, 0.1]) / math.hypot(0.05, 0.1)
         low, high = band.chord_in_outline(centre, direction, RECTANGLE)
@@ -87,6 +98,8 @@ class ShearBandToolTest(unittest.TestCase):
     def test_known_angle_and_thickness_in_the_reference_configuration(self):
         summary = self.run_tool("fine", "--configuration", "reference")
         self.assertAlmostEqual(summary["inclination_deg"], ANGLE, delta=2.0)
+        self.assertGreater(summary["resolution_deg"], 0.0)
+        self.assertLess(summary["resolution_deg"], 10.0)
         self.assertEqual(summary["rises_to_the"], "right")
         self.assertTrue(summary["localised"])
         self.assertAlmostEqual(summary["thickness_m"] / CORE_WIDTH, 1.0, delta=0.15)

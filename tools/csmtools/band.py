@@ -144,6 +144,18 @@ def band_thickness(band, zones, areas):
     return float(np.sum(np.asarray(areas)[np.asarray(zones) == 1]) / band.length)
 
 
+def angular_resolution_deg(band, points):
+    """The angle one gp spacing subtends over the band's chord, atan(h / length), h the median
+    distance from a gp to its nearest neighbour: moving the gps that define one end of the
+    axis by one row turns it by about this much, so band angles closer than it are not told
+    apart by the mesh."""
+    points = np.asarray(points, float)
+    gaps = np.linalg.norm(points[:, None, :] - points[None, :, :], axis=2)
+    np.fill_diagonal(gaps, np.inf)
+    spacing = float(np.median(gaps.min(axis=1)))
+    return float(np.degrees(np.arctan2(spacing, band.length)))
+
+
 def section(band, points, fraction, half_width):
     """Indices of the gps within `half_width` of the line across the band at `fraction` of its
     chord, ordered by signed distance to the axis."""

@@ -75,7 +75,9 @@ def _band(run):
     where = f"at {_percent(band['axial_strain'])} (step {band['step']})"
     if not band["localised"]:
         return _cell(f"no localised band {where}", "short")
-    return _cell(f"{band['inclination_deg']:.1f}° {where}")
+    resolution = band.get("resolution_deg")
+    spread = f" ± {resolution:.0f}° (one gp spacing over the band)" if resolution else ""
+    return _cell(f"{band['inclination_deg']:.1f}°{spread} {where}")
 
 
 def _core(run):

@@ -126,6 +126,7 @@ def run(args):
         "tool": "shear_band", "fields": path, "step": step["step"],
         "axial_strain": step["axial_strain"], "configuration": args.configuration,
         "angle_deg": band.angle_deg, "inclination_deg": band.inclination_deg,
+        "resolution_deg": geometry.angular_resolution_deg(band, result["points"]),
         "rises_to_the": "right" if band.angle_deg < 90 else "left",
         "centre_m": band.centre, "direction": band.direction, "length_m": band.length,
         "thickness_m": result["thickness"], "far_field_von_mises": result["far"],
