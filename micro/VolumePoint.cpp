@@ -38,17 +38,26 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A failed trial is no state to continue from: that iterate starts from the committed one.
     const bool from_trial =
         dynamics_.trial_start == TrialStart::last_trial && trial_ && trial_response_.converged;
+    // After a rupture pass the bonds break where they were overloaded: in the converged trial,
+    // which relaxes with them broken, and is the start of the step's later trials.
+    const bool after_rupture = !from_trial && rupture_start_pending_ && trial_;
     const VolumeElement& start_state = step_start_ ? *step_start_ : committed_;
-    VolumeElement trial = with_step_ruptures(from_trial ? std::move(*trial_) : start_state);
+    VolumeElement trial =
+        with_step_ruptures(from_trial || after_rupture ? std::move(*trial_) : start_state);
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
     // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond 2 %").
     trial.grains.stop();
-    NeighbourList list =
-        from_trial ? std::move(trial_list_) : (step_start_ ? step_start_list_ : committed_list_);
+    NeighbourList list = from_trial || after_rupture
+                             ? std::move(trial_list_)
+                             : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
-    if (!from_trial && avalanched(r)) {
+    rupture_start_pending_ = false;
+    if (after_rupture && r.converged) {
+      step_start_ = trial;
+      step_start_list_ = list;
+    } else if (!from_trial && !after_rupture && avalanched(r)) {
       step_start_ = trial;
       step_start_list_ = list;
       r.avalanche = true;
@@ -145,7 +154,10 @@ std::int64_t VolumePoint::break_overloaded_bonds() {
     ++added;
   }
   std::sort(step_ruptures_.begin(), step_ruptures_.end());
-  if (added > 0) trial_response_.converged = false;  // the trial no longer answers
+  if (added > 0) {
+    trial_response_.converged = false;  // the trial no longer answers
+    rupture_start_pending_ = true;
+  }
   return added;
 }
 

@@ -16,8 +16,14 @@
 /// With `dynamics.hold_ruptures` the rupture set of a load step is the macro side's: a trial
 /// keeps every bond intact whatever its ζ (an evaluation is a function of the committed state,
 /// F and the step's ruptures), `break_overloaded_bonds` adds the bonds with ζ > 1 at the last
-/// trial to the step's ruptures, which every later trial of the step breaks before it is
-/// driven; `commit` adopts them with the trial, `rollback` forgets them (a cut step finds its own).
+/// trial to the step's ruptures. They break where they were overloaded: the next evaluation (at
+/// the converged F, where the macro side's next solve starts) relaxes that converged trial with
+/// them broken, and its relaxed state is the start of the step's later trials, so each pass's
+/// trials are functions of the converged states of the passes before and the rupture set. A
+/// trial from the committed state with the bond missing from the start of the increment would
+/// instead repeat the rupture's relaxation at every iterate, and miss the energy it releases
+/// under load. `commit` adopts the ruptures with the trial, `rollback` forgets them (a cut step
+/// finds its own).
 ///
 /// With `dynamics.avalanche_windows` > 0, once the macro side has called
 /// `allow_avalanche_starts` (after a failed attempt of the load step), a trial whose relaxation
@@ -60,12 +66,13 @@ class VolumePoint {
   void rollback() {
     trial_.reset();
     step_start_.reset();
+    rupture_start_pending_ = false;
     step_ruptures_.clear();
     tangent_factors_.clear();
   }
   /// Adds the intact bonds whose rupture index exceeds 1 at the last converged trial to the
-  /// step's ruptures and returns how many; the next evaluation drives a new trial with them
-  /// broken. 0 without a converged trial.
+  /// step's ruptures and returns how many; the next evaluation relaxes that trial with them
+  /// broken and starts the step's later trials from it. 0 without a converged trial.
   std::int64_t break_overloaded_bonds();
   /// From now to the next commit, a trial that avalanches is the start of the step's later
   /// trials (dynamics.avalanche_windows); called after a failed attempt of the load step.
@@ -129,7 +136,8 @@ class VolumePoint {
   // The state this step's trials start from once one of them avalanched (and its list).
   std::optional<VolumeElement> step_start_;
   NeighbourList step_start_list_{0.0};
-  bool avalanche_starts_ = false;  ///< allow_avalanche_starts() called since the last commit
+  bool avalanche_starts_ = false;       ///< allow_avalanche_starts() called since the last commit
+  bool rupture_start_pending_ = false;  ///< the next trial relaxes the ruptures of a pass
   // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};

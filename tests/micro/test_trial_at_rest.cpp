@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 namespace csm::micro {
@@ -134,6 +135,37 @@ TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollbac
   EXPECT_FALSE(point.has_step_start());
   EXPECT_FALSE(point.evaluate(axial(1.4e-3), false).avalanche);
   EXPECT_FALSE(point.has_step_start());
+}
+
+// A rupture pass breaks the bonds where they were overloaded: the next trial (at the converged
+// F, where the macro side's next solve starts) relaxes the converged trial with them broken,
+// and the step's later trials start from that relaxed state, at rest.
+TEST(TrialAtRest, ARupturePassRelaxesTheConvergedTrialAndTheStepGoesOnFromIt) {
+  DynamicsSettings held = testing::quasi_static();
+  held.hold_ruptures = true;
+  VolumePoint point(testing::prepared_ve(), testing::table1(), held, {});
+  const double strain = 2e-2;
+  const VeResponse loaded = point.evaluate(axial(strain), false);
+  ASSERT_TRUE(loaded.converged) << loaded.failure;
+  ASSERT_EQ(loaded.broken_bonds, 0);
+  const std::int64_t broken = point.break_overloaded_bonds();
+  ASSERT_GT(broken, 0);
+  EXPECT_FALSE(point.has_step_start());
+
+  const VeResponse relaxed = point.evaluate(axial(strain), false);
+  ASSERT_TRUE(relaxed.converged) << relaxed.failure;
+  EXPECT_EQ(relaxed.broken_bonds, broken);
+  EXPECT_TRUE(point.has_step_start());
+  EXPECT_FALSE(relaxed.avalanche) << "a rupture pass is no avalanche";
+
+  VolumePoint by_hand(*point.trial(), testing::table1(), held, {});
+  const VeResponse next = point.evaluate(axial(1.1 * strain), false);
+  ASSERT_TRUE(next.converged) << next.failure;
+  EXPECT_TRUE(same_bits(next.piola, by_hand.evaluate(axial(1.1 * strain), false).piola));
+
+  point.rollback();
+  EXPECT_FALSE(point.has_step_start());
+  EXPECT_EQ(point.evaluate(axial(strain), false).broken_bonds, 0);
 }
 
 TEST(TrialAtRest, AHoldShorterThanTheAvalancheWindowsChangesNothing) {
