@@ -24,7 +24,7 @@ concept FarmPoint = std::default_initializable<P> && std::movable<P> &&
   p.commit();
   p.rollback();
   { p.break_overloaded_bonds() } -> std::convertible_to<std::int64_t>;
-  p.allow_avalanche_starts();
+  { p.allow_avalanche_starts() } -> std::convertible_to<std::int64_t>;
   { cp.flatten() } -> std::same_as<micro::FlatState>;
   { P::unflatten(flat) } -> std::same_as<P>;
   oa << cp;

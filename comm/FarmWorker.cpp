@@ -54,7 +54,7 @@ bool serve_one(FarmLayout& layout, PointHost& points, const std::vector<double>&
       (void)sum_over_ranks(layout, points.break_overloaded_bonds());
       return true;
     case FarmCommand::avalanche_starts:
-      points.allow_avalanche_starts();
+      (void)sum_over_ranks(layout, points.allow_avalanche_starts());
       return true;
     case FarmCommand::stop:
       return false;

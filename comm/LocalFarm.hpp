@@ -49,8 +49,10 @@ class LocalFarm final : public macro::MaterialPoints {
     return broken;
   }
 
-  void allow_avalanche_starts() override {
-    for (P& p : points_) p.allow_avalanche_starts();
+  std::int64_t allow_avalanche_starts() override {
+    std::int64_t allowed = 0;
+    for (P& p : points_) allowed += p.allow_avalanche_starts();
+    return allowed;
   }
 
   /// The load step reported in FarmError messages.

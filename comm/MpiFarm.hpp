@@ -135,10 +135,11 @@ class MpiFarm final : public macro::MaterialPoints {
     return sum_over_ranks(layout_, points_.break_overloaded_bonds());
   }
 
-  /// Master: every point may take avalanches as step starts until the next commit.
-  void allow_avalanche_starts() override {
+  /// Master: every point may take avalanches as step starts until the next commit; how many
+  /// points that newly allowed, an integer sum over the ranks.
+  std::int64_t allow_avalanche_starts() override {
     command(FarmCommand::avalanche_starts);
-    points_.allow_avalanche_starts();
+    return sum_over_ranks(layout_, points_.allow_avalanche_starts());
   }
 
   /// Master, between load steps: moves committed states so that gp is owned by target[gp];

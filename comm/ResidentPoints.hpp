@@ -75,8 +75,10 @@ class ResidentPoints final : public PointHost {
     return broken;
   }
 
-  void allow_avalanche_starts() override {
-    for (auto& [gp, point] : points_) point.allow_avalanche_starts();
+  std::int64_t allow_avalanche_starts() override {
+    std::int64_t allowed = 0;
+    for (auto& [gp, point] : points_) allowed += point.allow_avalanche_starts();
+    return allowed;
   }
 
   [[nodiscard]] std::vector<std::pair<std::size_t, micro::FlatState>> flatten() const override {

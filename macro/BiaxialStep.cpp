@@ -95,7 +95,9 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, St
 // The first attempt keeps DESIGN.md's contract (every trial from the committed state and the
 // step's ruptures); after a failure the points may take avalanches as their step's start
 // (MaterialPoints::allow_avalanche_starts), the one event a solve from the committed state
-// cannot pass (docs/VALIDATION.md, "Beyond 2 %").
+// cannot pass (docs/VALIDATION.md, "Beyond 2 %"). Where that changes some point, the same
+// increment is tried again first: the fold, not the increment's size, failed it, and cutting
+// would shrink every later step of a branch whose steps all meet one.
 // Under path following the step still prescribes the platen, as the control constraint
 // "measure of the platen = its target".
 StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
@@ -119,9 +121,9 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
-    points.allow_avalanche_starts();
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
                                 attempt.report.iterates});
+    if (points.allow_avalanche_starts() > 0) continue;  // the same increment, once, with them
     state.increment *= stepping_.cut_factor;
   }
   return attempt;
@@ -164,9 +166,9 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
-    points.allow_avalanche_starts();
     observer.on_failed_attempt({state.step + 1, state.control_increment,
                                 failure_text(attempt.report), attempt.report.iterates});
+    if (points.allow_avalanche_starts() > 0) continue;  // the same increment, once, with them
     state.control_increment *= stepping_.cut_factor;
   }
   return attempt;

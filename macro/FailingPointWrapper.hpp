@@ -18,7 +18,7 @@ class FailingPointWrapper : public MaterialPoints {
   void commit() override;
   void rollback() override;
   std::int64_t break_overloaded_bonds() override { return inner_.break_overloaded_bonds(); }
-  void allow_avalanche_starts() override { inner_.allow_avalanche_starts(); }
+  std::int64_t allow_avalanche_starts() override { return inner_.allow_avalanche_starts(); }
 
   /// How many trials of the chosen gp were failed on purpose.
   [[nodiscard]] int failures() const { return failures_; }

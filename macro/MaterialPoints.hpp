@@ -76,9 +76,10 @@ class MaterialPoints {
   virtual std::int64_t break_overloaded_bonds() { return 0; }
 
   /// After a failed attempt of a load step: until the next `commit`, a trial that avalanches
-  /// (`dem.avalanche_windows`) is the start of its point's later trials in the step. Points
-  /// without avalanches ignore it.
-  virtual void allow_avalanche_starts() {}
+  /// (`dem.avalanche_windows`) is the start of its point's later trials in the step. Returns
+  /// how many points this newly allows (0 when all were allowed already, or take no
+  /// avalanches), so that the caller retries the same increment only when it changes something.
+  virtual std::int64_t allow_avalanche_starts() { return 0; }
 };
 
 }  // namespace csm::macro

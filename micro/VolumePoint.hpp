@@ -76,7 +76,12 @@ class VolumePoint {
   std::int64_t break_overloaded_bonds();
   /// From now to the next commit, a trial that avalanches is the start of the step's later
   /// trials (dynamics.avalanche_windows); called after a failed attempt of the load step.
-  void allow_avalanche_starts() { avalanche_starts_ = true; }
+  /// 1 when this changes the point's answers (avalanches on and not yet allowed), else 0.
+  std::int64_t allow_avalanche_starts() {
+    const bool newly = dynamics_.avalanche_windows > 0 && !avalanche_starts_;
+    avalanche_starts_ = true;
+    return newly ? 1 : 0;
+  }
   /// Whether a trial of this step avalanched, so that the step's later trials start from it.
   [[nodiscard]] bool has_step_start() const { return step_start_.has_value(); }
   /// How many bonds the macro side has broken in this step so far.

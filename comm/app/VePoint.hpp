@@ -19,7 +19,7 @@ class VePoint {
   void commit() { point_.commit(); }
   void rollback() { point_.rollback(); }
   std::int64_t break_overloaded_bonds() { return point_.break_overloaded_bonds(); }
-  void allow_avalanche_starts() { point_.allow_avalanche_starts(); }
+  std::int64_t allow_avalanche_starts() { return point_.allow_avalanche_starts(); }
 
   [[nodiscard]] micro::FlatState flatten() const { return point_.flatten(); }
   static VePoint unflatten(const micro::FlatState& flat) {

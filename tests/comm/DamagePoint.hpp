@@ -98,7 +98,7 @@ class DamagePoint {
     return 1;
   }
   /// A damage law has no avalanches.
-  void allow_avalanche_starts() {}
+  std::int64_t allow_avalanche_starts() { return 0; }
 
   [[nodiscard]] double kappa() const { return kappa_; }
   [[nodiscard]] const std::vector<double>& history() const { return history_; }

@@ -76,7 +76,7 @@ class ForwardingPoints : public MaterialPoints {
   }
   void commit() override { inner_.commit(); }
   void rollback() override { inner_.rollback(); }
-  void allow_avalanche_starts() override { inner_.allow_avalanche_starts(); }
+  std::int64_t allow_avalanche_starts() override { return inner_.allow_avalanche_starts(); }
 
  private:
   MaterialPoints& inner_;
@@ -125,23 +125,32 @@ TEST(LoadStepping, EachRowCountsTheDemWorkOfItsStepFailedAttemptsIncluded) {
 }
 
 /// Logs the calls the load stepping makes that end or change a step: 'c' commit, 'r' rollback,
-/// 'a' allow_avalanche_starts.
+/// 'a' allow_avalanche_starts. With `avalanching`, the first allow_avalanche_starts of a step
+/// reports that it changed the points' answers.
 class StepEventLog : public ForwardingPoints {
  public:
   using ForwardingPoints::ForwardingPoints;
   void commit() override {
     ForwardingPoints::commit();
     events += 'c';
+    allowed_ = false;
   }
   void rollback() override {
     ForwardingPoints::rollback();
     events += 'r';
   }
-  void allow_avalanche_starts() override {
+  std::int64_t allow_avalanche_starts() override {
     ForwardingPoints::allow_avalanche_starts();
     events += 'a';
+    const bool newly = avalanching && !allowed_;
+    allowed_ = true;
+    return newly ? 1 : 0;
   }
+  bool avalanching = false;
   std::string events;
+
+ private:
+  bool allowed_ = false;
 };
 
 // The cutback sequence of CutbackOnAFailedPointThenGrowth: every step's first attempt is made
@@ -156,6 +165,26 @@ TEST(LoadStepping, AvalanchesAreAllowedOnlyAfterAFailedAttempt) {
   Attempts attempts;
   ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
   EXPECT_EQ(log.events, "racracracc");
+}
+
+// Points whose avalanches a failed attempt newly allows get the same increment once more
+// before it is cut: 0.004 fails twice (from the committed states, then with avalanches), 0.002
+// passes, in each of the three cut steps.
+TEST(LoadStepping, AFailedStepIsTriedAgainWithAvalanchesBeforeItIsCut) {
+  BiaxialTest test(small_specimen(), cutback_stepping());
+  NeoHookeanPoints elastic(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic,
+                           -7e6 * Tensor2::Identity());
+  StepEventLog log(elastic);
+  log.avalanching = true;
+  FailingPointWrapper points(log, 0, 0.003);
+  Attempts attempts;
+  ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
+  EXPECT_EQ(log.events, "raracraracraracc");
+  const std::vector<double> expected = {-0.004, -0.004, 0.002,  -0.004, -0.004,
+                                        0.002,  -0.004, -0.004, 0.002,  0.002};
+  ASSERT_EQ(attempts.increments.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_NEAR(attempts.increments[k], expected[k], 1e-15) << k;
 }
 
 TEST(LoadStepping, StopsBelowTheMinimumIncrementWithARestartableState) {
