@@ -44,6 +44,7 @@ struct FailedAttempt {
   double increment = 0.0;               ///< the increment that failed
   std::string reason;                   ///< SNES's reason and the failed gp, if any
   std::vector<NewtonIterate> iterates;  ///< what Newton did before giving up
+  bool retried = false;  ///< the same increment is tried again, with avalanches allowed
 };
 
 class BiaxialObserver {

@@ -121,10 +121,10 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
+    const bool retry = points.allow_avalanche_starts() > 0;  // the same increment, once, with them
     observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
-                                attempt.report.iterates});
-    if (points.allow_avalanche_starts() > 0) continue;  // the same increment, once, with them
-    state.increment *= stepping_.cut_factor;
+                                attempt.report.iterates, retry});
+    if (!retry) state.increment *= stepping_.cut_factor;
   }
   return attempt;
 }
@@ -166,10 +166,10 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     points.rollback();
+    const bool retry = points.allow_avalanche_starts() > 0;  // the same increment, once, with them
     observer.on_failed_attempt({state.step + 1, state.control_increment,
-                                failure_text(attempt.report), attempt.report.iterates});
-    if (points.allow_avalanche_starts() > 0) continue;  // the same increment, once, with them
-    state.control_increment *= stepping_.cut_factor;
+                                failure_text(attempt.report), attempt.report.iterates, retry});
+    if (!retry) state.control_increment *= stepping_.cut_factor;
   }
   return attempt;
 }

@@ -43,8 +43,8 @@ void ProgressReporter::on_step(const StepSnapshot& s) {
 
 void ProgressReporter::on_failed_attempt(const FailedAttempt& a) {
   char line[96];
-  std::snprintf(line, sizeof line, "step %d  increment %.4e failed, cutting back: ", a.step,
-                a.increment);
+  std::snprintf(line, sizeof line, "step %d  increment %.4e failed, %s: ", a.step, a.increment,
+                a.retried ? "trying it again with avalanches" : "cutting back");
   if (iteration_tables_) out_ << newton_table(a.iterates);
   out_ << line << a.reason << std::endl;
 }

@@ -82,15 +82,18 @@ TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
   const StructuredMesh mesh(1.0, 1.0, 1, 1);
   const Eigen::VectorXd u;
   const NewtonReport report;
+  reporter.on_failed_attempt({1, 0.04, "DIVERGED_MAX_IT", {}, true});
   reporter.on_failed_attempt({1, 0.04, "DIVERGED_FUNCTION_DOMAIN, gp 7: VE out of budget", {}});
   reporter.on_step({state.curve[0], state, mesh, u, {}, {}, report});
   RunStatus status;
   status.message = "reached the end";
   reporter.on_stop(status);
-  EXPECT_EQ(out.str(),
-            "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE "
-            "out of budget\n" +
-                progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
+  EXPECT_EQ(
+      out.str(),
+      "step 1  increment 4.0000e-02 failed, trying it again with avalanches: DIVERGED_MAX_IT\n"
+      "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE "
+      "out of budget\n" +
+          progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
   EXPECT_NE(out.str().find("left ~2 s"), std::string::npos) << out.str();
 }
 

@@ -76,9 +76,9 @@ rank_variant(paper_solver checkpoint_0003.h5
 
 # The paper solver with avalanches taken as their step's start (dem.avalanche_windows), which
 # only the attempts after a failed one may do: with 2 Newton iterations an attempt, step 6's
-# first attempt fails, and at 5 windows 40 of its cut attempt's smoke VE trials count as
-# avalanches, so the permission, the step starts, their end at commit and the restart from
-# step 3 are all exercised.
+# first attempt fails and is tried again at the same increment, where at 5 windows 32 smoke VE
+# trials count as avalanches, so the permission, the retry, the step starts, their end at
+# commit and the restart from step 3 are all exercised.
 rank_variant(avalanche checkpoint_0003.h5
              --set tangent.kind=condensed --set dem.trial_start=committed
              --set solver.max_rupture_passes=10 --set path.control=lateral
