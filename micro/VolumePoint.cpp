@@ -42,8 +42,10 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // which relaxes with them broken, and is the start of the step's later trials.
     const bool after_rupture = !from_trial && rupture_start_pending_ && trial_;
     const VolumeElement& start_state = step_start_ ? *step_start_ : committed_;
+    // Two prvalues: with the const state as one branch the moved trial would be copied.
     VolumeElement trial =
-        with_step_ruptures(from_trial || after_rupture ? std::move(*trial_) : start_state);
+        with_step_ruptures(from_trial || after_rupture ? VolumeElement(std::move(*trial_))
+                                                       : VolumeElement(start_state));
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
