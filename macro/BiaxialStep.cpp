@@ -131,8 +131,8 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
 
 // The secant predictor in (u, λ) scaled to the control increment: the measure is linear, so the
 // prediction meets the step's target and the Newton corrections keep it. A measure that did
-// not grow over the last step cannot be extrapolated: the attempt fails, naming it. Failures
-// are cut, and allow avalanches, as in solve_step.
+// not grow over the last step cannot be extrapolated: the attempt fails, naming it. A failure
+// allows avalanches, and is retried or cut, as in solve_step.
 StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& points,
                                          BiaxialObserver& observer, MacroState& state,
                                          const Eigen::VectorXd& u, double level) const {
