@@ -49,6 +49,17 @@ std::string significant(double x) {
 std::string failure_text(const NewtonReport& report) {
   return report.failure.empty() ? report.reason : report.reason + ", " + report.failure;
 }
+
+// After a failed attempt: the points roll back and may take avalanches as step starts, the
+// failure is reported, and true when the increment is to be cut (false: the avalanches
+// changed some point, so the same increment is tried again with them, once).
+bool cut_after_failure(MaterialPoints& points, BiaxialObserver& observer, int step,
+                       double increment, const NewtonReport& report) {
+  points.rollback();
+  const bool retry = points.allow_avalanche_starts() > 0;
+  observer.on_failed_attempt({step, increment, failure_text(report), report.iterates, retry});
+  return !retry;
+}
 }  // namespace
 
 void BiaxialTest::solve_attempt(SnesNewton& newton, StepAttempt& attempt,
@@ -120,11 +131,8 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     attempt.rupture_passes = 0;
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
-    points.rollback();
-    const bool retry = points.allow_avalanche_starts() > 0;  // the same increment, once, with them
-    observer.on_failed_attempt({state.step + 1, attempt.level - level, failure_text(attempt.report),
-                                attempt.report.iterates, retry});
-    if (!retry) state.increment *= stepping_.cut_factor;
+    if (cut_after_failure(points, observer, state.step + 1, attempt.level - level, attempt.report))
+      state.increment *= stepping_.cut_factor;
   }
   return attempt;
 }
@@ -165,11 +173,9 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     attempt.rupture_passes = 0;
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
-    points.rollback();
-    const bool retry = points.allow_avalanche_starts() > 0;  // the same increment, once, with them
-    observer.on_failed_attempt({state.step + 1, state.control_increment,
-                                failure_text(attempt.report), attempt.report.iterates, retry});
-    if (!retry) state.control_increment *= stepping_.cut_factor;
+    if (cut_after_failure(points, observer, state.step + 1, state.control_increment,
+                          attempt.report))
+      state.control_increment *= stepping_.cut_factor;
   }
   return attempt;
 }

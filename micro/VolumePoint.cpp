@@ -56,13 +56,10 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
                              : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
     rupture_start_pending_ = false;
-    if (after_rupture && r.converged) {
+    r.avalanche = !from_trial && !after_rupture && avalanched(r);
+    if ((after_rupture && r.converged) || r.avalanche) {
       step_start_ = trial;
       step_start_list_ = list;
-    } else if (!from_trial && !after_rupture && avalanched(r)) {
-      step_start_ = trial;
-      step_start_list_ = list;
-      r.avalanche = true;
     }
     trial_ = std::move(trial);
     trial_list_ = std::move(list);

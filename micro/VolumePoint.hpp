@@ -82,7 +82,8 @@ class VolumePoint {
     avalanche_starts_ = true;
     return newly ? 1 : 0;
   }
-  /// Whether a trial of this step avalanched, so that the step's later trials start from it.
+  /// Whether the step's later trials start from a trial of it (after a rupture pass, or one
+  /// that avalanched) rather than from the committed state.
   [[nodiscard]] bool has_step_start() const { return step_start_.has_value(); }
   /// How many bonds the macro side has broken in this step so far.
   [[nodiscard]] std::int64_t step_rupture_count() const {
@@ -138,7 +139,7 @@ class VolumePoint {
   VolumeElement committed_;
   std::optional<VolumeElement> trial_;
   std::vector<std::pair<std::int32_t, std::int32_t>> step_ruptures_;  ///< sorted (i, j)
-  // The state this step's trials start from once one of them avalanched (and its list).
+  // The state this step's trials start from after a rupture pass or an avalanche (and its list).
   std::optional<VolumeElement> step_start_;
   NeighbourList step_start_list_{0.0};
   bool avalanche_starts_ = false;       ///< allow_avalanche_starts() called since the last commit
