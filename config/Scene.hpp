@@ -217,6 +217,10 @@ struct SolverParams {
   /// bonds during a step's Newton iterations; after convergence every bond with ζ > 1 breaks in
   /// all gps at once and the step is solved again, at most N times before it is cut.
   int max_rupture_passes = 0;
+  /// With rupture passes, the overload an attempt's first solve may leave: a bond at ζ >
+  /// 1 + rupture_overshoot cuts the attempt before its ruptures (while the cut increment stays
+  /// at min_increment at least). 0: no such cut.
+  double rupture_overshoot = 0.0;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;

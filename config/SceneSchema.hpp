@@ -139,6 +139,7 @@ void declare(Keys& k, SolverParams& p) {
   k("correction_reference", p.correction_reference, any(), kOptional);
   k("acceptance", p.acceptance, any(), kOptional);
   k("max_rupture_passes", p.max_rupture_passes, at_least(0), kOptional);
+  k("rupture_overshoot", p.rupture_overshoot, at_least(0.0), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
 }

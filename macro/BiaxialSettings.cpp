@@ -111,6 +111,9 @@ void LoadStepping::validate() const {
   require(acceptance == Acceptance::equilibrium || correction_rtol > 0.0, s, "correction_rtol",
           "> 0 with the correction acceptance", correction_rtol);
   require(max_rupture_passes >= 0, s, "max_rupture_passes", ">= 0", max_rupture_passes);
+  require(rupture_overshoot >= 0.0, s, "rupture_overshoot", ">= 0", rupture_overshoot);
+  require(rupture_overshoot == 0.0 || max_rupture_passes > 0, s, "rupture_overshoot",
+          "0 without rupture passes (max_rupture_passes 0)", rupture_overshoot);
 }
 
 }  // namespace csm::macro

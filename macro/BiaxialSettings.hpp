@@ -87,6 +87,11 @@ struct LoadStepping {
   /// Rupture passes after a converged solve (MaterialPoints::break_overloaded_bonds), at most
   /// this many per attempt; 0: none (the points break their bonds inside their trials).
   int max_rupture_passes = 0;
+  /// With rupture passes: an attempt whose first solve leaves a bond at ζ > 1 +
+  /// rupture_overshoot is cut before its ruptures, while the cut increment stays above the
+  /// least, so that bonds break near where they reach their strength rather than all at the
+  /// end of a long step, loaded by an intact skeleton. 0: no such cut.
+  double rupture_overshoot = 0.0;
   /// The points' trials start from the step's last trial (`dem.trial_start: last_trial`), so an
   /// accepted state depends on the path of the Newton iterates: its row is marked equilibrium 0
   /// whatever its residual.

@@ -101,6 +101,34 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, St
   }
 }
 
+// The rupture passes break every overloaded bond of a step at its end, where the intact skeleton
+// carried the whole increment: a long step overloads bonds that would have been relieved by the
+// ones before them breaking, and so breaks more than a slow loading does (docs/TRADEOFFS.md).
+// Cutting where the first solve overloads a bond by more than rupture_overshoot bounds that.
+bool BiaxialTest::overshoots_ruptures(const SnesNewton& newton, MaterialPoints& points,
+                                      BiaxialObserver& observer, StepAttempt& attempt, int step,
+                                      double increment, bool cuttable) const {
+  if (stepping_.rupture_overshoot <= 0.0 || !cuttable) return false;
+  double largest = 0.0;
+  std::size_t where = 0;
+  const std::vector<PointResponse>& responses = newton.responses();
+  for (std::size_t gp = 0; gp < responses.size(); ++gp) {
+    if (responses[gp].stats.largest_rupture_index <= largest) continue;
+    largest = responses[gp].stats.largest_rupture_index;
+    where = gp;
+  }
+  if (largest <= 1.0 + stepping_.rupture_overshoot) return false;
+  attempt.report.converged = false;
+  attempt.report.reason = "RUPTURE_OVERSHOOT";
+  attempt.report.failure = "gp " + std::to_string(where) + " has a bond at zeta " +
+                           significant(largest) + " > 1 + rupture_overshoot " +
+                           significant(stepping_.rupture_overshoot);
+  points.rollback();
+  observer.on_failed_attempt(
+      {step, increment, failure_text(attempt.report), attempt.report.iterates, false});
+  return true;
+}
+
 // Tries state.increment, cutting it after each failure, until a step converges or the
 // increment falls below min_increment. The last step is trimmed to land on the final strain.
 // The first attempt keeps DESIGN.md's contract (every trial from the committed state and the
@@ -129,6 +157,13 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     if (path_following()) attempt.control = {rates_, platen_measure(mesh_, sign()).form, target};
     solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
+    const bool cuttable = state.increment * stepping_.cut_factor >= stepping_.min_increment;
+    if (attempt.report.converged && overshoots_ruptures(newton, points, observer, attempt,
+                                                        state.step + 1, attempt.level - level,
+                                                        cuttable)) {
+      state.increment *= stepping_.cut_factor;
+      continue;
+    }
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     if (cut_after_failure(points, observer, state.step + 1, attempt.level - level, attempt.report))
@@ -171,6 +206,13 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     attempt.control = {rates_, form, measure + state.control_increment * length};
     solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
+    const bool cuttable = state.control_increment * stepping_.cut_factor >= path_.min_increment;
+    if (attempt.report.converged &&
+        overshoots_ruptures(newton, points, observer, attempt, state.step + 1,
+                            state.control_increment, cuttable)) {
+      state.control_increment *= stepping_.cut_factor;
+      continue;
+    }
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     if (cut_after_failure(points, observer, state.step + 1, state.control_increment,

@@ -35,6 +35,9 @@ struct MicroStatistics {
   bool implicit = false;   ///< answered by the implicit increment (dem.solver implicit or auto)
   bool fallback = false;   ///< the implicit increment failed and dynamic relaxation answered
   bool avalanche = false;  ///< the trial avalanched: its step's later trials start from it
+  /// Largest rupture index ζ of the intact bonds at the end of a trial that holds its bonds
+  /// (above 1: the trial overloads a bond, which the next rupture pass breaks); 0 otherwise.
+  double largest_rupture_index = 0.0;
 };
 
 /// The response of one gp to a trial deformation gradient.

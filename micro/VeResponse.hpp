@@ -27,6 +27,9 @@ struct VeResponse {
   std::int64_t implicit_iterations = 0;  ///< Newton corrections of its implicit increment
   SolverPath path = SolverPath::dynamic;
   bool avalanche = false;  ///< the trial avalanched and is its step's start from now (VolumePoint)
+  /// The largest rupture index ζ of the intact bonds at the end, with held bonds (above 1 where
+  /// the trial overloads a bond); 0 when the bonds break inside the trial.
+  double largest_rupture_index = 0.0;
   bool converged = false;
   double wall_s = 0.0;
   std::string failure;  ///< why converged is false; empty otherwise

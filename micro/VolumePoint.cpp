@@ -55,6 +55,10 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
                              ? std::move(trial_list_)
                              : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
+    if (dynamics_.hold_ruptures && r.converged) {
+      const std::vector<double> zeta = rupture_indices(trial);
+      r.largest_rupture_index = zeta.empty() ? 0.0 : *std::max_element(zeta.begin(), zeta.end());
+    }
     rupture_start_pending_ = false;
     r.avalanche = !from_trial && !after_rupture && avalanched(r);
     if ((after_rupture && r.converged) || r.avalanche) {
@@ -138,17 +142,26 @@ VolumeElement VolumePoint::with_step_ruptures(VolumeElement from) const {
   return from;
 }
 
-std::int64_t VolumePoint::break_overloaded_bonds() {
-  if (!trial_ || !trial_response_.converged) return 0;
+std::vector<double> VolumePoint::rupture_indices(const VolumeElement& ve) const {
   const BondedContactLaw law(contact_);
-  const VolumeElement& ve = *trial_;
   const auto& c = ve.contacts;
-  std::int64_t added = 0;
+  std::vector<double> zeta(c.size(), 0.0);
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.bonded[k]) continue;
     const auto i = static_cast<std::size_t>(c.i[k]), j = static_cast<std::size_t>(c.j[k]);
     const double overlap = ve.grains.radius[i] + ve.grains.radius[j] - ve.branch(i, j).norm();
-    if (law.rupture_index(contact_.kn * overlap, c.ft[k], c.moment[k]) <= 1.0) continue;
+    zeta[k] = law.rupture_index(contact_.kn * overlap, c.ft[k], c.moment[k]);
+  }
+  return zeta;
+}
+
+std::int64_t VolumePoint::break_overloaded_bonds() {
+  if (!trial_ || !trial_response_.converged) return 0;
+  const auto& c = trial_->contacts;
+  const std::vector<double> zeta = rupture_indices(*trial_);
+  std::int64_t added = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (!c.bonded[k] || zeta[k] <= 1.0) continue;
     step_ruptures_.emplace_back(c.i[k], c.j[k]);
     ++added;
   }

@@ -20,6 +20,7 @@ macro::PointResponse to_point_response(const micro::VeResponse& r) {
   out.stats.implicit = r.path == micro::SolverPath::implicit;
   out.stats.fallback = r.path == micro::SolverPath::fallback;
   out.stats.avalanche = r.avalanche;
+  out.stats.largest_rupture_index = r.largest_rupture_index;
   out.stats.converged = r.converged;
   out.stats.wall_s = r.wall_s;
   out.ok = r.converged;

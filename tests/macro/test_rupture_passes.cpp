@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -174,6 +175,82 @@ TEST(RupturePasses, RowsOfPathDependentTrialsAreNotInEquilibrium) {
   for (const CurveRow& row : observed.rows) {
     EXPECT_LT(row.residual_ratio, 1e-10);
     EXPECT_EQ(row.equilibrium, 0);
+  }
+}
+
+/// One bond per gp that breaks at the shortening `strength` (ζ = (1 − F_yy)/strength, reported
+/// as the trials' largest rupture index while it is intact), leaving 95 % of the stiffness.
+class StrainBondPoints : public MaterialPoints {
+ public:
+  StrainBondPoints(MaterialPoints& inner, double strength) : inner_(inner), strength_(strength) {}
+  [[nodiscard]] std::size_t size() const override { return inner_.size(); }
+  void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
+                std::vector<PointResponse>& out) override {
+    inner_.evaluate(F_trial, want_tangent, out);
+    zeta_.assign(out.size(), 0.0);
+    for (std::size_t gp = 0; gp < out.size(); ++gp) {
+      if (broken_ || step_broken_) {
+        out[gp].cauchy *= 0.95;
+        out[gp].piola *= 0.95;
+        out[gp].tangent *= 0.95;
+      } else {
+        zeta_[gp] = (1.0 - F_trial[gp](1, 1)) / strength_;
+      }
+      out[gp].stats.largest_rupture_index = zeta_[gp];
+    }
+  }
+  void commit() override {
+    inner_.commit();
+    broken_ = broken_ || step_broken_;
+    if (step_broken_ && first_rupture_ == 0.0) first_rupture_ = rupture_strain_;
+  }
+  void rollback() override {
+    inner_.rollback();
+    step_broken_ = false;
+  }
+  std::int64_t break_overloaded_bonds() override {
+    if (broken_ || step_broken_ || zeta_.empty() || zeta_.front() <= 1.0) return 0;
+    step_broken_ = true;
+    rupture_strain_ = zeta_.front() * strength_;
+    return static_cast<std::int64_t>(zeta_.size());
+  }
+  /// The shortening at which the bonds broke, in the step that committed their rupture.
+  [[nodiscard]] double first_rupture() const { return first_rupture_; }
+
+ private:
+  MaterialPoints& inner_;
+  double strength_;
+  std::vector<double> zeta_;
+  bool broken_ = false, step_broken_ = false;
+  double rupture_strain_ = 0.0, first_rupture_ = 0.0;
+};
+
+/// Steps of 1e-3 over bonds of strength 1.3e-3: without the overshoot cut the bonds break at the
+/// end of the second step (ζ = 1.54); with rupture_overshoot 0.1 the steps that would load them
+/// past ζ = 1.1 are cut, and they break between 1.3e-3 and 1.43e-3.
+TEST(RupturePasses, TheOvershootCutBreaksBondsNearTheirStrength) {
+  const double strength = 1.3e-3;
+  for (const double overshoot : {0.0, 0.1}) {
+    LoadStepping cut = stepping(5);
+    cut.min_increment = 1e-6;
+    cut.rupture_overshoot = overshoot;
+    BiaxialTest test(unconfined_specimen(), cut);
+    NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
+    StrainBondPoints points(inner, strength);
+    Rows observed;
+    const RunStatus status = test.run(points, observed);
+    ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
+    const auto overshoots = std::count_if(
+        observed.failures.begin(), observed.failures.end(),
+        [](const std::string& r) { return r.find("RUPTURE_OVERSHOOT") != std::string::npos; });
+    if (overshoot == 0.0) {
+      EXPECT_EQ(overshoots, 0);
+      EXPECT_NEAR(points.first_rupture(), 2e-3, 1e-12);
+    } else {
+      EXPECT_GE(overshoots, 2);
+      EXPECT_GT(points.first_rupture(), strength);
+      EXPECT_LE(points.first_rupture(), (1.0 + overshoot) * strength);
+    }
   }
 }
 

@@ -128,6 +128,7 @@ TEST(BondedChain, HeldRupturesBreakOnlyWhenTheMacroSideSaysSo) {
   ASSERT_TRUE(held.converged) << held.failure;
   EXPECT_EQ(held.broken_bonds, 0);
   EXPECT_NEAR(held.cauchy(0, 0), p.kn * 1.05 * e_break / 3.0, 1e-6 * p.kn * e_break);
+  EXPECT_NEAR(held.largest_rupture_index, 1.05, 1e-6);  // ζ = kn·2r·e/fnc of every bond
   // A rupture pass breaks the three equally loaded bonds; the trial at the same F then carries
   // nothing, and a second pass finds no bond left to break.
   EXPECT_EQ(point.break_overloaded_bonds(), 3);
@@ -135,6 +136,7 @@ TEST(BondedChain, HeldRupturesBreakOnlyWhenTheMacroSideSaysSo) {
   ASSERT_TRUE(broken.converged) << broken.failure;
   EXPECT_EQ(broken.broken_bonds, 3);
   EXPECT_NEAR(broken.cauchy(0, 0), 0.0, 1e-6 * p.kn * e_break);
+  EXPECT_EQ(broken.largest_rupture_index, 0.0);  // no bond left intact
   EXPECT_EQ(point.break_overloaded_bonds(), 0);
   // A rollback forgets the step's ruptures; a commit keeps them in the committed state.
   point.rollback();
