@@ -60,12 +60,15 @@ dem:
   time_step_factor: 0.1
   local_damping: 0.7
   inertial_number: 1.0e-3
-  # Hold until the stress changes by < 1e-4 over 10 steps and the unbalanced force ratio is
-  # < 1e-3: near the peak the macro residual's floor is then 1e-4 of the boundary forces, 10x
-  # below the acceptance (1e-3 / 1e-2 leaves it at 1.4e-3, above: docs/TRADEOFFS.md, "the floor
-  # of the VEs' noise").
-  stress_tolerance: 1.0e-4
-  force_tolerance: 1.0e-3
+  # Hold until the stress changes by < 1e-5 over 10 steps and the unbalanced force ratio is
+  # < 1e-4, 10x tighter than in compression: the VEs' noise in N/m is the same in both tests,
+  # but the boundary forces in extension are a third of those in compression (5.2e4 against
+  # 1.5e5 N/m), and at compression's hold Newton's full steps raise the residual to 5e-3-1e-2
+  # of them after the peak whatever the increment, so the run stopped at -0.41 % (lateral
+  # control) or -0.85 % (platen). At this hold it reaches -2 % (docs/VALIDATION.md, "The
+  # extension scene from step 0").
+  stress_tolerance: 1.0e-5
+  force_tolerance: 1.0e-4
   # A band VE late in the branch can lose its skeleton: at 6.3 % gp 47, compressed by a further
   # 1e-5, collapses from 7.5 MPa to 17 kPa over 62 000 DEM steps. 20 000 stopped the run there
   # (docs/VALIDATION.md, "Beyond 2 %"); a trial of a settled VE ends long before the budget.
@@ -104,13 +107,11 @@ solver:
   max_rupture_passes: 20
 
 path:
-  # Past the first step a step prescribes the specimen's lateral expansion and the platen
-  # displacement is found by the solve, so the run follows the equilibrium branch through the
-  # ruptures' snap-backs instead of cascading at a fixed platen (docs/VALIDATION.md, "With path
-  # following"). Increments of lateral strain, grown and cut like the platen's.
-  control: lateral
-  min_increment: 1.0e-7
-  max_increment: 1.0e-3
+  # Every step prescribes the platen. At compression's hold the lateral control of the
+  # compression scene stopped at -0.41 % and the platen at -0.85 %; at this hold the platen
+  # control runs from step 0 to -2 %, softening from q = -7.51 MPa at -0.25 % to -5.73 MPa
+  # without moving the platen back (the lateral control at this hold is not measured).
+  control: platen
 
 checkpoint:
   every: 10

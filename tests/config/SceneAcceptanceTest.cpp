@@ -36,8 +36,8 @@ TEST(SceneAcceptance, CompressionSceneHoldsThePapersTest) {
 }
 
 // Both follow the equilibrium contract: the condensed tangent, trials from the committed state
-// with the rupture passes, the lateral expansion as the path's control.
-TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
+// with the rupture passes; compression follows the lateral expansion, extension the platen.
+TEST(SceneAcceptance, ExtensionSceneDiffersInTestStrainHoldAndControl) {
   Scene extension = load_scene_file(repo_path("config/scenes/fbs02-extension.yaml"));
   const Scene compression = load_scene_file(repo_path("config/scenes/fbs02-compression.yaml"));
   EXPECT_EQ(extension.loading.test, LoadingTest::extension);
@@ -48,9 +48,16 @@ TEST(SceneAcceptance, ExtensionSceneDiffersOnlyInTestAndStrain) {
   EXPECT_EQ(compression.path.control, PathControl::lateral);
   EXPECT_EQ(compression.dem.avalanche_windows, 50);
   EXPECT_EQ(compression.dem.max_steps, 200000);
+  // Extension holds its VEs 10x tighter and prescribes the platen (the scene file says why).
+  EXPECT_DOUBLE_EQ(extension.dem.stress_tolerance, 1.0e-5);
+  EXPECT_DOUBLE_EQ(extension.dem.force_tolerance, 1.0e-4);
+  EXPECT_EQ(extension.path.control, PathControl::platen);
   extension.name = compression.name;
   extension.loading.test = compression.loading.test;
   extension.loading.final_axial_strain = compression.loading.final_axial_strain;
+  extension.dem.stress_tolerance = compression.dem.stress_tolerance;
+  extension.dem.force_tolerance = compression.dem.force_tolerance;
+  extension.path = compression.path;
   EXPECT_EQ(extension, compression);
 }
 
