@@ -158,9 +158,9 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
     const bool cuttable = state.increment * stepping_.cut_factor >= stepping_.min_increment;
-    if (attempt.report.converged && overshoots_ruptures(newton, points, observer, attempt,
-                                                        state.step + 1, attempt.level - level,
-                                                        cuttable)) {
+    if (attempt.report.converged &&
+        overshoots_ruptures(newton, points, observer, attempt, state.step + 1,
+                            attempt.level - level, cuttable)) {
       state.increment *= stepping_.cut_factor;
       continue;
     }
