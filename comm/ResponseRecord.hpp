@@ -1,8 +1,8 @@
 #pragma once
 /// The fixed-length array of doubles that carries one gp's response between ranks.
 ///
-/// Per gp and Newton iteration a worker returns σ (4), P (4), the statistics (8), a status and
-/// a tangent flag, plus A (16) when the tangent was asked: 18 or 34 doubles, 144 or 272 bytes.
+/// Per gp and Newton iteration a worker returns σ (4), P (4), the statistics (13), a status and
+/// a tangent flag, plus A (16) when the tangent was asked: 23 or 39 doubles, 184 or 312 bytes.
 /// Failure texts are rare and travel in a separate message (see ReasonList).
 #include "macro/MaterialPoints.hpp"
 
