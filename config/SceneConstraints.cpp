@@ -68,6 +68,14 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
     ctx.fail_given(
         ctx.given("solver.correction_rtol") ? "solver.correction_rtol" : "solver.acceptance",
         "the correction acceptance needs solver.correction_rtol > 0 (got 0)");
+  // The overshoot is of bonds the VEs hold for the rupture passes; without passes none is held.
+  if (s.solver.rupture_overshoot > 0.0 && s.solver.max_rupture_passes == 0)
+    ctx.fail_given(
+        ctx.given("solver.rupture_overshoot") ? "solver.rupture_overshoot"
+                                              : "solver.max_rupture_passes",
+        "an overshoot of " + shortest_text(s.solver.rupture_overshoot) +
+            " needs solver.max_rupture_passes > 0: it is of the bonds the VEs hold for the "
+            "rupture passes (got 0 passes)");
 
   const auto& [ix, iy] = s.localisation.element;
   if (ix >= s.specimen.nx || iy >= s.specimen.ny)
