@@ -79,13 +79,14 @@ dem:
   trial_start: committed
   # In a step whose first attempt failed, a trial that held for more than 50 windows (500 DEM
   # steps) avalanched past a fold of the VE's response and is taken as its step's start, as in
-  # fbs02-compression.yaml (the two paper scenes differ only in the test and its strain).
+  # fbs02-compression.yaml (the two paper scenes differ in the test, its strain, the hold above
+  # and the path's control below).
   avalanche_windows: 50
 
 tangent:
-  # The consistent tangent: under the lateral control the platen's correction is the tangent's
-  # lateral response, and the contact operator's (twice too stiff) makes Newton diverge from
-  # the second step (docs/VALIDATION.md, "With path following").
+  # The consistent tangent of the relaxed VE, as in compression: the contact operator is about
+  # twice too stiff, and under the lateral control it made Newton diverge from the second step
+  # (docs/VALIDATION.md, "With path following").
   kind: condensed
 
 solver:
