@@ -105,10 +105,12 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, St
 // carried the whole increment: a long step overloads bonds that would have been relieved by the
 // ones before them breaking, and so breaks more than a slow loading does (docs/TRADEOFFS.md).
 // Cutting where the first solve overloads a bond by more than rupture_overshoot bounds that.
-bool BiaxialTest::overshoots_ruptures(const SnesNewton& newton, MaterialPoints& points,
-                                      BiaxialObserver& observer, StepAttempt& attempt, int step,
-                                      double increment, bool cuttable) const {
-  if (stepping_.rupture_overshoot <= 0.0 || !cuttable) return false;
+bool BiaxialTest::cut_for_overshoot(const SnesNewton& newton, MaterialPoints& points,
+                                    BiaxialObserver& observer, StepAttempt& attempt, int step,
+                                    double attempted, double& increment, double minimum) const {
+  if (stepping_.rupture_overshoot <= 0.0 || !attempt.report.converged ||
+      increment * stepping_.cut_factor < minimum)
+    return false;
   double largest = 0.0;
   std::size_t where = 0;
   const std::vector<PointResponse>& responses = newton.responses();
@@ -125,7 +127,8 @@ bool BiaxialTest::overshoots_ruptures(const SnesNewton& newton, MaterialPoints& 
                            significant(stepping_.rupture_overshoot);
   points.rollback();
   observer.on_failed_attempt(
-      {step, increment, failure_text(attempt.report), attempt.report.iterates, false});
+      {step, attempted, failure_text(attempt.report), attempt.report.iterates, false});
+  increment *= stepping_.cut_factor;
   return true;
 }
 
@@ -157,13 +160,9 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
     if (path_following()) attempt.control = {rates_, platen_measure(mesh_, sign()).form, target};
     solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
-    const bool cuttable = state.increment * stepping_.cut_factor >= stepping_.min_increment;
-    if (attempt.report.converged &&
-        overshoots_ruptures(newton, points, observer, attempt, state.step + 1,
-                            attempt.level - level, cuttable)) {
-      state.increment *= stepping_.cut_factor;
+    if (cut_for_overshoot(newton, points, observer, attempt, state.step + 1, attempt.level - level,
+                          state.increment, stepping_.min_increment))
       continue;
-    }
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     if (cut_after_failure(points, observer, state.step + 1, attempt.level - level, attempt.report))
@@ -206,13 +205,9 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     attempt.control = {rates_, form, measure + state.control_increment * length};
     solve_attempt(newton, attempt, u, level);
     attempt.rupture_passes = 0;
-    const bool cuttable = state.control_increment * stepping_.cut_factor >= path_.min_increment;
-    if (attempt.report.converged &&
-        overshoots_ruptures(newton, points, observer, attempt, state.step + 1,
-                            state.control_increment, cuttable)) {
-      state.control_increment *= stepping_.cut_factor;
+    if (cut_for_overshoot(newton, points, observer, attempt, state.step + 1,
+                          state.control_increment, state.control_increment, path_.min_increment))
       continue;
-    }
     if (attempt.report.converged) settle_ruptures(newton, points, attempt, u, level);
     if (attempt.report.converged) return attempt;
     if (cut_after_failure(points, observer, state.step + 1, state.control_increment,

@@ -77,12 +77,13 @@ class BiaxialTest {
   /// The rupture passes of a converged attempt (see LoadStepping::max_rupture_passes).
   void settle_ruptures(SnesNewton& newton, MaterialPoints& points, StepAttempt& attempt,
                        const Eigen::VectorXd& u_n, double level_n) const;
-  /// After an attempt's first solve (LoadStepping::rupture_overshoot): when it left a bond at
-  /// ζ > 1 + rupture_overshoot and its increment may be cut (`cuttable`), the attempt fails,
-  /// the points roll back and the observer hears of it; true then, and the caller cuts.
-  bool overshoots_ruptures(const SnesNewton& newton, MaterialPoints& points,
-                           BiaxialObserver& observer, StepAttempt& attempt, int step,
-                           double increment, bool cuttable) const;
+  /// After an attempt's first solve (LoadStepping::rupture_overshoot): when it converged with a
+  /// bond at ζ > 1 + rupture_overshoot and `increment` cut by cut_factor stays at `minimum` at
+  /// least, the attempt (of `attempted`) fails, the points roll back, the observer hears of it
+  /// and `increment` is cut; true then, and the caller tries again.
+  bool cut_for_overshoot(const SnesNewton& newton, MaterialPoints& points,
+                         BiaxialObserver& observer, StepAttempt& attempt, int step,
+                         double attempted, double& increment, double minimum) const;
   /// A step that prescribes the platen: state.increment of axial strain, cut on failure.
   StepAttempt solve_step(SnesNewton& newton, MaterialPoints& points, BiaxialObserver& observer,
                          MacroState& state, const Eigen::VectorXd& u, double level) const;
