@@ -85,6 +85,21 @@ rank_variant(avalanche checkpoint_0003.h5
              --set loading.final_axial_strain=0.008 --set checkpoint.every=3
              --set dem.avalanche_windows=5 --set solver.max_iterations=2)
 
+# The paper solver with the rupture overshoot cut (solver.rupture_overshoot): on the smoke VEs
+# at delta 0.2 the first attempts of steps 4, 7, 9 and 10 are cut because a held bond went past
+# 1.2 of its strength, so the restarts from step 3 replay cuts, and the 2- and 3-rank runs carry
+# each trial's largest rupture index through the farm's response records.
+rank_variant(overshoot checkpoint_0003.h5
+             --set tangent.kind=condensed --set dem.trial_start=committed
+             --set solver.max_rupture_passes=10 --set path.control=lateral
+             --set loading.final_axial_strain=0.008 --set checkpoint.every=3
+             --set solver.rupture_overshoot=0.2)
+add_test(NAME run.overshoot_cut_after_the_checkpoint
+         COMMAND grep -q "^step 7  increment .* failed, cutting back: RUPTURE_OVERSHOOT"
+                 ${out}/overshoot_np2/log.txt)
+set_tests_properties(run.overshoot_cut_after_the_checkpoint PROPERTIES
+                     FIXTURES_REQUIRED overshoot_np2)
+
 # The implicit VE increment (dem.solver auto: the implicit increment, and dynamic relaxation
 # where it does not converge; condensed tangent): the implicit solves, their kept KLU pivots and
 # the fallbacks are deterministic functions of a gp's committed state and its trials.
