@@ -24,8 +24,10 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
     while (root[g] != g) g = root[g] = root[root[g]];
     return g;
   };
-  std::vector<bool> bonded(n, false);
+  std::vector<bool> bonded(n, false), touching(n, false);
   for (const auto& c : forces.touching()) {
+    touching[static_cast<std::size_t>(c.pair.first)] = true;
+    touching[static_cast<std::size_t>(c.pair.second)] = true;
     if (!c.bonded) continue;
     const auto i = static_cast<std::size_t>(c.pair.first),
                j = static_cast<std::size_t>(c.pair.second);
@@ -54,9 +56,13 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
     move_to(g.sx[k], g.sx[r] + wrap_x + shape.x());
     move_to(g.sy[k], g.sy[r] + wrap_y + shape.y());
   }
-  // The overlaps of the unbonded left-out grains: one is a push that nothing balances, two or
-  // more a cage, which the next stiffness takes in (the grain then has the contacts of K).
-  const auto loose = [&](std::size_t k) { return left_out[k] && !bonded[k]; };
+  // The overlaps of the loose grains: one is a push that nothing balances, two or more a cage,
+  // which the next stiffness takes in (the grain then has the contacts of K). K is kept over
+  // several corrections, so a grain it holds can have become loose since: a rattler whose one
+  // overlap the grazing rule left open answered the iteration with no force and the DEM's end
+  // test with a whole contact force (80 % of the implicit increments that failed on the 1x1
+  // paper element at 7 MPa, docs/TRADEOFFS.md).
+  const auto loose = [&](std::size_t k) { return (left_out[k] || !touching[k]) && !bonded[k]; };
   std::vector<int> overlaps(n, 0);
   std::vector<std::size_t> pressed;
   for (std::size_t at = 0; at < candidates.size(); ++at) {

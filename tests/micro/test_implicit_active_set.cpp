@@ -84,6 +84,38 @@ TEST(ImplicitActiveSet, LeftOutGrainOverlappingOneGrainIsMovedOutOfIt) {
   EXPECT_LT(cage.branch(1, 2).norm(), 2.0 * r);
 }
 
+// Grain 2 is held by K (not left out) but touched nothing at the last compute (its pair lost,
+// or left open by the grazing rule, since K was built); a correction then pushed it into grain 1
+// alone: it is loose, and moved out as a left-out grain is. Had it touched grain 1 at that
+// compute, K would answer for the overlap, and it stays.
+TEST(ImplicitActiveSet, GrainLooseSinceTheStiffnessIsMovedOutOfItsOneOverlap) {
+  const ContactParameters p = testing::table1();
+  const double r = kRadius, d = 2.0 * r * (1.0 - 1.0e-3);
+  const Eigen::Matrix2d H = 40.0 * r * Eigen::Matrix2d::Identity();
+  const std::vector<bool> held_by_K(3, false);
+  const std::vector<IncrementForces::GrainPair> candidates{{0, 1}, {0, 2}, {1, 2}};
+  const auto ve_with_grain_2_at = [&](double y2) {
+    return testing::disks(
+        H, {{10 * r, 10 * r, r}, {10 * r + d, 10 * r, r}, {10 * r + d + 0.3 * r, y2, r}});
+  };
+  const auto placed = [&](double y2_at_compute) {
+    const VolumeElement at_compute = ve_with_grain_2_at(y2_at_compute);
+    IncrementForces forces(at_compute, p);
+    forces.compute(at_compute, 0.0, candidates);
+    VolumeElement ve = ve_with_grain_2_at(10 * r + 1.9 * r);
+    const bool moved = place_left_out_grains(ve, ve, held_by_K, forces, 0.0, candidates);
+    return std::make_pair(moved, ve);
+  };
+  const auto [moved, ve] = placed(10 * r + 2.5 * r);
+  EXPECT_TRUE(moved);
+  const double clearance = 1.0e-9 * ve.mean_radius();
+  EXPECT_NEAR(ve.branch(1, 2).norm(), 2.0 * r + clearance, 1e-6 * clearance);
+  EXPECT_GT(ve.branch(0, 2).norm(), 2.0 * r);
+  const auto [held, touching] = placed(10 * r + 1.9 * r);
+  EXPECT_FALSE(held);
+  EXPECT_LT(touching.branch(1, 2).norm(), 2.0 * r);
+}
+
 /// The prepared 100-grain VE compressed dynamically by 0.5 % (a committed state whose cell is
 /// not its reference).
 VolumeElement compressed_ve() {
