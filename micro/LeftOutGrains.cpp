@@ -60,8 +60,8 @@ bool place_left_out_grains(VolumeElement& end, const VolumeElement& start,
   // which the next stiffness takes in (the grain then has the contacts of K). K is kept over
   // several corrections, so a grain it holds can have become loose since: a rattler whose one
   // overlap the grazing rule left open answered the iteration with no force and the DEM's end
-  // test with a whole contact force (80 % of the implicit increments that failed on the 1x1
-  // paper element at 7 MPa, docs/TRADEOFFS.md).
+  // test with a whole contact force (that test failed 77 % of the implicit increments that
+  // failed on the 1x1 paper element at 7 MPa, mostly through such grains: docs/TRADEOFFS.md).
   const auto loose = [&](std::size_t k) { return (left_out[k] || !touching[k]) && !bonded[k]; };
   std::vector<int> overlaps(n, 0);
   std::vector<std::size_t> pressed;
