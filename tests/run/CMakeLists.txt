@@ -68,32 +68,25 @@ endfunction()
 
 # The paper scenes' solver: the condensed tangent, trials from the committed state with the
 # rupture passes, and path following by the lateral expansion, to 0.8 % (two snap-backs of the
-# smoke VEs).
-rank_variant(paper_solver checkpoint_0003.h5
-             --set tangent.kind=condensed --set dem.trial_start=committed
-             --set solver.max_rupture_passes=10 --set path.control=lateral
-             --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
+# smoke VEs). The variants below add one mechanism each to these settings.
+set(paper_solver --set tangent.kind=condensed --set dem.trial_start=committed
+                 --set solver.max_rupture_passes=10 --set path.control=lateral
+                 --set loading.final_axial_strain=0.008 --set checkpoint.every=3)
+rank_variant(paper_solver checkpoint_0003.h5 ${paper_solver})
 
 # The paper solver with avalanches taken as their step's start (dem.avalanche_windows), which
 # only the attempts after a failed one may do: with 2 Newton iterations an attempt, step 6's
 # first attempt fails and is tried again at the same increment, where at 5 windows 32 smoke VE
 # trials count as avalanches, so the permission, the retry, the step starts, their end at
 # commit and the restart from step 3 are all exercised.
-rank_variant(avalanche checkpoint_0003.h5
-             --set tangent.kind=condensed --set dem.trial_start=committed
-             --set solver.max_rupture_passes=10 --set path.control=lateral
-             --set loading.final_axial_strain=0.008 --set checkpoint.every=3
+rank_variant(avalanche checkpoint_0003.h5 ${paper_solver}
              --set dem.avalanche_windows=5 --set solver.max_iterations=2)
 
 # The paper solver with the rupture overshoot cut (solver.rupture_overshoot): on the smoke VEs
 # at delta 0.2 the first attempts of steps 4, 7, 9 and 10 are cut because a held bond went past
 # 1.2 of its strength, so the restarts from step 3 replay cuts, and the 2- and 3-rank runs carry
 # each trial's largest rupture index through the farm's response records.
-rank_variant(overshoot checkpoint_0003.h5
-             --set tangent.kind=condensed --set dem.trial_start=committed
-             --set solver.max_rupture_passes=10 --set path.control=lateral
-             --set loading.final_axial_strain=0.008 --set checkpoint.every=3
-             --set solver.rupture_overshoot=0.2)
+rank_variant(overshoot checkpoint_0003.h5 ${paper_solver} --set solver.rupture_overshoot=0.2)
 add_test(NAME run.overshoot_cut_after_the_checkpoint
          COMMAND grep -q "^step 7  increment .* failed, cutting back: RUPTURE_OVERSHOOT"
                  ${out}/overshoot_np2/log.txt)
