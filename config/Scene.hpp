@@ -106,10 +106,19 @@ struct LoadingParams {
 /// The imperfection that lets a shear band choose its place.
 struct LocalisationParams {
   LocalisationTrigger trigger = LocalisationTrigger::none;
-  /// [ix, iy] of the weakened element (weak_element), 0-based, ix across and iy up.
+  /// [ix, iy] of the weakened element (weak_element), 0-based, ix across and iy up: the
+  /// lower-left one of the weakened block.
   std::array<int, 2> element{0, 0};
+  /// [across, up]: the weakened block's size in elements, so that a refined mesh can weaken
+  /// the same region of the specimen as a coarser one ([2, 2] on 10 x 20 is [1, 1] on 5 x 10).
+  std::array<int, 2> block{1, 1};
   /// The weakened element's VEs have their bond strengths fnc, ftc and Mc scaled by this factor.
   double bond_strength_factor = 0.8;
+  /// Whether element [ix, iy] lies in the weakened block (false without the weak_element trigger).
+  [[nodiscard]] bool weakens(int ix, int iy) const {
+    return trigger == LocalisationTrigger::weak_element && ix >= element[0] &&
+           ix < element[0] + block[0] && iy >= element[1] && iy < element[1] + block[1];
+  }
   bool operator==(const LocalisationParams&) const = default;
 };
 

@@ -78,11 +78,18 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
             "rupture passes (got 0 passes)");
 
   const auto& [ix, iy] = s.localisation.element;
+  const std::string mesh = " the mesh of " + std::to_string(s.specimen.nx) + " x " +
+                           std::to_string(s.specimen.ny) + " elements";
   if (ix >= s.specimen.nx || iy >= s.specimen.ny)
-    ctx.fail_given("localisation.element",
-                   std::string("[") + std::to_string(ix) + ", " + std::to_string(iy) +
-                       "] lies outside the mesh of " + std::to_string(s.specimen.nx) + " x " +
-                       std::to_string(s.specimen.ny) + " elements (0-based indices)");
+    ctx.fail_given("localisation.element", std::string("[") + std::to_string(ix) + ", " +
+                                               std::to_string(iy) + "] lies outside" + mesh +
+                                               " (0-based indices)");
+  const auto& [across, up] = s.localisation.block;
+  if (ix + across > s.specimen.nx || iy + up > s.specimen.ny)
+    ctx.fail_given(ctx.given("localisation.block") ? "localisation.block" : "localisation.element",
+                   "a block of " + std::to_string(across) + " x " + std::to_string(up) +
+                       " elements from [" + std::to_string(ix) + ", " + std::to_string(iy) +
+                       "] reaches past" + mesh);
 }
 
 }  // namespace csm::config

@@ -63,6 +63,7 @@ template <class Keys>
 void declare(Keys& k, LocalisationParams& p) {
   k("trigger", p.trigger, any(), kOptional);
   k("element", p.element, at_least(0), kOptional);
+  k("block", p.block, at_least(1), kOptional);
   k("bond_strength_factor", p.bond_strength_factor, open_closed(0.0, 1.0), kOptional);
 }
 

@@ -74,9 +74,8 @@ const micro::VolumeElement& SceneVolumes::confined(std::size_t k) {
 }
 
 bool SceneVolumes::weakened(std::size_t gp) const {
-  if (scene_.localisation.trigger != config::LocalisationTrigger::weak_element) return false;
-  const auto [ix, iy] = scene_.localisation.element;
-  return gp / 4 == static_cast<std::size_t>(iy * scene_.specimen.nx + ix);
+  const auto element = static_cast<int>(gp / 4);
+  return scene_.localisation.weakens(element % scene_.specimen.nx, element / scene_.specimen.nx);
 }
 
 VePoint SceneVolumes::point(std::size_t gp) {

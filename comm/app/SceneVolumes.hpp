@@ -4,8 +4,9 @@
 /// A scene has one packing, or one per element with the `distinct_seeds` trigger (element e uses
 /// seed grains.seed + e). Packings are prepared on first use (deterministically, so every rank
 /// that needs one gets the same bits) or read from `preparation.cache`, the file `csm prepare`
-/// writes. The weakened element of the `weak_element` trigger shares the packing but its bonds
-/// are weaker by `bond_strength_factor`. Owns the packings it has made or read.
+/// writes. The weakened element (or block of elements) of the `weak_element` trigger shares the
+/// packing but its bonds are weaker by `bond_strength_factor`. Owns the packings it has made or
+/// read.
 #include "comm/app/VePoint.hpp"
 #include "config/Scene.hpp"
 #include "micro/VolumeElement.hpp"

@@ -26,6 +26,7 @@ TEST_F(SceneDefaults, LoadingAndLocalisation) {
   EXPECT_EQ(s.loading.platen, Platen::smooth);
   EXPECT_EQ(s.localisation.trigger, LocalisationTrigger::none);
   EXPECT_EQ(s.localisation.element, (std::array<int, 2>{0, 0}));
+  EXPECT_EQ(s.localisation.block, (std::array<int, 2>{1, 1}));
   EXPECT_EQ(s.localisation.bond_strength_factor, 0.8);
 }
 

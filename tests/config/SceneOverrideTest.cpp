@@ -26,6 +26,18 @@ TEST(SceneOverride, TakesFlowValuesAndTopLevelKeys) {
   EXPECT_EQ(s.name, "renamed");
 }
 
+// The 2 x 4 mesh with the block of its upper two rows of elements weakened.
+TEST(SceneOverride, WeakensTheBlockOfElementsOnly) {
+  const Scene s = with({"localisation.trigger=weak_element", "localisation.element=[0, 2]",
+                        "localisation.block=[2, 2]"});
+  int weakened = 0;
+  for (int iy = 0; iy < s.specimen.ny; ++iy)
+    for (int ix = 0; ix < s.specimen.nx; ++ix)
+      if (s.localisation.weakens(ix, iy)) weakened += 1 << (iy * s.specimen.nx + ix);
+  EXPECT_EQ(weakened, 0b11110000);
+  EXPECT_FALSE(with({"localisation.element=[0, 2]"}).localisation.weakens(0, 2));
+}
+
 TEST(SceneOverride, FeedsTheDerivedDefaults) {
   EXPECT_EQ(with({"loading.confining_pressure=2e6"}).preparation.pressure, 2.0e6);
 }
