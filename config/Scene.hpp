@@ -112,7 +112,7 @@ struct LocalisationParams {
   /// [across, up]: the weakened block's size in elements, so that a refined mesh can weaken
   /// the same region of the specimen as a coarser one ([2, 2] on 10 x 20 is [1, 1] on 5 x 10).
   std::array<int, 2> block{1, 1};
-  /// The weakened element's VEs have their bond strengths fnc, ftc and Mc scaled by this factor.
+  /// The weakened block's VEs have their bond strengths fnc, ftc and Mc scaled by this factor.
   double bond_strength_factor = 0.8;
   /// Whether element [ix, iy] lies in the weakened block (false without the weak_element trigger).
   [[nodiscard]] bool weakens(int ix, int iy) const {

@@ -85,7 +85,7 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
                                                std::to_string(iy) + "] lies outside" + mesh +
                                                " (0-based indices)");
   const auto& [across, up] = s.localisation.block;
-  if (ix + across > s.specimen.nx || iy + up > s.specimen.ny)
+  if (across > s.specimen.nx - ix || up > s.specimen.ny - iy)  // ix < nx and iy < ny here
     ctx.fail_given(ctx.given("localisation.block") ? "localisation.block" : "localisation.element",
                    "a block of " + std::to_string(across) + " x " + std::to_string(up) +
                        " elements from [" + std::to_string(ix) + ", " + std::to_string(iy) +
