@@ -13,6 +13,9 @@ bool distinct_seeds(const config::Scene& scene) {
   return scene.localisation.trigger == config::LocalisationTrigger::distinct_seeds;
 }
 
+/// The element of gp: 2 x 2 Gauss points an element, numbered element by element.
+std::size_t element_of_gp(std::size_t gp) { return gp / 4; }
+
 std::size_t elements(const config::Scene& scene) {
   return static_cast<std::size_t>(scene.specimen.nx) * static_cast<std::size_t>(scene.specimen.ny);
 }
@@ -46,7 +49,7 @@ std::size_t SceneVolumes::packing_count() const {
 }
 
 std::size_t SceneVolumes::packing_of_gp(std::size_t gp) const {
-  return distinct_seeds(scene_) ? gp / 4 : 0;
+  return distinct_seeds(scene_) ? element_of_gp(gp) : 0;
 }
 
 const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
@@ -74,7 +77,7 @@ const micro::VolumeElement& SceneVolumes::confined(std::size_t k) {
 }
 
 bool SceneVolumes::weakened(std::size_t gp) const {
-  const auto element = static_cast<int>(gp / 4);
+  const auto element = static_cast<int>(element_of_gp(gp));
   return scene_.localisation.weakens(element % scene_.specimen.nx, element / scene_.specimen.nx);
 }
 
