@@ -34,7 +34,7 @@ class PointHost {
   virtual void rollback() = 0;
   /// The rupture pass of every resident point; the bonds they broke.
   virtual std::int64_t break_overloaded_bonds() = 0;
-  /// MaterialPoints::allow_avalanche_starts for every resident point; how many it newly allowed.
+  /// MaterialPoints::allow_avalanche_starts for every resident point; how many it changes.
   virtual std::int64_t allow_avalanche_starts() = 0;
   /// The flat committed state of every resident gp.
   [[nodiscard]] virtual std::vector<std::pair<std::size_t, micro::FlatState>> flatten() const = 0;

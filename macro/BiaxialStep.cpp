@@ -50,13 +50,15 @@ std::string failure_text(const NewtonReport& report) {
   return report.failure.empty() ? report.reason : report.reason + ", " + report.failure;
 }
 
-// After a failed attempt: the points roll back and may take avalanches as step starts, the
-// failure is reported, and true when the increment is to be cut (false: the avalanches
-// changed some point, so the same increment is tried again with them, once).
+// After a failed attempt: the points may take avalanches as step starts and roll back, the
+// failure is reported, and true when the increment is to be cut (false: some point had a trial
+// in the attempt that is now an avalanche, so the same increment is tried again with them,
+// once; without one the attempt would be repeated bit for bit). The points are asked before
+// the rollback, which forgets the attempt's trials.
 bool cut_after_failure(MaterialPoints& points, BiaxialObserver& observer, int step,
                        double increment, const NewtonReport& report) {
-  points.rollback();
   const bool retry = points.allow_avalanche_starts() > 0;
+  points.rollback();
   observer.on_failed_attempt({step, increment, failure_text(report), report.iterates, retry});
   return !retry;
 }

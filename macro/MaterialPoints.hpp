@@ -78,10 +78,12 @@ class MaterialPoints {
   /// none. A `rollback` forgets the step's ruptures, a `commit` keeps them.
   virtual std::int64_t break_overloaded_bonds() { return 0; }
 
-  /// After a failed attempt of a load step: until the next `commit`, a trial that avalanches
-  /// (`dem.avalanche_windows`) is the start of its point's later trials in the step. Returns
-  /// how many points this newly allows (0 when all were allowed already, or take no
-  /// avalanches), so that the caller retries the same increment only when it changes something.
+  /// After a failed attempt of a load step, before its rollback: until the next `commit`, a
+  /// trial that avalanches (`dem.avalanche_windows`) is the start of its point's later trials
+  /// in the step. Returns how many points this changes the attempt's answers of: newly allowed,
+  /// with a trial in the attempt that held long enough to be an avalanche (0 when all were
+  /// allowed already, take no avalanches, or none held so long), so that the caller retries
+  /// the same increment only when the retry is not the failed attempt again bit for bit.
   virtual std::int64_t allow_avalanche_starts() { return 0; }
 };
 

@@ -60,7 +60,12 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
       r.largest_rupture_index = zeta.empty() ? 0.0 : *std::max_element(zeta.begin(), zeta.end());
     }
     rupture_start_pending_ = false;
-    r.avalanche = !from_trial && !after_rupture && avalanched(r);
+    // A trial from the step's start that held past the windows is an avalanche when the
+    // macro side allows them; before that it is remembered, so that allowing them knows
+    // whether the attempt would be answered differently.
+    const bool past_fold = !from_trial && !after_rupture && held_past_windows(r);
+    held_past_windows_ = held_past_windows_ || past_fold;
+    r.avalanche = avalanche_starts_ && past_fold;
     if ((after_rupture && r.converged) || r.avalanche) {
       step_start_ = trial;
       step_start_list_ = list;
@@ -82,8 +87,8 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
   return r;
 }
 
-bool VolumePoint::avalanched(const VeResponse& r) const {
-  return avalanche_starts_ && dynamics_.avalanche_windows > 0 && r.converged &&
+bool VolumePoint::held_past_windows(const VeResponse& r) const {
+  return dynamics_.avalanche_windows > 0 && r.converged &&
          r.hold_steps > static_cast<std::int64_t>(dynamics_.avalanche_windows) *
                             static_cast<std::int64_t>(dynamics_.hold_window);
 }

@@ -67,6 +67,7 @@ class VolumePoint {
     trial_.reset();
     step_start_.reset();
     rupture_start_pending_ = false;
+    held_past_windows_ = false;
     step_ruptures_.clear();
     tangent_factors_.clear();
   }
@@ -75,12 +76,15 @@ class VolumePoint {
   /// broken and starts the step's later trials from it. 0 without a converged trial.
   std::int64_t break_overloaded_bonds();
   /// From now to the next commit, a trial that avalanches is the start of the step's later
-  /// trials (dynamics.avalanche_windows); called after a failed attempt of the load step.
-  /// 1 when this changes the point's answers (avalanches on and not yet allowed), else 0.
+  /// trials (dynamics.avalanche_windows); called after a failed attempt of the load step, before
+  /// its rollback. 1 when this changes the answers the point gave in that attempt: avalanches
+  /// were not yet allowed and one of its trials held past the windows. Else 0: the same
+  /// iterates would get the same answers again, the evaluation being deterministic.
   std::int64_t allow_avalanche_starts() {
-    const bool newly = dynamics_.avalanche_windows > 0 && !avalanche_starts_;
+    const bool changes =
+        dynamics_.avalanche_windows > 0 && !avalanche_starts_ && held_past_windows_;
     avalanche_starts_ = true;
-    return newly ? 1 : 0;
+    return changes ? 1 : 0;
   }
   /// Whether the step's later trials start from a trial of it (after a rupture pass, or one
   /// that avalanched) rather than from the committed state.
@@ -131,7 +135,7 @@ class VolumePoint {
   [[nodiscard]] std::vector<double> rupture_indices(const VolumeElement& ve) const;
 
   /// Whether a trial's relaxation held for more than dynamics.avalanche_windows windows.
-  [[nodiscard]] bool avalanched(const VeResponse& r) const;
+  [[nodiscard]] bool held_past_windows(const VeResponse& r) const;
 
   /// Whether the last trial answers a call at F (the same bits, and a physical answer).
   [[nodiscard]] bool trial_answers(const Eigen::Matrix2d& F) const;
@@ -147,6 +151,7 @@ class VolumePoint {
   NeighbourList step_start_list_{0.0};
   bool avalanche_starts_ = false;       ///< allow_avalanche_starts() called since the last commit
   bool rupture_start_pending_ = false;  ///< the next trial relaxes the ruptures of a pass
+  bool held_past_windows_ = false;      ///< a trial since the last rollback held past the windows
   // The Verlet lists of the committed and trial states; skin 0 until a run makes one (a list
   // of another skin than a run's is replaced, see ContactForces).
   NeighbourList committed_list_{0.0}, trial_list_{0.0};

@@ -164,7 +164,7 @@ TEST(LoadStepping, AvalanchesAreAllowedOnlyAfterAFailedAttempt) {
   FailingPointWrapper points(log, 0, 0.003);
   Attempts attempts;
   ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
-  EXPECT_EQ(log.events, "racracracc");
+  EXPECT_EQ(log.events, "arcarcarcc");
 }
 
 // Points whose avalanches a failed attempt newly allows get the same increment once more
@@ -179,7 +179,7 @@ TEST(LoadStepping, AFailedStepIsTriedAgainWithAvalanchesBeforeItIsCut) {
   FailingPointWrapper points(log, 0, 0.003);
   Attempts attempts;
   ASSERT_EQ(test.run(points, attempts).outcome, RunOutcome::completed);
-  EXPECT_EQ(log.events, "raracraracraracc");
+  EXPECT_EQ(log.events, "ararcararcararcc");
   const std::vector<double> expected = {-0.004, -0.004, 0.002,  -0.004, -0.004,
                                         0.002,  -0.004, -0.004, 0.002,  0.002};
   ASSERT_EQ(attempts.increments.size(), expected.size());

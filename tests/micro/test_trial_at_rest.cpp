@@ -137,6 +137,44 @@ TEST(TrialAtRest, AnAvalancheIsTheStartOfTheStepsLaterTrialsUntilCommitOrRollbac
   EXPECT_FALSE(point.has_step_start());
 }
 
+// Allowing avalanches changes a failed attempt's answers only where one of its trials held
+// past the windows; elsewhere the attempt would be repeated bit for bit, so the macro side
+// cuts the increment instead of trying it again. Asked after the rollback, the attempt's
+// trials are forgotten and nothing changes; the permission is given all the same.
+TEST(TrialAtRest, AllowingAvalanchesCountsOnlyThePointsWhoseTrialsHeldPastTheWindows) {
+  VolumePoint held = eager_point();
+  EXPECT_EQ(held.allow_avalanche_starts(), 0) << "no trial yet";
+  held.rollback();
+  const VeResponse a = held.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(a.converged) << a.failure;
+  ASSERT_GT(a.hold_steps, testing::quasi_static().hold_window);
+  EXPECT_TRUE(a.avalanche) << "allowed, even though it changed nothing then";
+  held.commit();
+
+  VolumePoint fresh = eager_point();
+  const VeResponse first = fresh.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(first.converged) << first.failure;
+  EXPECT_FALSE(first.avalanche);
+  EXPECT_EQ(fresh.allow_avalanche_starts(), 1);
+  EXPECT_EQ(fresh.allow_avalanche_starts(), 0) << "allowed already";
+
+  VolumePoint forgot = eager_point();
+  ASSERT_TRUE(forgot.evaluate(axial(1e-3), false).converged);
+  forgot.rollback();
+  EXPECT_EQ(forgot.allow_avalanche_starts(), 0);
+
+  DynamicsSettings patient = testing::quasi_static();
+  patient.avalanche_windows = 1000000;
+  VolumePoint settled(testing::prepared_ve(), testing::table1(), patient, {});
+  const VeResponse once = settled.evaluate(axial(1e-3), false);
+  ASSERT_TRUE(once.converged) << once.failure;
+  EXPECT_EQ(settled.allow_avalanche_starts(), 0);
+  settled.rollback();
+  const VeResponse twice = settled.evaluate(axial(1e-3), false);
+  EXPECT_TRUE(same_bits(once.piola, twice.piola)) << "the repeated attempt's answer";
+  EXPECT_EQ(once.dem_steps, twice.dem_steps);
+}
+
 // A rupture pass breaks the bonds where they were overloaded: the next trial (at the converged
 // F, where the macro side's next solve starts) relaxes the converged trial with them broken,
 // and the step's later trials start from that relaxed state, at rest.

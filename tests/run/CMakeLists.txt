@@ -81,6 +81,33 @@ rank_variant(paper_solver checkpoint_0003.h5 ${paper_solver})
 # commit and the restart from step 3 are all exercised.
 rank_variant(avalanche checkpoint_0003.h5 ${paper_solver}
              --set dem.avalanche_windows=5 --set solver.max_iterations=2)
+add_test(NAME run.avalanche_retry_at_step_6
+         COMMAND grep -q "^step 6  increment 1.0000e-03 failed, trying it again with avalanches"
+                 ${out}/avalanche_np2/log.txt)
+set_tests_properties(run.avalanche_retry_at_step_6 PROPERTIES FIXTURES_REQUIRED avalanche_np2)
+
+# Where no trial of the failed attempt held past the windows (a million of them), allowing
+# avalanches changes no answer and the retry would be the attempt again bit for bit: the
+# increment is cut at once, so the run is the one without avalanches, DEM work included.
+foreach(windows 0 1000000)
+  add_test(NAME run.avalanche_windows_${windows}
+           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np 1 ${csm} run ${smoke}
+                   --out ${out}/avalanche_windows_${windows} ${paper_solver}
+                   --set dem.avalanche_windows=${windows} --set solver.max_iterations=2)
+  set_tests_properties(run.avalanche_windows_${windows} PROPERTIES
+                       FIXTURES_SETUP avalanche_windows_${windows} TIMEOUT 300)
+  add_test(NAME run.avalanche_windows_${windows}_clean
+           COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/avalanche_windows_${windows})
+  set_tests_properties(run.avalanche_windows_${windows}_clean PROPERTIES
+                       FIXTURES_SETUP avalanche_windows_${windows})
+  set_tests_properties(run.avalanche_windows_${windows} PROPERTIES
+                       DEPENDS run.avalanche_windows_${windows}_clean)
+endforeach()
+add_test(NAME run.avalanche_without_long_holds_cuts_at_once
+         COMMAND ${same} ${out}/avalanche_windows_0/curve.csv
+                 ${out}/avalanche_windows_1000000/curve.csv)
+set_tests_properties(run.avalanche_without_long_holds_cuts_at_once PROPERTIES
+                     FIXTURES_REQUIRED "avalanche_windows_0;avalanche_windows_1000000")
 
 # The paper solver with the rupture overshoot cut (solver.rupture_overshoot): on the smoke VEs
 # at delta 0.2 the first attempts of steps 4, 7, 9 and 10 are cut because a held bond went past
