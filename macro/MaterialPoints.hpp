@@ -80,10 +80,10 @@ class MaterialPoints {
 
   /// After a failed attempt of a load step, before its rollback: until the next `commit`, a
   /// trial that avalanches (`dem.avalanche_windows`) is the start of its point's later trials
-  /// in the step. Returns how many points this changes the attempt's answers of: newly allowed,
-  /// with a trial in the attempt that held long enough to be an avalanche (0 when all were
-  /// allowed already, take no avalanches, or none held so long), so that the caller retries
-  /// the same increment only when the retry is not the failed attempt again bit for bit.
+  /// in the step. Returns the number of points whose answers this changes: newly allowed, with
+  /// a trial in the attempt that held long enough to be an avalanche (0 when all were allowed
+  /// already, take no avalanches, or none held so long), so that the caller retries the same
+  /// increment only when the retry is not the failed attempt again bit for bit.
   virtual std::int64_t allow_avalanche_starts() { return 0; }
 };
 
