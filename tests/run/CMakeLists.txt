@@ -6,14 +6,20 @@ set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(csm $<TARGET_FILE:csm>)
 set(same ${CMAKE_CURRENT_SOURCE_DIR}/same_curve.sh)
 
+# smoke_run(NAME DIR NP SETTINGS...): the smoke scene with SETTINGS on NP ranks into ${out}/DIR,
+# emptied first, as the test and fixture run.NAME / NAME.
+function(smoke_run name dir np)
+  add_test(NAME run.${name}
+           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
+                   --out ${out}/${dir} ${ARGN})
+  set_tests_properties(run.${name} PROPERTIES FIXTURES_SETUP ${name} TIMEOUT 300 PROCESSORS 2)
+  add_test(NAME run.${name}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/${dir})
+  set_tests_properties(run.${name}_clean PROPERTIES FIXTURES_SETUP ${name})
+  set_tests_properties(run.${name} PROPERTIES DEPENDS run.${name}_clean)
+endfunction()
+
 foreach(np 1 2 3)
-  add_test(NAME run.smoke_np${np}
-           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke} --out ${out}/np${np})
-  set_tests_properties(run.smoke_np${np} PROPERTIES FIXTURES_SETUP smoke_np${np} TIMEOUT 300
-                       PROCESSORS 2)
-  add_test(NAME run.smoke_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/np${np})
-  set_tests_properties(run.smoke_np${np}_clean PROPERTIES FIXTURES_SETUP smoke_np${np})
-  set_tests_properties(run.smoke_np${np} PROPERTIES DEPENDS run.smoke_np${np}_clean)
+  smoke_run(smoke_np${np} np${np} ${np})
 endforeach()
 
 add_test(NAME run.ranks_1_2_identical COMMAND ${same} ${out}/np1/curve.csv ${out}/np2/curve.csv)
@@ -41,14 +47,7 @@ set_tests_properties(run.sigkill_then_restart PROPERTIES FIXTURES_REQUIRED smoke
 # the 1-rank one, and restarts of the 2-rank run from its CHECKPOINT on 1 and on 3 ranks.
 function(rank_variant name checkpoint)
   foreach(np 1 2 3)
-    add_test(NAME run.${name}_np${np}
-             COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np ${np} ${csm} run ${smoke}
-                     --out ${out}/${name}_np${np} ${ARGN})
-    set_tests_properties(run.${name}_np${np} PROPERTIES FIXTURES_SETUP ${name}_np${np}
-                         TIMEOUT 300 PROCESSORS 2)
-    add_test(NAME run.${name}_np${np}_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/${name}_np${np})
-    set_tests_properties(run.${name}_np${np}_clean PROPERTIES FIXTURES_SETUP ${name}_np${np})
-    set_tests_properties(run.${name}_np${np} PROPERTIES DEPENDS run.${name}_np${np}_clean)
+    smoke_run(${name}_np${np} ${name}_np${np} ${np} ${ARGN})
   endforeach()
   foreach(np 2 3)
     add_test(NAME run.${name}_ranks_1_${np}_identical
@@ -90,18 +89,8 @@ set_tests_properties(run.avalanche_retry_at_step_6 PROPERTIES FIXTURES_REQUIRED 
 # avalanches changes no answer and the retry would be the attempt again bit for bit: the
 # increment is cut at once, so the run is the one without avalanches, DEM work included.
 foreach(windows 0 1000000)
-  add_test(NAME run.avalanche_windows_${windows}
-           COMMAND ${CMAKE_COMMAND} -E env ${CSM_MPIEXEC} -np 1 ${csm} run ${smoke}
-                   --out ${out}/avalanche_windows_${windows} ${paper_solver}
-                   --set dem.avalanche_windows=${windows} --set solver.max_iterations=2)
-  set_tests_properties(run.avalanche_windows_${windows} PROPERTIES
-                       FIXTURES_SETUP avalanche_windows_${windows} TIMEOUT 300)
-  add_test(NAME run.avalanche_windows_${windows}_clean
-           COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/avalanche_windows_${windows})
-  set_tests_properties(run.avalanche_windows_${windows}_clean PROPERTIES
-                       FIXTURES_SETUP avalanche_windows_${windows})
-  set_tests_properties(run.avalanche_windows_${windows} PROPERTIES
-                       DEPENDS run.avalanche_windows_${windows}_clean)
+  smoke_run(avalanche_windows_${windows} avalanche_windows_${windows} 1 ${paper_solver}
+            --set dem.avalanche_windows=${windows} --set solver.max_iterations=2)
 endforeach()
 add_test(NAME run.avalanche_without_long_holds_cuts_at_once
          COMMAND ${same} ${out}/avalanche_windows_0/curve.csv
