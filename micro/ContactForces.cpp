@@ -15,10 +15,6 @@
 namespace csm::micro {
 namespace {
 
-/// Verlet skin as a fraction of the mean radius: under slow shear the list is rebuilt about
-/// every thousand steps, and fewer candidate pairs make each step cheaper (measured).
-constexpr double kSkinFraction = 0.1;
-
 /// The force and torque on grain i over its run of pairs (i, j₁), (i, j₂), … (the pairs are
 /// sorted by i), summed in registers and stored once when the run ends, so that consecutive
 /// pairs of one grain do not wait for each other's stores (3 % of a step, measured). The
@@ -58,8 +54,7 @@ class GrainRunSum {
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping)
-    : ContactForces(ve, parameters, viscous_damping,
-                    NeighbourList(kSkinFraction * ve.mean_radius())) {}
+    : ContactForces(ve, parameters, viscous_damping, NeighbourList(list_skin(ve))) {}
 
 ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& parameters,
                              double viscous_damping, NeighbourList list)
@@ -67,8 +62,7 @@ ContactForces::ContactForces(VolumeElement& ve, const ContactParameters& paramet
       law_(parameters),
       damping_coefficient_(2.0 * viscous_damping * std::sqrt(parameters.kn)),
       list_(std::move(list)) {
-  if (list_.skin() != kSkinFraction * ve.mean_radius())
-    list_ = NeighbourList(kSkinFraction * ve.mean_radius());
+  if (list_.skin() != list_skin(ve)) list_ = NeighbourList(list_skin(ve));
   const std::size_t n = ve.grain_count();
   for (auto* a : {&ux_, &uy_, &fx_, &fy_, &torque_}) a->assign(n, 0.0);
   mass_.resize(n);

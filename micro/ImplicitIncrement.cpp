@@ -65,15 +65,14 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
                               GrainLu& factors, const StressControl* control, NeighbourList* list) {
   VeResponse r;
   r.path = SolverPath::implicit;
-  if (!F.allFinite() || F.determinant() <= 0.0) {
-    r.failure = "the deformation gradient is not finite or has det F <= 0";
+  if (const auto why = inadmissible_trial(ve, F)) {
+    r.failure = *why;
     return r;
   }
   NeighbourList own(0.0);
   NeighbourList& candidates = list ? *list : own;
-  // The DEM's skin (ContactForces), so a list carried between the two solvers stays valid.
-  if (candidates.skin() != 0.1 * ve.mean_radius())
-    candidates = NeighbourList(0.1 * ve.mean_radius());
+  // The DEM's skin, so a list carried between the two solvers stays valid.
+  if (candidates.skin() != list_skin(ve)) candidates = NeighbourList(list_skin(ve));
   IncrementContext ctx{contact, dynamics, factors, candidates, 0, {}, {}};
   ve.grains.stop();
   const Eigen::Matrix2d H0 = ve.reference_cell;

@@ -49,14 +49,19 @@ bool NeighbourList::needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& g
   return 2.0 * std::sqrt(max_sq) + cell_change * cutoff_ > skin_;
 }
 
-void NeighbourList::build(const Eigen::Matrix2d& H, const GrainArrays& grains) {
+std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, const GrainArrays& grains,
+                                       double skin) {
   const double r_max = *std::max_element(grains.radius.begin(), grains.radius.end());
-  cutoff_ = 2.0 * r_max + skin_;
-  require(cutoff_ < unambiguous_range(H), "NeighbourList: the periodic cell (narrowest width " +
-                                              std::to_string(2.0 * unambiguous_range(H)) +
-                                              " m) is too small for grains of radius " +
-                                              std::to_string(r_max) +
-                                              " m: need a width above 2·(2 r_max + skin)");
+  if (2.0 * r_max + skin < unambiguous_range(H)) return std::nullopt;
+  return "the periodic cell (narrowest width " + std::to_string(2.0 * unambiguous_range(H)) +
+         " m) is too small for grains of radius " + std::to_string(r_max) +
+         " m: need a width above 2·(2 r_max + skin) = " +
+         std::to_string(2.0 * (2.0 * r_max + skin)) + " m";
+}
+
+void NeighbourList::build(const Eigen::Matrix2d& H, const GrainArrays& grains) {
+  if (const auto why = narrow_cell(H, grains, skin_)) require(false, "NeighbourList: " + *why);
+  cutoff_ = 2.0 * *std::max_element(grains.radius.begin(), grains.radius.end()) + skin_;
   pairs_.clear();
   const int n1 = static_cast<int>(cell_width_across(H, 1) / cutoff_);
   const int n2 = static_cast<int>(cell_width_across(H, 0) / cutoff_);

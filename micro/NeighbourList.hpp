@@ -11,10 +11,22 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace csm::micro {
+
+/// The skin of the DEM's lists (ContactForces, the implicit increment): a tenth of the VE's mean
+/// radius. Under slow shear the list is rebuilt about every thousand steps, and fewer candidate
+/// pairs make each step cheaper (measured).
+[[nodiscard]] inline double list_skin(const VolumeElement& ve) { return 0.1 * ve.mean_radius(); }
+
+/// Why cell H is too narrow for a list of these grains with that skin (some pair within
+/// 2 r_max + skin would have two nearest images), or nothing when it is wide enough.
+[[nodiscard]] std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H,
+                                                     const GrainArrays& grains, double skin);
 
 class NeighbourList {
  public:
@@ -25,7 +37,8 @@ class NeighbourList {
   [[nodiscard]] bool needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& grains) const;
 
   /// Candidate pairs (i < j), sorted, of the grains in cell H. Throws std::invalid_argument when
-  /// the cell is too small for a unique nearest image of every candidate pair.
+  /// the cell is too small for a unique nearest image of every candidate pair (narrow_cell: the
+  /// solvers refuse such a trial cell first, as a failed evaluation).
   void build(const Eigen::Matrix2d& H, const GrainArrays& grains);
 
   [[nodiscard]] const std::vector<std::pair<std::int32_t, std::int32_t>>& pairs() const {

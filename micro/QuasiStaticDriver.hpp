@@ -19,6 +19,8 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
+#include <string>
 
 namespace csm::micro {
 
@@ -48,11 +50,17 @@ bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& curr
 /// dt = α·√(m_min/kn) of this VE.
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);
 
+/// Why no solver can drive `ve` to F·H0, or nothing: F not finite, det F <= 0, or a target
+/// cell too narrow for the grains' neighbour search (narrow_cell), which a diverging Newton
+/// iterate of the macro solve can ask for. Both solvers answer such a trial as a failed
+/// evaluation at once, so the macro side cuts the step instead of the run ending.
+std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F);
+
 /// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
 /// servo instead of F. With `list`, the run starts from that Verlet list of the VE's grains
 /// (ContactForces) and leaves its last one there; a failed run may leave it empty. Never throws
 /// on physics: a failure comes back in the response, at once (no DEM step, `ve` untouched)
-/// when the ramp alone would exceed max_steps.
+/// for an inadmissible trial or when the ramp alone would exceed max_steps.
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
                     const DynamicsSettings& dynamics, const StressControl* control = nullptr,
                     NeighbourList* list = nullptr);

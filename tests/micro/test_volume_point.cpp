@@ -1,10 +1,13 @@
 // Trial/commit semantics, determinism, budget and objectivity of VolumePoint on a prepared VE.
 #include "MicroTestSupport.hpp"
 #include "micro/ContactTangent.hpp"
+#include "micro/NeighbourList.hpp"
+#include "micro/PeriodicCell.hpp"
 #include "micro/VolumePoint.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -178,6 +181,42 @@ TEST(VolumePoint, NonFiniteOrInvertedDeformationIsAFailureNotANaN) {
   const VeResponse mirrored = point.evaluate(mirror, false);
   EXPECT_FALSE(mirrored.converged);
   EXPECT_NE(mirrored.failure.find("det F <= 0"), std::string::npos) << mirrored.failure;
+}
+
+// A diverging Newton iterate of the macro solve can ask a gp for a cell narrower than its
+// grains' neighbour search allows (a 1×1 element at 4 %: 0.65 mm across a 5.2 mm cell). That is
+// a failed evaluation, which the macro side cuts, not a throw that ends the run; the point is
+// unchanged, and its next trial is that of a fresh point. Both solvers refuse it before any work.
+TEST(VolumePoint, ACellTooNarrowForTheNeighbourSearchIsAFailedEvaluation) {
+  const VolumeElement& ve = testing::prepared_ve();
+  const double r_max = *std::max_element(ve.grains.radius.begin(), ve.grains.radius.end());
+  const double needed = 2.0 * (2.0 * r_max + list_skin(ve));
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  // Squeezed across its first cell vector to 90 % of the width the search needs, det F > 0.
+  F(1, 1) = 0.9 * needed / cell_width_across(ve.reference_cell, 0);
+  ASSERT_GT(F.determinant(), 0.0);
+  ASSERT_LT(2.0 * unambiguous_range(F * ve.reference_cell), needed);
+  for (const VeSolver solver : {VeSolver::dynamic, VeSolver::implicit, VeSolver::automatic}) {
+    DynamicsSettings settings = testing::quasi_static();
+    settings.solver = solver;
+    VolumePoint point(ve, testing::table1(), settings, {});
+    VolumePoint fresh = point;
+    VeResponse narrow;
+    ASSERT_NO_THROW(narrow = point.evaluate(F, true));
+    EXPECT_FALSE(narrow.converged);
+    EXPECT_NE(narrow.failure.find("beyond the VE's neighbour search"), std::string::npos)
+        << narrow.failure;
+    EXPECT_NE(narrow.failure.find("narrowest width"), std::string::npos) << narrow.failure;
+    EXPECT_EQ(narrow.dem_steps, 0);
+    EXPECT_EQ(narrow.implicit_iterations, 0);
+    EXPECT_TRUE(narrow.cauchy.allFinite() && narrow.tangent.allFinite());
+    const VeResponse a = point.evaluate(axial(5e-4), false);
+    const VeResponse b = fresh.evaluate(axial(5e-4), false);
+    EXPECT_EQ(a.converged, b.converged);
+    EXPECT_EQ(a.failure, b.failure);
+    EXPECT_EQ(a.dem_steps, b.dem_steps);
+    EXPECT_EQ(a.cauchy, b.cauchy);
+  }
 }
 
 TEST(VolumePoint, RigidRotationRotatesTheStressAndChangesNothingElse) {
