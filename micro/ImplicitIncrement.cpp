@@ -65,7 +65,7 @@ VeResponse implicit_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
                               GrainLu& factors, const StressControl* control, NeighbourList* list) {
   VeResponse r;
   r.path = SolverPath::implicit;
-  if (const auto why = inadmissible_trial(ve, F)) {
+  if (const auto why = inadmissible_trial(ve, F, control)) {
     r.failure = *why;
     return r;
   }

@@ -139,9 +139,11 @@ VeResponse measure(VolumeElement& ve, const ContactParameters& contact, bool hol
   return r;
 }
 
-std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F) {
+std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F,
+                                              const StressControl* control) {
   if (!F.allFinite() || F.determinant() <= 0.0)
     return "the deformation gradient is not finite or has det F <= 0";
+  if (control) return std::nullopt;
   if (const auto why = narrow_cell(F * ve.reference_cell, ve.grains, list_skin(ve)))
     return "the trial cell F·H0 is beyond the VE's neighbour search: " + *why;
   return std::nullopt;
@@ -155,7 +157,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
   };
-  if (const auto why = inadmissible_trial(ve, F)) return finish(failed(r, *why));
+  if (const auto why = inadmissible_trial(ve, F, control)) return finish(failed(r, *why));
   if (s.integrator == Integrator::gear && s.time_step_factor >= max_time_step_factor(contact))
     return finish(failed(r, "time_step_factor " + std::to_string(s.time_step_factor) +
                                 " is at or beyond the Gear stability limit " +

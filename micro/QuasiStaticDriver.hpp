@@ -50,11 +50,14 @@ bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& curr
 /// dt = α·√(m_min/kn) of this VE.
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha);
 
-/// Why no solver can drive `ve` to F·H0, or nothing: F not finite, det F <= 0, or a target
-/// cell too narrow for the grains' neighbour search (narrow_cell), which a diverging Newton
-/// iterate of the macro solve can ask for. Both solvers answer such a trial as a failed
-/// evaluation at once, so the macro side cuts the step instead of the run ending.
-std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F);
+/// Why no solver can drive `ve` to F·H0, or nothing: F not finite, det F <= 0, or, for an F
+/// prescribed whole (no `control`), a target cell too narrow for the grains' neighbour search
+/// (narrow_cell), which a diverging Newton iterate of the macro solve can ask for. Both solvers
+/// answer such a trial as a failed evaluation at once, so the macro side cuts the step instead
+/// of the run ending. Under a servo the end cell is not known before the run: a cell that
+/// narrows that far on the way still throws (csm ve exits 1, naming it).
+std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F,
+                                              const StressControl* control);
 
 /// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
 /// servo instead of F. With `list`, the run starts from that Verlet list of the VE's grains

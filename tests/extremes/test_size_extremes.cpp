@@ -48,8 +48,9 @@ TEST(TinyVolume, TooFewGrainsAreRefusedWithTheReason) {
 
 TEST(TinyVolume, NineGrainsStopWithAClearErrorOnceTheCellIsTooNarrow) {
   // A 9-grain cell is 5.8 ⟨a⟩ wide; compressed it falls below 2·(2 r_max + skin) = 4.8 ⟨a⟩ at
-  // 12.8 % axial strain. The neighbour search then throws (callers turn it into a failed trial,
-  // csm ve into exit 1) after every earlier row converged with a finite stress.
+  // 12.8 % axial strain. Under the lateral servo the end cell is not known before the run, so
+  // the neighbour search throws there (csm ve exits 1, naming it; a prescribed F is refused
+  // before the run instead, VolumePoint.ACellTooNarrow…) after every earlier row converged.
   const Material m;
   VolumeElement ve = prepared(9, m);
   int rows = 0;
