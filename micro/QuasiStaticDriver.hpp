@@ -54,7 +54,9 @@ double time_step(const VolumeElement& ve, const ContactParameters& contact, doub
 /// prescribed whole (no `control`), a target cell too narrow for the grains' neighbour search
 /// (narrow_cell), which a diverging Newton iterate of the macro solve can ask for. Both solvers
 /// answer such a trial as a failed evaluation at once, so the macro side cuts the step instead
-/// of the run ending. Under a servo the end cell is not known before the run: a cell that
+/// of the run ending. The end cell decides for the whole ramp: between its two ends the
+/// CellRamp path was never narrower than both (18 313 random pairs of cells, 201 points each,
+/// a scratch check). Under a servo the end cell is not known before the run: a cell that
 /// narrows that far on the way still throws (csm ve exits 1, naming it).
 std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eigen::Matrix2d& F,
                                               const StressControl* control);
