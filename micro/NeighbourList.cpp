@@ -1,7 +1,6 @@
 #include "micro/NeighbourList.hpp"
 
 #include "micro/PeriodicCell.hpp"
-#include "micro/Require.hpp"
 #include "micro/VectorClones.hpp"
 
 #include <Eigen/LU>
@@ -10,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 
 namespace csm::micro {
@@ -49,9 +49,7 @@ bool NeighbourList::needs_rebuild(const Eigen::Matrix2d& H, const GrainArrays& g
   return 2.0 * std::sqrt(max_sq) + cell_change * cutoff_ > skin_;
 }
 
-std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, const GrainArrays& grains,
-                                       double skin) {
-  const double r_max = *std::max_element(grains.radius.begin(), grains.radius.end());
+std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, double r_max, double skin) {
   if (2.0 * r_max + skin < unambiguous_range(H)) return std::nullopt;
   return "the periodic cell (narrowest width " + std::to_string(2.0 * unambiguous_range(H)) +
          " m) is too small for grains of radius " + std::to_string(r_max) +
@@ -60,8 +58,10 @@ std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, const GrainArra
 }
 
 void NeighbourList::build(const Eigen::Matrix2d& H, const GrainArrays& grains) {
-  if (const auto why = narrow_cell(H, grains, skin_)) require(false, "NeighbourList: " + *why);
-  cutoff_ = 2.0 * *std::max_element(grains.radius.begin(), grains.radius.end()) + skin_;
+  const double r_max = *std::max_element(grains.radius.begin(), grains.radius.end());
+  if (const auto why = narrow_cell(H, r_max, skin_))
+    throw std::invalid_argument("NeighbourList: " + *why);
+  cutoff_ = 2.0 * r_max + skin_;
   pairs_.clear();
   const int n1 = static_cast<int>(cell_width_across(H, 1) / cutoff_);
   const int n2 = static_cast<int>(cell_width_across(H, 0) / cutoff_);

@@ -23,10 +23,10 @@ namespace csm::micro {
 /// pairs make each step cheaper (measured).
 [[nodiscard]] inline double list_skin(const VolumeElement& ve) { return 0.1 * ve.mean_radius(); }
 
-/// Why cell H is too narrow for a list of these grains with that skin (some pair within
-/// 2 r_max + skin would have two nearest images), or nothing when it is wide enough.
-[[nodiscard]] std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H,
-                                                     const GrainArrays& grains, double skin);
+/// Why cell H is too narrow for a list of grains of largest radius r_max with that skin (some
+/// pair within 2 r_max + skin would have two nearest images), or nothing when it is wide enough.
+[[nodiscard]] std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, double r_max,
+                                                     double skin);
 
 class NeighbourList {
  public:
