@@ -58,7 +58,7 @@ std::optional<std::string> narrow_cell(const Eigen::Matrix2d& H, double r_max, d
 }
 
 void NeighbourList::build(const Eigen::Matrix2d& H, const GrainArrays& grains) {
-  const double r_max = *std::max_element(grains.radius.begin(), grains.radius.end());
+  const double r_max = largest_radius(grains);
   if (const auto why = narrow_cell(H, r_max, skin_))
     throw std::invalid_argument("NeighbourList: " + *why);
   cutoff_ = 2.0 * r_max + skin_;

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +23,11 @@ namespace csm::micro {
 /// radius. Under slow shear the list is rebuilt about every thousand steps, and fewer candidate
 /// pairs make each step cheaper (measured).
 [[nodiscard]] inline double list_skin(const VolumeElement& ve) { return 0.1 * ve.mean_radius(); }
+
+/// The largest grain radius, which sets the list's cutoff 2 r_max + skin (grains not empty).
+[[nodiscard]] inline double largest_radius(const GrainArrays& grains) {
+  return *std::max_element(grains.radius.begin(), grains.radius.end());
+}
 
 /// Why cell H is too narrow for a list of grains of largest radius r_max with that skin (some
 /// pair within 2 r_max + skin would have two nearest images), or nothing when it is wide enough.

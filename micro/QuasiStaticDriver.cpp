@@ -144,9 +144,7 @@ std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eig
   if (!F.allFinite() || F.determinant() <= 0.0)
     return "the deformation gradient is not finite or has det F <= 0";
   if (control) return std::nullopt;
-  const auto& radius = ve.grains.radius;
-  const double r_max = *std::max_element(radius.begin(), radius.end());
-  if (const auto why = narrow_cell(F * ve.reference_cell, r_max, list_skin(ve)))
+  if (const auto why = narrow_cell(F * ve.reference_cell, largest_radius(ve.grains), list_skin(ve)))
     return "the trial cell F·H0 is beyond the VE's neighbour search: " + *why;
   return std::nullopt;
 }
