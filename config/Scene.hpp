@@ -230,6 +230,12 @@ struct SolverParams {
   /// 1 + rupture_overshoot cuts the attempt before its ruptures (while the cut increment stays
   /// at min_increment at least). 0: no such cut.
   double rupture_overshoot = 0.0;
+  /// With rupture_overshoot: the overshoot is also tested at every iterate of an attempt's
+  /// first solve (its predictor included), which ends there; false: at its solution only.
+  bool overshoot_at_iterates = false;
+  /// m > 0: a solve whose residual, at its mean rate over the last m iterations, would not
+  /// meet the tolerance by max_iterations ends there (DIVERGED_STAGNATION); 0: the cap alone.
+  int stagnation_window = 0;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;

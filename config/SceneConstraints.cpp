@@ -76,6 +76,9 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
         "an overshoot of " + shortest_text(s.solver.rupture_overshoot) +
             " needs solver.max_rupture_passes > 0: it is of the bonds the VEs hold for the "
             "rupture passes (got 0 passes)");
+  if (s.solver.overshoot_at_iterates && s.solver.rupture_overshoot == 0.0)
+    ctx.fail_given("solver.overshoot_at_iterates",
+                   "is a test of solver.rupture_overshoot, which is 0: set both or neither");
 
   const auto& [ix, iy] = s.localisation.element;
   const std::string mesh = " the mesh of " + std::to_string(s.specimen.nx) + " x " +

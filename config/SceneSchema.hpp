@@ -141,6 +141,8 @@ void declare(Keys& k, SolverParams& p) {
   k("acceptance", p.acceptance, any(), kOptional);
   k("max_rupture_passes", p.max_rupture_passes, at_least(0), kOptional);
   k("rupture_overshoot", p.rupture_overshoot, at_least(0.0), kOptional);
+  k("overshoot_at_iterates", p.overshoot_at_iterates, any(), kOptional);
+  k("stagnation_window", p.stagnation_window, at_least(0), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
 }

@@ -114,6 +114,9 @@ void LoadStepping::validate() const {
   require(rupture_overshoot >= 0.0, s, "rupture_overshoot", ">= 0", rupture_overshoot);
   require(rupture_overshoot == 0.0 || max_rupture_passes > 0, s, "rupture_overshoot",
           "0 without rupture passes (max_rupture_passes 0)", rupture_overshoot);
+  require(!overshoot_at_iterates || rupture_overshoot > 0.0, s, "overshoot_at_iterates",
+          "false without a rupture_overshoot", rupture_overshoot);
+  require(stagnation_window >= 0, s, "stagnation_window", ">= 0", stagnation_window);
 }
 
 }  // namespace csm::macro

@@ -92,6 +92,13 @@ struct LoadStepping {
   /// least, so that bonds break near where they reach their strength rather than all at the
   /// end of a long step, loaded by an intact skeleton. 0: no such cut.
   double rupture_overshoot = 0.0;
+  /// With rupture_overshoot: the test also runs at every iterate of the first solve, the
+  /// predictor included, so that an attempt whose iterates already overload a bond ends there
+  /// rather than after a whole solve. It cuts every attempt the test at the solution cuts, and
+  /// those whose iterates pass the limit on their way (a stricter rule, never a looser one).
+  bool overshoot_at_iterates = false;
+  /// See NewtonSettings::stagnation_window; 0: the cap alone ends a solve.
+  int stagnation_window = 0;
   /// The points' trials start from the step's last trial (`dem.trial_start: last_trial`), so an
   /// accepted state depends on the path of the Newton iterates: its row is marked equilibrium 0
   /// whatever its residual.
@@ -100,8 +107,10 @@ struct LoadStepping {
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
   [[nodiscard]] NewtonSettings newton() const {
-    return {residual_rtol, residual_atol, correction_rtol,      max_iterations,
-            line_search,   tangent_every, correction_reference, acceptance};
+    NewtonSettings s{residual_rtol, residual_atol, correction_rtol,      max_iterations,
+                     line_search,   tangent_every, correction_reference, acceptance};
+    s.stagnation_window = stagnation_window;
+    return s;
   }
 };
 

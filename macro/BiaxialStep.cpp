@@ -46,6 +46,8 @@ std::string significant(double x) {
   return text;
 }
 
+const char* const kOvershoot = "RUPTURE_OVERSHOOT";
+
 std::string failure_text(const NewtonReport& report) {
   return report.failure.empty() ? report.reason : report.reason + ", " + report.failure;
 }
@@ -106,32 +108,54 @@ void BiaxialTest::settle_ruptures(SnesNewton& newton, MaterialPoints& points, St
 // The rupture passes break every overloaded bond of a step at its end, where the intact skeleton
 // carried the whole increment: a long step overloads bonds that would have been relieved by the
 // ones before them breaking, and so breaks more than a slow loading does (docs/TRADEOFFS.md).
-// Cutting where the first solve overloads a bond by more than rupture_overshoot bounds that.
+// Cutting where the first solve overloads a bond by more than rupture_overshoot bounds that;
+// with overshoot_at_iterates the solve has already ended at the first iterate past the limit
+// (SnesNewton's RUPTURE_OVERSHOOT), else the test runs at its solution.
 bool BiaxialTest::cut_for_overshoot(const SnesNewton& newton, MaterialPoints& points,
                                     BiaxialObserver& observer, StepAttempt& attempt, int step,
                                     double attempted, double& increment, double minimum) const {
-  if (stepping_.rupture_overshoot <= 0.0 || !attempt.report.converged ||
-      increment * stepping_.cut_factor < minimum)
-    return false;
-  double largest = 0.0;
-  std::size_t where = 0;
-  const std::vector<PointResponse>& responses = newton.responses();
-  for (std::size_t gp = 0; gp < responses.size(); ++gp) {
-    if (responses[gp].stats.largest_rupture_index <= largest) continue;
-    largest = responses[gp].stats.largest_rupture_index;
-    where = gp;
+  if (overshoot_limit(increment, minimum) == 0.0) return false;
+  const bool ended_early = !attempt.report.converged && attempt.report.reason == kOvershoot;
+  if (!ended_early) {
+    if (!attempt.report.converged) return false;
+    double largest = 0.0;
+    std::size_t where = 0;
+    const std::vector<PointResponse>& responses = newton.responses();
+    for (std::size_t gp = 0; gp < responses.size(); ++gp) {
+      if (responses[gp].stats.largest_rupture_index <= largest) continue;
+      largest = responses[gp].stats.largest_rupture_index;
+      where = gp;
+    }
+    if (largest <= 1.0 + stepping_.rupture_overshoot) return false;
+    attempt.report.converged = false;
+    attempt.report.reason = kOvershoot;
+    attempt.report.failure = "gp " + std::to_string(where) + " has a bond at zeta " +
+                             significant(largest) + " > 1 + rupture_overshoot " +
+                             significant(stepping_.rupture_overshoot);
   }
-  if (largest <= 1.0 + stepping_.rupture_overshoot) return false;
-  attempt.report.converged = false;
-  attempt.report.reason = "RUPTURE_OVERSHOOT";
-  attempt.report.failure = "gp " + std::to_string(where) + " has a bond at zeta " +
-                           significant(largest) + " > 1 + rupture_overshoot " +
-                           significant(stepping_.rupture_overshoot);
   points.rollback();
   observer.on_failed_attempt(
       {step, attempted, failure_text(attempt.report), attempt.report.iterates, false});
   increment *= stepping_.cut_factor;
   return true;
+}
+
+// 1 + rupture_overshoot where an overshoot cuts an attempt of this increment (one that can
+// still be cut above the least), else 0.
+double BiaxialTest::overshoot_limit(double increment, double minimum) const {
+  if (stepping_.rupture_overshoot <= 0.0 || increment * stepping_.cut_factor < minimum) return 0.0;
+  return 1.0 + stepping_.rupture_overshoot;
+}
+
+// The first solve of an attempt, under the overshoot test of its iterates when the scene asks.
+void BiaxialTest::solve_first(SnesNewton& newton, StepAttempt& attempt, const Eigen::VectorXd& u_n,
+                              double level_n, double increment, double minimum) const {
+  newton.set_rupture_index_limit(stepping_.overshoot_at_iterates
+                                     ? overshoot_limit(increment, minimum)
+                                     : 0.0);
+  solve_attempt(newton, attempt, u_n, level_n);
+  newton.set_rupture_index_limit(0.0);
+  attempt.rupture_passes = 0;
 }
 
 // Tries state.increment, cutting it after each failure, until a step converges or the
@@ -160,8 +184,7 @@ StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,
                : axial_predictor(mesh_, u, -sign() * (attempt.level - level) * settings_.height);
     impose(bc, attempt.u);
     if (path_following()) attempt.control = {rates_, platen_measure(mesh_, sign()).form, target};
-    solve_attempt(newton, attempt, u, level);
-    attempt.rupture_passes = 0;
+    solve_first(newton, attempt, u, level, state.increment, stepping_.min_increment);
     if (cut_for_overshoot(newton, points, observer, attempt, state.step + 1, attempt.level - level,
                           state.increment, stepping_.min_increment))
       continue;
@@ -205,8 +228,7 @@ StepAttempt BiaxialTest::solve_path_step(SnesNewton& newton, MaterialPoints& poi
     attempt.level = level + scale * (level - level_previous);
     impose(boundary_conditions(attempt.level), attempt.u);
     attempt.control = {rates_, form, measure + state.control_increment * length};
-    solve_attempt(newton, attempt, u, level);
-    attempt.rupture_passes = 0;
+    solve_first(newton, attempt, u, level, state.control_increment, path_.min_increment);
     if (cut_for_overshoot(newton, points, observer, attempt, state.step + 1,
                           state.control_increment, state.control_increment, path_.min_increment))
       continue;

@@ -77,10 +77,17 @@ class BiaxialTest {
   /// The rupture passes of a converged attempt (see LoadStepping::max_rupture_passes).
   void settle_ruptures(SnesNewton& newton, MaterialPoints& points, StepAttempt& attempt,
                        const Eigen::VectorXd& u_n, double level_n) const;
+  /// The first solve of an attempt of `increment` (its passes not yet counted), with the
+  /// overshoot test of its iterates when LoadStepping::overshoot_at_iterates asks for it.
+  void solve_first(SnesNewton& newton, StepAttempt& attempt, const Eigen::VectorXd& u_n,
+                   double level_n, double increment, double minimum) const;
+  /// 1 + rupture_overshoot when an overshoot cuts an attempt of `increment` (cut by cut_factor
+  /// it stays at `minimum` at least), else 0.
+  [[nodiscard]] double overshoot_limit(double increment, double minimum) const;
   /// After an attempt's first solve (LoadStepping::rupture_overshoot): when it converged with a
-  /// bond at ζ > 1 + rupture_overshoot and `increment` cut by cut_factor stays at `minimum` at
-  /// least, the attempt (of `attempted`) fails, the points roll back, the observer hears of it
-  /// and `increment` is cut; true then, and the caller tries again.
+  /// bond at ζ > 1 + rupture_overshoot, or its iterates passed that limit, and overshoot_limit
+  /// is not 0, the attempt (of `attempted`) fails, the points roll back, the observer hears of
+  /// it and `increment` is cut; true then, and the caller tries again.
   bool cut_for_overshoot(const SnesNewton& newton, MaterialPoints& points,
                          BiaxialObserver& observer, StepAttempt& attempt, int step,
                          double attempted, double& increment, double minimum) const;

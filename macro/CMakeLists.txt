@@ -16,6 +16,7 @@ add_library(csm_macro
   Q8Element.cpp
   SnesNewton.cpp
   SnesNewtonControl.cpp
+  SnesNewtonEarlyStop.cpp
   SpecimenMeasures.cpp
   StructuredMesh.cpp
   TangentInertia.cpp

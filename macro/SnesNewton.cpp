@@ -224,6 +224,8 @@ PetscErrorCode SnesNewton::test_iterate(SNES snes, PetscInt it, PetscReal xnorm,
   } else if (in_equilibrium && (settings_.correction_rtol == 0.0 || small_correction)) {
     *reason = equilibrium_reason;
   }
+  // DTOL stands for both early stops (PETSc has no user reason); run_snes names them.
+  if (*reason == SNES_CONVERGED_ITERATING && stops_early(balance)) *reason = SNES_DIVERGED_DTOL;
   PetscFunctionReturn(0);
 }
 
@@ -308,6 +310,8 @@ NewtonReport SnesNewton::run_snes(const DirichletConditions& bc, Eigen::VectorXd
                                 std::to_string(x.size()) + " dofs");
   bc_ = &bc;
   iterates_.clear();
+  early_reason_.clear();
+  early_failure_.clear();
   failure_.clear();
   pending_ = nullptr;
   copy_to(x, x_);
@@ -332,6 +336,10 @@ NewtonReport SnesNewton::run_snes(const DirichletConditions& bc, Eigen::VectorXd
   report.converged = reason > 0;
   report.reason = SNESConvergedReasons[reason];
   report.failure = failure_;
+  if (!early_reason_.empty()) {
+    report.reason = early_reason_;
+    report.failure = early_failure_;
+  }
   report.iterates = iterates_;
   // A failed line search is never a solution, whatever the reason says: newtonls calls it
   // CONVERGED_SNORM_RELATIVE when the Newton step is below stol·‖u‖, which only a

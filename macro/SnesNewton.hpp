@@ -58,6 +58,17 @@ struct NewtonSettings {
   Acceptance acceptance = Acceptance::equilibrium;
   /// λ among the unknowns: every solve takes a ControlConstraint (solve_controlled).
   bool path_following = false;
+  /// 0: no such test. m > 0: a solve is ended as DIVERGED_STAGNATION at an iterate k ≥ m
+  /// where its best residual ratio has not halved over the last m iterations and, falling at
+  /// that rate, would not meet the equilibrium tolerance by max_iterations (a 2-cycle, a rise,
+  /// a creep too slow for the cap): what the cap would end, ended sooner. A solve that halves
+  /// its residual every m iterations, or creeps to the tolerance within the cap, goes on.
+  int stagnation_window = 0;
+  /// 0: no such test. ζ_max > 0: a solve is ended as RUPTURE_OVERSHOOT at the first iterate
+  /// (the initial guess included) at which some gp's trial holds a bond at a rupture index
+  /// above ζ_max (MicroStatistics::largest_rupture_index). set_rupture_index_limit() changes it
+  /// between solves.
+  double rupture_index_limit = 0.0;
 };
 
 /// Prescribed displacement values on a set of dofs.
@@ -149,6 +160,8 @@ class SnesNewton {
   /// (Sylvester's law of inertia); −1 when that factorisation breaks down. Hill's second-order
   /// work is positive for every admissible du exactly when it is 0. Evaluates the tangents.
   int negative_pivots(const DirichletConditions& bc, const Eigen::VectorXd& u);
+  /// The rupture index above which the next solves end at once (NewtonSettings); 0: none.
+  void set_rupture_index_limit(double limit) { settings_.rupture_index_limit = limit; }
   /// Forgets the cached evaluation: the material points changed under it (a rupture pass), so
   /// the next evaluation at the same u must ask them again.
   void invalidate_cache() { cache_valid_ = false; }
@@ -182,6 +195,10 @@ class SnesNewton {
   PetscErrorCode test_iterate(SNES snes, PetscInt it, PetscReal xnorm, PetscReal snorm,
                               SNESConvergedReason* reason);
   PetscErrorCode configure(const NewtonSettings& settings);
+  /// Whether the solve under way ends at the iterate just tested, before its cap, on
+  /// stagnation or an overshoot (NewtonSettings::stagnation_window, rupture_index_limit); sets
+  /// early_reason_ and early_failure_ when it does.
+  bool stops_early(const OutOfBalance& balance);
   /// Adds λ's column and the constraint's row to the eliminated tangent J (K·rates before the
   /// elimination is `platen_column`).
   PetscErrorCode border(Mat J, Vec platen_column);
@@ -208,6 +225,7 @@ class SnesNewton {
   Vec step_so_far_ = nullptr;  ///< work vector u − u_n
   NewtonSettings settings_;
   std::vector<NewtonIterate> iterates_;  ///< of the solve under way
+  std::string early_reason_, early_failure_;  ///< of the solve under way, when it ended early
   std::vector<PetscReal> history_;
   std::vector<PetscInt> history_its_;
 

@@ -38,6 +38,8 @@ macro::LoadStepping load_stepping(const config::Scene& scene) {
   s.acceptance = macro::acceptance_from_name(std::string(config::name_of(p.acceptance)));
   s.max_rupture_passes = p.max_rupture_passes;
   s.rupture_overshoot = p.rupture_overshoot;
+  s.overshoot_at_iterates = p.overshoot_at_iterates;
+  s.stagnation_window = p.stagnation_window;
   s.path_dependent_trials = scene.dem.trial_start == config::TrialStart::last_trial;
   s.predictor = macro::predictor_from_name(std::string(config::name_of(p.predictor)));
   return s;

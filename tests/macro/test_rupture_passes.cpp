@@ -62,8 +62,12 @@ class RupturingPoints : public MaterialPoints {
 struct Rows : BiaxialObserver {
   std::vector<CurveRow> rows;
   std::vector<std::string> failures;
+  std::vector<std::size_t> failed_iterates;  ///< of each failed attempt, its iterates 0..k
   void on_step(const StepSnapshot& s) override { rows.push_back(s.row); }
-  void on_failed_attempt(const FailedAttempt& a) override { failures.push_back(a.reason); }
+  void on_failed_attempt(const FailedAttempt& a) override {
+    failures.push_back(a.reason);
+    failed_iterates.push_back(a.iterates.size());
+  }
   void on_stop(const RunStatus&) override {}
 };
 
@@ -225,33 +229,68 @@ class StrainBondPoints : public MaterialPoints {
   double rupture_strain_ = 0.0, first_rupture_ = 0.0;
 };
 
+/// The overshoot cut's run of `StrainBondPoints` of strength 1.3e-3 in steps of 1e-3.
+struct OvershootRun {
+  OvershootRun(double overshoot, bool at_iterates)
+      : test(unconfined_specimen(), cut(overshoot, at_iterates)),
+        inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic),
+        points(inner, kStrength),
+        status(test.run(points, observed)) {}
+  static LoadStepping cut(double overshoot, bool at_iterates) {
+    LoadStepping s = stepping(5);
+    s.min_increment = 1e-6;
+    s.rupture_overshoot = overshoot;
+    s.overshoot_at_iterates = at_iterates;
+    return s;
+  }
+  [[nodiscard]] long overshoots() const {
+    return std::count_if(
+        observed.failures.begin(), observed.failures.end(),
+        [](const std::string& r) { return r.find("RUPTURE_OVERSHOOT") != std::string::npos; });
+  }
+  static constexpr double kStrength = 1.3e-3;
+  BiaxialTest test;
+  NeoHookeanPoints inner;
+  StrainBondPoints points;
+  Rows observed;
+  RunStatus status;
+};
+
 /// Steps of 1e-3 over bonds of strength 1.3e-3: without the overshoot cut the bonds break at the
 /// end of the second step (ζ = 1.54); with rupture_overshoot 0.1 the steps that would load them
 /// past ζ = 1.1 are cut, and they break between 1.3e-3 and 1.43e-3.
 TEST(RupturePasses, TheOvershootCutBreaksBondsNearTheirStrength) {
-  const double strength = 1.3e-3;
   for (const double overshoot : {0.0, 0.1}) {
-    LoadStepping cut = stepping(5);
-    cut.min_increment = 1e-6;
-    cut.rupture_overshoot = overshoot;
-    BiaxialTest test(unconfined_specimen(), cut);
-    NeoHookeanPoints inner(static_cast<std::size_t>(test.mesh().gauss_point_count()), kElastic);
-    StrainBondPoints points(inner, strength);
-    Rows observed;
-    const RunStatus status = test.run(points, observed);
-    ASSERT_EQ(status.outcome, RunOutcome::completed) << status.message;
-    const auto overshoots = std::count_if(
-        observed.failures.begin(), observed.failures.end(),
-        [](const std::string& r) { return r.find("RUPTURE_OVERSHOOT") != std::string::npos; });
+    const OvershootRun run(overshoot, false);
+    ASSERT_EQ(run.status.outcome, RunOutcome::completed) << run.status.message;
     if (overshoot == 0.0) {
-      EXPECT_EQ(overshoots, 0);
-      EXPECT_NEAR(points.first_rupture(), 2e-3, 1e-12);
+      EXPECT_EQ(run.overshoots(), 0);
+      EXPECT_NEAR(run.points.first_rupture(), 2e-3, 1e-12);
     } else {
-      EXPECT_GE(overshoots, 2);
-      EXPECT_GT(points.first_rupture(), strength);
-      EXPECT_LE(points.first_rupture(), (1.0 + overshoot) * strength);
+      EXPECT_GE(run.overshoots(), 2);
+      EXPECT_GT(run.points.first_rupture(), OvershootRun::kStrength);
+      EXPECT_LE(run.points.first_rupture(), 1.1 * OvershootRun::kStrength);
     }
   }
+}
+
+/// Tested at the iterates, the same cut ends each overloading attempt at its predictor (the
+/// uniform axial field of the step already loads the bonds as its solution does), one iterate
+/// instead of a whole solve, and the bonds break at the same shortening as with the test at
+/// the solutions: the cuts are the same, only cheaper.
+TEST(RupturePasses, TheOvershootTestAtTheIteratesEndsAnAttemptAtItsPredictor) {
+  const OvershootRun at_solutions(0.1, false), at_iterates(0.1, true);
+  ASSERT_EQ(at_iterates.status.outcome, RunOutcome::completed) << at_iterates.status.message;
+  EXPECT_EQ(at_iterates.overshoots(), at_solutions.overshoots());
+  EXPECT_GE(at_iterates.overshoots(), 2);
+  for (std::size_t k = 0; k < at_iterates.observed.failures.size(); ++k) {
+    EXPECT_EQ(at_iterates.observed.failed_iterates[k], 1u) << at_iterates.observed.failures[k];
+    EXPECT_GT(at_solutions.observed.failed_iterates[k], 1u);
+  }
+  EXPECT_DOUBLE_EQ(at_iterates.points.first_rupture(), at_solutions.points.first_rupture());
+  ASSERT_EQ(at_iterates.observed.rows.size(), at_solutions.observed.rows.size());
+  for (std::size_t r = 0; r < at_iterates.observed.rows.size(); ++r)
+    EXPECT_DOUBLE_EQ(at_iterates.observed.rows[r].q, at_solutions.observed.rows[r].q) << r;
 }
 
 }  // namespace
