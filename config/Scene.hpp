@@ -192,6 +192,9 @@ struct TangentParams {
   TangentKind kind = TangentKind::numerical;
   DifferenceScheme scheme = DifferenceScheme::forward;
   double perturbation = 1.0e-5;  ///< size of the perturbation of each component of F
+  /// contact | condensed: within a load step a VE answers a tangent request with its last
+  /// tangent of the step while its contacts keep the status they had there.
+  bool reuse_while_status_holds = false;
   bool operator==(const TangentParams&) const = default;
 };
 

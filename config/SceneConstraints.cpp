@@ -76,6 +76,10 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
         "an overshoot of " + shortest_text(s.solver.rupture_overshoot) +
             " needs solver.max_rupture_passes > 0: it is of the bonds the VEs hold for the "
             "rupture passes (got 0 passes)");
+  if (s.tangent.reuse_while_status_holds && s.tangent.kind == TangentKind::numerical)
+    ctx.fail_given("tangent.reuse_while_status_holds",
+                   "is for the analytical tangents (tangent.kind contact or condensed), not for "
+                   "numerical");
   if (s.solver.overshoot_at_iterates && s.solver.rupture_overshoot == 0.0)
     ctx.fail_given("solver.overshoot_at_iterates",
                    "is a test of solver.rupture_overshoot, which is 0: set both or neither");

@@ -122,6 +122,7 @@ void declare(Keys& k, TangentParams& p) {
   k("kind", p.kind, any(), kOptional);
   k("scheme", p.scheme, any(), kOptional);
   k("perturbation", p.perturbation, open(0.0, 0.1), kOptional);
+  k("reuse_while_status_holds", p.reuse_while_status_holds, any(), kOptional);
 }
 
 template <class Keys>

@@ -59,10 +59,9 @@ struct NewtonSettings {
   /// λ among the unknowns: every solve takes a ControlConstraint (solve_controlled).
   bool path_following = false;
   /// 0: no such test. m > 0: a solve is ended as DIVERGED_STAGNATION at an iterate k ≥ m
-  /// where its best residual ratio has not halved over the last m iterations and, falling at
-  /// that rate, would not meet the equilibrium tolerance by max_iterations (a 2-cycle, a rise,
-  /// a creep too slow for the cap): what the cap would end, ended sooner. A solve that halves
-  /// its residual every m iterations, or creeps to the tolerance within the cap, goes on.
+  /// where its best residual ratio so far is not a tenth below the best of k − m (a 2-cycle, a
+  /// rise): what the cap would end, ended sooner. A solve that improves by a tenth every m
+  /// iterations, however slowly, is left to the cap.
   int stagnation_window = 0;
   /// 0: no such test. ζ_max > 0: a solve is ended as RUPTURE_OVERSHOOT at the first iterate
   /// (the initial guess included) at which some gp's trial holds a bond at a rupture index

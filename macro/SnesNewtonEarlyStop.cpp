@@ -4,13 +4,15 @@
 #include "macro/SnesNewton.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <string>
 
 namespace csm::macro {
 
 namespace {
+/// The fraction of the best residual that m iterations must improve on to count as progress.
+constexpr double kStagnation = 0.9;
+
 std::string significant(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", x);
@@ -19,13 +21,13 @@ std::string significant(double x) {
 }  // namespace
 
 // The stagnation test watches the best residual ratio so far, b_k = min(r_0..r_k), over the last
-// m iterations. A solve whose b has at least halved over them is making progress, and goes on
-// whatever its projection: Newton's rate grows as it nears a solution, so a projection of the
-// rate so far is pessimistic. One that has not (a 2-cycle, a rise, a creep slower than
-// 2^(−1/m) an iteration) ends when, at that rate ρ = (b_k/b_{k−m})^(1/m), the tolerance lies
-// beyond the cap: k + log(target/b_k)/log ρ > max_iterations. What the cap would end is then
-// ended sooner, and the caller's remedy (a retry with avalanches, or a cut) comes sooner; a
-// creep that reaches the tolerance within the cap is left alone.
+// m iterations: where it has fallen by less than a tenth (b_k > 0.9·b_{k−m}) the solve is going
+// round (a 2-cycle between two states, a rise, the post-peak alternations of a band VE's fold)
+// and the cap would end it; the caller's remedy (a retry with avalanches, or a cut) then comes
+// sooner. A projection of the rate so far to the cap was tried first and dropped: on the paper's
+// element it ended the slow solves of a cascade (a best ratio halving every 8 iterations from
+// 5e-3) that the cap lets converge. Any solve that improves by a tenth every m iterations, however
+// slowly that gets it to the tolerance, is left to the cap.
 bool SnesNewton::stops_early(const OutOfBalance& balance) {
   const int k = static_cast<int>(iterates_.size()) - 1;
   if (settings_.rupture_index_limit > 0.0) {
@@ -51,16 +53,12 @@ bool SnesNewton::stops_early(const OutOfBalance& balance) {
       balance.boundary_norm > 0.0
           ? std::max(settings_.residual_rtol, settings_.residual_atol / balance.boundary_norm)
           : settings_.residual_rtol;
-  if (!(now > target) || !(then > 0.0) || now <= 0.5 * then) return false;
-  const double rate = std::pow(now / then, 1.0 / m);
-  const double needed = rate < 1.0 ? std::log(target / now) / std::log(rate) : HUGE_VAL;
-  if (k + needed <= settings_.max_iterations) return false;
+  if (!(now > target) || now <= kStagnation * then) return false;
   early_reason_ = "DIVERGED_STAGNATION";
   early_failure_ = "the best residual ratio went from " + significant(then) + " to " +
                    significant(now) + " over iterations " + std::to_string(k - m) + "-" +
-                   std::to_string(k) + ": at that rate the tolerance " + significant(target) +
-                   " is out of reach of max_iterations " +
-                   std::to_string(settings_.max_iterations);
+                   std::to_string(k) + " (the tolerance " + significant(target) +
+                   "): less than a tenth better";
   return true;
 }
 

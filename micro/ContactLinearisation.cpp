@@ -71,4 +71,15 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
   return out;
 }
 
+std::vector<std::uint64_t> status_signature(const std::vector<LinearisedContact>& contacts) {
+  std::vector<std::uint64_t> signature;
+  signature.reserve(contacts.size());
+  for (const LinearisedContact& c : contacts)
+    signature.push_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 34) |
+                        (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.j)) << 3) |
+                        (static_cast<std::uint64_t>(c.status) << 1) |
+                        (c.rolling_capped ? 1u : 0u));
+  return signature;
+}
+
 }  // namespace csm::micro

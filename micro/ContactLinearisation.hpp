@@ -58,4 +58,9 @@ std::vector<LinearisedContact> linearise_contacts(const VolumeElement& ve,
                                                   const ContactParameters& contact,
                                                   const std::vector<CapStatus>* caps = nullptr);
 
+/// The status of each contact (its pair, status and rolling cap) packed into one number, in
+/// stored order: two states with the same signature have contact operators of the same form,
+/// which differ only by the geometric terms of their configurations.
+std::vector<std::uint64_t> status_signature(const std::vector<LinearisedContact>& contacts);
+
 }  // namespace csm::micro

@@ -63,12 +63,16 @@ struct TangentSettings {
   TangentKind kind = TangentKind::numerical;
   DifferenceScheme scheme = DifferenceScheme::forward;
   double perturbation = 1.0e-5;  ///< size of the perturbation of each component of F
+  /// Analytical kinds: within a load step a point answers a tangent request with the last
+  /// tangent it computed in the step while the status of every contact (pair, bonded /
+  /// sticking / sliding / open, rolling cap) is the same as there (VolumePoint.hpp).
+  bool reuse_while_status_holds = false;
 
   void validate() const;
 
   template <class Archive>
   void serialize(Archive& ar, unsigned /*version*/) {
-    ar& kind& scheme& perturbation;
+    ar& kind& scheme& perturbation& reuse_while_status_holds;
   }
 };
 

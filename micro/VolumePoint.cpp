@@ -2,6 +2,7 @@
 
 #include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
+#include "micro/ContactLinearisation.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/IncrementSolver.hpp"
 #include "micro/QuasiStaticDriver.hpp"
@@ -78,7 +79,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     if (tangent_.kind == TangentKind::numerical) {
       r.has_tangent = numerical_tangent(*trial_, F, r.piola, r);
     } else {
-      r.tangent = analytical_tangent(*trial_);
+      r.tangent = step_tangent(*trial_);
       r.has_tangent = true;
     }
   }
@@ -103,6 +104,15 @@ Eigen::Matrix4d VolumePoint::analytical_tangent(const VolumeElement& trial) cons
     if (const auto A = condensed_tangent(trial, contact_, &tangent_factors_)) return *A;
   }
   return contact_tangent(trial, contact_);
+}
+
+Eigen::Matrix4d VolumePoint::step_tangent(const VolumeElement& trial) {
+  if (!tangent_.reuse_while_status_holds) return analytical_tangent(trial);
+  std::vector<std::uint64_t> status = status_signature(linearise_contacts(trial, contact_));
+  if (step_tangent_ && status == step_tangent_status_) return *step_tangent_;
+  step_tangent_ = analytical_tangent(trial);
+  step_tangent_status_ = std::move(status);
+  return *step_tangent_;
 }
 
 bool VolumePoint::numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,

@@ -25,6 +25,13 @@
 /// under load. `commit` adopts the ruptures with the trial, `rollback` forgets them (a cut step
 /// finds its own).
 ///
+/// With `tangent.reuse_while_status_holds`, a tangent request is answered with the last tangent
+/// the point computed in the load step while every contact of the trial keeps the status it had
+/// there (pair, bonded / sticking / sliding / open, rolling cap): the operator then differs only
+/// by its geometric terms, which an increment of 1e-3 changes by a relative 1e-3 or so, and the
+/// stress, which alone decides a step's acceptance, is untouched. A rupture pass or a new or lost
+/// contact changes the status, and a fresh tangent is computed.
+///
 /// With `dynamics.avalanche_windows` > 0, once the macro side has called
 /// `allow_avalanche_starts` (after a failed attempt of the load step), a trial whose relaxation
 /// kept rearranging at the fixed cell for more than that many hold windows (an avalanche: the
@@ -70,6 +77,8 @@ class VolumePoint {
     held_past_windows_ = false;
     step_ruptures_.clear();
     tangent_factors_.clear();
+    step_tangent_.reset();
+    step_tangent_status_.clear();
   }
   /// Adds the intact bonds whose rupture index exceeds 1 at the last converged trial to the
   /// step's ruptures and returns how many; the next evaluation relaxes that trial with them
@@ -124,6 +133,9 @@ class VolumePoint {
   /// The condensed tangent of the trial state, or the contact tangent: when its kind is
   /// contact, or where the condensed one does not exist (the grains' stiffness is singular).
   [[nodiscard]] Eigen::Matrix4d analytical_tangent(const VolumeElement& trial) const;
+  /// analytical_tangent, or with tangent.reuse_while_status_holds the step's last one while
+  /// the trial's contacts have the status they had there.
+  Eigen::Matrix4d step_tangent(const VolumeElement& trial);
   /// A = ∂P/∂F by perturbing each component of F from the converged trial state.
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;
@@ -164,6 +176,11 @@ class VolumePoint {
   /// refactorises with the pivots of the last), cleared at commit and rollback so that a trial
   /// and its tangent depend only on the committed state and the step's iterates (GrainLu.hpp).
   mutable GrainLu tangent_factors_;
+  /// The last analytical tangent of this load step and the contacts' status signature
+  /// (ContactLinearisation.hpp) of the trial it was computed at; cleared at commit and rollback
+  /// like the factors, so a tangent depends only on the committed state and the step's trials.
+  std::optional<Eigen::Matrix4d> step_tangent_;
+  std::vector<std::uint64_t> step_tangent_status_;
 };
 
 }  // namespace csm::micro

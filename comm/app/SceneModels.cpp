@@ -119,6 +119,7 @@ micro::TangentSettings tangent_settings(const config::Scene& scene) {
                  ? micro::DifferenceScheme::forward
                  : micro::DifferenceScheme::central;
   s.perturbation = scene.tangent.perturbation;
+  s.reuse_while_status_holds = scene.tangent.reuse_while_status_holds;
   return s;
 }
 

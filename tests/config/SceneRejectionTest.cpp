@@ -76,6 +76,8 @@ const Malformed kCases[] = {
              "solver.rupture_overshoot", 12),
     appended("OvershootAtIteratesWithoutOvershoot", "solver:\n  overshoot_at_iterates: true\n",
              "solver.overshoot_at_iterates", 11),
+    appended("ReuseOfANumericalTangent", "tangent:\n  kind: numerical\n  reuse_while_status_holds: true\n",
+             "tangent.reuse_while_status_holds", 12),
     appended("NegativeStagnationWindow", "solver:\n  stagnation_window: -1\n",
              "solver.stagnation_window", 11),
     appended("NegativeCorrectionTolerance", "solver:\n  correction_rtol: -1e-3\n",

@@ -61,30 +61,30 @@ TEST(Stagnation, ATwoCycleEndsWhenItsWindowIsFull) {
   EXPECT_FALSE(ended.converged);
   EXPECT_EQ(ended.reason, "DIVERGED_STAGNATION");
   EXPECT_EQ(ended.iterations, 8);
-  EXPECT_NE(ended.failure.find("max_iterations 30"), std::string::npos) << ended.failure;
+  EXPECT_NE(ended.failure.find("less than a tenth better"), std::string::npos) << ended.failure;
 }
 
-// A creep of about 0.93 an iteration (steps of 1/14 of the correction). Towards a tolerance
-// that the cap of 30 puts out of its reach it ends at its window; towards one it meets at its
-// 20th iteration it goes on, and converges there as it does without the test.
-TEST(Stagnation, ACreepEndsOnlyWhereTheCapWouldEndIt) {
+// A creep of about 0.93 an iteration (steps of 1/14 of the correction) improves by 44 % over a
+// window of 8: progress, which the test leaves to the cap, whether the cap comes first (the
+// tolerance 1e-3) or the tolerance does (one met at its 20th iteration, as without the test).
+TEST(Stagnation, ACreepIsLeftToTheCap) {
   const NewtonReport plain = solve(14.0, 0, 200);
   ASSERT_TRUE(plain.converged) << plain.reason;
   const double rate =
       std::pow(plain.iterates[20].residual_ratio / plain.iterates[10].residual_ratio, 0.1);
   EXPECT_NEAR(rate, 0.93, 0.01);
   ASSERT_GT(plain.iterations, 30) << "the tolerance 1e-3 within the cap";
-  const NewtonReport ended = solve(14.0, 8, 30);
-  EXPECT_EQ(ended.reason, "DIVERGED_STAGNATION");
-  EXPECT_EQ(ended.iterations, 8);
+  const NewtonReport capped = solve(14.0, 8, 30);
+  EXPECT_EQ(capped.reason, "DIVERGED_MAX_IT");
+  EXPECT_EQ(capped.iterations, 30);
   const double reachable = plain.iterates[20].residual_ratio * (1.0 + 1e-9);
   const NewtonReport reached = solve(14.0, 8, 30, reachable);
   EXPECT_TRUE(reached.converged) << reached.reason << ": " << reached.failure;
   EXPECT_EQ(reached.iterations, 20);
 }
 
-// A rate of 0.8 an iteration halves the residual every 3 iterations: progress, which the test
-// never ends, even towards a tolerance (1e-9) that the cap puts out of reach: the cap ends it.
+// A rate of 0.8 an iteration, towards a tolerance of 1e-9: the test never ends it; within the cap
+// it converges in the iterations it takes without the test, beyond it the cap ends it.
 TEST(Stagnation, ASolveThatHalvesItsResidualWithinTheWindowIsNeverEnded) {
   const NewtonReport plain = solve(5.0, 0, 200, 1e-9);
   ASSERT_TRUE(plain.converged) << plain.reason;
