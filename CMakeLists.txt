@@ -4,6 +4,7 @@
 #   csm_micro   DEM volume element (Eigen, KLU, Boost.Serialization only)
 #   csm_macro   plane-strain Q8 FEM (Eigen, PETSc)
 #   csm_comm    MPI farm, HDF5 checkpoint, the csm executable (everything)
+#   _csm        the Python module csm (pybind11), over the same libraries
 cmake_minimum_required(VERSION 3.25)
 project(csm VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -18,8 +19,15 @@ endif()
 option(CSM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CSM_BUILD_TESTS "Build the unit and MPI tests" ON)
 option(CSM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(CSM_BUILD_PYTHON "Build the Python module csm (python/) where pybind11 is found" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CSM_BUILD_PYTHON)
+  # The module links the layers' static libraries into a shared object. Without semantic
+  # interposition -fPIC code inlines and calls as the executable's -fPIE code does.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 if(CSM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -33,6 +41,9 @@ add_subdirectory(config)
 add_subdirectory(micro)
 add_subdirectory(macro)
 add_subdirectory(comm)
+if(CSM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CSM_BUILD_TESTS)
   enable_testing()

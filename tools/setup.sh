@@ -6,6 +6,8 @@
 #         suite under ctest, failing if either fails (CI runs this; it also installs chromium,
 #         for the test that opens a report in a headless browser, which skips without it)
 #   build only build
+# Every mode also makes `import csm` work for Debian's python3: it copies the build's csm.pth
+# (naming build/python and tools/) into the user's site-packages (python/CMakeLists.txt).
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
 mode=${1:-build}
@@ -15,10 +17,11 @@ build=${CSM_BUILD_DIR:-$top/build}
 packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real-dev
   libhdf5-openmpi-dev libeigen3-dev libmetis-dev libboost-serialization-dev libyaml-cpp-dev
   libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
-  python3-matplotlib python3-h5py python3-yaml clang-format clang-tidy)
-# The tests' extras: an HTML5 parser, and the headless browser that opens a report (its test
-# skips, saying so, where chromium cannot be installed).
-test_packages=(python3-html5lib)
+  python3-matplotlib python3-h5py python3-yaml clang-format clang-tidy pybind11-dev
+  python3-pybind11 python3-dev)
+# The tests' extras: an HTML5 parser, pytest (the Python module's tests), and the headless
+# browser that opens a report (its test skips, saying so, where chromium cannot be installed).
+test_packages=(python3-html5lib python3-pytest)
 browser_packages=(chromium chromium-driver)
 
 updated=no
@@ -44,6 +47,17 @@ fi
 
 cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
+
+# install_python_path: `import csm` for /usr/bin/python3, through the user's site-packages.
+install_python_path() {
+  local site
+  [ -f "$build/python/csm.pth" ] || { echo "csm setup: no Python module built (pybind11 missing?)" >&2; return 0; }
+  site=$(/usr/bin/python3 -m site --user-site)
+  mkdir -p "$site"
+  cp "$build/python/csm.pth" "$site/csm.pth"
+  echo "csm setup: import csm works for /usr/bin/python3 ($site/csm.pth names $build/python)"
+}
+install_python_path
 
 case "$mode" in
   build) ;;

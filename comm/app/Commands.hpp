@@ -3,6 +3,8 @@
 ///
 /// Each function returns the process exit status (ExitStatus). The options structs hold exactly
 /// what the command line gave (DESIGN.md "Command line"); CommandLine.cpp fills them with CLI11.
+#include "config/Scene.hpp"
+
 #include <string>
 #include <vector>
 
@@ -52,6 +54,9 @@ struct VeOptions {
 
 int check_command(const CheckOptions& options);
 int run_command(RunOptions options);
+/// `csm run` of a scene already loaded (the Python module's in-process run): the same checks,
+/// errors reported and exit status as run_command.
+int run_loaded_scene(RunOptions options, const config::Scene& scene);
 int prepare_command(const PrepareOptions& options);
 int ve_command(const VeOptions& options);
 

@@ -14,43 +14,41 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool readable(const std::string& path, const std::string& what, const std::string& command) {
+// Each check returns what is wrong, "" when nothing is.
+
+std::string unreadable(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    report_error(command, what + " '" + path + "' is a directory, not a file");
-    return false;
-  }
-  if (!std::ifstream(path, std::ios::binary)) {
-    report_error(command, "cannot read " + what + " '" + path + "'");
-    return false;
-  }
-  return true;
+  if (fs::is_directory(path, ec)) return what + " '" + path + "' is a directory, not a file";
+  if (!std::ifstream(path, std::ios::binary)) return "cannot read " + what + " '" + path + "'";
+  return "";
 }
 
 /// An output file must not exist yet: csm never overwrites results silently.
-bool absent(const fs::path& file, const std::string& command) {
+std::string present(const fs::path& file) {
   std::error_code ec;
-  if (!fs::exists(file, ec)) return true;
-  const std::string name = file.string();
-  report_error(command, name +
-                            " exists already and would be overwritten; move it away or choose "
-                            "another --out");
-  return false;
+  if (!fs::exists(file, ec)) return "";
+  return file.string() +
+         " exists already and would be overwritten; move it away or choose another --out";
 }
 
 /// An output folder is fine when it is missing (it will be created) or a folder.
-bool usable_folder(const fs::path& dir, const std::string& command) {
+std::string unusable_folder(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::exists(dir, ec) || fs::is_directory(dir, ec)) return true;
-  const std::string name = dir.string();
-  report_error(command, "--out " + name + " exists and is not a folder");
-  return false;
+  if (!fs::exists(dir, ec) || fs::is_directory(dir, ec)) return "";
+  return "--out " + dir.string() + " exists and is not a folder";
 }
 
 /// The scene's prepared-VE cache, when it names one, must be readable.
-bool cache_readable(const config::Scene& scene, const std::string& command) {
-  return scene.preparation.cache.empty() ||
-         readable(scene.preparation.cache, "preparation.cache", command);
+std::string cache_unreadable(const config::Scene& scene) {
+  return scene.preparation.cache.empty() ? ""
+                                         : unreadable(scene.preparation.cache, "preparation.cache");
+}
+
+/// Reports `problem` for `command` when there is one; true when there is none.
+bool passes(const std::string& problem, const std::string& command) {
+  if (problem.empty()) return true;
+  report_error(command, problem);
+  return false;
 }
 
 }  // namespace
@@ -64,37 +62,43 @@ std::optional<config::Scene> load_scene(const SceneOptions& options, const std::
   }
 }
 
-bool check_run_inputs(RunOptions& options, const config::Scene& scene) {
+std::string run_input_problem(RunOptions& options, const config::Scene& scene) {
   try {
     (void)injected_ve_fault();
   } catch (const std::invalid_argument& e) {
-    report_error("run", e.what());
-    return false;
+    return e.what();
   }
   if (options.out_dir.empty()) options.out_dir = (fs::path("out") / scene.name).string();
-  if (!options.restart.empty() && !readable(options.restart, "checkpoint", "run")) return false;
-  if (!cache_readable(scene, "run") || !usable_folder(options.out_dir, "run")) return false;
-  return !options.restart.empty() || absent(fs::path(options.out_dir) / "curve.csv", "run");
+  std::string problem = options.restart.empty() ? "" : unreadable(options.restart, "checkpoint");
+  if (problem.empty()) problem = cache_unreadable(scene);
+  if (problem.empty()) problem = unusable_folder(options.out_dir);
+  if (problem.empty() && options.restart.empty())
+    problem = present(fs::path(options.out_dir) / "curve.csv");
+  return problem;
+}
+
+bool check_run_inputs(RunOptions& options, const config::Scene& scene) {
+  return passes(run_input_problem(options, scene), "run");
 }
 
 bool check_prepare_inputs(const PrepareOptions& options) {
   const fs::path parent = fs::path(options.out_file).parent_path();
   std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    report_error("prepare", "the folder of --out '" + options.out_file + "' does not exist");
-    return false;
-  }
-  return absent(options.out_file, "prepare");
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    return passes("the folder of --out '" + options.out_file + "' does not exist", "prepare");
+  return passes(present(options.out_file), "prepare");
 }
 
 bool check_ve_inputs(const VeOptions& options, const config::Scene& scene) {
-  if (!readable(options.path_csv, "--path", "ve")) return false;
-  if (!options.ve_file.empty() && !readable(options.ve_file, "--ve", "ve")) return false;
-  if (!options.packing_csv.empty() && !readable(options.packing_csv, "--packing", "ve"))
-    return false;
+  std::string problem = unreadable(options.path_csv, "--path");
+  if (problem.empty() && !options.ve_file.empty()) problem = unreadable(options.ve_file, "--ve");
+  if (problem.empty() && !options.packing_csv.empty())
+    problem = unreadable(options.packing_csv, "--packing");
   const bool from_scene = options.ve_file.empty() && options.packing_csv.empty();
-  if (from_scene && !cache_readable(scene, "ve")) return false;
-  return usable_folder(options.out_dir, "ve") && absent(fs::path(options.out_dir) / "ve.csv", "ve");
+  if (problem.empty() && from_scene) problem = cache_unreadable(scene);
+  if (problem.empty()) problem = unusable_folder(options.out_dir);
+  if (problem.empty()) problem = present(fs::path(options.out_dir) / "ve.csv");
+  return passes(problem, "ve");
 }
 
 }  // namespace csm::app

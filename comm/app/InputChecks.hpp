@@ -6,6 +6,7 @@
 #include "config/Scene.hpp"
 
 #include <optional>
+#include <string>
 
 namespace csm::app {
 
@@ -14,6 +15,8 @@ std::optional<config::Scene> load_scene(const SceneOptions& options, const std::
 
 /// Checks the inputs of `csm run` and resolves its output folder (out/<scene name> by default).
 bool check_run_inputs(RunOptions& options, const config::Scene& scene);
+/// The same checks, reporting nothing: what is wrong, or "" (the Python module raises it).
+std::string run_input_problem(RunOptions& options, const config::Scene& scene);
 
 /// Checks the inputs of `csm prepare`.
 bool check_prepare_inputs(const PrepareOptions& options);

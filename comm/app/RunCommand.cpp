@@ -178,9 +178,13 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
 
 int run_command(RunOptions options) {
   const auto scene = load_scene(options.scene, "run");
-  if (!scene || !check_run_inputs(options, *scene)) return kBadInput;
+  return scene ? run_loaded_scene(std::move(options), *scene) : kBadInput;
+}
+
+int run_loaded_scene(RunOptions options, const config::Scene& scene) {
+  if (!check_run_inputs(options, scene)) return kBadInput;
   try {
-    return run_on_every_rank(options, *scene);
+    return run_on_every_rank(options, scene);
   } catch (const comm::CheckpointError& e) {
     report_error("run", e.what());
     return kBadInput;

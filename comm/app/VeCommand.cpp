@@ -1,6 +1,6 @@
 // csm ve: drive one volume element along a mixed-control path (PATH.csv) and write ve.csv, the
-// material-point test researchers calibrate with. Just over 250 lines: the three sources of the
-// VE and the path's driving loop share the command's options, and read best in one place.
+// material-point test researchers calibrate with. The VE's sources and the driving loop are
+// VeDriver.hpp's (the Python module drives with them too); here are the files and the screen.
 //
 // The VE comes from the scene (its packing 0, prepared or read from preparation.cache, at the
 // test's confining pressure as csm run's Gauss points start: consolidated from σ0 to σ3 when
@@ -14,16 +14,12 @@
 #include "comm/app/InputChecks.hpp"
 #include "comm/app/SceneModels.hpp"
 #include "comm/app/SceneVolumes.hpp"
-#include "micro/MixedControl.hpp"
-#include "micro/PathFiles.hpp"
-#include "micro/Preparation.hpp"
-#include "micro/VolumePoint.hpp"
+#include "comm/app/VeDriver.hpp"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -33,79 +29,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// An input file of csm ve that cannot be used (exit 2); the message names the file.
-class VeInputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// The VE to drive and the contact law it is driven with.
-struct DrivenVolume {
-  micro::VolumeElement ve;
-  micro::ContactParameters contact;
-};
-
-std::ifstream open_input(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw VeInputError("cannot read '" + path + "'");
-  return in;
-}
-
-/// The scene's packing 0 at σ3, the state csm run starts a Gauss point from, with the scene's
-/// contact law.
-DrivenVolume from_scene(const config::Scene& scene) {
-  SceneVolumes volumes(scene);
-  return {volumes.confined(0), contact_parameters(scene)};
-}
-
-/// State 0 of a `csm prepare` file, with the contact law stored beside it.
-DrivenVolume from_prepared(const std::string& path) {
-  try {
-    const comm::CheckpointReader reader(MPI_COMM_SELF, path, std::nullopt);
-    if (reader.gp_count() == 0) throw VeInputError("it holds no VE state");
-    const micro::VolumePoint point = micro::VolumePoint::unflatten(reader.state(0));
-    return {point.committed(), point.contact()};
-  } catch (const std::exception& e) {  // unreadable, damaged, or not VE states
-    throw VeInputError("--ve '" + path + "': " + e.what());
-  }
-}
-
-/// A packing file used as given: the scene's dimensionless contact law made dimensional with
-/// σ0 = preparation.pressure and ⟨a⟩ = the packing's own mean radius (DESIGN.md).
-DrivenVolume from_packing(const std::string& path, bool bond_touching, const config::Scene& scene) {
-  std::ifstream in = open_input(path);
-  const micro::Packing packing = micro::read_packing(in, path);
-  double radius_sum = 0.0;
-  for (const Eigen::Vector3d& disk : packing.disks) radius_sum += disk.z();
-  config::Scene own_radius = scene;
-  own_radius.grains.mean_radius = radius_sum / static_cast<double>(packing.disks.size());
-  const micro::ContactParameters contact = contact_parameters(own_radius);
-  return {micro::volume_element_from_packing(packing.cell, packing.disks, contact,
-                                             scene.grains.density, bond_touching),
-          contact};
-}
-
 /// The VE the options name; a malformed packing or cache is a VeInputError.
 DrivenVolume volume_to_drive(const VeOptions& options, const config::Scene& scene) {
   try {
-    if (!options.ve_file.empty()) return from_prepared(options.ve_file);
+    if (!options.ve_file.empty()) {
+      const micro::VolumePoint point = point_from_file(options.ve_file, 0, "--ve");
+      return {point.committed(), point.contact()};
+    }
     if (!options.packing_csv.empty())
-      return from_packing(options.packing_csv, options.bond_touching, scene);
-    return from_scene(scene);
+      return volume_from_packing(options.packing_csv, options.bond_touching, scene);
+    return volume_from_scene(scene);
   } catch (const std::invalid_argument& e) {
     throw VeInputError(e.what());
   } catch (const comm::CheckpointError& e) {
     throw VeInputError("preparation.cache: " + std::string(e.what()));
   } catch (const CacheMismatch& e) {
-    throw VeInputError(e.what());
-  }
-}
-
-std::vector<micro::PathRow> read_path_file(const std::string& path) {
-  std::ifstream in = open_input(path);
-  try {
-    return micro::read_path(in, path);
-  } catch (const std::invalid_argument& e) {
     throw VeInputError(e.what());
   }
 }
@@ -187,14 +125,6 @@ class TangentCsv {
   CsvFile file_;
 };
 
-/// A = ∂P/∂F of `ve` at the F it stands at, by the scene's tangent settings (a numerical tangent
-/// drives copies of it); the tangent's own failure is the row's failure.
-micro::VeResponse tangent_at(const micro::VolumeElement& ve,
-                             const micro::ContactParameters& contact, const config::Scene& scene) {
-  micro::VolumePoint point(ve, contact, dynamics_settings(scene), tangent_settings(scene));
-  return point.evaluate(ve.deformation_gradient(), true);
-}
-
 /// The screen line of one row; q = s11 − s22 is the deviator of axial compression along 2.
 std::string progress_line(std::size_t step, const micro::VeResponse& r) {
   const Eigen::Matrix2d& s = r.cauchy;
@@ -220,24 +150,18 @@ int drive_and_write(const VeOptions& options, const config::Scene& scene) {
   VeCsv csv(fs::path(options.out_dir) / "ve.csv");
   std::optional<TangentCsv> tangents;
   if (options.tangent) tangents.emplace(fs::path(options.out_dir) / "tangent.csv");
-  const micro::DynamicsSettings dynamics = dynamics_settings(scene);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    micro::VeResponse r = micro::drive_path(driven.ve, {rows[k]}, driven.contact, dynamics).front();
-    csv.write(k + 1, r);
-    print_root(progress_line(k + 1, r));
-    if (r.converged && tangents) {
-      const micro::VeResponse t = tangent_at(driven.ve, driven.contact, scene);
-      if (t.has_tangent)
-        tangents->write(k + 1, t.tangent);
-      else
-        r = t;
-    }
-    if (!r.converged) {
-      report_error("ve", "row " + std::to_string(k + 1) + " of " + options.path_csv +
-                             " did not converge: " + r.failure + " (ve.csv holds rows 1.." +
-                             std::to_string(k + 1) + ")");
-      return kRunFailed;
-    }
+  const DriveOutcome outcome = drive_rows(
+      driven, rows, dynamics_settings(scene), tangent_settings(scene), options.tangent,
+      [&](std::size_t step, const DrivenRow& row) {
+        csv.write(step, row.response);
+        print_root(progress_line(step, row.response));
+        if (row.has_tangent) tangents->write(step, row.tangent);
+      });
+  if (outcome.failed) {
+    report_error("ve", "row " + std::to_string(outcome.rows) + " of " + options.path_csv +
+                           " did not converge: " + outcome.failure + " (ve.csv holds rows 1.." +
+                           std::to_string(outcome.rows) + ")");
+    return kRunFailed;
   }
   return kSuccess;
 }
