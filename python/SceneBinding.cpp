@@ -78,9 +78,12 @@ std::vector<std::pair<std::string, std::string>> merged(
   return base;
 }
 
+/// Messages name the file as given; the scene keeps its absolute path, so that with_overrides
+/// and mpirun find it from any working folder.
 LoadedScene load_file(const std::filesystem::path& path, const py::dict& overrides) {
-  LoadedScene loaded{{}, path.string(), merged({}, overrides)};
-  loaded.scene = config::load_scene_file(loaded.path, set_arguments(loaded));
+  LoadedScene loaded{{}, "", merged({}, overrides)};
+  loaded.scene = config::load_scene_file(path.string(), set_arguments(loaded));
+  loaded.path = std::filesystem::absolute(path).lexically_normal().string();
   return loaded;
 }
 

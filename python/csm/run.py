@@ -61,7 +61,7 @@ class Run:
     scene (as the latest checkpoint stored it) and status (how the run ended)."""
 
     def __init__(self, out):
-        self.out = os.fspath(out)
+        self.out = os.path.abspath(out)
         if not os.path.isfile(os.path.join(self.out, "curve.csv")):
             raise _csm.InputError(f"{self.out}: no curve.csv, not the folder of a csm run")
 
