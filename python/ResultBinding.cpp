@@ -22,9 +22,12 @@ py::array_t<double> array_of(const Matrix& a, std::vector<py::ssize_t> shape) {
 
 const char* path_name(micro::SolverPath path) {
   switch (path) {
-    case micro::SolverPath::implicit: return "implicit";
-    case micro::SolverPath::fallback: return "fallback";
-    default: return "dynamic";
+    case micro::SolverPath::implicit:
+      return "implicit";
+    case micro::SolverPath::fallback:
+      return "fallback";
+    default:
+      return "dynamic";
   }
 }
 
@@ -34,10 +37,18 @@ void bind_results(py::module_& m) {
   using R = micro::VeResponse;
   py::class_<R>(m, "Evaluation",
                 "One VE evaluation: stresses (Pa, tension positive), tangent and statistics")
-      .def_property_readonly("sigma", [](const R& r) { return array_of(r.cauchy, {2, 2}); },
-                             "Cauchy stress, (2, 2)")
-      .def_property_readonly("P", [](const R& r) { return array_of(r.piola, {2, 2}); },
-                             "first Piola-Kirchhoff stress, (2, 2)")
+      .def_property_readonly(
+          "sigma",
+          [](const R& r) {
+            return array_of(r.cauchy, {2, 2});
+          },
+          "Cauchy stress, (2, 2)")
+      .def_property_readonly(
+          "P",
+          [](const R& r) {
+            return array_of(r.piola, {2, 2});
+          },
+          "first Piola-Kirchhoff stress, (2, 2)")
       .def_property_readonly(
           "A",
           [](const R& r) -> py::object {
@@ -45,8 +56,12 @@ void bind_results(py::module_& m) {
             return array_of(r.tangent, {2, 2, 2, 2});
           },
           "A[i, j, k, l] = dP_ij/dF_kl, (2, 2, 2, 2); None without a tangent")
-      .def_property_readonly("F", [](const R& r) { return array_of(r.deformation_gradient, {2, 2}); },
-                             "the deformation gradient reached, (2, 2)")
+      .def_property_readonly(
+          "F",
+          [](const R& r) {
+            return array_of(r.deformation_gradient, {2, 2});
+          },
+          "the deformation gradient reached, (2, 2)")
       .def_readonly("void_ratio", &R::void_ratio)
       .def_readonly("coordination", &R::coordination, "Z = 2 contacts / grains")
       .def_readonly("cohesive_coordination", &R::cohesive_coordination, "Zc = 2 bonds / grains")

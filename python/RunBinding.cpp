@@ -6,9 +6,8 @@
 #include "comm/app/InputChecks.hpp"
 #include "python/Bindings.hpp"
 
-#include <pybind11/stl.h>
-
 #include <mpi.h>
+#include <pybind11/stl.h>
 
 namespace csm::python {
 namespace {

@@ -9,7 +9,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
-
 #include <type_traits>
 
 namespace csm::python {
@@ -69,7 +68,8 @@ std::vector<std::pair<std::string, std::string>> merged(
   for (const auto& [key, value] : overrides) {
     const auto name = py::str(key).cast<std::string>();
     const std::string text = yaml_text(value);
-    auto found = std::find_if(base.begin(), base.end(), [&](const auto& o) { return o.first == name; });
+    auto found =
+        std::find_if(base.begin(), base.end(), [&](const auto& o) { return o.first == name; });
     if (found == base.end())
       base.emplace_back(name, text);
     else
@@ -102,7 +102,8 @@ py::object item(const LoadedScene& loaded, const std::string& key) {
     const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
     if (!py::isinstance<py::dict>(node) || !node.cast<py::dict>().contains(part)) {
       const std::string hint = config::closest_key(key, config::scene_key_paths());
-      throw py::key_error(key + ": unknown key" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
+      throw py::key_error(key + ": unknown key" +
+                          (hint.empty() ? "" : "; did you mean " + hint + "?"));
     }
     node = node[py::str(part)];
     if (dot == std::string::npos) return node;
@@ -124,15 +125,16 @@ void bind_scene(py::module_& m) {
                   "Loads a scene file with overrides {key.path: value}, as csm's --set")
       .def_static("from_yaml", &load_text, "text"_a, "overrides"_a = py::dict(),
                   "Loads a scene from YAML text")
-      .def("with_overrides",
-           [](const LoadedScene& s, const py::dict& overrides) {
-             LoadedScene out{{}, s.path, merged(s.overrides, overrides)};
-             out.scene = s.path.empty()
-                             ? config::load_scene_text(config::to_yaml(s.scene), set_arguments(out))
-                             : config::load_scene_file(s.path, set_arguments(out));
-             return out;
-           },
-           "overrides"_a, "The same scene with more (or changed) overrides")
+      .def(
+          "with_overrides",
+          [](const LoadedScene& s, const py::dict& overrides) {
+            LoadedScene out{{}, s.path, merged(s.overrides, overrides)};
+            out.scene = s.path.empty()
+                            ? config::load_scene_text(config::to_yaml(s.scene), set_arguments(out))
+                            : config::load_scene_file(s.path, set_arguments(out));
+            return out;
+          },
+          "overrides"_a, "The same scene with more (or changed) overrides")
       .def("__getitem__", &item, "key"_a)
       .def("__contains__",
            [](const LoadedScene& s, const std::string& key) {
@@ -140,8 +142,9 @@ void bind_scene(py::module_& m) {
              return std::find(keys.begin(), keys.end(), key) != keys.end();
            })
       .def("to_dict", &as_dict, "Every key, defaults filled, as nested dicts")
-      .def("keys", [](const LoadedScene&) { return config::scene_key_paths(); },
-           "Every key path, in file order")
+      .def(
+          "keys", [](const LoadedScene&) { return config::scene_key_paths(); },
+          "Every key path, in file order")
       .def("to_yaml", [](const LoadedScene& s) { return config::to_yaml(s.scene); })
       .def_property_readonly("name", [](const LoadedScene& s) { return s.scene.name; })
       .def_property_readonly("path", [](const LoadedScene& s) { return s.path; })

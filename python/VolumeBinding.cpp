@@ -44,8 +44,8 @@ VolumeHandle load(const std::filesystem::path& path, std::size_t gp, const Loade
   return {std::move(p)};
 }
 
-Eigen::Matrix2d deformation_gradient(const py::array_t<double, py::array::c_style |
-                                                                   py::array::forcecast>& F) {
+Eigen::Matrix2d deformation_gradient(
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& F) {
   if (F.ndim() != 2 || F.shape(0) != 2 || F.shape(1) != 2)
     throw py::value_error("F: expected a 2 x 2 array (F[i, j] = F_ij)");
   Eigen::Matrix2d out;
@@ -67,7 +67,8 @@ micro::VeResponse evaluate(VolumeHandle& v, const Eigen::Matrix2d& F, bool tange
 
 void commit(VolumeHandle& v) {
   const std::lock_guard lock(*v.busy);
-  if (!v.has_trial) throw py::value_error("commit: no evaluation since the last commit or rollback");
+  if (!v.has_trial)
+    throw py::value_error("commit: no evaluation since the last commit or rollback");
   if (!v.trial_converged)
     throw py::value_error("commit: the last evaluation did not converge; roll back instead");
   v.point.commit();
@@ -84,18 +85,27 @@ void rollback(VolumeHandle& v) {
 void put_row(double* row, std::size_t step, const micro::VeResponse& r) {
   const Eigen::Matrix2d& F = r.deformation_gradient;
   const Eigen::Matrix2d& s = r.cauchy;
-  const double values[kRowColumns] = {
-      static_cast<double>(step), F(0, 0), F(0, 1), F(1, 0), F(1, 1), s(0, 0), s(0, 1), s(1, 0),
-      s(1, 1), r.void_ratio, r.coordination, r.cohesive_coordination,
-      static_cast<double>(r.broken_bonds), static_cast<double>(r.dem_steps),
-      r.converged ? 1.0 : 0.0};
+  const double values[kRowColumns] = {static_cast<double>(step),
+                                      F(0, 0),
+                                      F(0, 1),
+                                      F(1, 0),
+                                      F(1, 1),
+                                      s(0, 0),
+                                      s(0, 1),
+                                      s(1, 0),
+                                      s(1, 1),
+                                      r.void_ratio,
+                                      r.coordination,
+                                      r.cohesive_coordination,
+                                      static_cast<double>(r.broken_bonds),
+                                      static_cast<double>(r.dem_steps),
+                                      r.converged ? 1.0 : 0.0};
   std::copy(values, values + kRowColumns, row);
 }
 
 /// Drives the committed VE along PATH.csv text, committing its end when every row converged.
 /// Returns (rows, tangents or None, failure or None).
-py::tuple drive(VolumeHandle& v, const std::string& text, const std::string& source,
-                bool tangent) {
+py::tuple drive(VolumeHandle& v, const std::string& text, const std::string& source, bool tangent) {
   const std::vector<micro::PathRow> rows = app::read_path_text(text, source);
   std::vector<double> values;
   std::vector<double> tangents;
@@ -104,8 +114,8 @@ py::tuple drive(VolumeHandle& v, const std::string& text, const std::string& sou
     const py::gil_scoped_release release;
     const std::lock_guard lock(*v.busy);
     app::DrivenVolume driven{v.point.committed(), v.point.contact()};
-    outcome = app::drive_rows(driven, rows, v.point.dynamics(), v.point.tangent_settings(),
-                              tangent, [&](std::size_t step, const app::DrivenRow& row) {
+    outcome = app::drive_rows(driven, rows, v.point.dynamics(), v.point.tangent_settings(), tangent,
+                              [&](std::size_t step, const app::DrivenRow& row) {
                                 values.resize(values.size() + kRowColumns);
                                 put_row(&values[values.size() - kRowColumns], step, row.response);
                                 const double* a = row.tangent.data();  // column-major
@@ -128,7 +138,8 @@ py::tuple drive(VolumeHandle& v, const std::string& text, const std::string& sou
     std::copy(tangents.begin(), tangents.end(), all.mutable_data());
     a = all;
   }
-  return py::make_tuple(table, a, outcome.failed ? py::object(py::str(outcome.failure)) : py::none());
+  return py::make_tuple(table, a,
+                        outcome.failed ? py::object(py::str(outcome.failure)) : py::none());
 }
 
 }  // namespace
@@ -140,9 +151,8 @@ py::object prepare_volume(const LoadedScene& loaded, std::optional<std::int64_t>
   {
     const py::gil_scoped_release release;  // a preparation takes seconds
     app::DrivenVolume d = app::volume_from_scene(scene);
-    v.reset(new VolumeHandle{micro::VolumePoint(std::move(d.ve), d.contact,
-                                                app::dynamics_settings(scene),
-                                                app::tangent_settings(scene))});
+    v.reset(new VolumeHandle{micro::VolumePoint(
+        std::move(d.ve), d.contact, app::dynamics_settings(scene), app::tangent_settings(scene))});
   }
   return py::cast(std::move(v));
 }
@@ -153,34 +163,44 @@ void bind_volume(py::module_& m) {
       .def_static("load", &load, "path"_a, "gp"_a = 0, "scene"_a = nullptr,
                   "VE state gp of a csm prepare file or a checkpoint; with scene, driven with "
                   "its dem and tangent settings (as a restart), else with those stored")
-      .def("evaluate",
-           [](VolumeHandle& v, const py::array_t<double, py::array::c_style | py::array::forcecast>& F,
-              bool tangent) { return evaluate(v, deformation_gradient(F), tangent); },
-           "F"_a, "tangent"_a = true,
-           "The trial response at F (total, from the reference cell), from the committed state")
+      .def(
+          "evaluate",
+          [](VolumeHandle& v,
+             const py::array_t<double, py::array::c_style | py::array::forcecast>& F,
+             bool tangent) { return evaluate(v, deformation_gradient(F), tangent); },
+          "F"_a, "tangent"_a = true,
+          "The trial response at F (total, from the reference cell), from the committed state")
       .def("commit", &commit, "Adopt the last (converged) trial")
       .def("rollback", &rollback, "Forget the trial (and the step's ruptures)")
-      .def("break_overloaded_bonds",
-           [](VolumeHandle& v) {
-             const std::lock_guard lock(*v.busy);
-             return v.point.break_overloaded_bonds();
-           },
-           "The rupture pass of a run: marks the bonds with zeta > 1 at the last trial")
+      .def(
+          "break_overloaded_bonds",
+          [](VolumeHandle& v) {
+            const std::lock_guard lock(*v.busy);
+            return v.point.break_overloaded_bonds();
+          },
+          "The rupture pass of a run: marks the bonds with zeta > 1 at the last trial")
       .def("_drive", &drive, "text"_a, "source"_a, "tangent"_a)
       .def("copy", &copy_of)
       .def("__copy__", &copy_of)
       .def("__deepcopy__", [](const VolumeHandle& v, const py::dict&) { return copy_of(v); })
-      .def_property_readonly("grains", [](const VolumeHandle& v) { return v.point.committed().grain_count(); })
-      .def_property_readonly("bonds", [](const VolumeHandle& v) { return v.point.committed().bonded_count(); })
-      .def_property_readonly("void_ratio", [](const VolumeHandle& v) { return v.point.committed().void_ratio(); })
-      .def_property_readonly("broken_bonds", [](const VolumeHandle& v) { return v.point.committed().broken_bonds; })
-      .def_property_readonly("F", [](const VolumeHandle& v) {
-        const Eigen::Matrix2d F = v.point.committed().deformation_gradient();
-        py::array_t<double> out({2, 2});
-        for (int i = 0; i < 2; ++i)
-          for (int j = 0; j < 2; ++j) out.mutable_at(i, j) = F(i, j);
-        return out;
-      }, "the committed deformation gradient, (2, 2)")
+      .def_property_readonly(
+          "grains", [](const VolumeHandle& v) { return v.point.committed().grain_count(); })
+      .def_property_readonly(
+          "bonds", [](const VolumeHandle& v) { return v.point.committed().bonded_count(); })
+      .def_property_readonly("void_ratio",
+                             [](const VolumeHandle& v) { return v.point.committed().void_ratio(); })
+      .def_property_readonly("broken_bonds",
+                             [](const VolumeHandle& v) { return v.point.committed().broken_bonds; })
+      .def_property_readonly(
+          "F",
+          [](const VolumeHandle& v) {
+            const Eigen::Matrix2d F = v.point.committed().deformation_gradient();
+            py::array_t<double> out({2, 2});
+            for (int i = 0; i < 2; ++i)
+              for (int j = 0; j < 2; ++j) out.mutable_at(i, j) = F(i, j);
+            return out;
+          },
+          "the committed deformation gradient, (2, 2)")
       .def("__repr__", [](const VolumeHandle& v) {
         return "<csm.VolumeElement " + std::to_string(v.point.committed().grain_count()) +
                " grains, " + std::to_string(v.point.committed().bonded_count()) + " bonds>";

@@ -6,8 +6,7 @@
 #         suite under ctest, failing if either fails (CI runs this; it also installs chromium,
 #         for the test that opens a report in a headless browser, which skips without it)
 #   build only build
-# Every mode also makes `import csm` work for Debian's python3: it copies the build's csm.pth
-# (naming build/python and tools/) into the user's site-packages (python/CMakeLists.txt).
+# Every mode also makes `import csm` work for Debian's python3 (tools/install-python-path).
 # Idempotent; nothing is downloaded except by the package manager.
 set -euo pipefail
 mode=${1:-build}
@@ -48,16 +47,7 @@ fi
 cmake -S "$top" -B "$build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
 
-# install_python_path: `import csm` for /usr/bin/python3, through the user's site-packages.
-install_python_path() {
-  local site
-  [ -f "$build/python/csm.pth" ] || { echo "csm setup: no Python module built (pybind11 missing?)" >&2; return 0; }
-  site=$(/usr/bin/python3 -m site --user-site)
-  mkdir -p "$site"
-  cp "$build/python/csm.pth" "$site/csm.pth"
-  echo "csm setup: import csm works for /usr/bin/python3 ($site/csm.pth names $build/python)"
-}
-install_python_path
+bash "$top/tools/install-python-path" "$build"
 
 case "$mode" in
   build) ;;
