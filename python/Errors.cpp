@@ -19,7 +19,8 @@ void bind_errors(py::module_& m) {
       "(1-based, 0 when unknown), .detail (what is wrong)";
   input_error.doc() = "An input file, cache or output folder that cannot be used";
   run_error.doc() = "A run or a drive that started but did not finish";
-  py::register_exception_translator([](std::exception_ptr p) {
+  // By value: pybind11's translator type is void (*)(std::exception_ptr).
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-*)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const config::SceneError& e) {

@@ -12,7 +12,7 @@ namespace {
 /// A row-major numpy copy of an Eigen matrix, in `shape` (the 4×4 tangent's rows are ij = 2i+j,
 /// its columns kl = 2k+l, so row-major (2, 2, 2, 2) is A[i, j, k, l]).
 template <class Matrix>
-py::array_t<double> array_of(const Matrix& a, std::vector<py::ssize_t> shape) {
+py::array_t<double> array_of(const Matrix& a, const std::vector<py::ssize_t>& shape) {
   py::array_t<double> out(shape);
   double* data = out.mutable_data();
   for (Eigen::Index r = 0; r < a.rows(); ++r)

@@ -107,3 +107,12 @@ def test_a_prepared_file_gives_the_scene_ve(tmp_path, prepared):
     # smoke prepares at 7 MPa and tests at 7 MPa: the file's VE is the scene's.
     F = np.diag([1.0, 0.999])
     assert np.array_equal(loaded.evaluate(F).sigma, prepared[0].copy().evaluate(F).sigma)
+
+
+def test_an_array_of_F_is_the_path_of_its_columns(prepared):
+    F = np.array([[[1.0, 0.0], [0.0, 1.0 - e]] for e in (5e-4, 1e-3)])
+    by_array = prepared[0].copy().drive(F)
+    by_columns = prepared[0].copy().drive({"F11": 1.0, "F12": 0.0, "F21": 0.0,
+                                           "F22": F[:, 1, 1]})
+    assert np.array_equal(by_array, by_columns)
+    assert np.array_equal(by_array["F22"], F[:, 1, 1]) and np.all(by_array["converged"] == 1)
