@@ -151,7 +151,7 @@ py::object prepare_volume(const LoadedScene& loaded, std::optional<std::int64_t>
   {
     const py::gil_scoped_release release;  // a preparation takes seconds
     app::DrivenVolume d = app::volume_from_scene(scene);
-    v.reset(new VolumeHandle{micro::VolumePoint(
+    v = std::make_unique<VolumeHandle>(VolumeHandle{micro::VolumePoint(
         std::move(d.ve), d.contact, app::dynamics_settings(scene), app::tangent_settings(scene))});
   }
   return py::cast(std::move(v));
