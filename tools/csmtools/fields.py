@@ -147,3 +147,8 @@ def polygon_areas(polygons):
     """Shoelace areas of (n, m, 2) polygons."""
     x, y = polygons[..., 0], polygons[..., 1]
     return 0.5 * np.abs(np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
+
+
+def element_size(nodes, elements):
+    """The square root of the mean element area: the mesh's element size."""
+    return float(np.sqrt(np.mean(polygon_areas(element_polygons(nodes, elements)))))

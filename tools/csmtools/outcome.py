@@ -66,8 +66,8 @@ def latest_checkpoint(run):
     return max(found, key=lambda p: int(p.rsplit("_", 1)[1].split(".")[0])) if found else None
 
 
-def target_strain(run):
-    """|loading.final_axial_strain| of the scene in the run's latest checkpoint; None without a
+def stored_scene(run):
+    """The resolved scene (a dict) stored in the run's latest checkpoint; None without a
     readable checkpoint."""
     checkpoint = latest_checkpoint(run)
     if checkpoint is None:
@@ -75,8 +75,18 @@ def target_strain(run):
     try:
         with h5py.File(checkpoint, "r") as h5:
             text = h5["scene"][()].tobytes().decode()
-        return abs(float(yaml.safe_load(text)["loading"]["final_axial_strain"]))
+        scene = yaml.safe_load(text)
     except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError):
+        return None
+    return scene if isinstance(scene, dict) else None
+
+
+def target_strain(run):
+    """|loading.final_axial_strain| of the scene in the run's latest checkpoint; None without a
+    readable checkpoint."""
+    try:
+        return abs(float(stored_scene(run)["loading"]["final_axial_strain"]))
+    except (KeyError, TypeError, ValueError):
         return None
 
 

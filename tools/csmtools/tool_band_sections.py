@@ -16,7 +16,7 @@ from . import plotting
 from . import sections as micro
 from .cli import add_step_arguments, default_out, locate, requested_step
 from .curve import PAPER
-from .fields import FieldsFile, element_polygons, polygon_areas
+from .fields import FieldsFile, element_size
 from .summary import output_folder, write_summary
 
 ZONE_COLOURS = {1: "tab:red", 2: "tab:orange", 3: "tab:blue"}
@@ -50,7 +50,7 @@ def build_parser():
 
 def _element_size(fields, step, configuration):
     nodes = fields.current_nodes(step) if configuration == "current" else fields.nodes
-    return float(np.sqrt(np.mean(polygon_areas(element_polygons(nodes, fields.elements)))))
+    return element_size(nodes, fields.elements)
 
 
 def _draw(sections, far, path):
