@@ -27,6 +27,10 @@ fi
 out=$1
 scene=${SCENE:-$CSM_SCENES/fbs02-compression.yaml}
 [ -f "$scene" ] || { echo "job: SCENE: no scene file $scene" >&2; exit 2; }
+if [ -z "${RESUME:-}" ] && [ -e "$out" ]; then
+  echo "job: $out already exists; choose another folder, or RESUME=1 to continue its runs" >&2
+  exit 2
+fi
 require_csm
 
 extra=()
@@ -39,7 +43,10 @@ for word in ${EXTRA:-}; do
   fi
   extra+=("$word")
 done
-keys=(solver.initial_increment solver.max_increment path.max_increment ${HALVE_KEYS:-})
+keys=()
+for key in solver.initial_increment solver.max_increment path.max_increment ${HALVE_KEYS:-}; do
+  [[ " ${keys[*]} " == *" $key "* ]] || keys+=("$key")
+done
 
 # set_flags K=V...: the words of csm's --set options.
 set_flags() {
@@ -71,10 +78,15 @@ for key in sys.argv[2:]:
             sys.exit(print(f"job: HALVE_KEYS: the resolved scene has no key {key}",
                            file=sys.stderr) or 2)
         node = node[part]
-    if isinstance(node, bool) or not isinstance(node, (int, float)):
+    try:  # PyYAML reads 1e-06 (no dot) as a string
+        value = float(node) if isinstance(node, (int, float, str)) and node is not True \
+            and node is not False else None
+    except ValueError:
+        value = None
+    if value is None:
         sys.exit(print(f"job: {key} is {node!r} in the resolved scene, not a number to halve",
                        file=sys.stderr) or 2)
-    print(f"{key}={node / 2!r}")
+    print(f"{key}={value / 2!r}")
 PY
 }
 
@@ -111,9 +123,6 @@ if [ -n "${RESUME:-}" ] && [ -e "$out" ]; then
     echo "job: RESUME: $out/settings.txt is missing or differs from the scene, NP and EXTRA now" >&2
     exit 2
   fi
-elif [ -e "$out" ]; then
-  echo "job: $out already exists; choose another folder, or RESUME=1 to continue its runs" >&2
-  exit 2
 else
   mkdir -p "$out"
   settings > "$out/settings.txt"
@@ -139,7 +148,7 @@ run_twin() {
   shift
   if [ -n "${RESUME:-}" ] && [ -e "$dir/curve.csv" ]; then
     local code
-    code=$(sed -n 's/^exit_status=//p' "$dir/status.txt" 2>/dev/null)
+    code=$(sed -n 's/^exit_status=//p' "$dir/status.txt" 2>/dev/null || true)
     if [ "$code" = 0 ] || [ "$code" = 1 ]; then
       echo "job: $name ended before (exit $code), kept"
       return 0
@@ -162,7 +171,7 @@ run_twin halved "${halved_sets[@]}"
 verdict=0
 for name in base halved; do
   dir=$out/$name
-  code=$(sed -n 's/^exit_status=//p' "$dir/status.txt" 2>/dev/null)
+  code=$(sed -n 's/^exit_status=//p' "$dir/status.txt" 2>/dev/null || true)
   [ "$code" = 0 ] || { echo "job: the $name run did not complete (exit ${code:-none})"; verdict=1; }
   [ -e "$dir/curve.csv" ] || continue
   mkdir -p "$dir/post"

@@ -37,6 +37,11 @@ foreach(test_file ${CSM_TOOL_TESTS})
                        ENVIRONMENT "CSM_SYNTHETIC_DIR=${CSM_SYNTHETIC_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
                        FIXTURES_REQUIRED synthetic_run TIMEOUT 120)
 endforeach()
+# The halving check on two real runs of the band scene (1 rank, about 10 s each) made by the
+# test through jobs/increment-convergence.sh: it needs the csm of this build.
+set_property(TEST tools.test_increment_convergence APPEND PROPERTY ENVIRONMENT
+             "CSM_BUILD_DIR=${PROJECT_BINARY_DIR}")
+set_tests_properties(tools.test_increment_convergence PROPERTIES TIMEOUT 600)
 # Tests that make many reports (the job scripts': tradeoffs' 16 variants and the demos; the
 # report's own) take 2-5 min on two cores shared with other jobs.
 set_tests_properties(tools.test_jobs tools.test_report PROPERTIES TIMEOUT 600)

@@ -1,20 +1,47 @@
 #!/usr/bin/python3
-"""A stand-in for `csm run` and `csm prepare` in the job-script tests: it logs its command line
-and writes the files of a run (curve.csv with a Mohr-Coulomb peak for its sigma3, the synthetic
-fields.h5, a VE checkpoint, log.txt) or of a preparation (a VE file), so that the scripts' calls
-and their report step can be checked. With CSM_FAKE_STOP_AT=STRAIN (a fraction) the run stops
-as csm does when a load step falls below min_increment: its curve ends at that axial strain,
-log.txt ends with the stop message, exit status 1."""
+"""A stand-in for `csm run`, `csm prepare` and `csm check` in the job-script tests: it logs its
+command line and writes the files of a run (curve.csv with a Mohr-Coulomb peak for its sigma3,
+the synthetic fields.h5, a VE checkpoint, log.txt) or of a preparation (a VE file), or prints a
+resolved scene (RESOLVED with the --set overrides, an unknown key refused with exit 2), so that
+the scripts' calls and their report step can be checked. With CSM_FAKE_STOP_AT=STRAIN (a
+fraction) the run stops as csm does when a load step falls below min_increment: its curve ends
+at that axial strain, log.txt ends with the stop message, exit status 1."""
 import math
 import os
 import shutil
 import sys
 
+import yaml
+
 import toolsupport
+
+# The part of a resolved scene that the job scripts read.
+RESOLVED = {"name": "fake", "grains": {"count": 400},
+            "solver": {"initial_increment": 1e-3, "max_increment": 2.5e-3, "residual_rtol": 1e-3,
+                       "residual_atol": 25.0},
+            "path": {"control": "lateral", "max_increment": 1e-3},
+            "dem": {"stress_tolerance": 1e-4}, "preparation": {"cache": ""}}
 
 
 def option_values(argv, name):
     return [argv[i + 1] for i, a in enumerate(argv[:-1]) if a == name]
+
+
+def check(argv):
+    """Prints RESOLVED with the --set overrides of argv applied; exit 2 on an unknown key."""
+    scene = yaml.safe_load(yaml.safe_dump(RESOLVED))
+    for change in option_values(argv, "--set"):
+        key, value = change.split("=", 1)
+        *path, leaf = key.split(".")
+        node = scene
+        for part in path:
+            node = node.get(part) if isinstance(node, dict) else None
+        if not isinstance(node, dict) or leaf not in node:
+            print(f"csm check: unknown key {key}", file=sys.stderr)
+            return 2
+        node[leaf] = yaml.safe_load(value)
+    print(yaml.safe_dump(scene, sort_keys=False), end="")
+    return 0
 
 
 def main(argv):
@@ -23,6 +50,8 @@ def main(argv):
     if argv[:1] == ["prepare"]:
         toolsupport.write_ve_file(option_values(argv, "--out")[0])
         return 0
+    if argv[:1] == ["check"]:
+        return check(argv)
     if argv[:1] != ["run"]:
         return 2
     out = option_values(argv, "--out")[0]

@@ -168,6 +168,69 @@ class JobScriptsTest(unittest.TestCase):
                                   "dem.force_tolerance=1e-3", "solver.max_increment=1e-3",
                                   "dem.integrator=fire"])
 
+    @staticmethod
+    def sets(call):
+        return [call[i + 1] for i, a in enumerate(call) if a == "--set"]
+
+    def test_increment_convergence_halves_every_bound_and_prints_the_table(self):
+        cache = os.path.join(self.folder.name, "ve.h5")
+        scene = os.path.join(TOP, "config/scenes/fbs02-compression.yaml")
+        done = self.job("increment-convergence.sh", self.out, CSM_VE_CACHE=cache,
+                        EXTRA="--set solver.max_increment=1e-3 grains.count=50",
+                        HALVE_KEYS="dem.stress_tolerance solver.max_increment")
+        # the fake curve has no residual_ratio: check_equilibrium cannot check it, exit 1
+        self.assertEqual(done.returncode, 1, done.stderr)
+        check_base, check_halved, prepare, base, halved = self.calls()
+        self.assertEqual(check_base, ["check", scene, "--set", "solver.max_increment=1e-3",
+                                      "--set", "grains.count=50"])
+        self.assertEqual(prepare, ["prepare", scene, "--set", "solver.max_increment=1e-3",
+                                   "--set", "grains.count=50", "--out", cache])
+        self.assertEqual(base[:4], ["run", scene, "--out", os.path.join(self.out, "base")])
+        self.assertEqual(self.sets(base), ["solver.max_increment=1e-3", "grains.count=50",
+                                           f"preparation.cache={cache}"])
+        # fake_csm.RESOLVED's values halved, EXTRA's for the key EXTRA sets; each key once
+        self.assertEqual(self.sets(halved), [
+            "grains.count=50", "solver.initial_increment=0.0005", "solver.max_increment=0.0005",
+            "path.max_increment=0.0005", "dem.stress_tolerance=5e-05",
+            f"preparation.cache={cache}"])
+        self.assertEqual(self.sets(check_halved), self.sets(halved)[:-1])
+        self.assertIn("check_equilibrium: error: ", done.stdout)
+        with open(os.path.join(self.out, "post", "increment_convergence.md"),
+                  encoding="utf-8") as stream:
+            self.assertIn(stream.read(), done.stdout)
+        again = self.job("increment-convergence.sh", self.out, CSM_VE_CACHE=cache)
+        self.assertEqual(again.returncode, 2)
+        self.assertIn("already exists", again.stderr)
+        self.assertEqual(len(self.calls()), 5)
+
+    def test_increment_convergence_refuses_a_key_it_cannot_halve(self):
+        for keys, message in (("solver.no_such_bound", "has no key solver.no_such_bound"),
+                              ("path.control", "path.control is 'lateral' in the resolved "
+                                               "scene, not a number")):
+            done = self.job("increment-convergence.sh", self.out, HALVE_KEYS=keys)
+            self.assertEqual(done.returncode, 2, done.stdout)
+            self.assertIn(message, done.stderr)
+            self.assertFalse(os.path.exists(self.out))
+        self.assertEqual([c[0] for c in self.calls()], ["check", "check"])
+
+    def test_increment_convergence_resumes_the_interrupted_run_only(self):
+        cache = os.path.join(self.folder.name, "ve.h5")
+        self.job("increment-convergence.sh", self.out, CSM_VE_CACHE=cache)
+        os.remove(os.path.join(self.out, "halved", "status.txt"))  # killed before it ended
+        done = self.job("increment-convergence.sh", self.out, CSM_VE_CACHE=cache, RESUME="1")
+        self.assertEqual(done.returncode, 1, done.stderr)
+        resumed = self.calls()[5:]
+        self.assertEqual([c[0] for c in resumed], ["check", "check", "run"])
+        self.assertEqual(resumed[2][3], os.path.join(self.out, "halved"))
+        self.assertEqual(resumed[2][resumed[2].index("--restart") + 1],
+                         os.path.join(self.out, "halved", "checkpoint_0005.h5"))
+        self.assertIn("job: base ended before (exit 0), kept", done.stdout)
+        other = self.job("increment-convergence.sh", self.out, CSM_VE_CACHE=cache, RESUME="1",
+                         EXTRA="grains.count=50")
+        self.assertEqual(other.returncode, 2)
+        self.assertIn("differs from the scene, NP and EXTRA now", other.stderr)
+        self.assertEqual(len(self.calls()), 10)  # two checks, no run
+
     def test_requeued_slurm_job_resumes_from_its_latest_checkpoint(self):
         env = {"SLURM_SUBMIT_DIR": TOP, "SLURM_JOB_ID": "1"}
         for attempt in range(2):
