@@ -130,7 +130,8 @@ else
   cp "$work/halved.yaml" "$out/halved.yaml"
 fi
 
-digest=$( (cat "$scene"; [ ${#extra[@]} -eq 0 ] || printf '%s\n' "${extra[@]}") | sha256sum | cut -c1-12)
+digest=$( (cat "$scene"; [ ${#extra[@]} -eq 0 ] || printf '%s\n' "${extra[@]}") | sha256sum)
+digest=${digest:0:12}
 cache=${CSM_VE_CACHE:-$CSM_TOP/out/cache/$(basename "$scene" .yaml)-$digest.h5}
 if [ -e "$cache" ]; then
   echo "job: the prepared VEs of $cache"
@@ -154,7 +155,10 @@ run_twin() {
       return 0
     fi
     checkpoint=$(latest_checkpoint "$dir")
-    [ -n "$checkpoint" ] || { echo "job: RESUME: $dir has no checkpoint to continue from" >&2; exit 2; }
+    if [ -z "$checkpoint" ]; then
+      echo "job: RESUME: $dir has no checkpoint to continue from" >&2
+      exit 2
+    fi
     [ ! -f "$dir/status.txt" ] || cat "$dir/status.txt" >> "$dir/resumed.txt"
     echo "restart=$checkpoint" >> "$dir/resumed.txt"
     restart=(--restart "$checkpoint")
@@ -180,11 +184,15 @@ for name in base halved; do
     --rtol "$(scene_value "$out/$name.yaml" solver.residual_rtol)" \
     --atol "$(scene_value "$out/$name.yaml" solver.residual_atol)" \
     > "$dir/post/check_equilibrium.txt" 2>&1 || status=$?
-  echo "job: $name: $(grep "^check_equilibrium" "$dir/post/check_equilibrium.txt" | tail -n 1) (exit $status)"
+  found=$(grep "^check_equilibrium" "$dir/post/check_equilibrium.txt" | tail -n 1 || true)
+  echo "job: $name: $found (exit $status)"
   [ "$status" -eq 0 ] || verdict=1
 done
 for name in base halved; do
-  [ -e "$out/$name/curve.csv" ] || { echo "job: the $name run wrote no curve.csv: nothing to compare" >&2; exit 1; }
+  if [ ! -e "$out/$name/curve.csv" ]; then
+    echo "job: the $name run wrote no curve.csv: nothing to compare" >&2
+    exit 1
+  fi
 done
 status=0
 "$CSM_TOOLS/increment_convergence" "$out/base" "$out/halved" --names base halved \

@@ -35,27 +35,22 @@ def value_cell(figure, unit, key="value"):
     return shown + _where(figure)
 
 
-def difference_cell(row):
-    d = row["difference"]
-    if d is None:
-        return "—"
-    if math.isinf(d):
+def amount(kind, value, signed=False):
+    """A difference or a bound: relative in %, the strain at the peak in % strain, degrees."""
+    if math.isinf(value):
         return "∞"
-    kind = row.get("kind", "relative")
+    sign = "+" if signed else ""
     if kind == "absolute":
-        return f"{100 * d:+.3f} % strain"
+        return f"{100 * value:{sign}.3f} % strain"
     if kind == "degrees":
-        return f"{d:+.1f}°"
-    return f"{100 * d:+.2f} %"
+        return f"{value:{sign}.1f}°"
+    return f"{100 * value:{sign}.2f} %"
 
 
-def bound_cell(row):
-    kind, bound = row["kind"], row["bound"]
-    if kind == "absolute":
-        return f"{100 * bound:.3g} % strain"
-    if kind == "degrees":
-        return f"{bound:.1f}°"
-    return f"{100 * bound:.3g} %"
+def difference_cell(row):
+    if row["difference"] is None:
+        return "—"
+    return amount(row.get("kind", "relative"), row["difference"], signed=True)
 
 
 def verdict_cell(row):
@@ -127,7 +122,7 @@ def markdown(summary):
              f"Not compared: {'; '.join(summary['not_compared']) or 'none'}.", ""]
     lines += _lines(f"| figure | {names[0]} | {names[1]} | difference | bound | verdict |",
                     [[r["figure"], value_cell(r["a"], r["unit"]), value_cell(r["b"], r["unit"]),
-                      difference_cell(r), bound_cell(r), verdict_cell(r)]
+                      difference_cell(r), amount(r["kind"], r["bound"]), verdict_cell(r)]
                      for r in summary["checked"]])
     lines += ["", "For information:", ""]
     lines += _lines(f"| figure | {names[0]} | {names[1]} | difference |",

@@ -6,9 +6,9 @@ bottom-right, top-right, top-left; the rectangle's corners in the reference conf
 The axis meets the outline at its two chord ends. When the centre of the scene's weakened block
 (localisation.element and block) lies within one element size of the axis, the band comes from
 the weak element and heads for the corner nearest to the end farther from it; otherwise it
-heads for the corner nearest to either end and comes from the face of the other end. The diagonal follows from the axis angle: rising to
-the right (angle < 90 deg) is the bottom-left/top-right diagonal, falling to the right the
-top-left/bottom-right one.
+heads for the corner nearest to either end and comes from the face of the other end. The
+diagonal follows from the axis angle: rising to the right (angle < 90 deg) is the
+bottom-left/top-right diagonal, falling to the right the top-left/bottom-right one.
 """
 import numpy as np
 
