@@ -1,7 +1,7 @@
 """increment_convergence: compare a run with its twin at halved load increments (or any two
 runs, e.g. an explicit run at rates I and I/2), figure by figure, each against its bound.
 
-Checked (B against A, the bound of issue 33's halving check):
+Checked (B against A; the bounds a figure must meet to count as a result):
   peak q                          |qB - qA| / |qA| <= 2 %
   axial strain at the peak        |eB - eA| <= 0.1 % (absolute strain)
   plateau, mean q over 5-7 %      relative <= 3 %
