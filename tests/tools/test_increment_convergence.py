@@ -214,6 +214,8 @@ class IncrementConvergenceTest(unittest.TestCase):
         self.assertTrue(all(r["reason"] in (None, "same") for r in summary["information"]))
 
     def test_q_scaled_by_five_percent_fails_the_peak_and_the_plateau_only(self):
+        """The scaled curve also has two columns a newer csm could write: a count (summed with
+        the costs) and a number per row that is not one (listed as not summed)."""
         scaled = os.path.join(self.folder.name, "scaled")
         os.makedirs(scaled)
         for name in ["fields.h5"] + [os.path.basename(c) for c in
@@ -221,10 +223,17 @@ class IncrementConvergenceTest(unittest.TestCase):
             os.symlink(os.path.join(self.base, name), os.path.join(scaled, name))
         rows = read_rows(self.base)
         with open(os.path.join(scaled, "curve.csv"), "w", newline="", encoding="utf-8") as stream:
-            writer = csv.DictWriter(stream, fieldnames=list(rows[0]))
+            writer = csv.DictWriter(stream, fieldnames=list(rows[0]) + ["cheap_evaluations",
+                                                                        "largest_zeta"])
             writer.writeheader()
-            writer.writerows({**r, "q": 1.05 * r["q"]} for r in rows)
+            writer.writerows({**r, "q": 1.05 * r["q"], "cheap_evaluations": 3 * int(r["step"]),
+                              "largest_zeta": 0.5 + 0.01 * r["step"]} for r in rows)
         summary = self.compare(self.base, scaled, "--bond-strains", "0.75", "1.5")
+        costs = summary["runs"]["scaled"]["costs"]
+        self.assertEqual(costs["counts"]["cheap_evaluations"],
+                         3 * sum(int(r["step"]) for r in rows))
+        self.assertEqual(costs["not_summed"], ["largest_zeta"])
+        self.assertNotIn("cheap_evaluations", summary["runs"]["base"]["costs"]["counts"])
         verdicts = {r["figure"]: r["verdict"] for r in summary["checked"]}
         self.assertEqual(verdicts, {
             "peak q": "fail", "axial strain at the peak": "pass",
