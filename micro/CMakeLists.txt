@@ -22,6 +22,7 @@ add_library(csm_micro
   PathFiles.cpp
   Preparation.cpp
   QuasiStaticDriver.cpp
+  RuptureIndices.cpp
   Settings.cpp
   TouchingPairs.cpp
   VolumeElement.cpp

@@ -25,9 +25,14 @@ struct PathRow {
 };
 
 /// Drives `ve` through the rows; returns one response per row driven. Stops early only when a
-/// row produced a non-finite state (that row's response says so).
+/// row produced a non-finite state (that row's response says so). With
+/// `dynamics.hold_ruptures` and `max_rupture_passes` > 0 each converged row ends by a run's
+/// rupture rule: every bond with ζ > 1 breaks (RuptureIndices.hpp) and the row is solved again
+/// from there, up to `max_rupture_passes` times (a row still overloaded then is not converged);
+/// a row's dem_steps count its passes. Without held bonds they break inside the DEM steps; with
+/// held bonds and no passes (a consolidation) they hold.
 std::vector<VeResponse> drive_path(VolumeElement& ve, const std::vector<PathRow>& rows,
                                    const ContactParameters& contact,
-                                   const DynamicsSettings& dynamics);
+                                   const DynamicsSettings& dynamics, int max_rupture_passes = 0);
 
 }  // namespace csm::micro

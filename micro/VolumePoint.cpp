@@ -1,11 +1,11 @@
 #include "micro/VolumePoint.hpp"
 
-#include "micro/BondedContact.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactLinearisation.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/IncrementSolver.hpp"
 #include "micro/QuasiStaticDriver.hpp"
+#include "micro/RuptureIndices.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -57,7 +57,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
                              : (step_start_ ? step_start_list_ : committed_list_);
     r = relax(trial, F, list);
     if (dynamics_.hold_ruptures && r.converged) {
-      const std::vector<double> zeta = rupture_indices(trial);
+      const std::vector<double> zeta = rupture_indices(trial, contact_);
       r.largest_rupture_index = zeta.empty() ? 0.0 : *std::max_element(zeta.begin(), zeta.end());
     }
     rupture_start_pending_ = false;
@@ -157,23 +157,10 @@ VolumeElement VolumePoint::with_step_ruptures(VolumeElement from) const {
   return from;
 }
 
-std::vector<double> VolumePoint::rupture_indices(const VolumeElement& ve) const {
-  const BondedContactLaw law(contact_);
-  const auto& c = ve.contacts;
-  std::vector<double> zeta(c.size(), 0.0);
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    if (!c.bonded[k]) continue;
-    const auto i = static_cast<std::size_t>(c.i[k]), j = static_cast<std::size_t>(c.j[k]);
-    const double overlap = ve.grains.radius[i] + ve.grains.radius[j] - ve.branch(i, j).norm();
-    zeta[k] = law.rupture_index(contact_.kn * overlap, c.ft[k], c.moment[k]);
-  }
-  return zeta;
-}
-
 std::int64_t VolumePoint::break_overloaded_bonds() {
   if (!trial_ || !trial_response_.converged) return 0;
   const auto& c = trial_->contacts;
-  const std::vector<double> zeta = rupture_indices(*trial_);
+  const std::vector<double> zeta = rupture_indices(*trial_, contact_);
   std::int64_t added = 0;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (!c.bonded[k] || zeta[k] <= 1.0) continue;

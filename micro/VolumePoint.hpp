@@ -143,9 +143,6 @@ class VolumePoint {
   /// Drives `ve` (with its Verlet list) to F by the point's solver (IncrementSolver.hpp).
   VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list) const;
 
-  /// The rupture index ζ of each of `ve`'s contacts (0 for the unbonded ones).
-  [[nodiscard]] std::vector<double> rupture_indices(const VolumeElement& ve) const;
-
   /// Whether a trial's relaxation held for more than dynamics.avalanche_windows windows.
   [[nodiscard]] bool held_past_windows(const VeResponse& r) const;
 

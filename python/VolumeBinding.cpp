@@ -26,6 +26,9 @@ struct VolumeHandle {
   bool has_trial = false;
   bool trial_converged = false;
   std::unique_ptr<std::mutex> busy = std::make_unique<std::mutex>();
+  /// The rupture passes of drive()'s rows when the point holds its bonds: the scene's
+  /// solver.max_rupture_passes, or the default one for a VE loaded without a scene.
+  int max_rupture_passes = config::SolverParams{}.max_rupture_passes;
 };
 
 /// ve.csv's columns, the row layout drive() returns (python/csm/volume.py names them).
@@ -33,15 +36,19 @@ constexpr int kRowColumns = 15;
 
 VolumeHandle copy_of(const VolumeHandle& v) {
   const std::lock_guard lock(*v.busy);
-  return {v.point, v.has_trial, v.trial_converged};
+  VolumeHandle copy{v.point, v.has_trial, v.trial_converged};
+  copy.max_rupture_passes = v.max_rupture_passes;
+  return copy;
 }
 
 VolumeHandle load(const std::filesystem::path& path, std::size_t gp, const LoadedScene* scene) {
   micro::VolumePoint p = app::point_from_file(path.string(), gp, "VolumeElement.load");
-  if (scene)
-    p = micro::VolumePoint(p.committed(), p.contact(), app::dynamics_settings(scene->scene),
-                           app::tangent_settings(scene->scene));
-  return {std::move(p)};
+  if (!scene) return {std::move(p)};
+  VolumeHandle v{micro::VolumePoint(p.committed(), p.contact(),
+                                    app::dynamics_settings(scene->scene),
+                                    app::tangent_settings(scene->scene))};
+  v.max_rupture_passes = scene->scene.solver.max_rupture_passes;
+  return v;
 }
 
 Eigen::Matrix2d deformation_gradient(
@@ -114,7 +121,8 @@ py::tuple drive(VolumeHandle& v, const std::string& text, const std::string& sou
     const py::gil_scoped_release release;
     const std::lock_guard lock(*v.busy);
     app::DrivenVolume driven{v.point.committed(), v.point.contact()};
-    outcome = app::drive_rows(driven, rows, v.point.dynamics(), v.point.tangent_settings(), tangent,
+    outcome = app::drive_rows(driven, rows, v.point.dynamics(), v.max_rupture_passes,
+                              v.point.tangent_settings(), tangent,
                               [&](std::size_t step, const app::DrivenRow& row) {
                                 values.resize(values.size() + kRowColumns);
                                 put_row(&values[values.size() - kRowColumns], step, row.response);
@@ -153,6 +161,7 @@ py::object prepare_volume(const LoadedScene& loaded, std::optional<std::int64_t>
     app::DrivenVolume d = app::volume_from_scene(scene);
     v = std::make_unique<VolumeHandle>(VolumeHandle{micro::VolumePoint(
         std::move(d.ve), d.contact, app::dynamics_settings(scene), app::tangent_settings(scene))});
+    v->max_rupture_passes = scene.solver.max_rupture_passes;
   }
   return py::cast(std::move(v));
 }

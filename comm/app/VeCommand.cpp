@@ -151,7 +151,8 @@ int drive_and_write(const VeOptions& options, const config::Scene& scene) {
   std::optional<TangentCsv> tangents;
   if (options.tangent) tangents.emplace(fs::path(options.out_dir) / "tangent.csv");
   const DriveOutcome outcome =
-      drive_rows(driven, rows, dynamics_settings(scene), tangent_settings(scene), options.tangent,
+      drive_rows(driven, rows, dynamics_settings(scene), scene.solver.max_rupture_passes,
+                 tangent_settings(scene), options.tangent,
                  [&](std::size_t step, const DrivenRow& row) {
                    csv.write(step, row.response);
                    print_root(progress_line(step, row.response));

@@ -81,13 +81,15 @@ std::vector<micro::PathRow> read_path_text(const std::string& text, const std::s
 }
 
 DriveOutcome drive_rows(DrivenVolume& driven, const std::vector<micro::PathRow>& rows,
-                        const micro::DynamicsSettings& dynamics,
+                        const micro::DynamicsSettings& dynamics, int max_rupture_passes,
                         const micro::TangentSettings& tangent, bool want_tangent,
                         const std::function<void(std::size_t, const DrivenRow&)>& row_done) {
   DriveOutcome outcome;
   for (const micro::PathRow& path_row : rows) {
     DrivenRow row;
-    row.response = micro::drive_path(driven.ve, {path_row}, driven.contact, dynamics).front();
+    row.response =
+        micro::drive_path(driven.ve, {path_row}, driven.contact, dynamics, max_rupture_passes)
+            .front();
     ++outcome.rows;
     bool failed = !row.response.converged;
     std::string failure = row.response.failure;

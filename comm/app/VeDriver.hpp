@@ -63,9 +63,11 @@ struct DriveOutcome {
 };
 
 /// Drives `driven` through `rows` one by one, calling `row_done(k, row)` (k 1-based) after each,
-/// and stops after the first row that did not reach equilibrium (or whose tangent failed).
+/// and stops after the first row that did not reach equilibrium (or whose tangent failed). With
+/// `dynamics.hold_ruptures` every row ends by a run's rupture rule, up to `max_rupture_passes`
+/// passes (micro::drive_path).
 DriveOutcome drive_rows(DrivenVolume& driven, const std::vector<micro::PathRow>& rows,
-                        const micro::DynamicsSettings& dynamics,
+                        const micro::DynamicsSettings& dynamics, int max_rupture_passes,
                         const micro::TangentSettings& tangent, bool want_tangent,
                         const std::function<void(std::size_t, const DrivenRow&)>& row_done);
 

@@ -111,6 +111,11 @@ foreach(case prepare_layout prepare_mpi2 prepare_distinct_seeds drained_biaxial
                    --scene ${scenes}/smoke.yaml --mpiexec ${mpiexec})
 endforeach()
 
+# The paper's scene and its rupture rule on one VE (a few seconds of DEM).
+add_test(NAME cli.paper_ve_rupture_rule
+         COMMAND ${CSM_PYTHON} ${here}/ve_cases.py paper_ve_rupture_rule --csm ${csm_bin}
+                 --scene ${scenes}/fbs02-compression.yaml --mpiexec ${mpiexec})
+
 # Under MPI: every rank parses and validates, only rank 0 prints, all ranks agree on the status.
 csm_cli_test(mpi2_check_smoke STATUS 0
              COMMAND ${CSM_MPIEXEC} -np 2 ${csm_bin} check ${scenes}/smoke.yaml

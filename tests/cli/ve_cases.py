@@ -151,6 +151,34 @@ def case_drained_biaxial(args, work):
           f"broken bonds {int(broken[-1])}")
 
 
+def drained_rows(args, work, name, rows):
+    """The drained biaxial path to 3 % in `rows` rows; returns (strain, q, broken) of ve.csv."""
+    write_path(work / f"{name}.csv", "s11,F12,F21,F22",
+               [(-7e6, 0, 0, 1 - 0.03 * k / rows) for k in range(1, rows + 1)])
+    run([args.csm, "ve", args.scene, "--path", work / f"{name}.csv", "--out", work / name])
+    table, _ = read_ve_csv(work / name / "ve.csv")
+    check(table.shape[0] == rows and np.all(table[:, 14] == 1), f"{rows} converged rows")
+    return 1 - table[:, 4], table[:, 5] - table[:, 8], table[:, 12]
+
+
+def case_paper_ve_rupture_rule(args, work):
+    """The paper's scene holds its VEs' bonds for the rupture passes: `csm ve` ends each row by
+    the same rule (every bond with zeta > 1 breaks and the row is solved again), so its VE
+    breaks its bonds and softens, and the bonds broken by 0.75 and 1 % move by at most 5 % (or
+    one bond, a count's resolution) when the rows are halved. The peak is not compared: one
+    VE's is a tooth of a sawtooth (38.3 / 42.7 / 44.5 MPa at 60 / 120 / 240 rows)."""
+    runs = [drained_rows(args, work, f"rows{n}", n) for n in (60, 120)]
+    for strain, q, broken in runs:
+        peak = int(np.argmax(q))
+        check(broken[-1] > 300, f"{int(broken[-1])} bonds broken by 3 %: the bonds break")
+        check(q[peak:].min() < 0.9 * q[peak], f"q {q[peak]:.4g} Pa at its peak, then softens")
+    for level in (0.0075, 0.01):
+        coarse, fine = (int(b[np.argmax(e >= level - 1e-12)]) for e, _, b in runs)
+        check(abs(fine - coarse) <= max(0.05 * coarse, 1),
+              f"bonds broken by {level:.2%}: {coarse} with 60 rows, {fine} with 120")
+        print(f"broken by {level:.2%}: {coarse} (60 rows), {fine} (120 rows)")
+
+
 def case_ve_from_prepared(args, work):
     """The VE of `csm prepare` (--ve, or as preparation.cache) is the scene's VE, bit for bit."""
     prepare(args, work / "ve.h5")
