@@ -3,16 +3,16 @@
 #   1. DEM kernel, one core each: csm's Gear step (csm_peer_dem) and LAMMPS gran/hooke/history
 #      (gran2d-ve400.in) on the same 400-disk periodic packing, same constants and loading;
 #   2. whole FEM×DEM biaxial test on two processes: YADE's FEMxDEM biaxialSmooth.py
-#      (/work/shared/peers/peer-yade.sh) and csm run on config/scenes/yade-biaxial.yaml, the
+#      (../shared/peers/peer-yade.sh) and csm run on config/scenes/yade-biaxial.yaml, the
 #      same mesh, grains per VE and load steps.
-# Then prints the table of docs/PERFORMANCE.md ("Side by side with LAMMPS and YADE").
+# Then prints the tables of the peer comparisons (docs/PERFORMANCE.md, P7).
 #
 # Usage: bench/peers/run_peers.sh BUILD_DIR OUT_DIR [LOAD_STEPS]
 #   BUILD_DIR  a Release build of csm (holds bench/peers/csm_peer_dem and comm/app/csm)
 #   OUT_DIR    created; must not exist (nothing is overwritten)
 #   LOAD_STEPS load steps of 1e-3 for both FEM×DEM runs (default 3; YADE takes ~80 s each)
 # Environment: DEM_STEPS (default 50000) and REPEATS (default 3) of the kernel runs;
-#   PEER_YADE (default /work/shared/peers/peer-yade.sh).
+#   PEER_YADE (default ../shared/peers/peer-yade.sh, relative to the repository's top).
 set -euo pipefail
 
 fail() { echo "run_peers.sh: $*" >&2; exit 2; }
@@ -23,9 +23,9 @@ out=$2
 load_steps=${3:-3}
 dem_steps=${DEM_STEPS:-50000}
 repeats=${REPEATS:-3}
-peer_yade=${PEER_YADE:-/work/shared/peers/peer-yade.sh}
 here=$(dirname "$(realpath "$0")")
 repo=$(realpath "$here/../..")
+peer_yade=${PEER_YADE:-$repo/../shared/peers/peer-yade.sh}
 python=/usr/bin/python3
 
 command -v lmp > /dev/null || fail "lmp (LAMMPS) not found: apt-get install -y lammps"
