@@ -148,13 +148,13 @@ struct PreparationParams {
 /// The bonded contact law in the dimensionless form of DESIGN.md (Table 1 of the paper in 2D).
 ///
 /// The dimensional parameters follow from σ0 = preparation.pressure and ⟨a⟩ = grains.mean_radius:
-///   kn  = stiffness_level · σ0          (Pa: force per unit thickness per unit overlap)
-///   kt  = kn / stiffness_ratio          (Pa)
-///   fnc = normal_strength · σ0 · ⟨a⟩    (N/m, bond strength in tension)
-///   ftc = shear_strength · σ0 · ⟨a⟩     (N/m, bond strength in shear)
-///   ℓr  = rolling_lever · μ · ⟨a⟩       (m, rolling lever arm; an unbonded contact has |M| ≤
-///   ℓr·fn) Mc  = fnc · ℓr                      (N, bond strength in rolling) kr  = kn · ℓr² (N·m/m
-///   per rad, rolling stiffness)
+///   kn  = stiffness_level · σ0        Pa, force per unit thickness per unit overlap
+///   kt  = kn / stiffness_ratio        Pa
+///   fnc = normal_strength · σ0 · ⟨a⟩  N/m, bond strength in tension
+///   ftc = shear_strength · σ0 · ⟨a⟩   N/m, bond strength in shear
+///   ℓr  = rolling_lever · μ · ⟨a⟩     m, rolling lever arm (unbonded: |M| ≤ ℓr·fn)
+///   Mc  = fnc · ℓr                    N, bond strength in rolling
+///   kr  = kn · ℓr²                    N·m/m per rad, rolling stiffness
 /// A bond breaks when fn_t/fnc + (|ft|/ftc)^nf + (|M|/Mc)^nf > 1, nf = rupture_exponent.
 struct ContactParams {
   double stiffness_level = 750.0;  ///< κ = kn/σ0

@@ -139,7 +139,7 @@ bool BiaxialTest::cut_for_overshoot(const SnesNewton& newton, MaterialPoints& po
 // The first attempt keeps DESIGN.md's contract (every trial from the committed state and the
 // step's ruptures); after a failure the points may take avalanches as their step's start
 // (MaterialPoints::allow_avalanche_starts), the one event a solve from the committed state
-// cannot pass (docs/VALIDATION.md, "Beyond 2 %"). Where that changes some point, the same
+// cannot pass (docs/micro.md, "The states of a VolumePoint within a load step"). Where that changes some point, the same
 // increment is tried again first: the fold, not the increment's size, failed it, and cutting
 // would shrink every later step of a branch whose steps all meet one.
 // Under path following the step still prescribes the platen, as the control constraint

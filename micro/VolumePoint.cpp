@@ -49,7 +49,7 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     // A quasi-static trial starts at rest: the velocities a dynamic relaxation ended with are
     // the solver's, not the material's, and carried into the next run they make its answer
     // depend on them (a creeping band VE then avalanches at some F and not at a neighbouring
-    // one, which no Newton solve can follow: docs/VALIDATION.md, "Beyond 2 %").
+    // one, which no Newton solve can follow: docs/micro.md, "Driving one evaluation").
     trial.grains.stop();
     NeighbourList list = from_trial || after_rupture
                              ? std::move(trial_list_)

@@ -41,7 +41,7 @@ contact:                # Table 1, dimensionless (docs/scene-reference.md gives 
   stiffness_level: 750  # kn / sigma0
   stiffness_ratio: 1.0  # kn / kt
   friction: 0.5         # mu
-  # Calibrated (docs/VALIDATION.md, jobs/ve-calibration.sh at 2, 7 and 12 MPa). Table 1 as
+  # Calibrated (docs/VALIDATION.md, Method; jobs/ve-calibration.sh at 2, 7 and 12 MPa). Table 1 as
   # read (fnc = ftc = 6, lr = 0.1 mu <a>) gives VEs whose debonded friction angle is ~16 deg and
   # whose peak the bonds set alone (c = 16 MPa, phi = 5 deg at fnc = ftc = 22). The debonded
   # friction angle grows with the rolling lever: 16, 27, 34, 36, 39 deg at rolling_lever 0.1,
@@ -61,13 +61,12 @@ dem:
   inertial_number: 1.0e-3
   # Hold until the stress changes by < 1e-4 over 10 steps and the unbalanced force ratio is
   # < 1e-3: near the peak the macro residual's floor is then 1e-4 of the boundary forces, 10x
-  # below the acceptance (1e-3 / 1e-2 leaves it at 1.4e-3, above: docs/TRADEOFFS.md, "the floor
-  # of the VEs' noise").
+  # below the acceptance (1e-3 / 1e-2 leaves it at 1.4e-3, above: the hold row of docs/TRADEOFFS.md).
   stress_tolerance: 1.0e-4
   force_tolerance: 1.0e-3
   # A band VE late in the branch can lose its skeleton: at 6.3 % gp 47, compressed by a further
   # 1e-5, collapses from 7.5 MPa to 17 kPa over 62 000 DEM steps. 20 000 stopped the run there
-  # (docs/VALIDATION.md, "Beyond 2 %"); a trial of a settled VE ends long before the budget.
+  # (docs/micro.md, "Driving one evaluation"); a trial of a settled VE ends long before the budget.
   max_steps: 200000
   # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
   # held intact; the bonds overloaded at a converged solution break in the rupture passes of
@@ -78,14 +77,14 @@ dem:
   # 5e-4 hold for at most 500), and from the committed state the Newton iterates meet it on one
   # side or the other, so no step converges (the run stopped at 2.05 %). In a step whose first
   # attempt failed, a trial that held for more than 50 windows (500 steps) is taken as its
-  # step's start, as a rupture is (docs/VALIDATION.md, "Beyond 2 %"); curve.csv's avalanches
+  # step's start, as a rupture is (docs/micro.md, the states of a VolumePoint); curve.csv's avalanches
   # counts them.
   avalanche_windows: 50
 
 tangent:
   # The consistent tangent of the relaxed VE by static condensation: 2-3 Newton iterations per
   # step before the ruptures where the contact operator took 10-20, and the run gets further in
-  # equilibrium (docs/VALIDATION.md, "With the condensed tangent, and with the rupture passes").
+  # equilibrium (the tangent row of docs/TRADEOFFS.md).
   kind: condensed
 
 solver:
@@ -95,7 +94,7 @@ solver:
   # A step is accepted in equilibrium only: the out-of-balance force on the free dofs below
   # 1e-3 of the boundary forces (confining pressure and platen reactions, ~7e4 N/m at the
   # start), 25 N/m at the least (above the VEs' noise), AND a correction below 1e-3 of the
-  # displacement (docs/VALIDATION.md, "Equilibrium of the accepted steps").
+  # displacement (macro/README.md, "When a load step is accepted").
   residual_rtol: 1.0e-3
   residual_atol: 25.0
   correction_rtol: 1.0e-3
@@ -109,7 +108,7 @@ solver:
 path:
   # Past the first step a step prescribes the specimen's lateral expansion and the platen
   # displacement is found by the solve, so the run follows the equilibrium branch through the
-  # ruptures' snap-backs instead of cascading at a fixed platen (docs/VALIDATION.md, "With path
+  # ruptures' snap-backs instead of cascading at a fixed platen (macro/README.md, "Path
   # following"). Increments of lateral strain, grown and cut like the platen's.
   control: lateral
   min_increment: 1.0e-7

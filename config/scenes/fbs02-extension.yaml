@@ -42,7 +42,7 @@ contact:                # Table 1, dimensionless (docs/scene-reference.md gives 
   stiffness_level: 750  # kn / sigma0
   stiffness_ratio: 1.0  # kn / kt
   friction: 0.5         # mu
-  # Calibrated (docs/VALIDATION.md, jobs/ve-calibration.sh at 2, 7 and 12 MPa). Table 1 as
+  # Calibrated (docs/VALIDATION.md, Method; jobs/ve-calibration.sh at 2, 7 and 12 MPa). Table 1 as
   # read (fnc = ftc = 6, lr = 0.1 mu <a>) gives VEs whose debonded friction angle is ~16 deg and
   # whose peak the bonds set alone (c = 16 MPa, phi = 5 deg at fnc = ftc = 22). The debonded
   # friction angle grows with the rolling lever: 16, 27, 34, 36, 39 deg at rolling_lever 0.1,
@@ -65,13 +65,13 @@ dem:
   # but the boundary forces in extension are a third of those in compression (5.2e4 against
   # 1.5e5 N/m), and at compression's hold Newton's full steps raise the residual to 5e-3-1e-2
   # of them after the peak whatever the increment, so the run stopped at -0.41 % (lateral
-  # control) or -0.85 % (platen). At this hold it reaches -2 % (docs/VALIDATION.md, "The
-  # extension scene from step 0").
+  # control) or -0.85 % (platen). At this hold it reaches -2 % (docs/VALIDATION.md,
+  # the extension row).
   stress_tolerance: 1.0e-5
   force_tolerance: 1.0e-4
   # A band VE late in the branch can lose its skeleton: at 6.3 % gp 47, compressed by a further
   # 1e-5, collapses from 7.5 MPa to 17 kPa over 62 000 DEM steps. 20 000 stopped the run there
-  # (docs/VALIDATION.md, "Beyond 2 %"); a trial of a settled VE ends long before the budget.
+  # (docs/micro.md, "Driving one evaluation"); a trial of a settled VE ends long before the budget.
   max_steps: 200000
   # Every trial of a step starts from the committed state (DESIGN.md's contract), its bonds
   # held intact; the bonds overloaded at a converged solution break in the rupture passes of
@@ -86,7 +86,7 @@ dem:
 tangent:
   # The consistent tangent of the relaxed VE, as in compression: the contact operator is about
   # twice too stiff, and under the lateral control it made Newton diverge from the second step
-  # (docs/VALIDATION.md, "With path following").
+  # (the tangent row of docs/TRADEOFFS.md).
   kind: condensed
 
 solver:
@@ -96,7 +96,7 @@ solver:
   # A step is accepted in equilibrium only: the out-of-balance force on the free dofs below
   # 1e-3 of the boundary forces (confining pressure and platen reactions, ~7e4 N/m at the
   # start), 25 N/m at the least (above the VEs' noise), AND a correction below 1e-3 of the
-  # displacement (docs/VALIDATION.md, "Equilibrium of the accepted steps").
+  # displacement (macro/README.md, "When a load step is accepted").
   residual_rtol: 1.0e-3
   residual_atol: 25.0
   correction_rtol: 1.0e-3

@@ -1,6 +1,6 @@
 # YADE's FEMxDEM example biaxialSmooth.py (Guo & Zhao; /usr/share/doc/yade/examples/FEMxDEM)
 # as close as this schema allows, for the side-by-side run of bench/peers/run_peers.sh
-# (docs/PERFORMANCE.md, "Side by side with LAMMPS and YADE"): a 50 mm x 100 mm specimen, 8 x 16
+# (docs/PERFORMANCE.md, the YADE row): a 50 mm x 100 mm specimen, 8 x 16
 # Q8 elements with 2 x 2 Gauss points (512), a 400-disk periodic VE at each, smooth platens,
 # confinement 0.1 MPa, load steps of 1e-3 axial strain, each imposed on the VEs in about 100
 # DEM steps without an equilibrium hold, the elastic contact tangent. YADE's RVE

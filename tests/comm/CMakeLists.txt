@@ -2,6 +2,7 @@
 add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitionTest.cpp CheckpointTest.cpp
                                LocalFarmTest.cpp MpiFarmSelfTest.cpp MacroCheckpointTest.cpp)
 target_link_libraries(comm_unit_tests PRIVATE csm_comm csm_app GTest::gtest)
+target_compile_definitions(comm_unit_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)
 
 add_executable(comm_farm_driver FarmDriver.cpp)

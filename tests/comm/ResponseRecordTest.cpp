@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <fstream>
 #include <limits>
+#include <regex>
+#include <sstream>
 
 namespace csm::comm {
 namespace {
@@ -58,6 +61,20 @@ TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
   EXPECT_FALSE(out.has_tangent);
   EXPECT_EQ(out.tangent.norm(), 0.0);
   EXPECT_EQ(out.cauchy(0, 1), -2.5e6);
+}
+
+// docs/architecture.md gives the record's length; a record that grows must say so there.
+TEST(ResponseRecord, TheLengthsDocumentedInArchitectureAreTheCodes) {
+  std::ifstream in(std::string(CSM_SOURCE_DIR) + "/docs/architecture.md");
+  ASSERT_TRUE(in) << "docs/architecture.md is missing";
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string page = text.str();
+  ASSERT_TRUE(std::regex_search(page, m, std::regex(R"(packed as (\d+) doubles \((\d+) with A\))")))
+      << "docs/architecture.md no longer says \"packed as N doubles (M with A)\"";
+  EXPECT_EQ(std::stoul(m[1].str()), record_length(false));
+  EXPECT_EQ(std::stoul(m[2].str()), record_length(true));
 }
 
 TEST(ResponseRecord, ReasonsRoundTripWithSpacesAndEmptyTexts) {

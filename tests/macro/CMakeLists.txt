@@ -11,7 +11,9 @@ add_executable(csm_macro_tests
   test_rupture_passes.cpp
   test_path_following.cpp
   test_outputs.cpp
+  test_documented_columns.cpp
   test_acceptance.cpp
 )
 target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)
+target_compile_definitions(csm_macro_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(csm_macro_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS macro)
