@@ -13,6 +13,7 @@ add_library(csm_macro
   NeoHookeanPoints.cpp
   OutOfBalance.cpp
   ProgressLine.cpp
+  TimeLeft.cpp
   Q8Element.cpp
   SnesNewton.cpp
   SnesNewtonControl.cpp

@@ -1,7 +1,7 @@
 #include "macro/ProgressLine.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include "macro/TimeLeft.hpp"
+
 #include <cstdio>
 
 namespace csm::macro {
@@ -9,15 +9,19 @@ namespace csm::macro {
 std::string progress_line(const CurveRow& row, const MacroState& state, double final_axial_strain) {
   double elapsed = 0.0;
   for (const CurveRow& r : state.curve) elapsed += r.wall_s;
-  const double done = std::abs(row.axial_strain);
-  const double left = done > 0.0 ? elapsed * (final_axial_strain - done) / done : 0.0;
-  char line[256];
+  const TimeLeft left = estimate_time_left(state.curve, final_axial_strain);
+  char estimate[96];
+  if (left.known)
+    std::snprintf(estimate, sizeof estimate, "left ~%.3g s", left.seconds);
+  else
+    std::snprintf(estimate, sizeof estimate, "left ? until %d rows past the peak (~%.3g s at the cost so far)",
+                  kRowsAfterPeak, left.at_cost_so_far);
+  char line[320];
   std::snprintf(line, sizeof line,
                 "step %d  axial %.4e  q %.4e Pa  Newton %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "
-                "%.4g s  left ~%.3g s",
+                "%.4g s  %s",
                 row.step, row.axial_strain, row.q, row.newton_iterations, row.residual_ratio,
-                row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s, elapsed,
-                std::max(left, 0.0));
+                row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s, elapsed, estimate);
   return line;
 }
 

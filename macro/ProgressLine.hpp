@@ -12,8 +12,9 @@ namespace csm::macro {
 /// "step 12  axial 1.2000e-02  q 3.210e+07 Pa  Newton 4  |R|/|f| 3.1e-04  wall 1.23 s  elapsed
 /// 45.6 s  left ~80 s", "(not in equilibrium)" after the ratio of a row accepted on its
 /// correction alone.
-/// Elapsed is the sum of the rows' wall times of `state`; the time left extrapolates it
-/// linearly in axial strain to final_axial_strain (a magnitude).
+/// Elapsed is the sum of the rows' wall times of `state`; the time left to final_axial_strain
+/// (a magnitude) is macro/TimeLeft.hpp's estimate, "left ? until 3 rows past the peak (~X s at
+/// the cost so far)" while it has none.
 std::string progress_line(const CurveRow& row, const MacroState& state, double final_axial_strain);
 
 /// The convergence table of one solve, a line per Newton iterate, as deal.II's step-44 prints

@@ -12,6 +12,7 @@ add_executable(csm_macro_tests
   test_path_following.cpp
   test_outputs.cpp
   test_documented_columns.cpp
+  test_time_left.cpp
   test_acceptance.cpp
 )
 target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)

@@ -60,7 +60,7 @@ TEST(CurveCsvWriter, WritesFullPrecisionAndRefusesToOverwrite) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ProgressLine, ExtrapolatesTheTimeLeft) {
+TEST(ProgressLine, SaysTheTimeLeftIsNotKnownBeforeThePeak) {
   MacroState state;
   state.curve = {CurveRow{1, 0.01, 1e6, 0, 0, 0, 0, 3, 2.0},
                  CurveRow{2, 0.02, 2e6, 0, 0, 0, 0, 4, 2.0, 0, 0, 2.5e-4, 1}};
@@ -71,7 +71,10 @@ TEST(ProgressLine, ExtrapolatesTheTimeLeft) {
   EXPECT_NE(line.find("step 2"), std::string::npos) << line;
   EXPECT_NE(line.find("Newton 4"), std::string::npos) << line;
   EXPECT_NE(line.find("elapsed 4 s"), std::string::npos) << line;
-  EXPECT_NE(line.find("left ~12 s"), std::string::npos) << line;  // 4 s for 0.02, 0.06 to go
+  // q still rises: no estimate, and for information 4 s for 0.02 of strain, 0.06 to go.
+  EXPECT_NE(line.find("left ? until 3 rows past the peak (~12 s at the cost so far)"),
+            std::string::npos)
+      << line;
 }
 
 TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
@@ -94,7 +97,7 @@ TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
       "step 1  increment 4.0000e-02 failed, cutting back: DIVERGED_FUNCTION_DOMAIN, gp 7: VE "
       "out of budget\n" +
           progress_line(state.curve[0], state, 0.04) + "\nreached the end\n");
-  EXPECT_NE(out.str().find("left ~2 s"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("(~2 s at the cost so far)"), std::string::npos) << out.str();
 }
 
 // The log's table: a header, then iteration, residual ratio, correction ratio and λ per
