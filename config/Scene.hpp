@@ -6,7 +6,10 @@
 /// Units are SI; forces are per unit thickness (N/m) because the model is plane strain. The keys,
 /// ranges and defaults are declared once, in config/SceneSchema.hpp; docs/scene-reference.md
 /// explains them to users. The values below are the defaults of the optional keys; REQUIRED keys
-/// have no default and carry a placeholder here.
+/// have no default and carry a placeholder here. A default is the setting of the paper's scenes
+/// (config/scenes/fbs02-*.yaml) where they agree, except the contact law, which keeps Table 1
+/// as read (the scenes' calibration is one material's), and path.control, which stays platen
+/// (the extension scene's; docs/scene-reference.md says why).
 ///
 /// Over 250 lines on purpose: one struct per section of the file, side by side, is the list a
 /// reader checks a scene against; each struct is short.
@@ -178,18 +181,18 @@ struct DemParams {
   int hold_window = 10;              ///< steps over which the stress must be steady
   double stress_tolerance = 1.0e-4;  ///< stress change over the window / max(‖σ‖, 1e-4·kn)
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
-  int max_steps = 20000;             ///< DEM step budget of one evaluation
+  int max_steps = 200000;            ///< DEM step budget of one evaluation
   TrialStart trial_start = TrialStart::committed;
   DemSolver solver = DemSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
   double implicit_substep = 5.0e-4;  ///< largest |ΔF| of one implicit sub-increment (F = H·H0⁻¹)
-  int avalanche_windows = 0;  ///< hold windows after which a trial is the step's start; 0 never
+  int avalanche_windows = 50;  ///< hold windows after which a trial is the step's start; 0 never
   bool operator==(const DemParams&) const = default;
 };
 
 /// The VE tangent operator A = ∂P/∂F.
 struct TangentParams {
-  TangentKind kind = TangentKind::numerical;
+  TangentKind kind = TangentKind::condensed;
   DifferenceScheme scheme = DifferenceScheme::forward;
   double perturbation = 1.0e-5;  ///< size of the perturbation of each component of F
   bool operator==(const TangentParams&) const = default;
@@ -199,11 +202,11 @@ struct TangentParams {
 struct SolverParams {
   double initial_increment = 1.0e-3;  ///< axial strain per load step at the start
   double min_increment = 1.0e-6;      ///< below this the run stops with a checkpoint
-  double max_increment = 5.0e-3;
+  double max_increment = 2.5e-3;
   double growth_factor = 1.5;  ///< step growth after an easy step
   double cut_factor = 0.5;     ///< step cut after a failed step
   int easy_iterations = 4;     ///< Newton iterations per solve at most for an easy step
-  int max_iterations = 15;
+  int max_iterations = 30;
   /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
   /// (modified Newton), 1: every iteration (full Newton).
   int tangent_every = 1;
@@ -212,10 +215,10 @@ struct SolverParams {
   /// forces (pressure and reactions). The force residual cannot fall below the noise of the
   /// VEs' equilibrium (5-10 N/m measured on the smoke scene).
   double residual_rtol = 1.0e-3;
-  double residual_atol = 20.0;  ///< N/m
+  double residual_atol = 25.0;  ///< N/m
   /// With the equilibrium acceptance, a further requirement when > 0: ‖du‖ < correction_rtol
   /// ‖u‖ (or ‖u − u_n‖, see below); with the correction acceptance, enough on its own.
-  double correction_rtol = 0.0;
+  double correction_rtol = 1.0e-3;
   /// displacement: ‖du‖ < correction_rtol ‖u‖; step: ‖du‖ < correction_rtol ‖u − u_n‖, the
   /// displacement of the load step so far (YADE FEMxDEM's test).
   CorrectionReference correction_reference = CorrectionReference::displacement;
@@ -225,12 +228,12 @@ struct SolverParams {
   /// 0: bonds break inside the VEs' DEM runs, iterate by iterate. N > 0: the VEs hold their
   /// bonds during a step's Newton iterations; after convergence every bond with ζ > 1 breaks in
   /// all gps at once and the step is solved again, at most N times before it is cut.
-  int max_rupture_passes = 0;
+  int max_rupture_passes = 20;
   /// With rupture passes, the overload an attempt's first solve may leave: a bond at ζ >
   /// 1 + rupture_overshoot cuts the attempt before its ruptures (while the cut increment stays
   /// at min_increment at least). 0: no such cut.
   double rupture_overshoot = 0.0;
-  LineSearch line_search = LineSearch::bt;
+  LineSearch line_search = LineSearch::basic;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;
 };

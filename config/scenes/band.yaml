@@ -30,6 +30,7 @@ dem:
   integrator: gear            # FIRE (seed 1) stalled at the first peak, 0.45 %
   max_steps: 5000
   trial_start: committed      # every Newton iterate from the committed state (the contract)
+  avalanche_windows: 0        # as the scene was built; tests/band and the tutorial pin its curve
 
 tangent:
   # The consistent VE tangent: 1 Newton iteration per step before the first ruptures, no extra
@@ -51,6 +52,7 @@ solver:
   # The rupture set of a step is the solver's: bonds held during the iterations, then broken
   # where zeta > 1 and the step solved again (18 steps to 0.9 %, up to 17 passes a step).
   max_rupture_passes: 20
+  correction_rtol: 0.0         # the residual test alone (tests/band pins the curve)
 
 output:
   fields_every: 1

@@ -21,6 +21,7 @@ grains:
 
 dem:
   max_steps: 5000       # small VEs settle fast; a tight budget keeps CI quick
+  avalanche_windows: 0  # the tests pin this scene's curve as it was before the defaults moved
 
 tangent:
   kind: numerical       # the contact tangent is about twice too stiff: Newton then converges
@@ -29,6 +30,15 @@ tangent:
 solver:
   initial_increment: 1.0e-3
   max_increment: 1.0e-3  # exactly four steps
+  # The settings the scene was built with, before the defaults became the paper scenes': bonds
+  # break inside the DEM runs, bt line search, at most 15 iterations, residual floor 20 N/m and
+  # no correction test. The tests that run it (tests/run, tests/cli, tests/faults,
+  # tests/extremes) compare its curves bit for bit between ranks and restarts.
+  max_rupture_passes: 0
+  line_search: bt
+  max_iterations: 15
+  residual_atol: 20.0
+  correction_rtol: 0.0
 
 output:
   fields_every: 1

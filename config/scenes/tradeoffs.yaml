@@ -56,6 +56,7 @@ dem:
   force_tolerance: 1.0e-2
   max_steps: 20000
   trial_start: last_trial
+  avalanche_windows: 0
 
 tangent:
   kind: contact
@@ -72,6 +73,7 @@ solver:
   acceptance: equilibrium
   line_search: basic
   max_iterations: 30
+  max_rupture_passes: 0       # bonds break inside the DEM runs, as when the study was made
 
 output:
   fields_every: 1             # the band angle is read from the last step of fields.h5

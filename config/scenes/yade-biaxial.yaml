@@ -65,6 +65,7 @@ dem:
   stress_tolerance: 0.5      # these loose tests pass one step after it
   force_tolerance: 0.5
   max_steps: 20000
+  avalanche_windows: 0       # YADE has no such rule
 
 tangent:
   kind: contact              # YADE's getStressAndTangent: the elastic contact stiffness
@@ -81,6 +82,7 @@ solver:
   residual_rtol: 1.0e-12     # YADE tests no force residual
   residual_atol: 1.0e-9
   line_search: basic        # YADE takes full Newton steps
+  max_rupture_passes: 0      # YADE's bonds (none here) break inside the DEM runs
 
 output:
   fields_every: 1            # YADE writes Gauss-point files and a VTK file every step

@@ -6,6 +6,10 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
 
 namespace csm::config {
 namespace {
@@ -64,8 +68,8 @@ TEST_F(SceneDefaults, DemAndTangent) {
   EXPECT_EQ(s.dem.hold_window, 10);
   EXPECT_EQ(s.dem.stress_tolerance, 1.0e-4);
   EXPECT_EQ(s.dem.force_tolerance, 1.0e-3);
-  EXPECT_EQ(s.dem.max_steps, 20000);
-  EXPECT_EQ(s.tangent.kind, TangentKind::numerical);
+  EXPECT_EQ(s.dem.max_steps, 200000);
+  EXPECT_EQ(s.tangent.kind, TangentKind::condensed);
   EXPECT_EQ(s.tangent.scheme, DifferenceScheme::forward);
   EXPECT_EQ(s.tangent.perturbation, 1.0e-5);
 }
@@ -73,22 +77,59 @@ TEST_F(SceneDefaults, DemAndTangent) {
 TEST_F(SceneDefaults, SolverParallelOutputCheckpoint) {
   EXPECT_EQ(s.solver.initial_increment, 1.0e-3);
   EXPECT_EQ(s.solver.min_increment, 1.0e-6);
-  EXPECT_EQ(s.solver.max_increment, 5.0e-3);
+  EXPECT_EQ(s.solver.max_increment, 2.5e-3);
   EXPECT_EQ(s.solver.growth_factor, 1.5);
   EXPECT_EQ(s.solver.cut_factor, 0.5);
   EXPECT_EQ(s.solver.easy_iterations, 4);
-  EXPECT_EQ(s.solver.max_iterations, 15);
+  EXPECT_EQ(s.solver.max_iterations, 30);
   EXPECT_EQ(s.solver.residual_rtol, 1.0e-3);
-  EXPECT_EQ(s.solver.residual_atol, 20.0);
-  EXPECT_EQ(s.solver.correction_rtol, 0.0);
+  EXPECT_EQ(s.solver.residual_atol, 25.0);
+  EXPECT_EQ(s.solver.correction_rtol, 1.0e-3);
   EXPECT_EQ(s.solver.correction_reference, CorrectionReference::displacement);
   EXPECT_EQ(s.solver.acceptance, Acceptance::equilibrium);
-  EXPECT_EQ(s.solver.line_search, LineSearch::bt);
+  EXPECT_EQ(s.solver.line_search, LineSearch::basic);
+  EXPECT_EQ(s.solver.max_rupture_passes, 20);
+  EXPECT_EQ(s.solver.rupture_overshoot, 0.0);
+  EXPECT_EQ(s.dem.avalanche_windows, 50);
+  EXPECT_EQ(s.dem.trial_start, TrialStart::committed);
+  EXPECT_EQ(s.path.control, PathControl::platen);
   EXPECT_EQ(s.parallel.rebalance_threshold, 1.2);
   EXPECT_EQ(s.parallel.watchdog_s, 3600.0);
   EXPECT_EQ(s.output.fields_every, 1);
   EXPECT_TRUE(s.output.vtk);
   EXPECT_EQ(s.checkpoint.every, 10);
+}
+
+// A key's default is what both paper scenes set, but for the keys that describe one specimen
+// and material, and path.control (docs/scene-reference.md says why for each).
+TEST(PaperScenes, SetTheDefaultsWhereTheyAgree) {
+  const std::set<std::string> not_defaults{"name",
+                                           "specimen.width",
+                                           "specimen.height",
+                                           "specimen.nx",
+                                           "specimen.ny",
+                                           "loading.confining_pressure",
+                                           "loading.final_axial_strain",
+                                           "localisation.trigger",
+                                           "localisation.element",
+                                           "preparation.pressure",
+                                           "contact.normal_strength",
+                                           "contact.shear_strength",
+                                           "contact.rolling_lever",
+                                           "path.control"};
+  const auto defaults = testing::resolved(load_scene_text(kMinimalScene));
+  const auto compression = testing::resolved(
+      load_scene_file(testing::repo_path("config/scenes/fbs02-compression.yaml")));
+  const auto extension =
+      testing::resolved(load_scene_file(testing::repo_path("config/scenes/fbs02-extension.yaml")));
+  ASSERT_EQ(defaults.size(), scene_key_paths().size());
+  int agreeing = 0;
+  for (const auto& [path, value] : compression) {
+    if (not_defaults.count(path) > 0 || extension.at(path) != value) continue;
+    EXPECT_EQ(defaults.at(path), value) << path;
+    ++agreeing;
+  }
+  EXPECT_GT(agreeing, 50);
 }
 
 TEST(SceneDefaultName, IsTheFileStem) {
