@@ -163,9 +163,10 @@ void BiaxialTest::solve_first(SnesNewton& newton, StepAttempt& attempt, const Ei
 // The first attempt keeps DESIGN.md's contract (every trial from the committed state and the
 // step's ruptures); after a failure the points may take avalanches as their step's start
 // (MaterialPoints::allow_avalanche_starts), the one event a solve from the committed state
-// cannot pass (docs/micro.md, "The states of a VolumePoint within a load step"). Where that changes some point, the same
-// increment is tried again first: the fold, not the increment's size, failed it, and cutting
-// would shrink every later step of a branch whose steps all meet one.
+// cannot pass (docs/micro.md, "The states of a VolumePoint within a load step"). Where that
+// changes some point, the same increment is tried again first: the fold, not the increment's
+// size, failed it, and cutting would shrink every later step of a branch whose steps all meet
+// one.
 // Under path following the step still prescribes the platen, as the control constraint
 // "measure of the platen = its target".
 StepAttempt BiaxialTest::solve_step(SnesNewton& newton, MaterialPoints& points,

@@ -14,8 +14,9 @@ std::string progress_line(const CurveRow& row, const MacroState& state, double f
   if (left.known)
     std::snprintf(estimate, sizeof estimate, "left ~%.3g s", left.seconds);
   else
-    std::snprintf(estimate, sizeof estimate, "left ? until %d rows past the peak (~%.3g s at the cost so far)",
-                  kRowsAfterPeak, left.at_cost_so_far);
+    std::snprintf(estimate, sizeof estimate,
+                  "left ? until %d rows past the peak (~%.3g s at the cost so far)", kRowsAfterPeak,
+                  left.at_cost_so_far);
   char line[320];
   std::snprintf(line, sizeof line,
                 "step %d  axial %.4e  q %.4e Pa  Newton %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "

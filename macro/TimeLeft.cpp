@@ -9,12 +9,11 @@ namespace csm::macro {
 namespace {
 // The row of the largest |q|, when the last row has fallen below it by kPeakDrop; else none.
 std::ptrdiff_t passed_peak(const std::vector<CurveRow>& curve) {
-  const auto peak = std::max_element(curve.begin(), curve.end(),
-                                     [](const CurveRow& a, const CurveRow& b) {
-                                       return std::abs(a.q) < std::abs(b.q);
-                                     });
-  const bool passed = peak + 1 != curve.end() &&
-                      std::abs(curve.back().q) < (1.0 - kPeakDrop) * std::abs(peak->q);
+  const auto peak = std::max_element(
+      curve.begin(), curve.end(),
+      [](const CurveRow& a, const CurveRow& b) { return std::abs(a.q) < std::abs(b.q); });
+  const bool passed =
+      peak + 1 != curve.end() && std::abs(curve.back().q) < (1.0 - kPeakDrop) * std::abs(peak->q);
   return passed ? peak - curve.begin() : -1;
 }
 }  // namespace

@@ -68,7 +68,7 @@ TEST(TimeLeft, TheDemoAfterItsPeakIsWithinAThirdOfTheTrueRemainder) {
   const std::vector<CurveRow> rows = recorded("fbs02-demo-reconstructed.csv");
   ASSERT_EQ(rows.size(), 95u);
   const Replay r = replay(rows, 12, 0.07);  // the peak is row 13
-  EXPECT_EQ(r.unknown_before_peak, 13);    // never a number before the peak
+  EXPECT_EQ(r.unknown_before_peak, 13);     // never a number before the peak
   EXPECT_EQ(r.estimates, 95 - 13 - kRowsAfterPeak);
   EXPECT_LT(r.worst, 0.33);  // 32 % at 3.85 %: the rows after 4 % cost 1.5 times those before
   EXPECT_LT(r.worst_at_end_in_rows, 1.0);
