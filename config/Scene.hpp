@@ -6,7 +6,10 @@
 /// Units are SI; forces are per unit thickness (N/m) because the model is plane strain. The keys,
 /// ranges and defaults are declared once, in config/SceneSchema.hpp; docs/scene-reference.md
 /// explains them to users. The values below are the defaults of the optional keys; REQUIRED keys
-/// have no default and carry a placeholder here.
+/// have no default and carry a placeholder here. A default is the setting of the paper's scenes
+/// (config/scenes/fbs02-*.yaml) where they agree, except the contact law, which keeps Table 1
+/// as read (the scenes' calibration is one material's), and path.control, which stays platen
+/// (the extension scene's; docs/scene-reference.md says why).
 ///
 /// Over 250 lines on purpose: one struct per section of the file, side by side, is the list a
 /// reader checks a scene against; each struct is short.
@@ -148,13 +151,13 @@ struct PreparationParams {
 /// The bonded contact law in the dimensionless form of DESIGN.md (Table 1 of the paper in 2D).
 ///
 /// The dimensional parameters follow from σ0 = preparation.pressure and ⟨a⟩ = grains.mean_radius:
-///   kn  = stiffness_level · σ0          (Pa: force per unit thickness per unit overlap)
-///   kt  = kn / stiffness_ratio          (Pa)
-///   fnc = normal_strength · σ0 · ⟨a⟩    (N/m, bond strength in tension)
-///   ftc = shear_strength · σ0 · ⟨a⟩     (N/m, bond strength in shear)
-///   ℓr  = rolling_lever · μ · ⟨a⟩       (m, rolling lever arm; an unbonded contact has |M| ≤
-///   ℓr·fn) Mc  = fnc · ℓr                      (N, bond strength in rolling) kr  = kn · ℓr² (N·m/m
-///   per rad, rolling stiffness)
+///   kn  = stiffness_level · σ0        Pa, force per unit thickness per unit overlap
+///   kt  = kn / stiffness_ratio        Pa
+///   fnc = normal_strength · σ0 · ⟨a⟩  N/m, bond strength in tension
+///   ftc = shear_strength · σ0 · ⟨a⟩   N/m, bond strength in shear
+///   ℓr  = rolling_lever · μ · ⟨a⟩     m, rolling lever arm (unbonded: |M| ≤ ℓr·fn)
+///   Mc  = fnc · ℓr                    N, bond strength in rolling
+///   kr  = kn · ℓr²                    N·m/m per rad, rolling stiffness
 /// A bond breaks when fn_t/fnc + (|ft|/ftc)^nf + (|M|/Mc)^nf > 1, nf = rupture_exponent.
 struct ContactParams {
   double stiffness_level = 750.0;  ///< κ = kn/σ0
@@ -178,18 +181,18 @@ struct DemParams {
   int hold_window = 10;              ///< steps over which the stress must be steady
   double stress_tolerance = 1.0e-4;  ///< stress change over the window / max(‖σ‖, 1e-4·kn)
   double force_tolerance = 1.0e-3;   ///< unbalanced force ratio allowed (QuasiStaticDriver.hpp)
-  int max_steps = 20000;             ///< DEM step budget of one evaluation
+  int max_steps = 200000;            ///< DEM step budget of one evaluation
   TrialStart trial_start = TrialStart::committed;
   DemSolver solver = DemSolver::dynamic;
   int implicit_max_iterations = 40;  ///< Newton corrections of one implicit sub-increment
   double implicit_substep = 5.0e-4;  ///< largest |ΔF| of one implicit sub-increment (F = H·H0⁻¹)
-  int avalanche_windows = 0;  ///< hold windows after which a trial is the step's start; 0 never
+  int avalanche_windows = 50;  ///< hold windows after which a trial is the step's start; 0 never
   bool operator==(const DemParams&) const = default;
 };
 
 /// The VE tangent operator A = ∂P/∂F.
 struct TangentParams {
-  TangentKind kind = TangentKind::numerical;
+  TangentKind kind = TangentKind::condensed;
   DifferenceScheme scheme = DifferenceScheme::forward;
   double perturbation = 1.0e-5;  ///< size of the perturbation of each component of F
   /// contact | condensed: within a load step a VE answers a tangent request with its last
@@ -202,11 +205,11 @@ struct TangentParams {
 struct SolverParams {
   double initial_increment = 1.0e-3;  ///< axial strain per load step at the start
   double min_increment = 1.0e-6;      ///< below this the run stops with a checkpoint
-  double max_increment = 5.0e-3;
+  double max_increment = 2.5e-3;
   double growth_factor = 1.5;  ///< step growth after an easy step
   double cut_factor = 0.5;     ///< step cut after a failed step
   int easy_iterations = 4;     ///< Newton iterations per solve at most for an easy step
-  int max_iterations = 15;
+  int max_iterations = 30;
   /// Newton rebuilds the VE tangents every k-th iteration of a step; 0: once per load step
   /// (modified Newton), 1: every iteration (full Newton).
   int tangent_every = 1;
@@ -215,10 +218,10 @@ struct SolverParams {
   /// forces (pressure and reactions). The force residual cannot fall below the noise of the
   /// VEs' equilibrium (5-10 N/m measured on the smoke scene).
   double residual_rtol = 1.0e-3;
-  double residual_atol = 20.0;  ///< N/m
+  double residual_atol = 25.0;  ///< N/m
   /// With the equilibrium acceptance, a further requirement when > 0: ‖du‖ < correction_rtol
   /// ‖u‖ (or ‖u − u_n‖, see below); with the correction acceptance, enough on its own.
-  double correction_rtol = 0.0;
+  double correction_rtol = 1.0e-3;
   /// displacement: ‖du‖ < correction_rtol ‖u‖; step: ‖du‖ < correction_rtol ‖u − u_n‖, the
   /// displacement of the load step so far (YADE FEMxDEM's test).
   CorrectionReference correction_reference = CorrectionReference::displacement;
@@ -228,7 +231,7 @@ struct SolverParams {
   /// 0: bonds break inside the VEs' DEM runs, iterate by iterate. N > 0: the VEs hold their
   /// bonds during a step's Newton iterations; after convergence every bond with ζ > 1 breaks in
   /// all gps at once and the step is solved again, at most N times before it is cut.
-  int max_rupture_passes = 0;
+  int max_rupture_passes = 20;
   /// With rupture passes, the overload an attempt's first solve may leave: a bond at ζ >
   /// 1 + rupture_overshoot cuts the attempt before its ruptures (while the cut increment stays
   /// at min_increment at least). 0: no such cut.
@@ -239,7 +242,7 @@ struct SolverParams {
   /// m > 0: a solve whose residual, at its mean rate over the last m iterations, would not
   /// meet the tolerance by max_iterations ends there (DIVERGED_STAGNATION); 0: the cap alone.
   int stagnation_window = 0;
-  LineSearch line_search = LineSearch::bt;
+  LineSearch line_search = LineSearch::basic;
   StepPredictor predictor = StepPredictor::secant;
   bool operator==(const SolverParams&) const = default;
 };

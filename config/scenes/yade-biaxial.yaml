@@ -1,6 +1,6 @@
 # YADE's FEMxDEM example biaxialSmooth.py (Guo & Zhao; /usr/share/doc/yade/examples/FEMxDEM)
 # as close as this schema allows, for the side-by-side run of bench/peers/run_peers.sh
-# (docs/PERFORMANCE.md, "Side by side with LAMMPS and YADE"): a 50 mm x 100 mm specimen, 8 x 16
+# (docs/PERFORMANCE.md, the YADE row): a 50 mm x 100 mm specimen, 8 x 16
 # Q8 elements with 2 x 2 Gauss points (512), a 400-disk periodic VE at each, smooth platens,
 # confinement 0.1 MPa, load steps of 1e-3 axial strain, each imposed on the VEs in about 100
 # DEM steps without an equilibrium hold, the elastic contact tangent. YADE's RVE
@@ -65,6 +65,7 @@ dem:
   stress_tolerance: 0.5      # these loose tests pass one step after it
   force_tolerance: 0.5
   max_steps: 20000
+  avalanche_windows: 0       # YADE has no such rule
 
 tangent:
   kind: contact              # YADE's getStressAndTangent: the elastic contact stiffness
@@ -81,6 +82,7 @@ solver:
   residual_rtol: 1.0e-12     # YADE tests no force residual
   residual_atol: 1.0e-9
   line_search: basic        # YADE takes full Newton steps
+  max_rupture_passes: 0      # YADE's bonds (none here) break inside the DEM runs
 
 output:
   fields_every: 1            # YADE writes Gauss-point files and a VTK file every step
