@@ -137,7 +137,7 @@ void bind_scene(py::module_& m) {
           "overrides"_a, "The same scene with more (or changed) overrides")
       .def("__getitem__", &item, "key"_a)
       .def("__contains__",
-           [](const LoadedScene& s, const std::string& key) {
+           [](const LoadedScene& /*scene*/, const std::string& key) {
              const auto keys = config::scene_key_paths();
              return std::find(keys.begin(), keys.end(), key) != keys.end();
            })
