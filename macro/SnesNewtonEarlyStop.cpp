@@ -45,7 +45,8 @@ bool SnesNewton::stops_early(const OutOfBalance& balance) {
   if (m <= 0 || k < m) return false;
   const auto best_up_to = [this](int j) {
     double best = iterates_[0].residual_ratio;
-    for (int i = 1; i <= j; ++i) best = std::min(best, iterates_[static_cast<std::size_t>(i)].residual_ratio);
+    for (int i = 1; i <= j; ++i)
+      best = std::min(best, iterates_[static_cast<std::size_t>(i)].residual_ratio);
     return best;
   };
   const double now = best_up_to(k), then = best_up_to(k - m);

@@ -77,8 +77,7 @@ std::vector<std::uint64_t> status_signature(const std::vector<LinearisedContact>
   for (const LinearisedContact& c : contacts)
     signature.push_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.i)) << 34) |
                         (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.j)) << 3) |
-                        (static_cast<std::uint64_t>(c.status) << 1) |
-                        (c.rolling_capped ? 1u : 0u));
+                        (static_cast<std::uint64_t>(c.status) << 1) | (c.rolling_capped ? 1u : 0u));
   return signature;
 }
 

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdio>
-#include <cstring>
 
 namespace csm::micro {
 namespace {
@@ -26,12 +28,12 @@ TangentSettings condensed(bool reuse) {
   return t;
 }
 
-bool same_bits(const Eigen::Matrix4d& a, const Eigen::Matrix4d& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 16) == 0;
-}
-
-bool same_bits(const Eigen::Matrix2d& a, const Eigen::Matrix2d& b) {
-  return std::memcmp(a.data(), b.data(), sizeof(double) * 4) == 0;
+/// Every entry of a and b has the same bit pattern.
+template <class M>
+bool same_bits(const M& a, const M& b) {
+  return std::equal(a.data(), a.data() + a.size(), b.data(), [](double x, double y) {
+    return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+  });
 }
 
 std::vector<std::uint64_t> status_of_trial(const VolumePoint& point) {
