@@ -12,9 +12,12 @@
 namespace csm::comm {
 
 EvaluationRound::EvaluationRound(MPI_Comm comm, const std::vector<std::vector<std::size_t>>& gps,
-                                 const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
-                                 FarmTraffic& traffic)
-    : comm_(comm), want_tangent_(want_tangent) {
+                                 const std::vector<macro::Tensor2>& F_trial, FarmCommand command,
+                                 double argument, FarmTraffic& traffic)
+    : comm_(comm),
+      command_(command),
+      argument_(argument),
+      want_tangent_(command == FarmCommand::evaluate && argument != 0.0) {
   batches_.reserve(gps.size());
   requests_.reserve(2 * gps.size());
   for (std::size_t w = 1; w < gps.size(); ++w) post(static_cast<int>(w), gps[w], F_trial, traffic);
@@ -30,7 +33,7 @@ void EvaluationRound::post(int worker, const std::vector<std::size_t>& gps,
   }
   batches_.push_back(WorkerBatch{
       worker, gps,
-      command_message(FarmCommand::evaluate, want_tangent_ ? 1.0 : 0.0, std::move(payload)),
+      command_message(command_, argument_, std::move(payload)),
       std::vector<double>(record_length(want_tangent_) * gps.size())});
   WorkerBatch& batch = batches_.back();
   // The requests point into the batch's heap buffers, which survive the growth of batches_

@@ -1,7 +1,9 @@
 #pragma once
-/// The master's side of one evaluation round of the MPI farm: every worker's F_trial out in
-/// one message, its response records back in one, failure reasons only when some gp failed.
+/// The master's side of one round of the MPI farm, an evaluation or an explicit advance: every
+/// worker's F_trial (or L) out in one message, its response records back in one, failure
+/// reasons only when some gp failed.
 #include "comm/FarmSettings.hpp"
+#include "comm/FarmTransport.hpp"
 #include "macro/MaterialPoints.hpp"
 
 #include <mpi.h>
@@ -18,10 +20,11 @@ namespace csm::comm {
 /// evaluates its own share meanwhile; finish() waits for them and unpacks the records.
 class EvaluationRound {
  public:
-  /// `gps[w]` are rank w's gps, ascending (gps[0], the master's own, is not sent). Counts the
-  /// messages in `traffic`.
+  /// `gps[w]` are rank w's gps, ascending (gps[0], the master's own, is not sent); `inputs`
+  /// are every gp's F_trial (command evaluate, argument want_tangent as 0 or 1) or L (command
+  /// advance, argument dt). Counts the messages in `traffic`.
   EvaluationRound(MPI_Comm comm, const std::vector<std::vector<std::size_t>>& gps,
-                  const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
+                  const std::vector<macro::Tensor2>& inputs, FarmCommand command, double argument,
                   FarmTraffic& traffic);
   EvaluationRound(const EvaluationRound&) = delete;
   EvaluationRound& operator=(const EvaluationRound&) = delete;
@@ -45,6 +48,8 @@ class EvaluationRound {
               std::map<std::size_t, std::string>& raised) const;
 
   MPI_Comm comm_;
+  FarmCommand command_;
+  double argument_;
   bool want_tangent_;
   std::vector<WorkerBatch> batches_;
   std::vector<MPI_Request> requests_;  ///< two per batch, into the batches' heap buffers

@@ -31,4 +31,11 @@ concept FarmPoint = std::default_initializable<P> && std::movable<P> &&
   ia >> p;
 };
 
+/// A farm point that also has explicit dynamics (macro::MaterialPoints::advance): its committed
+/// state advances under a velocity gradient L for a time dt.
+template <class P>
+concept DynamicFarmPoint = FarmPoint<P> && requires(P p, const macro::Tensor2& L, double dt) {
+  { p.advance(L, dt) } -> std::same_as<macro::PointResponse>;
+};
+
 }  // namespace csm::comm

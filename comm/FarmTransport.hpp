@@ -2,8 +2,9 @@
 /// The messages between the farm's master (rank 0) and its workers, independent of the point type.
 ///
 /// Every command is one message of doubles from the master: [command, argument, payload...]
-/// (an evaluation carries the worker's F_trial, 4 doubles per gp, in ascending gp order). A
-/// worker answers an evaluation with one message of response records (ResponseRecord.hpp) and,
+/// (an evaluation carries the worker's F_trial, 4 doubles per gp, in ascending gp order; an
+/// advance its velocity gradients L the same way, with dt as argument). A worker answers an
+/// evaluation or an advance with one message of response records (ResponseRecord.hpp) and,
 /// only if some gp did not end ok, one message of failure reasons.
 #include "comm/ResponseRecord.hpp"
 
@@ -24,7 +25,8 @@ enum class FarmCommand : int {
   checkpoint = 5,
   stop = 6,
   rupture_pass = 7,
-  avalanche_starts = 8
+  avalanche_starts = 8,
+  advance = 9  ///< explicit scheme: argument dt, payload L of each gp (4 doubles)
 };
 
 /// Message tags of the farm (kept apart from anything else on the communicator).

@@ -14,13 +14,21 @@ namespace csm::comm {
 
 namespace {
 
-/// Evaluates the resident points at the master's F_trial and answers with their records and,
-/// if some gp did not end ok, their reasons.
-void evaluate_resident(const FarmLayout& layout, PointHost& points, bool want_tangent,
-                       const double* trials) {
+/// Answers the master's evaluation (at its F_trial) or advance (under its L for dt) of the
+/// resident points with their records and, if some gp did not end ok, their reasons.
+void answer_resident(const FarmLayout& layout, PointHost& points,
+                     const std::vector<double>& message) {
+  const auto command = static_cast<FarmCommand>(static_cast<int>(message[0]));
+  if (message.size() != 2 + 4 * points.count())
+    throw std::runtime_error("evaluation message with " + std::to_string(message.size() - 2) +
+                             " values for " + std::to_string(points.count()) + " resident gps");
+  const bool want_tangent = command == FarmCommand::evaluate && message[1] != 0.0;
   std::vector<double> records(record_length(want_tangent) * points.count());
   ReasonList reasons;
-  points.evaluate_all(want_tangent, trials, records, reasons);
+  if (command == FarmCommand::evaluate)
+    points.evaluate_all(want_tangent, message.data() + 2, records, reasons);
+  else
+    points.advance_all(message[1], message.data() + 2, records, reasons);
   send_gently(layout.comm, 0, kResultTag, records);
   if (!reasons.empty()) send_reasons(layout.comm, reasons);
 }
@@ -30,10 +38,8 @@ bool serve_one(FarmLayout& layout, PointHost& points, const std::vector<double>&
   const auto command = static_cast<FarmCommand>(static_cast<int>(message.at(0)));
   switch (command) {
     case FarmCommand::evaluate:
-      if (message.size() != 2 + 4 * points.count())
-        throw std::runtime_error("evaluation message with " + std::to_string(message.size() - 2) +
-                                 " values for " + std::to_string(points.count()) + " resident gps");
-      evaluate_resident(layout, points, message[1] != 0.0, message.data() + 2);
+    case FarmCommand::advance:
+      answer_resident(layout, points, message);
       return true;
     case FarmCommand::commit:
       points.commit();

@@ -35,6 +35,17 @@ class LocalFarm final : public macro::MaterialPoints {
         throw FarmError(gp, step_, out[gp].failure);
   }
 
+  void advance(const std::vector<macro::Tensor2>& L, double dt,
+               std::vector<macro::PointResponse>& out) override {
+    if (L.size() != points_.size())
+      throw std::invalid_argument("LocalFarm::advance: " + std::to_string(L.size()) +
+                                  " L for " + std::to_string(points_.size()) + " gps");
+    out.resize(points_.size());
+    for (std::size_t gp = 0; gp < points_.size(); ++gp)
+      if (advance_guarded(points_[gp], L[gp], dt, out[gp]) == PointStatus::raised)
+        throw FarmError(gp, step_, out[gp].failure);
+  }
+
   void commit() override {
     for (P& p : points_) p.commit();
   }

@@ -88,29 +88,24 @@ class MpiFarm final : public macro::MaterialPoints {
   /// they are.
   void evaluate(const std::vector<macro::Tensor2>& F_trial, bool want_tangent,
                 std::vector<macro::PointResponse>& out) override {
-    require_master("evaluate");
-    if (F_trial.size() != layout_.n_gp)
-      throw std::invalid_argument("MpiFarm::evaluate: " + std::to_string(F_trial.size()) +
-                                  " F for " + std::to_string(layout_.n_gp) + " gps");
-    out.resize(layout_.n_gp);
-    const std::vector<std::vector<std::size_t>> gps = gps_by_rank(layout_);
-    EvaluationRound round(layout_.comm, gps, F_trial, want_tangent, traffic_);
-    std::map<std::size_t, std::string> raised;
-    {
-      // The deadline covers the whole round, the master's own share included.
-      WatchdogScope guard(watchdog_,
-                          "evaluating the material points of load step " + std::to_string(step_));
-      for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
-        if (evaluate_guarded(points_.at(gp), F_trial[gp], want_tangent, out[gp]) ==
-            PointStatus::raised)
-          raised[gp] = out[gp].failure;
-      round.finish(out, raised);
-    }
+    answer_round(F_trial, FarmCommand::evaluate, want_tangent ? 1.0 : 0.0, out,
+                 [want_tangent](P& point, const macro::Tensor2& F, macro::PointResponse& r) {
+                   return evaluate_guarded(point, F, want_tangent, r);
+                 });
     balance_.add_costs(out);
-    if (!raised.empty()) {
-      const std::size_t gp = raised.begin()->first;
-      throw FarmError(gp, step_, raised.begin()->second, layout_.owner[gp]);
-    }
+    throw_if_raised();
+  }
+
+  /// Master: the explicit step, as evaluate with each gp's velocity gradient L for dt (one
+  /// message per worker, records back in gp order). Measured costs are not kept: the states
+  /// stay where they are (an explicit step has no commit to rebalance at).
+  void advance(const std::vector<macro::Tensor2>& L, double dt,
+               std::vector<macro::PointResponse>& out) override {
+    answer_round(L, FarmCommand::advance, dt, out,
+                 [dt](P& point, const macro::Tensor2& gradient, macro::PointResponse& r) {
+                   return advance_guarded(point, gradient, dt, r);
+                 });
+    throw_if_raised();
   }
 
   /// Master: every point commits, then the load is rebalanced if measured imbalance calls
@@ -180,6 +175,36 @@ class MpiFarm final : public macro::MaterialPoints {
   }
 
  private:
+  /// One round of the farm: the workers' inputs out, the master's own gps answered meanwhile
+  /// by `answer`, every record in `out` in gp order; the gps that raised are kept for
+  /// throw_if_raised.
+  template <class Answer>
+  void answer_round(const std::vector<macro::Tensor2>& inputs, FarmCommand command,
+                    double argument, std::vector<macro::PointResponse>& out,
+                    const Answer& answer) {
+    require_master("evaluate");
+    if (inputs.size() != layout_.n_gp)
+      throw std::invalid_argument("MpiFarm::evaluate: " + std::to_string(inputs.size()) +
+                                  " F for " + std::to_string(layout_.n_gp) + " gps");
+    out.resize(layout_.n_gp);
+    const std::vector<std::vector<std::size_t>> gps = gps_by_rank(layout_);
+    EvaluationRound round(layout_.comm, gps, inputs, command, argument, traffic_);
+    raised_.clear();
+    // The deadline covers the whole round, the master's own share included.
+    WatchdogScope guard(watchdog_,
+                        "evaluating the material points of load step " + std::to_string(step_));
+    for (std::size_t gp : gps[0])  // the master's own share, while the workers compute theirs
+      if (answer(points_.at(gp), inputs[gp], out[gp]) == PointStatus::raised)
+        raised_[gp] = out[gp].failure;
+    round.finish(out, raised_);
+  }
+
+  void throw_if_raised() const {
+    if (raised_.empty()) return;
+    const std::size_t gp = raised_.begin()->first;
+    throw FarmError(gp, step_, raised_.begin()->second, layout_.owner[gp]);
+  }
+
   void require_master(const char* what) const {
     if (layout_.rank != 0)
       throw std::logic_error(std::string("MpiFarm::") + what + " is for the master rank");
@@ -200,6 +225,7 @@ class MpiFarm final : public macro::MaterialPoints {
   FarmTraffic traffic_;
   std::int64_t step_ = 0;
   bool stopped_ = false;
+  std::map<std::size_t, std::string> raised_;  ///< of the last round: gp → what it raised
 };
 
 }  // namespace csm::comm

@@ -30,6 +30,10 @@ class PointHost {
   /// are appended to `reasons`.
   virtual void evaluate_all(bool want_tangent, const double* trials, std::vector<double>& records,
                             ReasonList& reasons) = 0;
+  /// Advances resident gp i (in ascending order) under the L in gradients[4i..4i+3] for dt
+  /// into `records` (record_length(false) doubles each), as evaluate_all.
+  virtual void advance_all(double dt, const double* gradients, std::vector<double>& records,
+                           ReasonList& reasons) = 0;
   virtual void commit() = 0;
   virtual void rollback() = 0;
   /// The rupture pass of every resident point; the bonds they broke.

@@ -48,17 +48,18 @@ class ResidentPoints final : public PointHost {
 
   void evaluate_all(bool want_tangent, const double* trials, std::vector<double>& records,
                     ReasonList& reasons) override {
-    const std::size_t record = record_length(want_tangent);
-    std::size_t i = 0;
-    for (auto& [gp, point] : points_) {
-      macro::Tensor2 F;
-      F << trials[4 * i], trials[4 * i + 1], trials[4 * i + 2], trials[4 * i + 3];
-      macro::PointResponse response;
-      const PointStatus status = evaluate_guarded(point, F, want_tangent, response);
-      pack_response(response, status, want_tangent, records.data() + i * record);
-      if (status != PointStatus::ok) reasons.emplace_back(gp, response.failure);
-      ++i;
-    }
+    answer_all(want_tangent, trials, records, reasons,
+               [want_tangent](P& point, const macro::Tensor2& F, macro::PointResponse& out) {
+                 return evaluate_guarded(point, F, want_tangent, out);
+               });
+  }
+
+  void advance_all(double dt, const double* gradients, std::vector<double>& records,
+                   ReasonList& reasons) override {
+    answer_all(false, gradients, records, reasons,
+               [dt](P& point, const macro::Tensor2& L, macro::PointResponse& out) {
+                 return advance_guarded(point, L, dt, out);
+               });
   }
 
   void commit() override {
@@ -122,6 +123,23 @@ class ResidentPoints final : public PointHost {
   }
 
  private:
+  /// Answers every resident gp in ascending order, from its 4 values of `inputs`, by `answer`.
+  template <class Answer>
+  void answer_all(bool want_tangent, const double* inputs, std::vector<double>& records,
+                  ReasonList& reasons, const Answer& answer) {
+    const std::size_t record = record_length(want_tangent);
+    std::size_t i = 0;
+    for (auto& [gp, point] : points_) {
+      macro::Tensor2 X;
+      X << inputs[4 * i], inputs[4 * i + 1], inputs[4 * i + 2], inputs[4 * i + 3];
+      macro::PointResponse response;
+      const PointStatus status = answer(point, X, response);
+      pack_response(response, status, want_tangent, records.data() + i * record);
+      if (status != PointStatus::ok) reasons.emplace_back(gp, response.failure);
+      ++i;
+    }
+  }
+
   std::map<std::size_t, P> points_;
 };
 

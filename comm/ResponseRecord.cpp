@@ -8,7 +8,7 @@ namespace csm::comm {
 namespace {
 constexpr std::size_t kHead = 2;    // status, has_tangent
 constexpr std::size_t kStress = 8;  // cauchy, piola (row-major)
-constexpr std::size_t kStats = 13;
+constexpr std::size_t kStats = 14;
 constexpr std::size_t kTangent = 16;
 
 void pack_tensor(const macro::Tensor2& t, double* out) {
@@ -48,6 +48,7 @@ void pack_response(const macro::PointResponse& response, PointStatus status, boo
   stats[10] = s.fallback ? 1.0 : 0.0;
   stats[11] = s.avalanche ? 1.0 : 0.0;
   stats[12] = s.largest_rupture_index;
+  stats[13] = s.kinetic_energy_density;
   if (!want_tangent) return;
   double* tangent = stats + kStats;
   for (int r = 0; r < 4; ++r)
@@ -76,6 +77,7 @@ PointStatus unpack_response(const double* record, bool want_tangent,
   s.fallback = stats[10] != 0.0;
   s.avalanche = stats[11] != 0.0;
   s.largest_rupture_index = stats[12];
+  s.kinetic_energy_density = stats[13];
   response.tangent.setZero();
   if (response.has_tangent) {
     const double* tangent = stats + kStats;

@@ -1,8 +1,9 @@
 #pragma once
 /// The fixed-length array of doubles that carries one gp's response between ranks.
 ///
-/// Per gp and Newton iteration a worker returns σ (4), P (4), the statistics (13), a status and
-/// a tangent flag, plus A (16) when the tangent was asked: 23 or 39 doubles, 184 or 312 bytes.
+/// Per gp and Newton iteration (or explicit step) a worker returns σ (4), P (4), the statistics
+/// (14), a status and a tangent flag, plus A (16) when the tangent was asked: 24 or 40 doubles,
+/// 192 or 320 bytes.
 /// Failure texts are rare and travel in a separate message (see ReasonList).
 #include "macro/MaterialPoints.hpp"
 

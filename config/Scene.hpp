@@ -47,6 +47,11 @@ enum class Acceptance { equilibrium, correction };
 enum class StepPredictor { axial, secant };
 /// What a load step prescribes (macro::PathControl).
 enum class PathControl { platen, lateral, gauge };
+/// How the macro problem advances: quasi-static load steps solved by Newton (PETSc SNES), or
+/// explicit dynamics, central differences on a lumped mass with every VE advancing in time
+/// (macro/ExplicitDynamics.hpp). `explicit` is a C++ keyword: the enumerator is
+/// explicit_dynamics, the scene's spelling `explicit`.
+enum class MacroScheme { implicit, explicit_dynamics };
 
 /// The names of the choices of each enum, in enumerator order; they are the scene-file spellings.
 constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "extension"};
@@ -62,6 +67,7 @@ constexpr std::array<std::string_view, 2> kCorrectionReferenceNames{"displacemen
 constexpr std::array<std::string_view, 2> kAcceptanceNames{"equilibrium", "correction"};
 constexpr std::array<std::string_view, 2> kPredictorNames{"axial", "secant"};
 constexpr std::array<std::string_view, 3> kPathControlNames{"platen", "lateral", "gauge"};
+constexpr std::array<std::string_view, 2> kMacroSchemeNames{"implicit", "explicit"};
 
 constexpr std::span<const std::string_view> choices(LoadingTest) { return kLoadingTestNames; }
 constexpr std::span<const std::string_view> choices(Platen) { return kPlatenNames; }
@@ -78,6 +84,7 @@ constexpr std::span<const std::string_view> choices(CorrectionReference) {
 constexpr std::span<const std::string_view> choices(Acceptance) { return kAcceptanceNames; }
 constexpr std::span<const std::string_view> choices(StepPredictor) { return kPredictorNames; }
 constexpr std::span<const std::string_view> choices(PathControl) { return kPathControlNames; }
+constexpr std::span<const std::string_view> choices(MacroScheme) { return kMacroSchemeNames; }
 
 /// The scene-file spelling of an enum value, e.g. `name_of(LineSearch::bt) == "bt"`.
 template <class Enum>
@@ -100,6 +107,12 @@ struct LoadingParams {
   double confining_pressure = 0.0;  ///< σ3 on the lateral faces, Pa, compression positive, REQUIRED
   double final_axial_strain = 0.0;  ///< magnitude of the platen strain at the end, REQUIRED
   Platen platen = Platen::smooth;
+  /// Explicit scheme: the platen's rate, as the inertial number I = ε̇·⟨a⟩·√(ρ/σ3) of the
+  /// grains (ε̇ = I/(⟨a⟩√(ρ/σ3))) or as an axial strain rate ε̇ (1/s); exactly one > 0 (0: not
+  /// given). rate_ramp_strain: the axial strain over which the rate rises smoothly from 0.
+  double inertial_number = 0.0;
+  double axial_strain_rate = 0.0;
+  double rate_ramp_strain = 1.0e-3;
   bool operator==(const LoadingParams&) const = default;
 };
 
@@ -232,6 +245,11 @@ struct SolverParams {
   double rupture_overshoot = 0.0;
   LineSearch line_search = LineSearch::bt;
   StepPredictor predictor = StepPredictor::secant;
+  MacroScheme scheme = MacroScheme::implicit;
+  /// Explicit scheme: dt = time_step_safety · 2/ω_max of the lumped mesh, or time_step (s) when
+  /// > 0, refused above the limit.
+  double time_step_safety = 0.5;
+  double time_step = 0.0;
   bool operator==(const SolverParams&) const = default;
 };
 
@@ -260,6 +278,7 @@ struct ParallelParams {
 struct OutputParams {
   int fields_every = 1;  ///< load steps between field outputs, 0 = none
   bool vtk = true;       ///< also write ParaView files
+  double strain_interval = 5.0e-4;  ///< explicit scheme: axial strain between curve rows
   bool operator==(const OutputParams&) const = default;
 };
 

@@ -50,6 +50,50 @@ void check_gauge(const Scene& s, const ReadContext& ctx) {
   }
 }
 
+/// The keys of one scheme refused under the other, and the explicit scheme's rate.
+void check_scheme(const Scene& s, const ReadContext& ctx) {
+  const bool explicit_scheme = s.solver.scheme == MacroScheme::explicit_dynamics;
+  const std::string scheme = explicit_scheme ? "explicit" : "implicit";
+  const auto refuse = [&](const std::string& key, const std::string& why) {
+    ctx.fail_given(key, "cannot be used with solver.scheme " + scheme + ": " + why);
+  };
+  if (!explicit_scheme) {
+    // Refused when set to other than the default: a resolved scene (a checkpoint's, `csm
+    // check`'s output) lists every key with its value.
+    const Scene d;
+    for (const auto& [key, differs] :
+         {std::pair{"loading.inertial_number", s.loading.inertial_number != 0.0},
+          std::pair{"loading.axial_strain_rate", s.loading.axial_strain_rate != 0.0},
+          std::pair{"loading.rate_ramp_strain",
+                    s.loading.rate_ramp_strain != d.loading.rate_ramp_strain},
+          std::pair{"solver.time_step_safety",
+                    s.solver.time_step_safety != d.solver.time_step_safety},
+          std::pair{"solver.time_step", s.solver.time_step != 0.0},
+          std::pair{"output.strain_interval",
+                    s.output.strain_interval != d.output.strain_interval}})
+      if (differs) refuse(key, "it is the explicit scheme's");
+    return;
+  }
+  const bool by_number = s.loading.inertial_number > 0.0,
+             by_rate = s.loading.axial_strain_rate > 0.0;
+  if (by_number && by_rate)
+    ctx.fail_given("loading.axial_strain_rate",
+                   "give the platen's rate once: loading.inertial_number or "
+                   "loading.axial_strain_rate, not both");
+  if (!by_number && !by_rate)
+    ctx.fail_given(ctx.given("loading.inertial_number") ? "loading.inertial_number"
+                                                        : "solver.scheme",
+                   "the explicit scheme needs the platen's rate: loading.inertial_number > 0 or "
+                   "loading.axial_strain_rate > 0");
+  if (s.solver.max_rupture_passes > 0)
+    refuse("solver.max_rupture_passes", "bonds break inside the VEs' dynamics (set it to 0)");
+  if (s.solver.rupture_overshoot > 0.0) refuse("solver.rupture_overshoot", "no rupture passes");
+  if (s.path.control != PathControl::platen)
+    refuse("path.control", "the platen moves at the loading's rate (set it to platen)");
+  if (s.dem.integrator != Integrator::gear)
+    refuse("dem.integrator", "FIRE's time is fictitious (set it to gear)");
+}
+
 }  // namespace
 
 void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
@@ -62,6 +106,7 @@ void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) 
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);
+  check_scheme(s, ctx);
   check_gauge(s, ctx);
   // The correction acceptance with no correction test would be the equilibrium one in disguise.
   if (s.solver.acceptance == Acceptance::correction && s.solver.correction_rtol == 0.0)

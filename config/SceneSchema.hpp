@@ -57,6 +57,9 @@ void declare(Keys& k, LoadingParams& p) {
   k("confining_pressure", p.confining_pressure, positive(), kRequired);
   k("final_axial_strain", p.final_axial_strain, open_closed(0.0, 0.5), kRequired);
   k("platen", p.platen, any(), kOptional);
+  k("inertial_number", p.inertial_number, closed(0.0, 0.1), kOptional);
+  k("axial_strain_rate", p.axial_strain_rate, at_least(0.0), kOptional);
+  k("rate_ramp_strain", p.rate_ramp_strain, closed(0.0, 0.1), kOptional);
 }
 
 template <class Keys>
@@ -143,6 +146,9 @@ void declare(Keys& k, SolverParams& p) {
   k("rupture_overshoot", p.rupture_overshoot, at_least(0.0), kOptional);
   k("line_search", p.line_search, any(), kOptional);
   k("predictor", p.predictor, any(), kOptional);
+  k("scheme", p.scheme, any(), kOptional);
+  k("time_step_safety", p.time_step_safety, open_closed(0.0, 1.0), kOptional);
+  k("time_step", p.time_step, at_least(0.0), kOptional);
 }
 
 template <class Keys>
@@ -164,6 +170,7 @@ template <class Keys>
 void declare(Keys& k, OutputParams& p) {
   k("fields_every", p.fields_every, at_least(0), kOptional);
   k("vtk", p.vtk, any(), kOptional);
+  k("strain_interval", p.strain_interval, open_closed(0.0, 0.1), kOptional);
 }
 
 template <class Keys>

@@ -28,6 +28,20 @@ void AnalyticalPoints::evaluate(const std::vector<Tensor2>& F_trial, bool want_t
   for (std::size_t gp = 0; gp < count_; ++gp) out[gp] = respond(F_trial[gp], want_tangent);
 }
 
+void AnalyticalPoints::advance(const std::vector<Tensor2>& L, double dt,
+                               std::vector<PointResponse>& out) {
+  if (L.size() != count_)
+    throw std::invalid_argument("AnalyticalPoints::advance: got " + std::to_string(L.size()) +
+                                " velocity gradients for " + std::to_string(count_) + " points");
+  advanced_F_.resize(count_, Tensor2::Identity());
+  out.resize(count_);
+  const Tensor2 I = Tensor2::Identity();
+  for (std::size_t gp = 0; gp < count_; ++gp) {
+    advanced_F_[gp] = (I - 0.5 * dt * L[gp]).inverse() * (I + 0.5 * dt * L[gp]) * advanced_F_[gp];
+    out[gp] = respond(advanced_F_[gp], false);
+  }
+}
+
 // The prestress term P0 = J sigma0 F^-T, P0_ij = J sigma0_im Finv_jm, has the derivative
 // dP0_ij/dF_kl = J sigma0_im (Finv_lk Finv_jm - Finv_jk Finv_lm).
 PointResponse AnalyticalPoints::respond(const Tensor2& F, bool want_tangent) const {

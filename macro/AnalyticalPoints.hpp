@@ -5,7 +5,8 @@
 /// Cauchy prestress sigma0 is added consistently on top of the law: sigma += sigma0,
 /// P += J sigma0 F^-T and its exact derivative in A. With sigma0 = -sigma3 I the biaxial
 /// specimen is in equilibrium at u = 0 under the confining pressure, as a prepared VE is.
-/// There is no history, so commit() and rollback() have nothing to do.
+/// There is no history, so commit() and rollback() have nothing to do; under the explicit scheme
+/// the points keep the F their advances reached.
 #include "macro/MaterialPoints.hpp"
 
 namespace csm::macro {
@@ -24,6 +25,10 @@ class AnalyticalPoints : public MaterialPoints {
   [[nodiscard]] std::size_t size() const override { return count_; }
   void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
                 std::vector<PointResponse>& out) override;
+  /// The explicit step: each gp's F follows L for dt by the Cayley map (I − dtL/2)⁻¹(I + dtL/2),
+  /// which takes F to F₊ exactly when L is the midpoint rate (F₊ − F)·(½(F₊ + F))⁻¹/dt the
+  /// explicit scheme passes; the answer is the law's at the new F.
+  void advance(const std::vector<Tensor2>& L, double dt, std::vector<PointResponse>& out) override;
   void commit() override {}
   void rollback() override {}
 
@@ -37,6 +42,7 @@ class AnalyticalPoints : public MaterialPoints {
  private:
   std::size_t count_;
   Tensor2 prestress_;
+  std::vector<Tensor2> advanced_F_;  ///< per gp, the F the explicit steps reached (I at first)
 };
 
 }  // namespace csm::macro

@@ -75,8 +75,13 @@ DirichletConditions BiaxialTest::boundary_conditions(double level) const {
 // exerts on the specimen (negative in compression).
 CurveRow BiaxialTest::measure(const SnesNewton& newton, const Eigen::VectorXd& u,
                               double level) const {
+  return measure_row(newton.full_residual(), u, level);
+}
+
+CurveRow BiaxialTest::measure_row(const Eigen::VectorXd& reaction, const Eigen::VectorXd& u,
+                                  double level) const {
   const auto& top = mesh_.top_nodes();
-  const double platen_force = sum_component(newton.full_residual(), top, 1);
+  const double platen_force = sum_component(reaction, top, 1);
   const double top_width = (mesh_.node(top.back()) + u.segment<2>(2 * top.back()))(0) -
                            (mesh_.node(top.front()) + u.segment<2>(2 * top.front()))(0);
   const double area = enclosed_area(mesh_, mesh_.boundary_loop(), u);

@@ -49,6 +49,14 @@ class BiaxialTest {
 
   [[nodiscard]] const StructuredMesh& mesh() const { return mesh_; }
   [[nodiscard]] const BiaxialSettings& settings() const { return settings_; }
+  /// The discrete equilibrium (mesh geometry, confining follower pressure, assembly), which the
+  /// explicit scheme shares (ExplicitDynamics.hpp).
+  [[nodiscard]] const EquilibriumProblem& problem() const { return problem_; }
+  /// The row's measures (q, p, σ1, volumetric strain) at displacements u and axial strain
+  /// magnitude `level`, σ1 from the platen reaction: the y components of `reaction` (the force
+  /// the supports exert, f_int − f_ext + inertia, per dof) summed over the top nodes.
+  [[nodiscard]] CurveRow measure_row(const Eigen::VectorXd& reaction, const Eigen::VectorXd& u,
+                                     double level) const;
   /// The unloaded state: u = 0, no steps, increment = initial_increment.
   [[nodiscard]] MacroState initial_state() const;
 

@@ -4,6 +4,8 @@ add_library(csm_macro
   BiaxialSettings.cpp
   BiaxialStep.cpp
   BiaxialTest.cpp
+  ExplicitDynamics.cpp
+  LumpedMass.cpp
   ControlMeasure.cpp
   CurveCsvWriter.cpp
   EquilibriumProblem.cpp

@@ -18,22 +18,29 @@ class CurveCsvWriter : public BiaxialObserver {
       "step,axial_strain,q,p,sigma1,sigma3,volumetric_strain,newton_iterations,wall_s,dem_steps,"
       "dem_evaluations,residual_ratio,equilibrium,rupture_passes,negative_pivots,"
       "implicit_evaluations,implicit_iterations,fallbacks,avalanches";
+  /// The explicit scheme's further columns (CurveRow's energies; newton_iterations is then
+  /// the row's macro steps).
+  static constexpr const char* dynamics_header =
+      ",time,kinetic_energy,ve_kinetic_energy,external_work,internal_work";
 
-  /// Throws std::runtime_error naming the path if it exists or cannot be created.
-  explicit CurveCsvWriter(const std::string& path, const std::vector<CurveRow>& previous = {});
+  /// Throws std::runtime_error naming the path if it exists or cannot be created. With
+  /// `dynamics`, the rows carry the explicit scheme's columns as well.
+  explicit CurveCsvWriter(const std::string& path, const std::vector<CurveRow>& previous = {},
+                          bool dynamics = false);
   ~CurveCsvWriter() override;
   CurveCsvWriter(const CurveCsvWriter&) = delete;
   CurveCsvWriter& operator=(const CurveCsvWriter&) = delete;
 
   void on_step(const StepSnapshot& snapshot) override { write(snapshot.row); }
 
-  /// One CSV line (no newline) for a row.
-  static std::string format(const CurveRow& row);
+  /// One CSV line (no newline) for a row, with the dynamics columns if asked.
+  static std::string format(const CurveRow& row, bool dynamics = false);
 
  private:
   void write(const CurveRow& row);
 
   std::string path_;
+  bool dynamics_ = false;
   std::FILE* file_ = nullptr;
 };
 

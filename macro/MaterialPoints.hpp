@@ -5,12 +5,14 @@
 /// (gp), a committed state; `evaluate` computes trial responses from the committed state
 /// (or, when the VEs are set to `dem.trial_start: last_trial`, from the step's last trial, so
 /// that damage done by one Newton iterate stays for the next), `commit` adopts the last trial
-/// of every gp, `rollback` discards the trials. A repeated call at the same F may answer from
+/// of every gp, `rollback` discards the trials; under the explicit scheme `advance` moves the
+/// committed states themselves. A repeated call at the same F may answer from
 /// the last trial (a tangent asked after the stress). Implementations: analytical materials in
 /// macro/ (for testing the FEM alone), the local and MPI farms of DEM volume elements in comm/.
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,9 @@ struct MicroStatistics {
   /// Largest rupture index ζ of the intact bonds at the end of a trial that holds its bonds
   /// (above 1: the trial overloads a bond, which the next rupture pass breaks); 0 otherwise.
   double largest_rupture_index = 0.0;
+  /// Kinetic energy of the VE's grain fluctuations per unit current area (J/m³) at the end of an
+  /// advance (explicit scheme); 0 for evaluations and for analytical materials.
+  double kinetic_energy_density = 0.0;
 };
 
 /// The response of one gp to a trial deformation gradient.
@@ -64,6 +69,15 @@ class MaterialPoints {
   /// Trial evaluation of every gp at F_trial[gp], from its committed state. `out` is resized.
   virtual void evaluate(const std::vector<Tensor2>& F_trial, bool want_tangent,
                         std::vector<PointResponse>& out) = 0;
+
+  /// The explicit scheme's step: every gp's committed state advances under the velocity
+  /// gradient L[gp] for the time dt and becomes the new committed state (no trial: `commit` and
+  /// `rollback` have nothing to do with it); `out` is resized and holds σ, P and the statistics
+  /// at the end. Deterministic as evaluate. Materials without dynamics refuse it.
+  virtual void advance(const std::vector<Tensor2>& /*L*/, double /*dt*/,
+                       std::vector<PointResponse>& /*out*/) {
+    throw std::logic_error("MaterialPoints::advance: this material has no explicit dynamics");
+  }
 
   /// Adopt the last trial of every gp as its committed state (after a converged load step).
   virtual void commit() = 0;

@@ -21,6 +21,7 @@ add_library(csm_micro
   NeighbourList.cpp
   PathFiles.cpp
   Preparation.cpp
+  CellFlow.cpp
   QuasiStaticDriver.cpp
   Settings.cpp
   TouchingPairs.cpp

@@ -76,17 +76,6 @@ class EquilibriumTest {
   double stress_floor_, force_floor_;
 };
 
-void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces& forces) {
-  const Eigen::Matrix2d F = ve.deformation_gradient();
-  r.deformation_gradient = F;
-  r.cauchy = forces.stress();
-  r.piola = F.determinant() * r.cauchy * F.inverse().transpose();
-  r.void_ratio = ve.void_ratio();
-  r.coordination = ve.coordination();
-  r.cohesive_coordination = ve.cohesive_coordination();
-  r.broken_bonds = ve.broken_bonds;
-  r.unbalanced_force_ratio = forces.unbalanced_force_ratio();
-}
 
 /// Number of ramp steps of an increment of size |ΔF − I|.
 std::int64_t ramp_steps(const VolumeElement& ve, const DynamicsSettings& s, double size,
@@ -107,6 +96,18 @@ VeResponse failed(VeResponse r, std::string why) {
 }
 
 }  // namespace
+
+void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces& forces) {
+  const Eigen::Matrix2d F = ve.deformation_gradient();
+  r.deformation_gradient = F;
+  r.cauchy = forces.stress();
+  r.piola = F.determinant() * r.cauchy * F.inverse().transpose();
+  r.void_ratio = ve.void_ratio();
+  r.coordination = ve.coordination();
+  r.cohesive_coordination = ve.cohesive_coordination();
+  r.broken_bonds = ve.broken_bonds;
+  r.unbalanced_force_ratio = forces.unbalanced_force_ratio();
+}
 
 double skeleton_stress_floor(double kn) { return 1.0e-4 * kn; }
 

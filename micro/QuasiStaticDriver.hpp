@@ -24,6 +24,8 @@
 
 namespace csm::micro {
 
+class ContactForces;
+
 /// Mixed control: components k = 2i+j of F that a proportional servo adjusts, each step, so
 /// that the Cauchy component σ_ij reaches its target: ΔF_k = gain·(target − σ_ij)·compliance_k.
 /// Held to within 10·stress_tolerance of max(|target|, ‖σ‖) at equilibrium.
@@ -69,6 +71,10 @@ std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eig
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
                     const DynamicsSettings& dynamics, const StressControl* control = nullptr,
                     NeighbourList* list = nullptr);
+
+/// Fills σ, P (at the VE's F), e, Z, Zc, broken bonds and the unbalanced force ratio of `r`
+/// from the VE and the forces of its last compute().
+void fill_statistics(VeResponse& r, const VolumeElement& ve, const ContactForces& forces);
 
 /// Response of the VE as it stands (forces recomputed without moving anything). With
 /// `hold_bonds`, bonds whose ζ exceeds 1 stay intact (held ruptures); otherwise they break.

@@ -30,6 +30,9 @@ struct VeResponse {
   /// The largest rupture index ζ of the intact bonds at the end, with held bonds (above 1 where
   /// the trial overloads a bond); 0 when the bonds break inside the trial.
   double largest_rupture_index = 0.0;
+  /// Kinetic energy of the grains' fluctuations per unit area of the cell (J/m³), after an
+  /// advance (CellFlow.hpp); 0 after an evaluation, which ends at rest or near it.
+  double kinetic_energy_density = 0.0;
   bool converged = false;
   double wall_s = 0.0;
   std::string failure;  ///< why converged is false; empty otherwise

@@ -1,6 +1,7 @@
 #include "micro/VolumePoint.hpp"
 
 #include "micro/BondedContact.hpp"
+#include "micro/CellFlow.hpp"
 #include "micro/CondensedTangent.hpp"
 #include "micro/ContactTangent.hpp"
 #include "micro/IncrementSolver.hpp"
@@ -176,6 +177,11 @@ std::int64_t VolumePoint::break_overloaded_bonds() {
     rupture_start_pending_ = true;
   }
   return added;
+}
+
+VeResponse VolumePoint::advance(const Eigen::Matrix2d& L, double dt) {
+  rollback();
+  return advance_cell(committed_, L, dt, contact_, dynamics_, &committed_list_);
 }
 
 void VolumePoint::commit() {

@@ -11,7 +11,8 @@
 /// points it accepts). Each state keeps the Verlet list its DEM run ended with, and a run
 /// starts from its start state's list: the trials of a load step start from the same
 /// positions, and need no list build while the list holds (the same bits as with one).
-/// Serialization carries the committed state and the settings, not the lists.
+/// Serialization carries the committed state and the settings, not the lists. `advance` is the
+/// explicit scheme's: it moves the committed state itself, under a velocity gradient.
 ///
 /// With `dynamics.hold_ruptures` the rupture set of a load step is the macro side's: a trial
 /// keeps every bond intact whatever its ζ (an evaluation is a function of the committed state,
@@ -61,6 +62,12 @@ class VolumePoint {
   /// last trial's F it answers from that trial, adding the tangent if asked and not yet there;
   /// dem_steps and wall_s count the work of this call only.
   VeResponse evaluate(const Eigen::Matrix2d& F, bool want_tangent);
+  /// The explicit scheme's step: the committed VE advances under the velocity gradient L for dt
+  /// (CellFlow.hpp), bonds breaking as they reach ζ = 1 whatever `hold_ruptures` says, and the
+  /// advanced state is the committed one (no trial; any trial is dropped). A failed advance
+  /// (converged false) may leave the committed state part-way. dem_steps and wall_s count
+  /// this call.
+  VeResponse advance(const Eigen::Matrix2d& L, double dt);
   /// Adopts the last trial; throws std::logic_error when there is none.
   void commit();
   void rollback() {

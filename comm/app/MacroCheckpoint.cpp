@@ -49,6 +49,26 @@ constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 3>
     {"curve_implicit_iterations", &macro::CurveRow::implicit_iterations},
     {"curve_fallbacks", &macro::CurveRow::fallbacks},
 }};
+/// The explicit scheme's columns, in its checkpoints only.
+constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 5> kDynamicsColumns{{
+    {"curve_time", &macro::CurveRow::time},
+    {"curve_kinetic_energy", &macro::CurveRow::kinetic_energy},
+    {"curve_ve_kinetic_energy", &macro::CurveRow::ve_kinetic_energy},
+    {"curve_external_work", &macro::CurveRow::external_work},
+    {"curve_internal_work", &macro::CurveRow::internal_work},
+}};
+
+/// The explicit scheme's state (macro::DynamicState): its vectors and scalars.
+void store_dynamics(comm::MacroSection& s, const macro::DynamicState& d) {
+  s.reals["dynamics_velocities"] = d.velocities;
+  s.reals["dynamics_accelerations"] = d.accelerations;
+  s.reals["dynamics_internal_force"] = d.internal_force;
+  s.reals["dynamics_boundary_force"] = d.boundary_force;
+  s.reals["dynamics_scalars"] = {d.time,          d.time_step,     d.density,
+                                 d.external_work, d.internal_work, d.next_output};
+  s.ints["dynamics_macro_steps"] = {d.macro_steps};
+}
+
 /// The avalanches, which checkpoints written before csm had them lack (read as 0).
 constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 1> kAvalancheColumn{{
     {"curve_avalanches", &macro::CurveRow::avalanches},
@@ -107,6 +127,10 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.ints, kPivotsColumn, state.curve);
   store_columns(s.ints, kImplicitColumns, state.curve);
   store_columns(s.ints, kAvalancheColumn, state.curve);
+  if (state.dynamics.started()) {
+    store_columns(s.reals, kDynamicsColumns, state.curve);
+    store_dynamics(s, state.dynamics);
+  }
   return s;
 }
 
@@ -145,6 +169,23 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
     load_columns(section.ints, kImplicitColumns, state.curve);
   if (section.ints.count(kAvalancheColumn[0].first) != 0)
     load_columns(section.ints, kAvalancheColumn, state.curve);
+  if (section.reals.count("dynamics_scalars") != 0) {
+    load_columns(section.reals, kDynamicsColumns, state.curve);
+    const std::size_t n = state.displacements.size();
+    macro::DynamicState& d = state.dynamics;
+    d.velocities = require(section.reals, "dynamics_velocities", n);
+    d.accelerations = require(section.reals, "dynamics_accelerations", n);
+    d.internal_force = require(section.reals, "dynamics_internal_force", n);
+    d.boundary_force = require(section.reals, "dynamics_boundary_force", n);
+    const auto& scalars = require(section.reals, "dynamics_scalars", 6);
+    d.time = scalars[0];
+    d.time_step = scalars[1];
+    d.density = scalars[2];
+    d.external_work = scalars[3];
+    d.internal_work = scalars[4];
+    d.next_output = scalars[5];
+    d.macro_steps = require(section.ints, "dynamics_macro_steps", 1)[0];
+  }
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +
                                 std::to_string(state.step) + " converged steps");

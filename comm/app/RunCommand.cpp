@@ -19,6 +19,7 @@
 #include "csm/Version.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/CurveCsvWriter.hpp"
+#include "macro/ExplicitDynamics.hpp"
 #include "macro/PetscCheck.hpp"
 #include "macro/ProgressLine.hpp"
 
@@ -47,11 +48,12 @@ void check_restart_scene(const config::Scene& written, const config::Scene& scen
                     written.loading.test == scene.loading.test &&
                     written.loading.platen == scene.loading.platen &&
                     written.loading.confining_pressure == scene.loading.confining_pressure &&
-                    written.localisation == scene.localisation && same_packings(written, scene);
+                    written.localisation == scene.localisation && same_packings(written, scene) &&
+                    written.solver.scheme == scene.solver.scheme;
   if (!same)
     throw comm::CheckpointError(
-        "the checkpoint was written for another specimen, loading or "
-        "material than this scene's (compare its /scene with the scene)");
+        "the checkpoint was written for another specimen, loading, material or "
+        "solver.scheme than this scene's (compare its /scene with the scene)");
 }
 
 /// Collective on every rank; throws comm::CheckpointError alike on every rank.
@@ -97,8 +99,10 @@ int run_master(comm::MpiFarm<VePoint>& farm, const config::Scene& scene, const f
   PetscSession petsc;
   macro::BiaxialTest test(biaxial_settings(scene), load_stepping(scene), path_following(scene));
   const int start_step = start ? start->step : 0;
+  const bool explicit_scheme = scene.solver.scheme == config::MacroScheme::explicit_dynamics;
   macro::CurveCsvWriter curve((out / "curve.csv").string(),
-                              start ? start->curve : std::vector<macro::CurveRow>{});
+                              start ? start->curve : std::vector<macro::CurveRow>{},
+                              explicit_scheme);
   macro::ProgressReporter screen(std::cout, scene.loading.final_axial_strain);
   macro::ProgressReporter logged(log, scene.loading.final_axial_strain, true);
   CheckpointOutput checkpoints(farm, out, scene.checkpoint.every,
@@ -116,13 +120,20 @@ int run_master(comm::MpiFarm<VePoint>& farm, const config::Scene& scene, const f
   macro::ObserverList all(observers);
   macro::RunStatus status;
   try {
-    status = test.run(farm, all, start);
+    if (explicit_scheme)
+      status = macro::ExplicitDynamics(test, explicit_settings(scene)).run(farm, all, start);
+    else
+      status = test.run(farm, all, start);
   } catch (const comm::MpiError&) {
     throw;  // the ranks may not answer: no collective write
   } catch (const comm::CheckpointError&) {
     throw;  // the checkpoint itself failed: another attempt would fail alike
+  } catch (const macro::TimeStepError&) {
+    throw;  // bad input, before any step
   } catch (const std::exception& e) {
-    // The ranks are alive (a VE threw, a solve failed): keep the last committed step.
+    // The ranks are alive (a VE threw, a solve failed): keep the last committed step. An
+    // explicit run's VEs have moved on from its last row: its last checkpoint is the one.
+    if (explicit_scheme) throw;
     throw std::runtime_error(std::string(e.what()) + "; " + checkpoints.save_after_failure());
   }
   farm.stop();
@@ -166,6 +177,11 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
   }
   try {
     return run_master(farm, scene, out, start, log);
+  } catch (const macro::TimeStepError& e) {
+    farm.stop();
+    report_error("run", e.what());
+    log << "csm run: " << e.what() << std::endl;
+    return kBadInput;
   } catch (const std::exception& e) {
     farm.stop();  // the workers leave serve(); nobody is left waiting
     report_error("run", e.what());

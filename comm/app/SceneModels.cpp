@@ -1,5 +1,7 @@
 #include "comm/app/SceneModels.hpp"
 
+#include <cmath>
+
 namespace csm::app {
 
 macro::BiaxialSettings biaxial_settings(const config::Scene& scene) {
@@ -117,6 +119,27 @@ micro::TangentSettings tangent_settings(const config::Scene& scene) {
                  ? micro::DifferenceScheme::forward
                  : micro::DifferenceScheme::central;
   s.perturbation = scene.tangent.perturbation;
+  // The explicit scheme asks for a tangent once, for its stable step: the stiffness of a fast
+  // deformation, which the grains cannot follow by relaxing, is the affine contact one.
+  if (scene.solver.scheme == config::MacroScheme::explicit_dynamics)
+    s.kind = micro::TangentKind::contact;
+  return s;
+}
+
+macro::ExplicitSettings explicit_settings(const config::Scene& scene) {
+  macro::ExplicitSettings s;
+  const config::LoadingParams& l = scene.loading;
+  // I = ε̇·⟨a⟩·√(ρ/σ3): the grains' inertial number under the specimen's mean rate.
+  s.strain_rate = l.axial_strain_rate > 0.0
+                      ? l.axial_strain_rate
+                      : l.inertial_number / (scene.grains.mean_radius *
+                                             std::sqrt(scene.grains.density / l.confining_pressure));
+  s.ramp_strain = l.rate_ramp_strain;
+  s.safety = scene.solver.time_step_safety;
+  s.time_step = scene.solver.time_step;
+  s.output_interval = scene.output.strain_interval;
+  s.solid_density = scene.grains.density;
+  s.equilibrium_ratio = scene.solver.residual_rtol;
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include "comm/MpiFarm.hpp"
 #include "config/Scene.hpp"
 #include "macro/BiaxialSettings.hpp"
+#include "macro/ExplicitDynamics.hpp"
 #include "micro/ContactParameters.hpp"
 #include "micro/Settings.hpp"
 
@@ -15,6 +16,9 @@ namespace csm::app {
 macro::BiaxialSettings biaxial_settings(const config::Scene& scene);
 macro::LoadStepping load_stepping(const config::Scene& scene);
 macro::PathFollowing path_following(const config::Scene& scene);
+/// The explicit scheme's settings (solver.scheme explicit): the platen's rate from
+/// loading.inertial_number or loading.axial_strain_rate, the time step, the row interval.
+macro::ExplicitSettings explicit_settings(const config::Scene& scene);
 
 /// The contact law of the scene's VEs; `bond_strength_factor` scales fnc, ftc and Mc (the
 /// weakened element of the localisation trigger), leaving stiffnesses and friction alone.

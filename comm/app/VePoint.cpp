@@ -21,6 +21,7 @@ macro::PointResponse to_point_response(const micro::VeResponse& r) {
   out.stats.fallback = r.path == micro::SolverPath::fallback;
   out.stats.avalanche = r.avalanche;
   out.stats.largest_rupture_index = r.largest_rupture_index;
+  out.stats.kinetic_energy_density = r.kinetic_energy_density;
   out.stats.converged = r.converged;
   out.stats.wall_s = r.wall_s;
   out.ok = r.converged;
@@ -32,6 +33,13 @@ macro::PointResponse VePoint::evaluate(const macro::Tensor2& F, bool want_tangen
   macro::PointResponse response = to_point_response(point_.evaluate(F, want_tangent));
   const auto& fault = injected_ve_fault();
   if (fault && fault->fires(point_.committed().deformation_gradient())) fault->apply(response);
+  return response;
+}
+
+macro::PointResponse VePoint::advance(const macro::Tensor2& L, double dt) {
+  const micro::VeResponse r = point_.advance(L, dt);
+  macro::PointResponse response = to_point_response(r);
+  if (!r.converged) response.failure = "VE could not advance: " + r.failure;
   return response;
 }
 

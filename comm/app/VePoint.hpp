@@ -16,6 +16,8 @@ class VePoint {
   explicit VePoint(micro::VolumePoint point) : point_(std::move(point)) {}
 
   macro::PointResponse evaluate(const macro::Tensor2& F, bool want_tangent);
+  /// The explicit step: the committed VE advances under L for dt (micro::VolumePoint::advance).
+  macro::PointResponse advance(const macro::Tensor2& L, double dt);
   void commit() { point_.commit(); }
   void rollback() { point_.rollback(); }
   std::int64_t break_overloaded_bonds() { return point_.break_overloaded_bonds(); }

@@ -124,3 +124,40 @@ if(CSM_SANITIZE)
   get_property(cli_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${cli_tests} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# The explicit scheme's keys (docs/explicit.md): a negative rate, a missing or doubled rate, a key
+# the scheme cannot use, a key of the other scheme, a time step over the mesh's limit.
+set(explicit_run --set solver.scheme=explicit --set loading.inertial_number=1e-3)
+csm_cli_test(explicit_negative_rate STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.scheme=explicit
+                     --set loading.axial_strain_rate=-5
+             STDERR "loading.axial_strain_rate: must be")
+csm_cli_test(explicit_needs_a_rate STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.scheme=explicit
+             STDERR "solver.scheme: the explicit scheme needs the platen's rate")
+csm_cli_test(explicit_one_rate STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set loading.axial_strain_rate=400
+             STDERR "loading.axial_strain_rate: give the platen's rate once")
+csm_cli_test(explicit_no_rupture_passes STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.max_rupture_passes=5
+             STDERR "solver.max_rupture_passes: cannot be used with solver.scheme explicit")
+csm_cli_test(explicit_no_path_following STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/fbs02-compression.yaml ${explicit_run}
+                     --set solver.max_rupture_passes=0
+             STDERR "path.control: cannot be used with solver.scheme explicit")
+csm_cli_test(implicit_no_rate STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set loading.inertial_number=1e-3
+             STDERR "loading.inertial_number: cannot be used with solver.scheme implicit")
+csm_cli_test(explicit_safety_over_one STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.time_step_safety=1.5
+             STDERR "solver.time_step_safety: must be in")
+csm_cli_test(explicit_time_step_over_the_limit STATUS 2
+             COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${work}/explicit_dt ${explicit_run}
+                     --set solver.time_step=1e-3
+             STDERR "solver.time_step = .* is above the stable limit")
+add_test(NAME cli.explicit_dt_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${work}/explicit_dt)
+set_tests_properties(cli.explicit_dt_clean PROPERTIES FIXTURES_SETUP explicit_dt)
+set_tests_properties(cli.explicit_time_step_over_the_limit PROPERTIES FIXTURES_REQUIRED explicit_dt)

@@ -16,7 +16,7 @@ macro::PointResponse sample_response() {
   for (int i = 0; i < 16; ++i) r.tangent(i / 4, i % 4) = 1e9 / (i + 1);
   r.has_tangent = true;
   r.stats = {0.242, 3.05, 2.9,   123456789012LL, 1e-5, 4321,  false,
-             0.125, 17,   false, true,           true, 1.0625};
+             0.125, 17,   false, true,           true, 1.0625, 2.5e-3};
   return r;
 }
 
@@ -27,7 +27,7 @@ bool same_bits(const double* a, const double* b, int n) {
 TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   const macro::PointResponse in = sample_response();
   std::vector<double> record(record_length(true));
-  EXPECT_EQ(record.size(), 39u);
+  EXPECT_EQ(record.size(), 40u);
   pack_response(in, PointStatus::not_converged, true, record.data());
   macro::PointResponse out;
   EXPECT_EQ(unpack_response(record.data(), true, out), PointStatus::not_converged);
@@ -46,11 +46,12 @@ TEST(ResponseRecord, RoundTripWithTangentIsBitExact) {
   EXPECT_TRUE(out.stats.fallback);
   EXPECT_TRUE(out.stats.avalanche);
   EXPECT_EQ(out.stats.largest_rupture_index, 1.0625);
+  EXPECT_EQ(out.stats.kinetic_energy_density, 2.5e-3);
 }
 
 TEST(ResponseRecord, WithoutTangentIsShorterAndHasNone) {
   std::vector<double> record(record_length(false));
-  EXPECT_EQ(record.size(), 23u);
+  EXPECT_EQ(record.size(), 24u);
   pack_response(sample_response(), PointStatus::ok, false, record.data());
   macro::PointResponse out;
   EXPECT_EQ(unpack_response(record.data(), false, out), PointStatus::ok);

@@ -12,6 +12,7 @@ add_executable(csm_macro_tests
   test_path_following.cpp
   test_outputs.cpp
   test_acceptance.cpp
+  test_explicit_dynamics.cpp
 )
 target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)
 gtest_discover_tests(csm_macro_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS macro)

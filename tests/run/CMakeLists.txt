@@ -130,3 +130,9 @@ add_test(NAME run.restart_from_an_older_checkpoint
                  ${csm} ${smoke} ${out}/older ${out}/np2/checkpoint_0002.h5 ${out}/np2/curve.csv)
 set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_REQUIRED smoke_np2
                      TIMEOUT 300 PROCESSORS 2)
+
+# The explicit scheme (docs/explicit.md): central differences on the lumped mesh, every VE
+# advancing its own DEM steps; rows every 5e-4 of strain, so the checkpoint of row 3 is at
+# 1.5e-3, after the rate's smooth start. Rank-count independence and restarts as above.
+rank_variant(explicit checkpoint_0003.h5 --set solver.scheme=explicit
+             --set loading.inertial_number=1e-3 --set checkpoint.every=3)

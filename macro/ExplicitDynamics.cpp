@@ -1,0 +1,219 @@
+// ExplicitDynamics: the central-difference loop of the explicit scheme, its start (density and
+// stable step) and its curve rows.
+#include "macro/ExplicitDynamics.hpp"
+
+#include "macro/LumpedMass.hpp"
+#include "macro/OutOfBalance.hpp"
+#include "macro/PlatenRamp.hpp"
+
+#include <Eigen/LU>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace csm::macro {
+
+void ExplicitSettings::validate() const {
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("ExplicitSettings: " + what);
+  };
+  require(strain_rate > 0.0 && std::isfinite(strain_rate), "strain_rate must be > 0");
+  require(ramp_strain >= 0.0, "ramp_strain must be >= 0");
+  require(safety > 0.0 && safety <= 1.0, "safety must lie in (0, 1]");
+  require(time_step >= 0.0, "time_step must be >= 0");
+  require(output_interval > 0.0, "output_interval must be > 0");
+  require(solid_density > 0.0, "solid_density must be > 0");
+  require(equilibrium_ratio > 0.0, "equilibrium_ratio must be > 0");
+}
+
+/// The working vectors of a run: the state of the last macro step and the sums since the last
+/// row.
+struct ExplicitDynamics::Step {
+  Eigen::VectorXd u, v, a, f_int, f_ext, f_boundary, mass;
+  std::vector<PetscInt> fixed;          ///< the Dirichlet dofs
+  Eigen::VectorXd fixed_at_zero, fixed_rate;  ///< their values at strain 0 and per unit strain
+  std::vector<Tensor2> F;
+  std::vector<PointResponse> responses;
+  PlatenRamp ramp{0.0, 0.0};
+  std::int64_t macro_steps = 0, dem_steps = 0, advances = 0;  ///< since the last row
+  double largest_ratio = 0.0;
+  std::chrono::steady_clock::time_point row_start = std::chrono::steady_clock::now();
+};
+
+namespace {
+
+Eigen::VectorXd to_vector(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+ExplicitDynamics::ExplicitDynamics(const BiaxialTest& test, const ExplicitSettings& settings)
+    : test_(test), settings_(settings) {
+  settings_.validate();
+}
+
+ExplicitDynamics::StartMeasures ExplicitDynamics::measure_start(MaterialPoints& points) const {
+  const EquilibriumProblem& problem = test_.problem();
+  std::vector<PointResponse> responses;
+  points.evaluate(std::vector<Tensor2>(points.size(), Tensor2::Identity()), true, responses);
+  points.rollback();
+  double void_ratio = 0.0;
+  for (std::size_t gp = 0; gp < responses.size(); ++gp) {
+    if (!responses[gp].ok)
+      throw std::runtime_error("explicit scheme: gp " + std::to_string(gp) +
+                               " failed at the start: " + responses[gp].failure);
+    void_ratio += responses[gp].stats.void_ratio / static_cast<double>(responses.size());
+  }
+  StartMeasures m;
+  m.density = settings_.solid_density / (1.0 + void_ratio);
+  m.stable_step = stable_time_step(problem, m.density, responses);
+  return m;
+}
+
+void ExplicitDynamics::begin(MaterialPoints& points, MacroState& state) const {
+  const StartMeasures m = measure_start(points);
+  DynamicState& d = state.dynamics;
+  if (settings_.time_step > m.stable_step)
+    throw TimeStepError("solver.time_step = " + std::to_string(settings_.time_step) +
+                                " s is above the stable limit " + std::to_string(m.stable_step) +
+                                " s of the mesh (2/omega_max with the lumped mass)");
+  d.time_step = settings_.time_step > 0.0 ? settings_.time_step : settings_.safety * m.stable_step;
+  d.density = m.density;
+  d.next_output = settings_.output_interval;
+  const auto n = state.displacements.size();
+  d.velocities.assign(n, 0.0);
+  d.accelerations.assign(n, 0.0);
+  // At rest in equilibrium: the start's internal force is the confining pressure's.
+  const EquilibriumProblem& problem = test_.problem();
+  const Eigen::VectorXd f_ext = problem.external_force(to_vector(state.displacements));
+  d.internal_force = to_std(f_ext);
+  d.boundary_force = d.internal_force;
+}
+
+void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d) const {
+  const EquilibriumProblem& problem = test_.problem();
+  const double dt = d.time_step, t = d.time + dt;
+  const Eigen::VectorXd u0 = s.u;
+  const Eigen::VectorXd v_half = s.v + 0.5 * dt * s.a;
+  s.u = u0 + dt * v_half;
+  const double level = s.ramp.strain(t);
+  for (std::size_t k = 0; k < s.fixed.size(); ++k)
+    s.u(s.fixed[k]) = s.fixed_at_zero(Eigen::Index(k)) + s.fixed_rate(Eigen::Index(k)) * level;
+  const std::vector<Tensor2> F = problem.deformation_gradients(s.u);
+  std::vector<Tensor2> L(F.size());
+  for (std::size_t gp = 0; gp < F.size(); ++gp)
+    L[gp] = (F[gp] - s.F[gp]) * (0.5 * (F[gp] + s.F[gp])).inverse() / dt;
+  points.advance(L, dt, s.responses);
+  for (std::size_t gp = 0; gp < s.responses.size(); ++gp) {
+    const PointResponse& r = s.responses[gp];
+    if (!r.ok)
+      throw std::runtime_error("explicit step " + std::to_string(d.macro_steps + 1) + " (t = " +
+                               std::to_string(t) + " s): gp " + std::to_string(gp) + ": " +
+                               r.failure);
+    s.dem_steps += r.stats.dem_steps;
+  }
+  s.advances += static_cast<std::int64_t>(s.responses.size());
+  const Eigen::VectorXd f_int0 = s.f_int, f_boundary0 = s.f_boundary;
+  s.F = F;
+  s.f_int = problem.internal_force(s.responses);
+  s.f_ext = problem.external_force(s.u);
+  s.a = (s.f_ext - s.f_int).cwiseQuotient(s.mass);
+  s.v = v_half + 0.5 * dt * s.a;
+  for (std::size_t k = 0; k < s.fixed.size(); ++k) {
+    s.a(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * s.ramp.acceleration(t);
+    s.v(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * s.ramp.rate(t);
+  }
+  // The boundary forces: the pressure on the free dofs, what the supports apply on the fixed.
+  s.f_boundary = s.f_ext;
+  for (const PetscInt dof : s.fixed) s.f_boundary(dof) = s.f_int(dof) + s.mass(dof) * s.a(dof);
+  const Eigen::VectorXd du = s.u - u0;
+  d.external_work += 0.5 * du.dot(f_boundary0 + s.f_boundary);
+  d.internal_work += 0.5 * du.dot(f_int0 + s.f_int);
+  d.time = t;
+  ++d.macro_steps;
+  ++s.macro_steps;
+  s.largest_ratio = std::max(s.largest_ratio, out_of_balance(s.f_int, s.f_ext, s.fixed).ratio());
+}
+
+CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
+  DynamicState& d = state.dynamics;
+  const double level = s.ramp.strain(d.time);
+  const Eigen::VectorXd reaction = s.f_int - s.f_ext + s.mass.cwiseProduct(s.a);
+  CurveRow row = test_.measure_row(reaction, s.u, level);
+  row.step = ++state.step;
+  row.newton_iterations = static_cast<int>(s.macro_steps);
+  row.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - s.row_start).count();
+  row.dem_steps = s.dem_steps;
+  row.dem_evaluations = s.advances;
+  row.residual_ratio = s.largest_ratio;
+  row.equilibrium = s.largest_ratio <= settings_.equilibrium_ratio ? 1 : 0;
+  row.time = d.time;
+  row.kinetic_energy = 0.5 * s.v.dot(s.mass.cwiseProduct(s.v));
+  const EquilibriumProblem& problem = test_.problem();
+  for (std::size_t gp = 0; gp < s.responses.size(); ++gp)
+    row.ve_kinetic_energy += s.responses[gp].stats.kinetic_energy_density *
+                             s.F[gp].determinant() * problem.geometry(int(gp / 4))[gp % 4].weight;
+  row.external_work = d.external_work;
+  row.internal_work = d.internal_work;
+  state.axial_strain = row.axial_strain;
+  state.displacements = to_std(s.u);
+  state.curve.push_back(row);
+  d.velocities = to_std(s.v);
+  d.accelerations = to_std(s.a);
+  d.internal_force = to_std(s.f_int);
+  d.boundary_force = to_std(s.f_boundary);
+  while (d.next_output <= level) d.next_output += settings_.output_interval;
+  s.macro_steps = s.dem_steps = s.advances = 0;
+  s.largest_ratio = 0.0;
+  s.row_start = std::chrono::steady_clock::now();
+  return row;
+}
+
+RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observer,
+                                const std::optional<MacroState>& start) const {
+  RunStatus status;
+  status.state = start ? *start : test_.initial_state();
+  MacroState& state = status.state;
+  const StructuredMesh& mesh = test_.mesh();
+  if (points.size() != static_cast<std::size_t>(mesh.gauss_point_count()) ||
+      state.displacements.size() != static_cast<std::size_t>(mesh.dof_count()))
+    throw std::invalid_argument("ExplicitDynamics: the points or the start state do not fit "
+                                "the mesh");
+  if (!state.dynamics.started()) begin(points, state);
+  const DynamicState& d = state.dynamics;
+  Step s;
+  s.u = to_vector(state.displacements);
+  s.v = to_vector(d.velocities);
+  s.a = to_vector(d.accelerations);
+  s.f_int = to_vector(d.internal_force);
+  s.f_boundary = to_vector(d.boundary_force);
+  s.f_ext = test_.problem().external_force(s.u);
+  s.mass = lumped_mass(mesh, d.density);
+  const DirichletConditions at_zero = test_.boundary_conditions(0.0);
+  const DirichletConditions at_one = test_.boundary_conditions(1.0);
+  s.fixed = at_zero.dofs;
+  s.fixed_at_zero = to_vector(at_zero.values);
+  s.fixed_rate = to_vector(at_one.values) - s.fixed_at_zero;
+  s.F = test_.problem().deformation_gradients(s.u);
+  s.ramp = PlatenRamp(settings_.strain_rate, settings_.ramp_strain);
+  const double final_strain = test_.settings().final_axial_strain;
+  while (s.ramp.strain(d.time) < final_strain) {
+    advance(points, s, state.dynamics);
+    const double level = s.ramp.strain(d.time);
+    if (level < d.next_output && level < final_strain) continue;
+    const CurveRow row = record_row(s, state);
+    observer.on_step({row, state, mesh, s.u, s.F, s.responses, NewtonReport{}});
+  }
+  status.outcome = RunOutcome::completed;
+  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +
+                   " in " + std::to_string(d.macro_steps) + " explicit steps";
+  observer.on_stop(status);
+  return status;
+}
+
+}  // namespace csm::macro

@@ -1,0 +1,86 @@
+#pragma once
+/// The explicit scheme of the biaxial test: lumped-mass Q8 and central differences at the macro
+/// scale, each gp's material point advancing its own dynamics under the gp's velocity gradient
+/// (MaterialPoints::advance). No Newton, no tangent, no rupture pass: bonds break in the VEs'
+/// dynamics in the order the loading brings them.
+///
+/// Borrows a BiaxialTest for what the two schemes share: mesh, assembly of ∫BᵀP, follower
+/// confining pressure, boundary conditions (bottom and platen, smooth or rough) and the
+/// measures of a curve row. The platen moves by PlatenRamp. Per macro step (velocity Verlet,
+/// the central-difference scheme):
+///   v½ = v + ½dt·a,  u₊ = u + dt·v½ (the platen's dofs prescribed),
+///   L = (F₊ − F)·(½(F₊ + F))⁻¹/dt at each gp,  P₊ = advance(L, dt),
+///   a₊ = M⁻¹(f_ext(u₊) − f_int(P₊)) on the free dofs,  v₊ = v½ + ½dt·a₊.
+/// M is lumped (LumpedMass.hpp, HRZ) at the specimen's density, ρ_s/(1 + ē) with ē the gps'
+/// mean void ratio at the start (ρ_s for a material that reports none); dt is the safety
+/// factor times the mesh's stable limit 2/ω_max from the gps' tangents at the start (for VEs,
+/// the contact tangent: the stiffness of a fast, affine deformation), or a given step, refused
+/// above the limit. Both are fixed for the run and kept in its checkpoints.
+///
+/// A curve row every output_interval of axial strain: the measures of the implicit rows, with
+/// the platen reaction f_int − f_ext + M·a, the largest out-of-balance ratio ‖R_free‖/
+/// ‖f_boundary‖ (here the inertia force M·a) over the row's macro steps, the energies, and the
+/// macro steps (newton_iterations column), DEM steps and gp advances since the last row. A row
+/// is in equilibrium when that ratio is at most equilibrium_ratio.
+#include "macro/BiaxialObserver.hpp"
+#include "macro/BiaxialTest.hpp"
+#include "macro/MacroState.hpp"
+#include "macro/MaterialPoints.hpp"
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace csm::macro {
+
+/// A time step the mesh cannot take (above its stable limit): bad input, named by its key.
+struct TimeStepError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Settings of the explicit scheme (the scene's loading.* rate keys and solver.time_step_*).
+struct ExplicitSettings {
+  double strain_rate = 0.0;         ///< ε̇ after the start, 1/s, > 0
+  double ramp_strain = 1.0e-3;      ///< axial strain over which the rate rises (PlatenRamp)
+  double safety = 0.5;              ///< dt = safety · 2/ω_max, in (0, 1]
+  double time_step = 0.0;           ///< s; > 0: this step, refused above 2/ω_max
+  double output_interval = 5.0e-4;  ///< axial strain between curve rows, > 0
+  double solid_density = 2650.0;    ///< ρ_s, kg/m³
+  double equilibrium_ratio = 1.0e-2;  ///< largest inertia ratio of a row in equilibrium
+
+  /// Throws std::invalid_argument naming the first bad field.
+  void validate() const;
+};
+
+class ExplicitDynamics {
+ public:
+  /// Borrows `test` (it must outlive this); validates the settings.
+  ExplicitDynamics(const BiaxialTest& test, const ExplicitSettings& settings);
+
+  /// Loads to the test's final_axial_strain from `start` (default: the unloaded state at
+  /// rest). The points' committed states must match `start`. Throws std::invalid_argument on
+  /// a time step above the limit or mismatched sizes, std::runtime_error when a gp fails.
+  RunStatus run(MaterialPoints& points, BiaxialObserver& observer,
+                const std::optional<MacroState>& start = std::nullopt) const;
+
+  /// The stable limit 2/ω_max (s) and the specimen's density for `points` at rest at F = I
+  /// (one evaluation with tangents, rolled back).
+  struct StartMeasures {
+    double stable_step = 0.0;
+    double density = 0.0;
+  };
+  [[nodiscard]] StartMeasures measure_start(MaterialPoints& points) const;
+
+ private:
+  struct Step;  // the working vectors of one run (ExplicitDynamics.cpp)
+  void begin(MaterialPoints& points, MacroState& state) const;
+  void advance(MaterialPoints& points, Step& s, DynamicState& d) const;
+  CurveRow record_row(Step& s, MacroState& state) const;
+
+  const BiaxialTest& test_;
+  ExplicitSettings settings_;
+};
+
+}  // namespace csm::macro
