@@ -31,10 +31,9 @@ void EvaluationRound::post(int worker, const std::vector<std::size_t>& gps,
     const macro::Tensor2& F = F_trial[gp];
     payload.insert(payload.end(), {F(0, 0), F(0, 1), F(1, 0), F(1, 1)});
   }
-  batches_.push_back(WorkerBatch{
-      worker, gps,
-      command_message(command_, argument_, std::move(payload)),
-      std::vector<double>(record_length(want_tangent_) * gps.size())});
+  batches_.push_back(WorkerBatch{worker, gps,
+                                 command_message(command_, argument_, std::move(payload)),
+                                 std::vector<double>(record_length(want_tangent_) * gps.size())});
   WorkerBatch& batch = batches_.back();
   // The requests point into the batch's heap buffers, which survive the growth of batches_
   // (a moved vector keeps its storage).

@@ -38,8 +38,8 @@ class LocalFarm final : public macro::MaterialPoints {
   void advance(const std::vector<macro::Tensor2>& L, double dt,
                std::vector<macro::PointResponse>& out) override {
     if (L.size() != points_.size())
-      throw std::invalid_argument("LocalFarm::advance: " + std::to_string(L.size()) +
-                                  " L for " + std::to_string(points_.size()) + " gps");
+      throw std::invalid_argument("LocalFarm::advance: " + std::to_string(L.size()) + " L for " +
+                                  std::to_string(points_.size()) + " gps");
     out.resize(points_.size());
     for (std::size_t gp = 0; gp < points_.size(); ++gp)
       if (advance_guarded(points_[gp], L[gp], dt, out[gp]) == PointStatus::raised)

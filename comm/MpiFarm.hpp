@@ -179,9 +179,8 @@ class MpiFarm final : public macro::MaterialPoints {
   /// by `answer`, every record in `out` in gp order; the gps that raised are kept for
   /// throw_if_raised.
   template <class Answer>
-  void answer_round(const std::vector<macro::Tensor2>& inputs, FarmCommand command,
-                    double argument, std::vector<macro::PointResponse>& out,
-                    const Answer& answer) {
+  void answer_round(const std::vector<macro::Tensor2>& inputs, FarmCommand command, double argument,
+                    std::vector<macro::PointResponse>& out, const Answer& answer) {
     require_master("evaluate");
     if (inputs.size() != layout_.n_gp)
       throw std::invalid_argument("MpiFarm::evaluate: " + std::to_string(inputs.size()) +

@@ -276,8 +276,8 @@ struct ParallelParams {
 
 /// Field output of a run.
 struct OutputParams {
-  int fields_every = 1;  ///< load steps between field outputs, 0 = none
-  bool vtk = true;       ///< also write ParaView files
+  int fields_every = 1;             ///< load steps between field outputs, 0 = none
+  bool vtk = true;                  ///< also write ParaView files
   double strain_interval = 5.0e-4;  ///< explicit scheme: axial strain between curve rows
   bool operator==(const OutputParams&) const = default;
 };

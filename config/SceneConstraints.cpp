@@ -81,10 +81,10 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
                    "give the platen's rate once: loading.inertial_number or "
                    "loading.axial_strain_rate, not both");
   if (!by_number && !by_rate)
-    ctx.fail_given(ctx.given("loading.inertial_number") ? "loading.inertial_number"
-                                                        : "solver.scheme",
-                   "the explicit scheme needs the platen's rate: loading.inertial_number > 0 or "
-                   "loading.axial_strain_rate > 0");
+    ctx.fail_given(
+        ctx.given("loading.inertial_number") ? "loading.inertial_number" : "solver.scheme",
+        "the explicit scheme needs the platen's rate: loading.inertial_number > 0 or "
+        "loading.axial_strain_rate > 0");
   if (s.solver.max_rupture_passes > 0)
     refuse("solver.max_rupture_passes", "bonds break inside the VEs' dynamics (set it to 0)");
   if (s.solver.rupture_overshoot > 0.0) refuse("solver.rupture_overshoot", "no rupture passes");

@@ -13,7 +13,7 @@ CurveCsvWriter::CurveCsvWriter(const std::string& path, const std::vector<CurveR
   }
   file_ = std::fopen(path.c_str(), "wx");
   if (file_ == nullptr) throw std::runtime_error("cannot create the curve file " + path);
-  std::fprintf(file_, "%s%s\n", header, dynamics ? dynamics_header : "");
+  std::fprintf(file_, "%s%s\n", header, dynamics ? kDynamicsHeader : "");
   for (const CurveRow& row : previous) write(row);
   std::fflush(file_);
 }

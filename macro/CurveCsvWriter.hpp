@@ -20,7 +20,7 @@ class CurveCsvWriter : public BiaxialObserver {
       "implicit_evaluations,implicit_iterations,fallbacks,avalanches";
   /// The explicit scheme's further columns (CurveRow's energies; newton_iterations is then
   /// the row's macro steps).
-  static constexpr const char* dynamics_header =
+  static constexpr const char* kDynamicsHeader =
       ",time,kinetic_energy,ve_kinetic_energy,external_work,internal_work";
 
   /// Throws std::runtime_error naming the path if it exists or cannot be created. With

@@ -32,7 +32,7 @@ void ExplicitSettings::validate() const {
 /// row.
 struct ExplicitDynamics::Step {
   Eigen::VectorXd u, v, a, f_int, f_ext, f_boundary, mass;
-  std::vector<PetscInt> fixed;          ///< the Dirichlet dofs
+  std::vector<PetscInt> fixed;                ///< the Dirichlet dofs
   Eigen::VectorXd fixed_at_zero, fixed_rate;  ///< their values at strain 0 and per unit strain
   std::vector<Tensor2> F;
   std::vector<PointResponse> responses;
@@ -79,8 +79,8 @@ void ExplicitDynamics::begin(MaterialPoints& points, MacroState& state) const {
   DynamicState& d = state.dynamics;
   if (settings_.time_step > m.stable_step)
     throw TimeStepError("solver.time_step = " + std::to_string(settings_.time_step) +
-                                " s is above the stable limit " + std::to_string(m.stable_step) +
-                                " s of the mesh (2/omega_max with the lumped mass)");
+                        " s is above the stable limit " + std::to_string(m.stable_step) +
+                        " s of the mesh (2/omega_max with the lumped mass)");
   d.time_step = settings_.time_step > 0.0 ? settings_.time_step : settings_.safety * m.stable_step;
   d.density = m.density;
   d.next_output = settings_.output_interval;
@@ -111,9 +111,9 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   for (std::size_t gp = 0; gp < s.responses.size(); ++gp) {
     const PointResponse& r = s.responses[gp];
     if (!r.ok)
-      throw std::runtime_error("explicit step " + std::to_string(d.macro_steps + 1) + " (t = " +
-                               std::to_string(t) + " s): gp " + std::to_string(gp) + ": " +
-                               r.failure);
+      throw std::runtime_error("explicit step " + std::to_string(d.macro_steps + 1) +
+                               " (t = " + std::to_string(t) + " s): gp " + std::to_string(gp) +
+                               ": " + r.failure);
     s.dem_steps += r.stats.dem_steps;
   }
   s.advances += static_cast<std::int64_t>(s.responses.size());
@@ -156,8 +156,8 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
   row.kinetic_energy = 0.5 * s.v.dot(s.mass.cwiseProduct(s.v));
   const EquilibriumProblem& problem = test_.problem();
   for (std::size_t gp = 0; gp < s.responses.size(); ++gp)
-    row.ve_kinetic_energy += s.responses[gp].stats.kinetic_energy_density *
-                             s.F[gp].determinant() * problem.geometry(int(gp / 4))[gp % 4].weight;
+    row.ve_kinetic_energy += s.responses[gp].stats.kinetic_energy_density * s.F[gp].determinant() *
+                             problem.geometry(int(gp / 4))[gp % 4].weight;
   row.external_work = d.external_work;
   row.internal_work = d.internal_work;
   state.axial_strain = row.axial_strain;
@@ -182,8 +182,9 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
   const StructuredMesh& mesh = test_.mesh();
   if (points.size() != static_cast<std::size_t>(mesh.gauss_point_count()) ||
       state.displacements.size() != static_cast<std::size_t>(mesh.dof_count()))
-    throw std::invalid_argument("ExplicitDynamics: the points or the start state do not fit "
-                                "the mesh");
+    throw std::invalid_argument(
+        "ExplicitDynamics: the points or the start state do not fit "
+        "the mesh");
   if (!state.dynamics.started()) begin(points, state);
   const DynamicState& d = state.dynamics;
   Step s;
@@ -210,8 +211,8 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
     observer.on_step({row, state, mesh, s.u, s.F, s.responses, NewtonReport{}});
   }
   status.outcome = RunOutcome::completed;
-  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) +
-                   " in " + std::to_string(d.macro_steps) + " explicit steps";
+  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) + " in " +
+                   std::to_string(d.macro_steps) + " explicit steps";
   observer.on_stop(status);
   return status;
 }

@@ -42,12 +42,12 @@ struct TimeStepError : std::invalid_argument {
 
 /// Settings of the explicit scheme (the scene's loading.* rate keys and solver.time_step_*).
 struct ExplicitSettings {
-  double strain_rate = 0.0;         ///< ε̇ after the start, 1/s, > 0
-  double ramp_strain = 1.0e-3;      ///< axial strain over which the rate rises (PlatenRamp)
-  double safety = 0.5;              ///< dt = safety · 2/ω_max, in (0, 1]
-  double time_step = 0.0;           ///< s; > 0: this step, refused above 2/ω_max
-  double output_interval = 5.0e-4;  ///< axial strain between curve rows, > 0
-  double solid_density = 2650.0;    ///< ρ_s, kg/m³
+  double strain_rate = 0.0;           ///< ε̇ after the start, 1/s, > 0
+  double ramp_strain = 1.0e-3;        ///< axial strain over which the rate rises (PlatenRamp)
+  double safety = 0.5;                ///< dt = safety · 2/ω_max, in (0, 1]
+  double time_step = 0.0;             ///< s; > 0: this step, refused above 2/ω_max
+  double output_interval = 5.0e-4;    ///< axial strain between curve rows, > 0
+  double solid_density = 2650.0;      ///< ρ_s, kg/m³
   double equilibrium_ratio = 1.0e-2;  ///< largest inertia ratio of a row in equilibrium
 
   /// Throws std::invalid_argument naming the first bad field.

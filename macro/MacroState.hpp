@@ -64,14 +64,14 @@ struct CurveRow {
 /// velocities, accelerations and forces of the last macro step, its time step and the sums it
 /// carries (empty vectors and zeros under the implicit scheme).
 struct DynamicState {
-  std::vector<double> velocities, accelerations;  ///< per dof, at the last macro step
-  std::vector<double> internal_force;             ///< f_int per dof, at the last macro step
-  std::vector<double> boundary_force;             ///< f_ext + support reactions, per dof
-  double time = 0.0;                              ///< s
-  double time_step = 0.0;                         ///< s, fixed at the start of the run
-  double density = 0.0;                           ///< kg/m³ of the specimen, fixed at the start
+  std::vector<double> velocities, accelerations;    ///< per dof, at the last macro step
+  std::vector<double> internal_force;               ///< f_int per dof, at the last macro step
+  std::vector<double> boundary_force;               ///< f_ext + support reactions, per dof
+  double time = 0.0;                                ///< s
+  double time_step = 0.0;                           ///< s, fixed at the start of the run
+  double density = 0.0;                             ///< kg/m³ of the specimen, fixed at the start
   double external_work = 0.0, internal_work = 0.0;  ///< J/m since the start
-  double next_output = 0.0;                       ///< axial strain of the next curve row
+  double next_output = 0.0;                         ///< axial strain of the next curve row
   std::int64_t macro_steps = 0;
   [[nodiscard]] bool started() const { return time_step > 0.0; }
 };

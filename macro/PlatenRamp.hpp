@@ -31,7 +31,8 @@ class PlatenRamp {
   /// d²ε/dt² at t.
   [[nodiscard]] double acceleration(double t) const {
     if (t >= ramp_time_) return 0.0;
-    return rate_ * 0.5 * std::numbers::pi / ramp_time_ * std::sin(std::numbers::pi * t / ramp_time_);
+    return rate_ * 0.5 * std::numbers::pi / ramp_time_ *
+           std::sin(std::numbers::pi * t / ramp_time_);
   }
   [[nodiscard]] double ramp_time() const { return ramp_time_; }
 

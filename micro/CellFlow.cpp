@@ -31,7 +31,8 @@ double fluctuation_kinetic_energy(const VolumeElement& ve) {
   for (std::size_t k = 0; k < g.size(); ++k) {
     const Eigen::Vector2d u = H * Eigen::Vector2d(g.vx[k], g.vy[k]);
     const double m = ve.mass(k);
-    energy += 0.5 * m * (u.squaredNorm() + 0.5 * g.radius[k] * g.radius[k] * g.omega[k] * g.omega[k]);
+    energy +=
+        0.5 * m * (u.squaredNorm() + 0.5 * g.radius[k] * g.radius[k] * g.omega[k] * g.omega[k]);
   }
   return energy;
 }
@@ -50,8 +51,9 @@ VeResponse advance_cell(VolumeElement& ve, const Eigen::Matrix2d& L, double dt,
   if (!L.allFinite() || !(dt > 0.0) || !std::isfinite(dt))
     return failed("advance: the velocity gradient is not finite or dt <= 0");
   if (s.integrator != Integrator::gear)
-    return failed("advance: the explicit scheme needs dem.integrator gear (FIRE's time is "
-                  "fictitious)");
+    return failed(
+        "advance: the explicit scheme needs dem.integrator gear (FIRE's time is "
+        "fictitious)");
   if (s.time_step_factor >= max_time_step_factor(contact))
     return failed("advance: time_step_factor " + std::to_string(s.time_step_factor) +
                   " is at or beyond the Gear stability limit");
@@ -74,8 +76,7 @@ VeResponse advance_cell(VolumeElement& ve, const Eigen::Matrix2d& L, double dt,
     stepper.step(ve, forces, Q * ve.cell);
     if (!forces.stress().allFinite() || !ve.cell.allFinite()) {
       r.dem_steps = k + 1;
-      return failed("advance: non-finite stress or cell (DEM step " + std::to_string(k + 1) +
-                    ")");
+      return failed("advance: non-finite stress or cell (DEM step " + std::to_string(k + 1) + ")");
     }
   }
   forces.store_contacts();

@@ -76,7 +76,6 @@ class EquilibriumTest {
   double stress_floor_, force_floor_;
 };
 
-
 /// Number of ramp steps of an increment of size |ΔF − I|.
 std::int64_t ramp_steps(const VolumeElement& ve, const DynamicsSettings& s, double size,
                         double mean_stress, double dt, double kn) {

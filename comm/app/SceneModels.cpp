@@ -130,10 +130,11 @@ macro::ExplicitSettings explicit_settings(const config::Scene& scene) {
   macro::ExplicitSettings s;
   const config::LoadingParams& l = scene.loading;
   // I = ε̇·⟨a⟩·√(ρ/σ3): the grains' inertial number under the specimen's mean rate.
-  s.strain_rate = l.axial_strain_rate > 0.0
-                      ? l.axial_strain_rate
-                      : l.inertial_number / (scene.grains.mean_radius *
-                                             std::sqrt(scene.grains.density / l.confining_pressure));
+  s.strain_rate =
+      l.axial_strain_rate > 0.0
+          ? l.axial_strain_rate
+          : l.inertial_number /
+                (scene.grains.mean_radius * std::sqrt(scene.grains.density / l.confining_pressure));
   s.ramp_strain = l.rate_ramp_strain;
   s.safety = scene.solver.time_step_safety;
   s.time_step = scene.solver.time_step;

@@ -15,7 +15,7 @@ macro::PointResponse sample_response() {
   r.piola << 0.1, 0.2, 0.3, std::numeric_limits<double>::max();
   for (int i = 0; i < 16; ++i) r.tangent(i / 4, i % 4) = 1e9 / (i + 1);
   r.has_tangent = true;
-  r.stats = {0.242, 3.05, 2.9,   123456789012LL, 1e-5, 4321,  false,
+  r.stats = {0.242, 3.05, 2.9,   123456789012LL, 1e-5, 4321,   false,
              0.125, 17,   false, true,           true, 1.0625, 2.5e-3};
   return r;
 }

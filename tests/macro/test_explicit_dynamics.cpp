@@ -71,8 +71,9 @@ TEST(StableStep, TheElementBoundIsBelowTheAssembledMeshLimitAndAStepAboveItIsRef
   }
   const Eigen::VectorXd m = lumped_mass(mesh, rho).cwiseSqrt().cwiseInverse();
   const Eigen::MatrixXd S = m.asDiagonal() * K * m.asDiagonal();
-  const double omega = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff());
-  EXPECT_LE(limit, 2.0 / omega);         // the bound is safe ...
+  const double omega =
+      std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff());
+  EXPECT_LE(limit, 2.0 / omega);          // the bound is safe ...
   EXPECT_GT(limit, 0.5 * (2.0 / omega));  // ... and not far below the mesh's own limit
   // A run asked for a step above the limit is refused before its first step.
   ExplicitSettings x;
@@ -134,8 +135,8 @@ TEST(ExplicitDynamics, ExternalWorkIsInternalPlusKineticEnergy) {
   double worst = 0.0, worst_closed_form = 0.0, kinetic = 0.0;
   RowProbe probe([&](const StepSnapshot& snap) {
     const CurveRow& r = snap.row;
-    worst = std::max(worst, std::abs(r.external_work - r.internal_work - r.kinetic_energy) /
-                                r.external_work);
+    worst = std::max(
+        worst, std::abs(r.external_work - r.internal_work - r.kinetic_energy) / r.external_work);
     kinetic = std::max(kinetic, r.kinetic_energy);
     // The internal work in closed form: ½ε:C:ε − σ3 (J − 1) per unit reference volume.
     double closed = 0.0;
@@ -147,8 +148,8 @@ TEST(ExplicitDynamics, ExternalWorkIsInternalPlusKineticEnergy) {
                             sigma3 * (F.determinant() - 1.0);
       closed += energy * test.problem().geometry(int(gp / 4))[gp % 4].weight;
     }
-    worst_closed_form = std::max(worst_closed_form, std::abs(r.internal_work - closed) /
-                                                        std::abs(r.external_work));
+    worst_closed_form =
+        std::max(worst_closed_form, std::abs(r.internal_work - closed) / std::abs(r.external_work));
   });
   ExplicitDynamics(test, x).run(points, probe);
   EXPECT_LT(worst, 1e-3);

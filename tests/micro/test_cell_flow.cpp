@@ -1,7 +1,6 @@
 // The explicit scheme's micro step (micro/CellFlow.hpp): a VE advanced under a velocity gradient
 // in several calls against the same VE stepped alone, the cell's path, the step count, failures.
 #include "MicroTestSupport.hpp"
-
 #include "micro/CellFlow.hpp"
 #include "micro/DemStepper.hpp"
 #include "micro/QuasiStaticDriver.hpp"
@@ -9,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <cstring>
 
 namespace csm::micro {
@@ -21,6 +22,13 @@ Eigen::Matrix2d band_gradient(double rate) {
   return L;
 }
 
+/// The bit patterns of a 2×2 matrix, to compare bit for bit (−0 against 0 included).
+std::array<std::uint64_t, 4> bits(const Eigen::Matrix2d& m) {
+  std::array<std::uint64_t, 4> out{};
+  std::memcpy(out.data(), m.data(), sizeof out);
+  return out;
+}
+
 template <class V>
 bool same_bits(const V& a, const V& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(a[0]) * a.size()) == 0;
@@ -28,14 +36,14 @@ bool same_bits(const V& a, const V& b) {
 
 bool same_state(const VolumeElement& a, const VolumeElement& b) {
   const GrainArrays &g = a.grains, &h = b.grains;
-  return std::memcmp(a.cell.data(), b.cell.data(), sizeof(double) * 4) == 0 &&
-         same_bits(g.sx, h.sx) && same_bits(g.sy, h.sy) && same_bits(g.vx, h.vx) &&
-         same_bits(g.vy, h.vy) && same_bits(g.ax, h.ax) && same_bits(g.by, h.by) &&
-         same_bits(g.theta, h.theta) && same_bits(g.omega, h.omega) &&
+  return bits(a.cell) == bits(b.cell) && same_bits(g.sx, h.sx) && same_bits(g.sy, h.sy) &&
+         same_bits(g.vx, h.vx) && same_bits(g.vy, h.vy) && same_bits(g.ax, h.ax) &&
+         same_bits(g.by, h.by) && same_bits(g.theta, h.theta) && same_bits(g.omega, h.omega) &&
          same_bits(g.beta, h.beta) && same_bits(a.contacts.i, b.contacts.i) &&
          same_bits(a.contacts.j, b.contacts.j) && same_bits(a.contacts.bonded, b.contacts.bonded) &&
-         same_bits(a.contacts.ft, b.contacts.ft) && same_bits(a.contacts.moment, b.contacts.moment) &&
-         a.broken_bonds == b.broken_bonds && a.steps == b.steps;
+         same_bits(a.contacts.ft, b.contacts.ft) &&
+         same_bits(a.contacts.moment, b.contacts.moment) && a.broken_bonds == b.broken_bonds &&
+         a.steps == b.steps;
 }
 
 /// The scene's damping and step, bonds breaking in the dynamics.
@@ -72,12 +80,11 @@ TEST(CellFlow, AdvancesSplitOverCallsGiveTheBitsOfTheVeSteppedAlone) {
   forces.store_contacts();
 
   EXPECT_TRUE(same_state(point.committed(), alone));
-  EXPECT_EQ(std::memcmp(last.cauchy.data(), forces.stress().data(), sizeof(double) * 4), 0);
+  EXPECT_EQ(bits(last.cauchy), bits(forces.stress()));
   // The rupture path ran: 3 % of shortening breaks bonds of this VE inside the dynamics.
   EXPECT_GT(point.committed().broken_bonds, prepared.broken_bonds);
   EXPECT_GT(last.kinetic_energy_density, 0.0);
-  EXPECT_DOUBLE_EQ(last.kinetic_energy_density,
-                   fluctuation_kinetic_energy(alone) / alone.area());
+  EXPECT_DOUBLE_EQ(last.kinetic_energy_density, fluctuation_kinetic_energy(alone) / alone.area());
 }
 
 TEST(CellFlow, TheCellFollowsTheExponentialOfTheVelocityGradient) {
@@ -111,7 +118,8 @@ TEST(CellFlow, EqualStepsNoLongerThanTheStableStepLandOnDt) {
   const VeResponse r = point.advance(Eigen::Matrix2d::Zero(), 2.5 * h);
   ASSERT_TRUE(r.converged);
   EXPECT_EQ(r.dem_steps, 3);
-  EXPECT_NEAR(point.committed().time - testing::prepared_ve().time, 2.5 * h, 1e-9 * h);  // the time sums round at the preparation time
+  // The time sums round at the prepared VE's own time.
+  EXPECT_NEAR(point.committed().time - testing::prepared_ve().time, 2.5 * h, 1e-9 * h);
 }
 
 TEST(CellFlow, BadGradientsStepsAndFireAreFailuresNotNaN) {
