@@ -150,7 +150,9 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - s.row_start).count();
   row.dem_steps = s.dem_steps;
   row.dem_evaluations = s.advances;
-  row.residual_ratio = s.largest_ratio;
+  // The row's own state's ratio, as tools/check_equilibrium recomputes it from fields.h5; the
+  // row is in equilibrium only when every macro step since the last row was.
+  row.residual_ratio = out_of_balance(s.f_int, s.f_ext, s.fixed).ratio();
   row.equilibrium = s.largest_ratio <= settings_.equilibrium_ratio ? 1 : 0;
   row.time = d.time;
   row.kinetic_energy = 0.5 * s.v.dot(s.mass.cwiseProduct(s.v));

@@ -18,10 +18,10 @@
 /// above the limit. Both are fixed for the run and kept in its checkpoints.
 ///
 /// A curve row every output_interval of axial strain: the measures of the implicit rows, with
-/// the platen reaction f_int − f_ext + M·a, the largest out-of-balance ratio ‖R_free‖/
-/// ‖f_boundary‖ (here the inertia force M·a) over the row's macro steps, the energies, and the
-/// macro steps (newton_iterations column), DEM steps and gp advances since the last row. A row
-/// is in equilibrium when that ratio is at most equilibrium_ratio.
+/// the platen reaction f_int − f_ext + M·a, the out-of-balance ratio ‖R_free‖/‖f_boundary‖ of
+/// its state (here the inertia force M·a), the energies, and the macro steps (newton_iterations
+/// column), DEM steps and gp advances since the last row. A row is in equilibrium when that
+/// ratio is at most equilibrium_ratio at every macro step since the last row.
 #include "macro/BiaxialObserver.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/MacroState.hpp"
