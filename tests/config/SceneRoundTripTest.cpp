@@ -44,7 +44,7 @@ TEST(SceneRoundTripDoubles, EveryKeyIsWritten) {
     const std::string leaf = path.substr(path.rfind('.') + 1);
     EXPECT_NE(text.find(leaf + ":"), std::string::npos) << path;
   }
-  EXPECT_EQ(scene_key_paths().size(), 77u);  // name + 76 keys in 13 sections
+  EXPECT_EQ(scene_key_paths().size(), 84u);  // name + 83 keys in 13 sections
 }
 
 }  // namespace
