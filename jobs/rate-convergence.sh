@@ -28,3 +28,10 @@ for I in "${numbers[@]}"; do
   columns+=("$dir:I = $I")
 done
 /usr/bin/python3 "$(dirname "$0")/rate_convergence_table.py" "${columns[@]}"
+# The last halving figure by figure, with the bands' diagonals (the increment check's tool).
+if [ ${#numbers[@]} -ge 2 ]; then
+  coarse=${numbers[${#numbers[@]}-2]} fine=${numbers[${#numbers[@]}-1]}
+  "$CSM_TOOLS/increment_convergence" "$out/I_$coarse" "$out/I_$fine" \
+    --names "I = $coarse" "I = $fine" --out "$out/post" || [ $? -eq 1 ]  # 1: a figure failed
+  cat "$out/post/increment_convergence.md"
+fi

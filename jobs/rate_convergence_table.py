@@ -26,9 +26,11 @@ def read_rows(path):
 
 
 def band_angle(run, strain_percent):
+    """The band's inclination in the reference configuration, as VALIDATION's figures are."""
     out = os.path.join(run, "post", f"band_{strain_percent:g}")
     done = subprocess.run([os.path.join(TOOLS, "shear_band"), run, "--strain", str(strain_percent),
-                           "--out", out], capture_output=True, text=True)
+                           "--configuration", "reference", "--out", out],
+                          capture_output=True, text=True)
     if done.returncode != 0:
         return None
     with open(os.path.join(out, "shear_band.json"), encoding="utf-8") as stream:

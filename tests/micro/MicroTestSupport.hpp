@@ -23,6 +23,13 @@ inline ContactParameters table1(double nf = 2.0) {
                                                kRadius);
 }
 
+/// F of an axial shortening by `strain` (F22 = 1 − strain), the rest the identity.
+inline Eigen::Matrix2d axial(double strain) {
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) -= strain;
+  return F;
+}
+
 /// A VE of disks at real positions (x, y) with radius r in the cell H, no contacts yet.
 inline VolumeElement disks(const Eigen::Matrix2d& H, const std::vector<Eigen::Vector3d>& xyr) {
   VolumeElement ve;

@@ -15,11 +15,7 @@
 namespace csm::micro {
 namespace {
 
-Eigen::Matrix2d axial(double strain) {
-  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
-  F(1, 1) -= strain;
-  return F;
-}
+using testing::axial;
 
 TangentSettings condensed(bool reuse) {
   TangentSettings t;

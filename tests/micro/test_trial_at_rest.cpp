@@ -14,11 +14,7 @@
 namespace csm::micro {
 namespace {
 
-Eigen::Matrix2d axial(double strain) {
-  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
-  F(1, 1) -= strain;
-  return F;
-}
+using testing::axial;
 
 /// The prepared VE with every grain moving: velocities and higher derivatives of a size a
 /// relaxation leaves behind (reduced units, per second and its powers), varying grain by grain.

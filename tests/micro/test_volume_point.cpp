@@ -30,11 +30,7 @@ bool same_bits(const FlatState& a, const FlatState& b) {
   return true;
 }
 
-Eigen::Matrix2d axial(double strain) {
-  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
-  F(1, 1) -= strain;
-  return F;
-}
+using testing::axial;
 
 Eigen::Matrix2d rotation(double phi) {
   Eigen::Matrix2d R;
