@@ -150,9 +150,8 @@ double BiaxialTest::overshoot_limit(double increment, double minimum) const {
 // The first solve of an attempt, under the overshoot test of its iterates when the scene asks.
 void BiaxialTest::solve_first(SnesNewton& newton, StepAttempt& attempt, const Eigen::VectorXd& u_n,
                               double level_n, double increment, double minimum) const {
-  newton.set_rupture_index_limit(stepping_.overshoot_at_iterates
-                                     ? overshoot_limit(increment, minimum)
-                                     : 0.0);
+  newton.set_rupture_index_limit(
+      stepping_.overshoot_at_iterates ? overshoot_limit(increment, minimum) : 0.0);
   solve_attempt(newton, attempt, u_n, level_n);
   newton.set_rupture_index_limit(0.0);
   attempt.rupture_passes = 0;

@@ -150,14 +150,13 @@ int drive_and_write(const VeOptions& options, const config::Scene& scene) {
   VeCsv csv(fs::path(options.out_dir) / "ve.csv");
   std::optional<TangentCsv> tangents;
   if (options.tangent) tangents.emplace(fs::path(options.out_dir) / "tangent.csv");
-  const DriveOutcome outcome =
-      drive_rows(driven, rows, dynamics_settings(scene), scene.solver.max_rupture_passes,
-                 tangent_settings(scene), options.tangent,
-                 [&](std::size_t step, const DrivenRow& row) {
-                   csv.write(step, row.response);
-                   print_root(progress_line(step, row.response));
-                   if (row.has_tangent) tangents->write(step, row.tangent);
-                 });
+  const DriveOutcome outcome = drive_rows(
+      driven, rows, dynamics_settings(scene), scene.solver.max_rupture_passes,
+      tangent_settings(scene), options.tangent, [&](std::size_t step, const DrivenRow& row) {
+        csv.write(step, row.response);
+        print_root(progress_line(step, row.response));
+        if (row.has_tangent) tangents->write(step, row.tangent);
+      });
   if (outcome.failed) {
     report_error("ve", "row " + std::to_string(outcome.rows) + " of " + options.path_csv +
                            " did not converge: " + outcome.failure + " (ve.csv holds rows 1.." +
