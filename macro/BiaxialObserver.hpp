@@ -74,4 +74,15 @@ class ObserverList : public BiaxialObserver {
   std::vector<BiaxialObserver*> observers_;
 };
 
+/// The end of a run that reached its final strain, under either scheme: the status says so and
+/// how many steps it took (`steps`, e.g. "95 steps"), and the observer hears of it.
+inline RunStatus completed_run(RunStatus status, BiaxialObserver& observer,
+                               const std::string& steps) {
+  status.outcome = RunOutcome::completed;
+  status.message = "reached the final axial strain " + std::to_string(status.state.axial_strain) +
+                   " in " + steps;
+  observer.on_stop(status);
+  return status;
+}
+
 }  // namespace csm::macro

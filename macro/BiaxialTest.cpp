@@ -8,6 +8,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace csm::macro {
 
@@ -201,11 +202,8 @@ RunStatus BiaxialTest::run(MaterialPoints& points, BiaxialObserver& observer,
     observer.on_step(
         {row, state, mesh_, u, newton.deformation_gradients(), newton.responses(), attempt.report});
   }
-  status.outcome = RunOutcome::completed;
-  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) + " in " +
-                   std::to_string(state.step) + " steps";
-  observer.on_stop(status);
-  return status;
+  const std::string steps = std::to_string(state.step) + " steps";
+  return completed_run(std::move(status), observer, steps);
 }
 
 }  // namespace csm::macro

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace csm::macro {
 
@@ -212,11 +213,8 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
     const CurveRow row = record_row(s, state);
     observer.on_step({row, state, mesh, s.u, s.F, s.responses, NewtonReport{}});
   }
-  status.outcome = RunOutcome::completed;
-  status.message = "reached the final axial strain " + std::to_string(state.axial_strain) + " in " +
-                   std::to_string(d.macro_steps) + " explicit steps";
-  observer.on_stop(status);
-  return status;
+  const std::string steps = std::to_string(d.macro_steps) + " explicit steps";
+  return completed_run(std::move(status), observer, steps);
 }
 
 }  // namespace csm::macro
