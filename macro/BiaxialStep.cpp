@@ -2,10 +2,10 @@
 // passes) and its cut-backs, under prescribed platen or path following; what a failed step
 // says. The run around the steps, its measures and its rows are in BiaxialTest.cpp.
 #include "macro/BiaxialTest.hpp"
+#include "macro/ResponseSummary.hpp"
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 
 namespace csm::macro {
@@ -37,13 +37,6 @@ Eigen::VectorXd secant_predictor(const MacroState& state, const Eigen::VectorXd&
   const double last_change =
       state.curve[rows - 1].axial_strain - (rows > 1 ? state.curve[rows - 2].axial_strain : 0.0);
   return u + (level_change / last_change) * (u - previous);
-}
-
-// Four significant digits: std::to_string's fixed six decimals print an increment of 1e-7 as 0.
-std::string significant(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
 }
 
 const char* const kOvershoot = "RUPTURE_OVERSHOOT";
@@ -118,19 +111,12 @@ bool BiaxialTest::cut_for_overshoot(const SnesNewton& newton, MaterialPoints& po
   const bool ended_early = !attempt.report.converged && attempt.report.reason == kOvershoot;
   if (!ended_early) {
     if (!attempt.report.converged) return false;
-    double largest = 0.0;
-    std::size_t where = 0;
-    const std::vector<PointResponse>& responses = newton.responses();
-    for (std::size_t gp = 0; gp < responses.size(); ++gp) {
-      if (responses[gp].stats.largest_rupture_index <= largest) continue;
-      largest = responses[gp].stats.largest_rupture_index;
-      where = gp;
-    }
-    if (largest <= 1.0 + stepping_.rupture_overshoot) return false;
+    const LargestRuptureIndex largest = largest_rupture_index(newton.responses());
+    if (largest.zeta <= 1.0 + stepping_.rupture_overshoot) return false;
     attempt.report.converged = false;
     attempt.report.reason = kOvershoot;
-    attempt.report.failure = "gp " + std::to_string(where) + " has a bond at zeta " +
-                             significant(largest) + " > 1 + rupture_overshoot " +
+    attempt.report.failure = "gp " + std::to_string(largest.gp) + " has a bond at zeta " +
+                             significant(largest.zeta) + " > 1 + rupture_overshoot " +
                              significant(stepping_.rupture_overshoot);
   }
   points.rollback();

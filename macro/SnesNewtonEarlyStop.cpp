@@ -1,10 +1,10 @@
-// SnesNewton's early stops: a solve that its recent residuals say cannot converge within the cap
+// SnesNewton's early stops: a solve whose best residual has stopped improving
 // (NewtonSettings::stagnation_window), and an iterate that overloads a bond past the limit of
 // the rupture overshoot (NewtonSettings::rupture_index_limit).
+#include "macro/ResponseSummary.hpp"
 #include "macro/SnesNewton.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <string>
 
 namespace csm::macro {
@@ -12,12 +12,6 @@ namespace csm::macro {
 namespace {
 /// The fraction of the best residual that m iterations must improve on to count as progress.
 constexpr double kStagnation = 0.9;
-
-std::string significant(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
 }  // namespace
 
 // The stagnation test watches the best residual ratio so far, b_k = min(r_0..r_k), over the last
@@ -31,13 +25,12 @@ std::string significant(double x) {
 bool SnesNewton::stops_early(const OutOfBalance& balance) {
   const int k = static_cast<int>(iterates_.size()) - 1;
   if (settings_.rupture_index_limit > 0.0) {
-    for (std::size_t gp = 0; gp < responses_.size(); ++gp) {
-      const double zeta = responses_[gp].stats.largest_rupture_index;
-      if (zeta <= settings_.rupture_index_limit) continue;
+    const LargestRuptureIndex largest = largest_rupture_index(responses_);
+    if (largest.zeta > settings_.rupture_index_limit) {
       early_reason_ = "RUPTURE_OVERSHOOT";
-      early_failure_ = "gp " + std::to_string(gp) + " has a bond at zeta " + significant(zeta) +
-                       " > " + significant(settings_.rupture_index_limit) + " at iterate " +
-                       std::to_string(k);
+      early_failure_ =
+          "gp " + std::to_string(largest.gp) + " has a bond at zeta " + significant(largest.zeta) +
+          " > " + significant(settings_.rupture_index_limit) + " at iterate " + std::to_string(k);
       return true;
     }
   }
