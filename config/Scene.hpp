@@ -31,7 +31,7 @@ enum class LocalisationTrigger { none, weak_element, distinct_seeds };
 /// DEM time integration: Gear predictor-corrector dynamics, or FIRE minimisation.
 enum class Integrator { gear, fire };
 /// Where a VE trial of a load step starts: the committed state, or the step's last trial.
-enum class TrialStart { committed, last_trial };
+enum class TrialStart { committed, last_trial, predicted };
 /// How a VE evaluation reaches equilibrium: dynamic relaxation, the implicit increment, or the
 /// implicit increment with the dynamic relaxation as its fallback (`auto`).
 enum class DemSolver { dynamic, implicit, automatic };
@@ -61,7 +61,7 @@ constexpr std::array<std::string_view, 2> kLoadingTestNames{"compression", "exte
 constexpr std::array<std::string_view, 2> kPlatenNames{"smooth", "rough"};
 constexpr std::array<std::string_view, 3> kTriggerNames{"none", "weak_element", "distinct_seeds"};
 constexpr std::array<std::string_view, 2> kIntegratorNames{"gear", "fire"};
-constexpr std::array<std::string_view, 2> kTrialStartNames{"committed", "last_trial"};
+constexpr std::array<std::string_view, 3> kTrialStartNames{"committed", "last_trial", "predicted"};
 constexpr std::array<std::string_view, 3> kDemSolverNames{"dynamic", "implicit", "auto"};
 constexpr std::array<std::string_view, 3> kTangentKindNames{"numerical", "contact", "condensed"};
 constexpr std::array<std::string_view, 2> kSchemeNames{"forward", "central"};

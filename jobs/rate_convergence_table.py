@@ -5,7 +5,9 @@ rate, whether it moved within the bound (peak 2 %, strain at the peak 0.1 % of s
 over 5-7 % 3 %, broken bonds at 0.75 / 1 / 2.2 % 5 %, band angle at 4 / 7 % max(2 deg, the
 band's angular resolution)). Also the largest kinetic-energy ratio (mesh + VEs over the external
 work, after the rate's start), the largest out-of-balance ratio before the peak, and the cost.
-    usage: rate_convergence_table.py RUN_DIR[:LABEL] ...   (fastest first)"""
+With --plot, also the trade as a figure: peak and plateau against I (LABEL "I = <value>"), and
+the wall time of the rows.
+    usage: rate_convergence_table.py [--plot PNG] RUN_DIR[:LABEL] ...   (fastest first)"""
 import csv
 import json
 import os
@@ -78,9 +80,39 @@ def moved(a, b, kind):
     return f"{100 * change:+.1f} %", abs(change) <= bound
 
 
+def plot_trade(summaries, path):
+    """Peak and plateau q against I (log scale), the rows' wall time on the right axis."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rate = [float(label.split("=")[-1]) for label, _ in summaries]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    ax.plot(rate, [s["peak"] / 1e6 for _, s in summaries], "o-", label="peak q")
+    plateau = [(r, s["plateau"] / 1e6) for r, (_, s) in zip(rate, summaries) if s["plateau"]]
+    if plateau:
+        ax.plot(*zip(*plateau), "s-", label="plateau q (5-7 %)")
+    ax.set_xscale("log")
+    ax.set_xlabel("inertial number I of the loading")
+    ax.set_ylabel("q (MPa)")
+    cost = ax.twinx()
+    cost.plot(rate, [s["wall_s"] for _, s in summaries], "k^--", label="wall time (right)")
+    cost.set_yscale("log")
+    cost.set_ylabel("wall time of the rows (s)")
+    lines = ax.get_legend_handles_labels()[0] + cost.get_legend_handles_labels()[0]
+    ax.legend(lines, [line.get_label() for line in lines], loc="upper right")
+    ax.set_title("FBS02 under the explicit scheme: the rate's trade")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def main(args):
+    plot = None
+    if args[:1] == ["--plot"]:
+        plot, args = args[1], args[2:]
     runs = [(a.split(":")[0], a.split(":")[1] if ":" in a else a) for a in args]
     summaries = [(label, summarize(run)) for run, label in runs]
+    if plot:
+        plot_trade(summaries, plot)
     quantities = [("peak q (MPa)", "peak", "peak", lambda v: f"{v / 1e6:.2f}"),
                   ("strain at peak", "strain_at_peak", "strain", lambda v: f"{100 * v:.3f} %"),
                   ("plateau 5-7 % (MPa)", "plateau", "plateau", lambda v: f"{v / 1e6:.2f}")]

@@ -4,6 +4,7 @@ add_library(csm_micro
   ContactForces.cpp
   ContactParameters.cpp
   CondensedTangent.cpp
+  RelaxedFluctuations.cpp
   ContactLinearisation.cpp
   ContactTangent.cpp
   GrainLu.cpp

@@ -17,9 +17,12 @@ namespace csm::micro {
 /// (implicit_increment), or, with VeSolver::automatic, by the implicit increment and, where it
 /// does not converge, by dynamic relaxation from the same start state (and list): the response
 /// then has path fallback, the implicit corrections spent and the DEM steps of the relaxation.
+/// A predicted `fluctuation` (drive_to) guides the dynamic relaxation; the implicit increment
+/// does not use it.
 VeResponse solve_increment(VolumeElement& ve, const Eigen::Matrix2d& F,
                            const ContactParameters& contact, const DynamicsSettings& dynamics,
                            GrainLu& factors, const StressControl* control = nullptr,
-                           NeighbourList* list = nullptr);
+                           NeighbourList* list = nullptr,
+                           const Eigen::VectorXd* fluctuation = nullptr);
 
 }  // namespace csm::micro

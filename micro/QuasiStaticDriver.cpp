@@ -88,6 +88,18 @@ std::int64_t ramp_steps(const VolumeElement& ve, const DynamicsSettings& s, doub
                                 static_cast<std::int64_t>(std::min(n, 1.0e15)));
 }
 
+/// Sets the grains moving by `change` (ds, dθ per grain) over `duration`; the higher Gear
+/// derivatives start at zero, as from rest.
+void move_along(GrainArrays& g, const Eigen::VectorXd& change, double duration) {
+  g.stop();
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(3 * i);
+    g.vx[i] = change(row) / duration;
+    g.vy[i] = change(row + 1) / duration;
+    g.omega[i] = change(row + 2) / duration;
+  }
+}
+
 VeResponse failed(VeResponse r, std::string why) {
   r.converged = false;
   r.failure = std::move(why);
@@ -150,7 +162,8 @@ std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eig
 }
 
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
-                    const DynamicsSettings& s, const StressControl* control, NeighbourList* list) {
+                    const DynamicsSettings& s, const StressControl* control, NeighbourList* list,
+                    const Eigen::VectorXd* fluctuation) {
   const auto start = std::chrono::steady_clock::now();
   VeResponse r;
   const auto finish = [&](VeResponse out) {
@@ -178,6 +191,8 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     return finish(failed(r, "the ramp of this increment needs " + std::to_string(n_ramp) +
                                 " DEM steps, beyond max_steps = " + std::to_string(s.max_steps)));
   }
+  const bool predicted = fluctuation != nullptr && s.integrator == Integrator::gear;
+  if (predicted) move_along(ve.grains, *fluctuation, static_cast<double>(n_ramp) * dt);
   DemStepper stepper(ve, s, dt, dt_unit);
   Eigen::Matrix2d F_servo = ve.deformation_gradient();
   EquilibriumTest equilibrium(s, control, forces.stress(), skeleton_stress_floor(contact.kn),
@@ -188,6 +203,7 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     Eigen::Matrix2d H = ramp.at(std::min(1.0, static_cast<double>(k) / n_ramp));
     if (control) H = servo_cell(H, *control, forces.stress(), ve.reference_cell, F_servo);
     stepper.step(ve, forces, H);
+    if (predicted && k == n_ramp) ve.grains.stop();
     if (!finite(forces.stress()) || !ve.cell.allFinite()) {
       r.dem_steps = k;
       return finish(failed(

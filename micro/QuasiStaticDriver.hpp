@@ -65,12 +65,16 @@ std::optional<std::string> inadmissible_trial(const VolumeElement& ve, const Eig
 
 /// Drives `ve` to F·H0 and holds it to equilibrium. Components under `control` follow their
 /// servo instead of F. With `list`, the run starts from that Verlet list of the VE's grains
-/// (ContactForces) and leaves its last one there; a failed run may leave it empty. Never throws
-/// on physics: a failure comes back in the response, at once (no DEM step, `ve` untouched)
-/// for an inadmissible trial or when the ramp alone would exceed max_steps.
+/// (ContactForces) and leaves its last one there; a failed run may leave it empty. With
+/// `fluctuation` (3 per grain: the reduced position change ds and the rotation dθ predicted at
+/// F, as grain_fluctuation_rates·dF), a Gear run starts the grains moving along it at the
+/// ramp's pace, ds/(n_ramp·dt), and stops them where the ramp ends: grains that follow the
+/// linearised response arrive near their balance instead of lagging the cell from rest. Never
+/// throws on physics: a failure comes back in the response, at once (no DEM step, `ve`
+/// untouched) for an inadmissible trial or when the ramp alone would exceed max_steps.
 VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactParameters& contact,
                     const DynamicsSettings& dynamics, const StressControl* control = nullptr,
-                    NeighbourList* list = nullptr);
+                    NeighbourList* list = nullptr, const Eigen::VectorXd* fluctuation = nullptr);
 
 /// Fills σ, P (at the VE's F), e, Z, Zc, broken bonds and the unbalanced force ratio of `r`
 /// from the VE and the forces of its last compute().

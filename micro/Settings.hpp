@@ -7,9 +7,12 @@ namespace csm::micro {
 /// DEM time integration: Gear predictor-corrector dynamics, or FIRE quasi-static minimisation.
 enum class Integrator : int { gear = 0, fire = 1 };
 /// Where a trial of a load step starts: from the committed state (every Newton iterate is
-/// independent of the others), or from the step's last trial (bonds broken by an earlier
-/// iterate stay broken, so ruptures cannot flip from one iterate to the next).
-enum class TrialStart : int { committed = 0, last_trial = 1 };
+/// independent of the others), from the step's last trial (bonds broken by an earlier
+/// iterate stay broken, so ruptures cannot flip from one iterate to the next), or from the
+/// committed state with its grains moving along the linearised fluctuation X:ΔF of the
+/// committed state during the ramp (a function of the committed state and F, as `committed`;
+/// VolumePoint.hpp).
+enum class TrialStart : int { committed = 0, last_trial = 1, predicted = 2 };
 /// How an evaluation reaches equilibrium: dynamic relaxation (ramp and hold of DEM steps), the
 /// implicit increment (ImplicitIncrement.hpp), or the implicit increment with the dynamic
 /// relaxation from the same start where it does not converge (`auto` in a scene).

@@ -6,6 +6,7 @@
 #include "micro/ContactTangent.hpp"
 #include "micro/IncrementSolver.hpp"
 #include "micro/QuasiStaticDriver.hpp"
+#include "micro/RelaxedFluctuations.hpp"
 #include "micro/RuptureIndices.hpp"
 
 #include <algorithm>
@@ -56,7 +57,11 @@ VeResponse VolumePoint::evaluate(const Eigen::Matrix2d& F, bool want_tangent) {
     NeighbourList list = from_trial || after_rupture
                              ? std::move(trial_list_)
                              : (step_start_ ? step_start_list_ : committed_list_);
-    r = relax(trial, F, list);
+    const bool predicted = dynamics_.trial_start == TrialStart::predicted && !from_trial &&
+                           !after_rupture && !step_start_;
+    const std::optional<Eigen::VectorXd> fluctuation =
+        predicted ? predicted_fluctuation(F) : std::nullopt;
+    r = relax(trial, F, list, fluctuation ? &*fluctuation : nullptr);
     if (dynamics_.hold_ruptures && r.converged) {
       const std::vector<double> zeta = rupture_indices(trial, contact_);
       r.largest_rupture_index = zeta.empty() ? 0.0 : *std::max_element(zeta.begin(), zeta.end());
@@ -95,9 +100,17 @@ bool VolumePoint::held_past_windows(const VeResponse& r) const {
                             static_cast<std::int64_t>(dynamics_.hold_window);
 }
 
-VeResponse VolumePoint::relax(VolumeElement& ve, const Eigen::Matrix2d& F,
-                              NeighbourList& list) const {
-  return solve_increment(ve, F, contact_, dynamics_, tangent_factors_, nullptr, &list);
+VeResponse VolumePoint::relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list,
+                              const Eigen::VectorXd* fluctuation) const {
+  return solve_increment(ve, F, contact_, dynamics_, tangent_factors_, nullptr, &list, fluctuation);
+}
+
+std::optional<Eigen::VectorXd> VolumePoint::predicted_fluctuation(const Eigen::Matrix2d& F) {
+  if (!committed_rates_) committed_rates_ = grain_fluctuation_rates(committed_, contact_);
+  if (!*committed_rates_) return std::nullopt;
+  const Eigen::Matrix2d dF = F - committed_.deformation_gradient();
+  const Eigen::Vector4d dF_components(dF(0, 0), dF(0, 1), dF(1, 0), dF(1, 1));  // at 2k+l
+  return Eigen::VectorXd(**committed_rates_ * dF_components);
 }
 
 Eigen::Matrix4d VolumePoint::analytical_tangent(const VolumeElement& trial) const {
@@ -178,12 +191,14 @@ std::int64_t VolumePoint::break_overloaded_bonds() {
 
 VeResponse VolumePoint::advance(const Eigen::Matrix2d& L, double dt) {
   rollback();
+  committed_rates_.reset();
   return advance_cell(committed_, L, dt, contact_, dynamics_, &committed_list_);
 }
 
 void VolumePoint::commit() {
   if (!trial_) throw std::logic_error("VolumePoint::commit: no trial to commit");
   committed_ = std::move(*trial_);
+  committed_rates_.reset();
   committed_list_ = std::move(trial_list_);
   rollback();
   avalanche_starts_ = false;

@@ -14,6 +14,14 @@
 /// Serialization carries the committed state and the settings, not the lists. `advance` is the
 /// explicit scheme's: it moves the committed state itself, under a velocity gradient.
 ///
+/// With `dynamics.trial_start: predicted` a trial from the committed state starts its grains
+/// moving along the fluctuation the committed state's condensed stiffness predicts for F,
+/// X:(F − F_c) (RelaxedFluctuations.hpp, drive_to): a VE that responds linearly then ends its
+/// ramp near its balance and holds in a window or two instead of relaxing from the affine
+/// map. X is computed once per committed state, with a fresh LU (a function of that state
+/// alone), and only for trials from it: after a rupture pass or an avalanche the trials start
+/// at rest from their own start, as with `committed`.
+///
 /// With `dynamics.hold_ruptures` the rupture set of a load step is the macro side's: a trial
 /// keeps every bond intact whatever its ζ (an evaluation is a function of the committed state,
 /// F and the step's ruptures), `break_overloaded_bonds` adds the bonds with ζ > 1 at the last
@@ -127,6 +135,7 @@ class VolumePoint {
   void serialize(Archive& ar, unsigned /*version*/) {
     ar& committed_& contact_& dynamics_& tangent_;
     if (Archive::is_loading::value) {
+      committed_rates_.reset();
       rollback();
       avalanche_starts_ = false;
     }
@@ -147,8 +156,14 @@ class VolumePoint {
   bool numerical_tangent(const VolumeElement& trial, const Eigen::Matrix2d& F,
                          const Eigen::Matrix2d& P, VeResponse& r) const;
 
-  /// Drives `ve` (with its Verlet list) to F by the point's solver (IncrementSolver.hpp).
-  VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list) const;
+  /// Drives `ve` (with its Verlet list) to F by the point's solver (IncrementSolver.hpp),
+  /// its grains along `fluctuation` when given.
+  VeResponse relax(VolumeElement& ve, const Eigen::Matrix2d& F, NeighbourList& list,
+                   const Eigen::VectorXd* fluctuation = nullptr) const;
+  /// The predicted change of the committed state's grains at F (3 per grain), or nothing when
+  /// the committed state's grain stiffness is singular; computes X on the first call after a
+  /// commit.
+  std::optional<Eigen::VectorXd> predicted_fluctuation(const Eigen::Matrix2d& F);
 
   /// Whether a trial's relaxation held for more than dynamics.avalanche_windows windows.
   [[nodiscard]] bool held_past_windows(const VeResponse& r) const;
@@ -160,6 +175,9 @@ class VolumePoint {
   [[nodiscard]] VolumeElement with_step_ruptures(VolumeElement from) const;
 
   VolumeElement committed_;
+  /// X of the committed state per grain (grain_fluctuation_rates) for trial_start predicted;
+  /// empty until the first trial asks, and whenever the committed state changes.
+  std::optional<std::optional<Eigen::MatrixXd>> committed_rates_;
   std::optional<VolumeElement> trial_;
   std::vector<std::pair<std::int32_t, std::int32_t>> step_ruptures_;  ///< sorted (i, j)
   // The state this step's trials start from after a rupture pass or an avalanche (and its list).

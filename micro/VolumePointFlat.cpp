@@ -73,7 +73,8 @@ VolumePoint VolumePoint::unflatten(const FlatState& flat) {
              scheme = get("tangent_scheme"), trial_start = get("dynamics_trial_start");
   require(integrator == 0 || integrator == 1, "unflatten: dynamics_integrator must be 0 or 1");
   require(kind >= 0 && kind <= 2, "unflatten: tangent_kind must be 0, 1 or 2");
-  require(trial_start == 0 || trial_start == 1, "unflatten: dynamics_trial_start must be 0 or 1");
+  require(trial_start >= 0 && trial_start <= 2,
+          "unflatten: dynamics_trial_start must be 0, 1 or 2");
   require(scheme == 0 || scheme == 1, "unflatten: tangent_scheme must be 0 or 1");
   p.dynamics_.integrator = static_cast<Integrator>(integrator);
   p.dynamics_.min_steps_per_increment = static_cast<int>(get("dynamics_min_steps_per_increment"));

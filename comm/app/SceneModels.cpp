@@ -1,5 +1,6 @@
 #include "comm/app/SceneModels.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace csm::app {
@@ -84,8 +85,10 @@ micro::DynamicsSettings dynamics_settings(const config::Scene& scene) {
   s.stress_tolerance = d.stress_tolerance;
   s.force_tolerance = d.force_tolerance;
   s.max_steps = d.max_steps;
-  s.trial_start = d.trial_start == config::TrialStart::committed ? micro::TrialStart::committed
-                                                                 : micro::TrialStart::last_trial;
+  // In config::TrialStart's order (kTrialStartNames).
+  constexpr std::array<micro::TrialStart, 3> kTrialStarts{
+      micro::TrialStart::committed, micro::TrialStart::last_trial, micro::TrialStart::predicted};
+  s.trial_start = kTrialStarts[static_cast<std::size_t>(d.trial_start)];
   s.hold_ruptures = scene.solver.max_rupture_passes > 0;
   switch (d.solver) {
     case config::DemSolver::dynamic:
