@@ -6,7 +6,7 @@ over 5-7 % 3 %, broken bonds at 0.75 / 1 / 2.2 % 5 %, band angle at 4 / 7 % max(
 band's angular resolution)). Also the largest kinetic-energy ratio (mesh + VEs over the external
 work, after the rate's start), the largest out-of-balance ratio before the peak, and the cost.
 With --plot, also the trade as a figure: peak and plateau against I (LABEL "I = <value>"), and
-the wall time of the rows.
+the cost as DEM steps per VE (exact, where wall times on a shared machine are not).
     usage: rate_convergence_table.py [--plot PNG] RUN_DIR[:LABEL] ...   (fastest first)"""
 import csv
 import json
@@ -81,7 +81,7 @@ def moved(a, b, kind):
 
 
 def plot_trade(summaries, path):
-    """Peak and plateau q against I (log scale), the rows' wall time on the right axis."""
+    """Peak and plateau q against I (log scale), the DEM steps per VE on the right axis."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -95,11 +95,12 @@ def plot_trade(summaries, path):
     ax.set_xlabel("inertial number I of the loading")
     ax.set_ylabel("q (MPa)")
     cost = ax.twinx()
-    cost.plot(rate, [s["wall_s"] for _, s in summaries], "k^--", label="wall time (right)")
+    cost.plot(rate, [s["dem_steps_per_ve"] for _, s in summaries], "k^--",
+              label="DEM steps per VE (right)")
     cost.set_yscale("log")
-    cost.set_ylabel("wall time of the rows (s)")
+    cost.set_ylabel("DEM steps per VE")
     lines = ax.get_legend_handles_labels()[0] + cost.get_legend_handles_labels()[0]
-    ax.legend(lines, [line.get_label() for line in lines], loc="upper right")
+    ax.legend(lines, [line.get_label() for line in lines], loc="center right")
     ax.set_title("FBS02 under the explicit scheme: the rate's trade")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
