@@ -39,6 +39,7 @@ inline constexpr std::int64_t kCheckpointFormat = 3;
 inline constexpr std::int64_t kUncheckedCheckpointFormat = 2;
 
 class H5Handle;
+struct SchemaEntry;
 
 /// A checkpoint that cannot be written, or a file refused as damaged or mismatched.
 class CheckpointError : public std::runtime_error {
@@ -120,6 +121,9 @@ class CheckpointReader {
   void read_header(std::optional<std::size_t> expected_gp);
   void read_columns();
   void read_macro();
+  /// Refuses a table whose largest gp would not fit in memory, before any of it is read.
+  void require_rows_fit(const std::vector<SchemaEntry>& entries,
+                        const std::string& where) const;
   /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
   [[nodiscard]] H5Handle open_verified(std::int64_t parent, const std::string& name,
                                        const std::string& prefix = "") const;

@@ -1,6 +1,7 @@
 #pragma once
 /// Names and small HDF5 helpers shared by the checkpoint writer and reader.
 #include "comm/H5Handle.hpp"
+#include "micro/MemoryBudget.hpp"
 
 #include <cstdint>
 #include <string>
@@ -56,10 +57,20 @@ void require_checksum(hid_t dataset, const std::string& what);
 /// Number of elements of a 1D dataset.
 [[nodiscard]] std::int64_t extent_of(hid_t dataset, const std::string& what);
 
-/// Reads all of a 1D dataset (independent transfer).
+/// Throws CheckpointError naming `what` unless `count` values of `bytes_each` fit in memory
+/// (micro/MemoryBudget.hpp): a file declares its sizes, and a few bytes can declare 10⁹ rows.
+inline void require_memory(std::int64_t count, std::uint64_t bytes_each, const std::string& what) {
+  if (const auto why = micro::beyond_memory(static_cast<std::uint64_t>(count), bytes_each,
+                                            what + " declares more values than memory holds"))
+    throw CheckpointError(*why);
+}
+
+/// Reads all of a 1D dataset (independent transfer), its size checked against memory first.
 template <class T>
 std::vector<T> read_whole(hid_t dataset, hid_t memory_type, const std::string& what) {
-  std::vector<T> values(static_cast<std::size_t>(extent_of(dataset, what)));
+  const std::int64_t extent = extent_of(dataset, what);
+  require_memory(extent, sizeof(T), what);
+  std::vector<T> values(static_cast<std::size_t>(extent));
   if (!values.empty())
     h5_check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
              "cannot read " + what);

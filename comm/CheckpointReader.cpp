@@ -2,6 +2,7 @@
 #include "comm/CheckpointLayout.hpp"
 #include "comm/MpiCheck.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 namespace csm::comm {
@@ -96,15 +97,16 @@ void CheckpointReader::read_columns() {
       throw CheckpointError(where + ": " + name + " index does not have one entry per gp");
     std::int64_t next = 0;
     for (std::size_t gp = 0; gp < n_gp_; ++gp) {
-      if (t.offset[gp] != next || t.count[gp] < 0)
+      if (t.offset[gp] != next || t.count[gp] < 0 ||
+          __builtin_add_overflow(next, t.count[gp], &next))
         throw CheckpointError(where + ": inconsistent row offsets in " + name + " at gp " +
                               std::to_string(gp));
-      next += t.count[gp];
     }
     t.rows = next;
   }
-  for (const SchemaEntry& entry :
-       parse_schema(read_string_attribute(points.get(), "columns", where), where)) {
+  const auto entries = parse_schema(read_string_attribute(points.get(), "columns", where), where);
+  require_rows_fit(entries, where);
+  for (const SchemaEntry& entry : entries) {
     const std::string name = std::string("points/") + table_name(entry.table) + "/" + entry.name;
     H5Handle dataset = open_verified(file_, name);
     const std::int64_t rows = extent_of(dataset.get(), name);
@@ -113,6 +115,21 @@ void CheckpointReader::read_columns() {
                             " rows, its index says " +
                             std::to_string(tables_[static_cast<std::size_t>(entry.table)].rows));
     columns_.push_back({entry.real, entry.table, entry.name, dataset.release()});
+  }
+}
+
+void CheckpointReader::require_rows_fit(const std::vector<SchemaEntry>& entries,
+                                        const std::string& where) const {
+  for (auto table : kTables) {
+    const Table& t = tables_[static_cast<std::size_t>(table)];
+    const auto columns = static_cast<std::uint64_t>(
+        std::count_if(entries.begin(), entries.end(), [&](const SchemaEntry& e) { return e.table == table; }));
+    std::int64_t largest = 0;
+    for (const std::int64_t count : t.count) largest = std::max(largest, count);
+    // One gp's state holds all the columns of its rows at once (state()).
+    require_memory(largest, 8 * std::max<std::uint64_t>(columns, 1),
+                   where + ": points/" + table_name(table) + " (the rows of one gp, " +
+                       std::to_string(columns) + " columns)");
   }
 }
 

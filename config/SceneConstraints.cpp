@@ -1,6 +1,7 @@
 // The scene's cross-key rules: defaults that follow from other keys, and constraints between keys.
 #include "config/SceneConstraints.hpp"
 
+#include "config/Excerpt.hpp"
 #include "config/ShortestNumber.hpp"
 
 #include <cmath>
@@ -99,10 +100,12 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
 void resolve(Scene& s, const ReadContext& ctx, const std::string& default_name) {
   if (!ctx.given("name")) s.name = default_name;
   // The name becomes a folder name (the default output folder out/<name>).
-  if (s.name.empty() || s.name == "." || s.name == ".." ||
+  // 255 bytes: NAME_MAX of the common file systems (ext4, XFS, NTFS, APFS).
+  if (s.name.empty() || s.name == "." || s.name == ".." || s.name.size() > 255 ||
       s.name.find_first_of("/\\") != std::string::npos)
     ctx.fail_given("name",
-                   "must be usable as a folder name (not empty, no '/'), got '" + s.name + "'");
+                   "must be usable as a folder name (not empty, no '/', at most 255 bytes), got '" +
+                       excerpt(s.name) + "'");
   if (!ctx.given("preparation.pressure")) s.preparation.pressure = s.loading.confining_pressure;
 
   order_increments(s.solver, ctx);

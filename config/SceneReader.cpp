@@ -1,5 +1,6 @@
 // Reading a scene: parse the YAML, apply the overrides, walk the schema section by section,
 // then fill the derived defaults and check the constraints between keys (SceneConstraints.cpp).
+#include "config/Excerpt.hpp"
 #include "config/ReadContext.hpp"
 #include "config/SceneConstraints.hpp"
 #include "config/SceneError.hpp"
@@ -8,6 +9,7 @@
 #include "config/SceneSchema.hpp"
 #include "config/ShortestNumber.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -36,8 +38,8 @@ std::string describe(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a sequence";
   if (node.IsNull()) return "no value";
-  if (node.Tag() == "!") return "the quoted string '" + node.Scalar() + "'";
-  return "'" + node.Scalar() + "'";
+  if (node.Tag() == "!") return "the quoted string '" + excerpt(node.Scalar()) + "'";
+  return "'" + excerpt(node.Scalar()) + "'";
 }
 
 /// A scalar written as a number, flag or name: a quoted string is text, never a number.
@@ -62,7 +64,7 @@ void check_range(const ReadContext& ctx, const std::string& path, const YAML::No
                  double value, const Range& range) {
   if (!std::isfinite(value)) ctx.fail(path, node, "must be finite, got " + describe(node));
   if (!range.contains(value))
-    ctx.fail(path, node, "must be " + describe(range) + ", got " + node.Scalar());
+    ctx.fail(path, node, "must be " + describe(range) + ", got " + excerpt(node.Scalar()));
 }
 
 void read_value(const ReadContext& ctx, const std::string& path, const YAML::Node& node,
@@ -79,7 +81,7 @@ void read_value(const ReadContext& ctx, const std::string& path, const YAML::Nod
   const auto wide = convert<long long>(ctx, path, node, "an integer");
   check_range(ctx, path, node, static_cast<double>(wide), range);
   if (wide < std::numeric_limits<Int>::min() || wide > std::numeric_limits<Int>::max())
-    ctx.fail(path, node, "is too large, got " + node.Scalar());
+    ctx.fail(path, node, "is too large, got " + excerpt(node.Scalar()));
   field = static_cast<Int>(wide);
 }
 
@@ -147,7 +149,7 @@ class SectionReader {
       const std::string name = entry.first.Scalar();
       if (std::find(lister.names.begin(), lister.names.end(), name) == lister.names.end()) {
         const std::string hint = hint_for(name, lister.names);
-        ctx_.fail(prefix_ + name, entry.first,
+        ctx_.fail(prefix_ + excerpt(name), entry.first,
                   "unknown key" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
       }
       if (!seen.insert(name).second) ctx_.fail(prefix_ + name, entry.first, "given twice");
@@ -205,6 +207,10 @@ YAML::Node parse_document(const std::string& text, const std::string& label) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw SceneError(label, e.mark.line + 1, "",
+                     "YAML nested deeper than " + std::to_string(e.depth() - 1) +
+                         " levels; a scene is a map of sections of values");
   } catch (const YAML::ParserException& e) {
     throw SceneError(label, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }

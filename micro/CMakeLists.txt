@@ -19,10 +19,12 @@ add_library(csm_micro
   Consolidation.cpp
   MixedControl.cpp
   NeighbourList.cpp
+  MemoryBudget.cpp
   PathFiles.cpp
   Preparation.cpp
   CellFlow.cpp
   QuasiStaticDriver.cpp
+  RestoredState.cpp
   RuptureIndices.cpp
   Settings.cpp
   TouchingPairs.cpp

@@ -2,7 +2,9 @@
 
 #include "micro/Require.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdlib>
 #include <sstream>
 
@@ -25,10 +27,12 @@ std::vector<std::string> split(const std::string& line) {
 
 /// Reads `count` finite numbers of one CSV line; `where` names source and line in errors.
 std::vector<double> numbers(const std::string& line, std::size_t count, const std::string& where) {
-  const auto fields = split(line);
-  require(fields.size() == count, where + ": expected " + std::to_string(count) +
-                                      " comma-separated values, found " +
-                                      std::to_string(fields.size()));
+  // Counted before splitting: a line of 10⁷ commas must not become 10⁷ strings first.
+  const auto commas = static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+  require(commas + 1 == count, where + ": expected " + std::to_string(count) +
+                                   " comma-separated values, found " + std::to_string(commas + 1));
+  auto fields = split(line);
+  if (fields.size() + 1 == count) fields.emplace_back();  // getline drops a trailing empty field
   std::vector<double> values;
   for (const auto& f : fields) {
     char* end = nullptr;
@@ -56,6 +60,9 @@ std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
   int number = 0;
   require(next_line(in, line, number),
           source + ": empty path file (need a header F11,F12,F21,F22)");
+  require(std::count(line.begin(), line.end(), ',') == 3,
+          source + ":" + std::to_string(number) +
+              ": the header must name 4 components, e.g. F11,F12,F21,F22");
   const auto header = split(line);
   static const char* kComponents[4] = {"11", "12", "21", "22"};
   require(header.size() == 4, source + ":" + std::to_string(number) +
@@ -73,6 +80,19 @@ std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
     const auto v = numbers(line, 4, source + ":" + std::to_string(number));
     PathRow row = pattern;
     for (int k = 0; k < 4; ++k) row.value[k] = v[k];
+    for (int k = 0; k < 4; ++k) {
+      const double bound = row.stress_controlled[k] ? kMaxPathStress : kMaxPathGradient;
+      require(std::abs(v[k]) <= bound,
+              source + ":" + std::to_string(number) + ": column " + std::to_string(k + 1) + " = " +
+                  std::to_string(v[k]) + " is beyond the path's range |value| <= " +
+                  std::to_string(bound) + (row.stress_controlled[k] ? " Pa" : ""));
+    }
+    const bool whole_f = std::none_of(std::begin(row.stress_controlled),
+                                      std::end(row.stress_controlled), [](bool s) { return s; });
+    // F11 F22 − F12 F21: a deformation gradient with det F <= 0 flattens or inverts the cell.
+    require(!whole_f || v[0] * v[3] - v[1] * v[2] > 0.0,
+            source + ":" + std::to_string(number) + ": det F = " + std::to_string(v[0] * v[3] - v[1] * v[2]) +
+                " must be > 0 (the cell would be flattened or inverted)");
     rows.push_back(row);
   }
   require(!rows.empty(), source + ": the path has a header but no rows");

@@ -1,6 +1,7 @@
 // flatten/unflatten of VolumeElement: the column set of FlatState format version 1.
 #include "micro/FlatColumns.hpp"
 #include "micro/Require.hpp"
+#include "micro/RestoredState.hpp"
 #include "micro/VolumeElement.hpp"
 
 #include <algorithm>
@@ -77,7 +78,8 @@ VolumeElement VolumeElement::unflatten(const FlatState& flat) {
   const auto& ft = find_column(flat.reals, StateTable::contact, "ft", m);
   const auto& moment = find_column(flat.reals, StateTable::contact, "moment", m);
   for (std::size_t c = 0; c < m; ++c) {
-    require(ci[c] >= 0 && cj[c] >= 0 && cj[c] < static_cast<std::int64_t>(n),
+    require(ci[c] >= 0 && cj[c] >= 0 && ci[c] < static_cast<std::int64_t>(n) &&
+                cj[c] < static_cast<std::int64_t>(n),
             "VolumeElement::unflatten: contact " + std::to_string(c) +
                 " refers to a grain outside 0.." + std::to_string(n));
     require(bonded[c] == 0 || bonded[c] == 1,
@@ -86,6 +88,7 @@ VolumeElement VolumeElement::unflatten(const FlatState& flat) {
                           bonded[c] == 1, ft[c], moment[c]);
   }
   ve.check_consistency();
+  check_restored_state(ve);
   return ve;
 }
 

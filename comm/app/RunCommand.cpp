@@ -12,6 +12,7 @@
 #include "comm/app/InputChecks.hpp"
 #include "comm/app/MacroCheckpoint.hpp"
 #include "comm/app/OutputFolder.hpp"
+#include "comm/app/RestartChecks.hpp"
 #include "comm/app/SceneModels.hpp"
 #include "comm/app/SceneVolumes.hpp"
 #include "config/SceneError.hpp"
@@ -43,7 +44,8 @@ struct RestartPoint {
 
 /// Refuses a checkpoint of another specimen, loading or material than the scene's (the
 /// numerical settings, final strain and outputs may change on restart).
-void check_restart_scene(const config::Scene& written, const config::Scene& scene) {
+void check_restart_scene(const std::string& path, const config::Scene& written,
+                         const config::Scene& scene) {
   const bool same = written.specimen == scene.specimen &&
                     written.loading.test == scene.loading.test &&
                     written.loading.platen == scene.loading.platen &&
@@ -52,7 +54,7 @@ void check_restart_scene(const config::Scene& written, const config::Scene& scen
                     written.solver.scheme == scene.solver.scheme;
   if (!same)
     throw comm::CheckpointError(
-        "the checkpoint was written for another specimen, loading, material or "
+        "checkpoint " + path + " was written for another specimen, loading, material or "
         "solver.scheme than this scene's (compare its /scene with the scene)");
 }
 
@@ -66,19 +68,16 @@ RestartPoint open_restart(const std::string& path, const config::Scene& scene, s
   } catch (const config::SceneError& e) {
     throw comm::CheckpointError("checkpoint " + path + ": its scene does not load: " + e.what());
   }
-  check_restart_scene(written, scene);
+  check_restart_scene(path, written, scene);
   std::string warning;
-  r.state = from_macro_section(r.reader->macro(), &warning);
+  try {
+    r.state = from_macro_section(r.reader->macro(), &warning);
+    check_macro_state(r.state, mesh_dofs(scene.specimen));
+  } catch (const comm::CheckpointError& e) {
+    throw comm::CheckpointError("checkpoint " + path + ": " + e.what());
+  }
   if (!warning.empty()) report_error("run", "warning: " + warning);
   return r;
-}
-
-/// A gp's committed VE from the checkpoint, driven with this scene's DEM and tangent settings.
-VePoint restored_point(const comm::CheckpointReader& reader, std::size_t gp,
-                       const config::Scene& scene) {
-  const micro::VolumePoint p = micro::VolumePoint::unflatten(reader.state(gp));
-  return VePoint(micro::VolumePoint(p.committed(), p.contact(), dynamics_settings(scene),
-                                    tangent_settings(scene)));
 }
 
 /// PETSc for the macro solve of rank 0 alone.
@@ -151,10 +150,6 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
 
   const fs::path out = options.out_dir;
   std::ofstream log;
-  if (is_root()) {
-    prepare_output_folder(out, start_step);
-    log.open(out / "log.txt", std::ios::app);
-  }
   comm::FarmSettings settings = farm_settings(scene);
   if (is_root()) settings.log = &log;
 
@@ -163,13 +158,19 @@ int run_on_every_rank(const RunOptions& options, const config::Scene& scene) {
   std::optional<SceneVolumes> volumes;
   if (!restart) volumes.emplace(scene);
   const auto make = [&](std::size_t gp) {
-    return restart ? restored_point(*restart->reader, gp, scene) : volumes->point(gp);
+    return restart ? restored_point(*restart->reader, options.restart, gp, scene)
+                   : volumes->point(gp);
   };
   comm::MpiFarm<VePoint> farm(MPI_COMM_WORLD, n_gp, make, settings);
   std::optional<macro::MacroState> start;
   if (restart) {
     start = restart->state;
     restart->reader.reset();  // collective close, on every rank
+  }
+  // Only now, every input read and every VE made: a refused file leaves the folder untouched.
+  if (is_root()) {
+    prepare_output_folder(out, start_step);
+    log.open(out / "log.txt", std::ios::app);
   }
   if (!farm.is_master()) {
     farm.serve();

@@ -2,6 +2,7 @@
 
 #include "comm/Checkpoint.hpp"
 #include "comm/app/SceneModels.hpp"
+#include "config/SceneError.hpp"
 #include "config/SceneFile.hpp"
 #include "micro/Consolidation.hpp"
 #include "micro/Preparation.hpp"
@@ -35,7 +36,13 @@ SceneVolumes::SceneVolumes(const config::Scene& scene) : scene_(scene) {
   if (scene_.preparation.cache.empty()) return;
   cache_ = std::make_unique<comm::CheckpointReader>(MPI_COMM_SELF, scene_.preparation.cache,
                                                     packing_count());
-  const config::Scene prepared = config::load_scene_text(cache_->header().scene);
+  config::Scene prepared;
+  try {
+    prepared = config::load_scene_text(cache_->header().scene);
+  } catch (const config::SceneError& e) {
+    throw comm::CheckpointError("preparation.cache '" + scene_.preparation.cache +
+                                "': its scene does not load: " + e.what());
+  }
   if (!same_packings(prepared, scene_))
     throw CacheMismatch("preparation.cache '" + scene_.preparation.cache +
                         "' was prepared for other grains, preparation or contact settings than "
@@ -54,9 +61,15 @@ std::size_t SceneVolumes::packing_of_gp(std::size_t gp) const {
 
 const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
   if (auto found = packings_.find(k); found != packings_.end()) return found->second;
-  if (cache_)
-    return packings_.emplace(k, micro::VolumePoint::unflatten(cache_->state(k)).committed())
-        .first->second;
+  if (cache_) {
+    try {
+      return packings_.emplace(k, micro::VolumePoint::unflatten(cache_->state(k)).committed())
+          .first->second;
+    } catch (const std::invalid_argument& e) {  // an absurd state: bad input, as a damaged file
+      throw comm::CheckpointError("preparation.cache '" + scene_.preparation.cache +
+                                  "': packing " + std::to_string(k) + ": " + e.what());
+    }
+  }
   micro::PackingSettings grains = packing_settings(scene_);
   grains.seed += k;
   return packings_
@@ -76,13 +89,14 @@ const micro::VolumeElement& SceneVolumes::confined(std::size_t k) {
       .first->second;
 }
 
-bool SceneVolumes::weakened(std::size_t gp) const {
+double bond_strength_factor_of_gp(const config::Scene& scene, std::size_t gp) {
   const auto element = static_cast<int>(element_of_gp(gp));
-  return scene_.localisation.weakens(element % scene_.specimen.nx, element / scene_.specimen.nx);
+  const bool weak = scene.localisation.weakens(element % scene.specimen.nx, element / scene.specimen.nx);
+  return weak ? scene.localisation.bond_strength_factor : 1.0;
 }
 
 VePoint SceneVolumes::point(std::size_t gp) {
-  const double factor = weakened(gp) ? scene_.localisation.bond_strength_factor : 1.0;
+  const double factor = bond_strength_factor_of_gp(scene_, gp);
   return VePoint(micro::VolumePoint(confined(packing_of_gp(gp)), contact_parameters(scene_, factor),
                                     dynamics_settings(scene_), tangent_settings(scene_)));
 }

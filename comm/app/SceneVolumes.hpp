@@ -47,13 +47,15 @@ class SceneVolumes {
   VePoint point(std::size_t gp);
 
  private:
-  [[nodiscard]] bool weakened(std::size_t gp) const;
-
   config::Scene scene_;
   std::unique_ptr<comm::CheckpointReader> cache_;
   std::map<std::size_t, micro::VolumeElement> packings_;
   std::map<std::size_t, micro::VolumeElement> confined_;
 };
+
+/// The bond strength factor of gp's element: the scene's bond_strength_factor in the weakened
+/// block of the weak_element trigger, 1 elsewhere.
+double bond_strength_factor_of_gp(const config::Scene& scene, std::size_t gp);
 
 /// True when two scenes prepare the same VEs: same grains, preparation (the cache path aside),
 /// contact law and packing count.

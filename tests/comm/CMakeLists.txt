@@ -1,6 +1,7 @@
 # comm tests: unit tests (one process) and MPI runs of the farm driver on 1, 2 and 3 ranks.
 add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitionTest.cpp CheckpointTest.cpp
-                               LocalFarmTest.cpp MpiFarmSelfTest.cpp MacroCheckpointTest.cpp)
+                               LocalFarmTest.cpp MpiFarmSelfTest.cpp MacroCheckpointTest.cpp
+                               SceneMemoryTest.cpp)
 target_link_libraries(comm_unit_tests PRIVATE csm_comm csm_app GTest::gtest)
 target_compile_definitions(comm_unit_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)

@@ -350,5 +350,44 @@ TEST_F(CheckpointFile, VersionThreeWithoutChecksumsIsRefused) {
   expect_refused("carries no checksum");
 }
 
+/// Replaces dataset `name` by a chunked, checksummed one declared `length` values long that
+/// stores nothing: a file of a few kB that declares gigabytes.
+void declare_long(hid_t file, const char* name, hid_t type, hsize_t length) {
+  H5Ldelete(file, name, H5P_DEFAULT);
+  const hid_t space = H5Screate_simple(1, &length, nullptr);
+  const hid_t layout = H5Pcreate(H5P_DATASET_CREATE);
+  const hsize_t chunk = 8192;
+  H5Pset_chunk(layout, 1, &chunk);
+  H5Pset_fletcher32(layout);
+  H5Dclose(H5Dcreate2(file, name, type, space, H5P_DEFAULT, layout, H5P_DEFAULT));
+  H5Pclose(layout);
+  H5Sclose(space);
+}
+
+TEST_F(CheckpointFile, DeclaredSizesBeyondMemoryAreRefusedBeforeReading) {
+  // 10¹² doubles = 8 TB, more than any machine this runs on: refused with the numbers, not
+  // allocated (std::bad_alloc) or read.
+  write(states());
+  tamper([](hid_t file) { declare_long(file, "macro/real/displacement", H5T_IEEE_F64LE, 1000000000000ULL); });
+  expect_refused("macro/real/displacement declares more values than memory holds: 1000000000000 x 8 B = 8 TB");
+}
+
+TEST_F(CheckpointFile, RowCountsThatOverflowAreRefused) {
+  // gp 3 declares 2⁶² grain rows and gp 4 as many: their sum wraps a signed 64-bit integer.
+  write(states());
+  tamper([](hid_t file) {
+    for (const char* name : {"points/grain/row_offset", "points/grain/row_count"}) {
+      const hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
+      std::int64_t values[5] = {};
+      H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+      if (std::string(name).ends_with("count")) values[3] = values[4] = std::int64_t{1} << 62;
+      else values[4] = values[3] + (std::int64_t{1} << 62);
+      H5Dwrite(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+      H5Dclose(dataset);
+    }
+  });
+  expect_refused("inconsistent row offsets in points/grain at gp 4");
+}
+
 }  // namespace
 }  // namespace csm::comm

@@ -16,7 +16,9 @@ add_executable(csm_micro_tests
   test_implicit_active_set.cpp
   test_trial_at_rest.cpp
   test_tangent_reuse.cpp
-  test_cell_flow.cpp)
+  test_cell_flow.cpp
+  test_memory_budget.cpp
+  test_restored_state.cpp)
 target_link_libraries(csm_micro_tests PRIVATE csm_micro GTest::gtest_main)
 target_include_directories(csm_micro_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(csm_micro_tests PROPERTIES LABELS micro DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,11 @@
 """Reader of fields.h5 (format "csm-fields", version 1 or 2), written by comm/output/FieldsWriter.
 Version 2 checksums every dataset (Fletcher32); h5py verifies it on reading and raises OSError."""
+import contextlib
+
 import h5py
 import numpy as np
+
+from . import fields_layout as layout
 
 STEP_DATASETS = ("displacement", "gp_coordinates", "F", "green_lagrange", "von_mises_strain",
                  "cauchy", "void_ratio", "coordination", "cohesive_coordination",
@@ -30,21 +34,26 @@ class FieldsFile:
         if int(self._file.attrs.get("version", -1)) not in (1, 2):  # 2: Fletcher32 per dataset
             raise FieldsError(f"{path}: unsupported csm-fields version "
                               f"{self._file.attrs.get('version')}")
-        mesh = self._file["mesh"]
-        self.nx, self.ny = int(mesh.attrs["nx"]), int(mesh.attrs["ny"])
-        self.nodes = self._read(mesh, "nodes")
-        self.elements = self._read(mesh, "elements")
-        self.gauss_points = self._read(mesh, "gauss_points")
-        self.step_names = sorted(self._file["steps"].keys())
+        with self._checking():
+            mesh = self._group("mesh")
+            self.sizes = layout.mesh_sizes(mesh.attrs)
+            self.nx, self.ny, self.nodes, self.elements, self.gauss_points = layout.mesh(mesh)
+            self.step_names = sorted(self._group("steps").keys())
         if not self.step_names:
             raise FieldsError(f"{path}: holds no output step")
 
-    def _read(self, group, name):
-        """A whole dataset; a failed read (a damaged file fails its checksum) names the dataset."""
+    @contextlib.contextmanager
+    def _checking(self):
+        """Turns a layout error into a FieldsError naming the file."""
         try:
-            return group[name][()]
-        except OSError as error:
-            raise FieldsError(f"{self.path}: {group.name}/{name}: {error}") from None
+            yield
+        except layout.LayoutError as error:
+            raise FieldsError(f"{self.path}: {error}") from None
+
+    def _group(self, name):
+        if not isinstance(self._file.get(name), h5py.Group):
+            raise layout.LayoutError(f"/{name} is missing or not a group")
+        return self._file[name]
 
     def close(self):
         self._file.close()
@@ -61,16 +70,21 @@ class FieldsFile:
             raise FieldsError(f"{self.path}: no /loading group (written before csm stored the "
                               f"boundary conditions)")
         attrs = self._file["loading"].attrs
+        if "test" not in attrs or "platen" not in attrs:
+            raise FieldsError(f"{self.path}: /loading lacks its test or platen attribute")
+        with self._checking():
+            pressure = layout.number(attrs, "confining_pressure", "/loading")
         return {"test": _text(attrs["test"]), "platen": _text(attrs["platen"]),
-                "confining_pressure": float(attrs["confining_pressure"])}
+                "confining_pressure": pressure}
 
     def step_attributes(self):
         """(name, step, axial_strain, q, p) of every stored step, in step order."""
         out = []
-        for name in self.step_names:
-            attrs = self._file["steps"][name].attrs
-            out.append((name, int(attrs["step"]), float(attrs["axial_strain"]),
-                        float(attrs["q"]), float(attrs["p"])))
+        with self._checking():
+            for name in self.step_names:
+                attrs, where = self._group(f"steps/{name}").attrs, f"/steps/{name}"
+                out.append((name, layout.number(attrs, "step", where, integer=True),
+                            *(layout.number(attrs, k, where) for k in ("axial_strain", "q", "p"))))
         return out
 
     def nearest_step(self, axial_strain):
@@ -92,12 +106,15 @@ class FieldsFile:
 
     def read_step(self, name):
         """Dict of the step's datasets (numpy arrays) and attributes (step, axial_strain, q, p)."""
-        group = self._file["steps"][name]
-        missing = [d for d in STEP_DATASETS if d not in group]
-        if missing:
-            raise FieldsError(f"{self.path}: step {name} lacks {', '.join(missing)}")
-        data = {d: self._read(group, d) for d in STEP_DATASETS}
-        data.update({k: group.attrs[k].item() for k in ("step", "axial_strain", "q", "p")})
+        with self._checking():
+            group = self._group(f"steps/{name}")
+            missing = [d for d in STEP_DATASETS if d not in group]
+            if missing:
+                raise FieldsError(f"{self.path}: step {name} lacks {', '.join(missing)}")
+            data = layout.step(group, self.sizes)
+            where = f"/steps/{name}"
+            data["step"] = layout.number(group.attrs, "step", where, integer=True)
+            data.update({k: layout.number(group.attrs, k, where) for k in ("axial_strain", "q", "p")})
         data["name"] = name
         return data
 

@@ -1,0 +1,120 @@
+"""One hostile variant's run and its verdict, for hostile_inputs.py.
+
+A variant runs as one process under an address-space limit (prlimit --as, so an allocation
+beyond it fails instead of swapping) and a wall-clock limit, in its own session so that a
+hang is killed with all it started. Its resident peak comes from wait4. The verdict:
+  refused   exit 2 and one message (one line, warnings aside) naming the file
+  valid     exit 0, the variant being in fact valid, and the run's output complete
+  crashed   a signal, an exit other than 0 and 2, exit 0 for a variant that must be refused,
+            exit 2 without the one message naming the file, or exit 0 with missing output
+  hung      still running at the time limit (killed)
+  memory    over the address-space limit (an allocation failed: bad_alloc, MemoryError)
+  wrote     a refused variant left something in the output folder
+"""
+import os
+import signal
+import subprocess
+import time
+from dataclasses import dataclass, field
+
+OUTCOMES = ("refused", "valid", "crashed", "hung", "memory", "wrote")
+MEMORY_SIGNS = ("bad_alloc", "MemoryError", "Cannot allocate memory", "out of memory")
+
+
+@dataclass
+class Variant:
+    """A hostile input: its label, the file to name in a refusal and the command that reads it.
+    `must_refuse`: the variant is invalid, so exit 0 is a failure; otherwise either verdict
+    (refused, or valid and run correctly) passes. `outputs`: files a valid run writes."""
+    label: str
+    path: str
+    command: list
+    out: str
+    must_refuse: bool = True
+    outputs: tuple = ()
+
+
+@dataclass
+class Result:
+    variant: Variant
+    outcome: str
+    status: int
+    seconds: float
+    peak_mb: float
+    message: str = ""
+    detail: str = field(default="")
+
+
+def run_limited(command, stdout, stderr, seconds, memory_bytes):
+    """(status, wall seconds, peak resident MB, hung): negative status for a signal."""
+    limited = ["prlimit", f"--as={memory_bytes}", "--"] + command
+    start = time.monotonic()
+    with open(stdout, "wb") as out, open(stderr, "wb") as err:
+        process = subprocess.Popen(limited, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
+                                   start_new_session=True)
+    hung = False
+    while True:
+        pid, status, usage = os.wait4(process.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.monotonic() - start > seconds:
+            hung = True
+            os.killpg(process.pid, signal.SIGKILL)
+            pid, status, usage = os.wait4(process.pid, 0)
+            break
+        time.sleep(0.02)
+    process.returncode = 0  # reaped here; keeps Popen from waiting again
+    elapsed = time.monotonic() - start
+    code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
+    return code, elapsed, usage.ru_maxrss / 1024.0, hung
+
+
+def folder_left(path):
+    """What a refused variant left in its output folder (none: absent or empty)."""
+    if not os.path.exists(path):
+        return []
+    if not os.path.isdir(path):
+        return [path]
+    return sorted(os.listdir(path))
+
+
+def one_message(stderr, path):
+    """The refusal's message if stderr holds exactly one line that is not a warning and that
+    names the file (its path or its file name), else ''."""
+    lines = [line for line in stderr.splitlines() if line.strip() and "warning:" not in line]
+    if len(lines) != 1:
+        return ""
+    named = path in lines[0] or os.path.basename(path) in lines[0]
+    return lines[0] if named else ""
+
+
+def judge(variant, seconds, memory_bytes, scratch):
+    """Runs `variant` and returns its Result."""
+    stdout, stderr = os.path.join(scratch, "stdout"), os.path.join(scratch, "stderr")
+    status, elapsed, peak, hung = run_limited(variant.command, stdout, stderr, seconds,
+                                              memory_bytes)
+    with open(stderr, "rb") as stream:
+        text = stream.read(1 << 20).decode("utf-8", "replace")
+    result = Result(variant, "crashed", status, elapsed, peak, detail=text.strip()[-400:])
+    if hung:
+        result.outcome = "hung"
+    elif any(sign in text for sign in MEMORY_SIGNS):
+        result.outcome = "memory"
+    elif status == 2:
+        result.message = one_message(text, variant.path)
+        left = folder_left(variant.out)
+        if left:
+            result.outcome, result.detail = "wrote", f"left {left[:5]} in {variant.out}"
+        elif result.message:
+            result.outcome = "refused"
+        else:
+            result.detail = "exit 2 without one message naming the file: " + result.detail
+    elif status == 0 and not variant.must_refuse:
+        missing = [f for f in variant.outputs if not os.path.isfile(os.path.join(variant.out, f))]
+        if missing:
+            result.detail = f"exit 0 but no {missing} in {variant.out}"
+        else:
+            result.outcome = "valid"
+    elif status == 0:
+        result.detail = "accepted although the variant is invalid"
+    return result
