@@ -1,7 +1,7 @@
 // The scene's cross-key rules: defaults that follow from other keys, and constraints between keys.
 #include "config/SceneConstraints.hpp"
 
-#include "config/Excerpt.hpp"
+#include "config/SceneText.hpp"
 #include "config/ShortestNumber.hpp"
 
 #include <cmath>

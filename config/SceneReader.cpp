@@ -1,6 +1,6 @@
 // Reading a scene: parse the YAML, apply the overrides, walk the schema section by section,
 // then fill the derived defaults and check the constraints between keys (SceneConstraints.cpp).
-#include "config/Excerpt.hpp"
+#include "config/SceneText.hpp"
 #include "config/ReadContext.hpp"
 #include "config/SceneConstraints.hpp"
 #include "config/SceneError.hpp"
@@ -204,6 +204,8 @@ class SectionReader {
 };
 
 YAML::Node parse_document(const std::string& text, const std::string& label) {
+  if (const int line = invalid_utf8_line(text))
+    throw SceneError(label, line, "", "not UTF-8 text (a YAML scene is Unicode, UTF-8 encoded)");
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);

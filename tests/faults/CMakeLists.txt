@@ -42,3 +42,12 @@ foreach(np 1 2)
                    ${out}/disk_full_np${np} ${reference})
   set_tests_properties(faults.disk_full_np${np} PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120 PROCESSORS 2)
 endforeach()
+
+# Hostile files (issue 37): 3 variants of each kind of file csm reads (a checkpoint, a
+# prepared-VE cache, fields.h5, a scene, a path file), spread over the full list of
+# jobs/fuzz-inputs.sh, each refused with one message naming the file or run to completion, under
+# a 1 GiB address-space and a 10 s limit. About 20 s.
+add_test(NAME faults.hostile_inputs
+         COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py ${csm} ${PROJECT_SOURCE_DIR}/tools/fields
+                 ${out}/hostile --sample 3)
+set_tests_properties(faults.hostile_inputs PROPERTIES TIMEOUT 180)

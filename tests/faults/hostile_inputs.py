@@ -32,8 +32,9 @@ KINDS = ("checkpoint", "cache", "fields", "scene", "path")
 
 def make_bases(a, base):
     """The valid files: a run (its first checkpoint, its fields.h5) and a prepared VE."""
-    os.makedirs(base, exist_ok=True)
-    if not os.path.isfile(os.path.join(base, "ve.h5")):
+    if not os.path.isfile(os.path.join(base, "ve.h5")):  # made whole, or again
+        shutil.rmtree(base, ignore_errors=True)
+        os.makedirs(base)
         subprocess.run([a.csm, "run", TINY, "--out", os.path.join(base, "run")], check=True,
                        stdout=subprocess.DEVNULL)
         subprocess.run([a.csm, "prepare", TINY, "--out", os.path.join(base, "ve.h5")], check=True,
@@ -102,6 +103,8 @@ def variants_of(kind, a, bases, work):
         plans += [(label, ("run", t), True) for label, t in text.inflated_scenes()]
     else:
         plans = [(label, ("text", t), refuse) for label, t, refuse in text.path_variants()]
+    if a.match:
+        plans = [p for p in plans if a.match in p[0]]
     if a.sample and a.sample < len(plans):
         plans = [plans[round(k * (len(plans) - 1) / (a.sample - 1))] for k in range(a.sample)]
     suffix = {"scene": ".yaml", "path": ".csv"}.get(kind, ".h5")
@@ -134,6 +137,8 @@ def campaign(a):
         for variant in variants_of(kind, a, bases, a.work):
             result = judge(variant, a.seconds, a.memory, os.path.dirname(variant.path))
             counts[result.outcome] += 1
+            if a.show:
+                print(f"{result.outcome}: {variant.label[:70]}: {result.message[:300]}")
             if result.outcome in ("refused", "valid"):
                 shutil.rmtree(os.path.dirname(variant.path), ignore_errors=True)
             else:
@@ -156,6 +161,8 @@ def main():
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--memory", type=int, default=1 << 30, help="address-space limit, bytes")
     parser.add_argument("--json", help="write the table of verdicts here")
+    parser.add_argument("--match", help="only the variants whose label holds this text")
+    parser.add_argument("--show", action="store_true", help="print every verdict and message")
     a = parser.parse_args()
     os.makedirs(a.work, exist_ok=True)
     table, failures = campaign(a)

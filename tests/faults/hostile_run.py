@@ -5,6 +5,9 @@ beyond it fails instead of swapping) and a wall-clock limit, in its own session 
 hang is killed with all it started. Its resident peak comes from wait4. The verdict:
   refused   exit 2 and one message (one line, warnings aside) naming the file
   valid     exit 0, the variant being in fact valid, and the run's output complete
+  failed    exit 1 with one message that is not an internal error: the variant was read as
+            valid and the computation could not finish (csm's documented exit 1, e.g. a path
+            row whose ramp needs more DEM steps than dem.max_steps); counted apart from crashes
   crashed   a signal, an exit other than 0 and 2, exit 0 for a variant that must be refused,
             exit 2 without the one message naming the file, or exit 0 with missing output
   hung      still running at the time limit (killed)
@@ -17,7 +20,7 @@ import subprocess
 import time
 from dataclasses import dataclass, field
 
-OUTCOMES = ("refused", "valid", "crashed", "hung", "memory", "wrote")
+OUTCOMES = ("refused", "valid", "failed", "crashed", "hung", "memory", "wrote")
 MEMORY_SIGNS = ("bad_alloc", "MemoryError", "Cannot allocate memory", "out of memory")
 
 
@@ -117,4 +120,12 @@ def judge(variant, seconds, memory_bytes, scratch):
             result.outcome = "valid"
     elif status == 0:
         result.detail = "accepted although the variant is invalid"
+    elif status == 1 and not variant.must_refuse and _clean_failure(text):
+        result.outcome = "failed"
     return result
+
+
+def _clean_failure(stderr):
+    """One message line, not an internal error, not a per-rank report of an unexpected error."""
+    lines = [line for line in stderr.splitlines() if line.strip() and "warning:" not in line]
+    return len(lines) == 1 and "internal error" not in lines[0] and "(rank " not in lines[0]

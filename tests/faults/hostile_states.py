@@ -176,7 +176,7 @@ def scene_text_variants(f):
     base = bytes(f["scene"][()]).decode()
     variants = []
     for label, text in hostile_text.scene_documents(base)[:14]:
-        data = np.frombuffer(text.encode(), dtype=np.uint8)
+        data = np.frombuffer(text.encode("utf-8", "surrogateescape"), dtype=np.uint8)
         variants.append((f"/scene: {label}", lambda g, d=data: rewrite(g, "scene", d), True))
     return variants
 

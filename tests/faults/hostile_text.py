@@ -57,16 +57,20 @@ def _number(x, integer):
 
 def bound_values(ctype, bounds):
     """(yaml text, must_refuse) at and beyond each end of the key's range, and of every kind."""
+    if ctype == "std::string":  # any scalar is a string; a map, a sequence or nothing is not
+        return [(".nan", False), ("'text'", False), ("12", False), ("!!binary aGVsbG8=", False),
+                ("{a: 1}", True), ("~", True), ("[]", True)]
     integer = ctype in ("int", "std::int64_t", "std::array<int, 2>")
     out = [(".nan", True), (".inf", True), ("-.inf", True), ("'text'", True), ("{a: 1}", True),
            ("~", True), ("1e400", True), ("'1'", True), ("!!binary aGVsbG8=", True)]
     r = _range(bounds)
-    if r is None:
-        return out + [("12", ctype not in ("std::string",)), ("[]", True)]
+    if r is None:  # a choice or a flag
+        return out + [("12", True), ("[]", True)]
     lo, hi, lo_open, hi_open = r
     for end, is_open, direction in ((lo, lo_open, -1), (hi, hi_open, 1)):
         if math.isinf(end):
-            out += [("1e308", True), ("9223372036854775808", True), ("2147483648", integer)]
+            out += [("1e308", integer), ("9223372036854775808", integer),
+                    ("2147483648", ctype in ("int", "std::array<int, 2>"))]
             continue
         out.append((_number(end, integer), is_open))
         out.append((_number(_beside(end, direction, integer), integer), True))
@@ -91,8 +95,15 @@ def emit(scene):
     return "\n".join(lines) + "\n"
 
 
+def _scalar(value):
+    """A loaded value as YAML text; PyYAML (YAML 1.1) reads 7.0e6 as a string: kept a number."""
+    if isinstance(value, str) and re.fullmatch(r"[-+]?[0-9.]+[eE][-+]?[0-9]+", value):
+        return value
+    return json.dumps(value)
+
+
 def _as_text(scene):
-    return {k: ({kk: json.dumps(vv) for kk, vv in v.items()} if isinstance(v, dict) else json.dumps(v))
+    return {k: ({kk: _scalar(vv) for kk, vv in v.items()} if isinstance(v, dict) else _scalar(v))
             for k, v in scene.items()}
 
 
@@ -108,7 +119,8 @@ def scene_variants(base_text):
             else:
                 scene.setdefault(section, {})[key] = value
             variants.append((f"{section}.{key}: {value}", emit(scene), refuse))
-    return variants + [(label, text, True) for label, text in scene_documents(base_text)]
+    return variants + [(label, text, "(valid)" not in label and "tag" not in label)
+                       for label, text in scene_documents(base_text)]
 
 
 def _laughs(levels=6, width=10):
@@ -122,23 +134,24 @@ def _laughs(levels=6, width=10):
 def scene_documents(base):
     """(label, text) of documents built to exhaust a parser or a reader, and other malformed ones."""
     laughs = _laughs()
+    unnamed = "\n".join(line for line in base.splitlines() if not line.startswith("name:")) + "\n"
+    bomb = "[" + ", ".join(line.split(": ", 1)[1] for line in laughs) + "]"
     deep_seq = "[" * 10**4 + "]" * 10**4
     deep_map = "{a: " * 10**4 + "1" + "}" * 10**4
     long = "a" * BIG
     return [
         ("aliases expanding to 10^6 under an unknown key", "\n".join(laughs) + "\n" + base),
-        ("aliases expanding to 10^6 as the name", base + "\n".join(["x:"] + ["  " + l for l in laughs])
-         .replace("x:", "bomb:", 1) + f"\nname: *a6\n"),
+        ("aliases expanding to 10^6 as the name", unnamed + f"name: {bomb}\n"),
         ("aliases expanding to 10^6 merged into a section",
          "\n".join(laughs) + "\n" + base.replace("grains:\n", "grains:\n  <<: *a6\n", 1)),
-        ("sequences nested 10^4 deep as the name", base + f"\nname: {deep_seq}\n"),
+        ("sequences nested 10^4 deep as the name", unnamed + f"name: {deep_seq}\n"),
         ("maps nested 10^4 deep as a section", base + f"\nparallel: {deep_map}\n"),
         ("maps nested 10^4 deep as the document", deep_map + "\n"),
-        ("a name of 10^7 characters", base + f"\nname: {long}\n"),
+        ("a name of 10^7 characters", unnamed + f"name: {long}\n"),
         ("a key of 10^7 characters", base + f"\n{long}: 1\n"),
         ("a number of 10^7 digits", base.replace("count: 20", "count: 1" + "0" * BIG)),
-        ("a double-quoted value of 10^7 escapes", base + '\nname: "' + "\\u00e9" * (BIG // 6) + '"\n'),
-        ("not UTF-8", base + "\nname: \xff\xfe\n"),
+        ("a double-quoted value of 10^7 escapes", unnamed + 'name: "' + "\\u00e9" * (BIG // 6) + '"\n'),
+        ("not UTF-8", unnamed + "name: \udcff\udcfe\n"),
         ("NUL bytes", base.replace("grains:", "gra\x00ins:")),
         ("an empty file", ""),
         ("a sequence, not a map", "- 1\n- 2\n"),
