@@ -2,6 +2,7 @@
 
 #include "comm/app/SceneModels.hpp"
 #include "comm/app/SceneVolumes.hpp"
+#include "macro/StructuredMesh.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -51,10 +52,28 @@ void check_macro_state(const macro::MacroState& state, std::size_t dofs) {
     throw comm::CheckpointError("the next increment (macro array 'load') is " +
                                 std::to_string(state.increment) + "; it must be > 0");
   if (state.step < 0) throw comm::CheckpointError("the step count is negative");
+  if (state.step > 0 && state.curve.empty())
+    throw comm::CheckpointError("the curve is empty after " + std::to_string(state.step) + " steps");
   if (!state.curve.empty() && state.curve.back().axial_strain != state.axial_strain)
     throw comm::CheckpointError("the last curve row is at axial strain " +
                                 std::to_string(state.curve.back().axial_strain) +
                                 ", the state at " + std::to_string(state.axial_strain));
+}
+
+void check_platen(const macro::MacroState& state, const config::Scene& scene) {
+  if (scene.solver.scheme != config::MacroScheme::implicit) return;
+  const auto& s = scene.specimen;
+  const macro::StructuredMesh mesh(s.width, s.height, s.nx, s.ny);
+  // BiaxialTest's Dirichlet values: the top at −ε·height, the bottom at 0, exactly as set.
+  const double top = -state.axial_strain * s.height, tolerance = 1e-9 * s.height;
+  for (const auto& [nodes, expected] :
+       {std::pair{&mesh.top_nodes(), top}, std::pair{&mesh.bottom_nodes(), 0.0}})
+    for (const int n : *nodes)
+      if (!(std::abs(state.displacements[2 * n + 1] - expected) <= tolerance))
+        throw comm::CheckpointError(
+            "the displacement u_y = " + std::to_string(state.displacements[2 * n + 1]) +
+            " m of node " + std::to_string(n) + " is not the platen's " + std::to_string(expected) +
+            " m at the axial strain " + std::to_string(state.axial_strain));
 }
 
 VePoint restored_point(const comm::CheckpointReader& reader, const std::string& path,

@@ -19,6 +19,11 @@ namespace csm::app {
 /// increment is > 0 and the last curve row is at the state's axial strain.
 void check_macro_state(const macro::MacroState& state, std::size_t dofs);
 
+/// Throws comm::CheckpointError unless, under the implicit scheme, the top nodes' u_y is the
+/// platen's −ε·height at the state's axial strain ε and the bottom nodes' is 0, as BiaxialTest
+/// sets them (`state` already passed check_macro_state for this scene's mesh).
+void check_platen(const macro::MacroState& state, const config::Scene& scene);
+
 /// The committed VE of `gp` in `reader`, with this scene's DEM and tangent settings. Throws
 /// comm::CheckpointError naming the file and the gp when the state is absurd (micro's
 /// unflatten checks) or its contact law is not the scene's for that gp.

@@ -73,6 +73,7 @@ RestartPoint open_restart(const std::string& path, const config::Scene& scene, s
   try {
     r.state = from_macro_section(r.reader->macro(), &warning);
     check_macro_state(r.state, mesh_dofs(scene.specimen));
+    check_platen(r.state, scene);
   } catch (const comm::CheckpointError& e) {
     throw comm::CheckpointError("checkpoint " + path + ": " + e.what());
   }

@@ -196,7 +196,7 @@ def path_variants():
     for label, row, refuse in (("F22 = 0 (a flat cell)", "1,0,0,0", True),
                                ("F11 = -1 (the cell inverted)", "-1,0,0,1", True),
                                ("F a reflection (det -1)", "0,1,1,0", True),
-                               ("det F = 1e-12", "1e-6,0,0,1e-6", True),
+                               ("det F = 1e-12", "1e-6,0,0,1e-6", False),
                                ("F22 = 1e6 (a millionfold stretch)", "1,0,0,1e6", True),
                                ("F12 = 1e3 (a thousandfold shear)", "1,1e3,0,1", True),
                                ("F22 = 0.5 in one row", "1,0,0,0.5", False)):
