@@ -122,8 +122,7 @@ class CheckpointReader {
   void read_columns();
   void read_macro();
   /// Refuses a table whose largest gp would not fit in memory, before any of it is read.
-  void require_rows_fit(const std::vector<SchemaEntry>& entries,
-                        const std::string& where) const;
+  void require_rows_fit(const std::vector<SchemaEntry>& entries, const std::string& where) const;
   /// Opens a dataset and, in a checksummed file, refuses it if it carries no checksum.
   [[nodiscard]] H5Handle open_verified(std::int64_t parent, const std::string& name,
                                        const std::string& prefix = "") const;

@@ -122,8 +122,8 @@ void CheckpointReader::require_rows_fit(const std::vector<SchemaEntry>& entries,
                                         const std::string& where) const {
   for (auto table : kTables) {
     const Table& t = tables_[static_cast<std::size_t>(table)];
-    const auto columns = static_cast<std::uint64_t>(
-        std::count_if(entries.begin(), entries.end(), [&](const SchemaEntry& e) { return e.table == table; }));
+    const auto columns = static_cast<std::uint64_t>(std::count_if(
+        entries.begin(), entries.end(), [&](const SchemaEntry& e) { return e.table == table; }));
     std::int64_t largest = 0;
     for (const std::int64_t count : t.count) largest = std::max(largest, count);
     // One gp's state holds all the columns of its rows at once (state()).

@@ -1,12 +1,12 @@
 // Reading a scene: parse the YAML, apply the overrides, walk the schema section by section,
 // then fill the derived defaults and check the constraints between keys (SceneConstraints.cpp).
-#include "config/SceneText.hpp"
 #include "config/ReadContext.hpp"
 #include "config/SceneConstraints.hpp"
 #include "config/SceneError.hpp"
 #include "config/SceneFile.hpp"
 #include "config/SceneOverrides.hpp"
 #include "config/SceneSchema.hpp"
+#include "config/SceneText.hpp"
 #include "config/ShortestNumber.hpp"
 
 #include <yaml-cpp/depthguard.h>

@@ -19,11 +19,11 @@ inline int invalid_utf8_line(const std::string& text) {
   int line = 1;
   for (std::size_t k = 0; k < text.size();) {
     const auto byte = static_cast<unsigned char>(text[k]);
-    const int follow = byte < 0x80            ? 0
-                       : (byte >> 5) == 0x6   ? 1
-                       : (byte >> 4) == 0xE   ? 2
-                       : (byte >> 3) == 0x1E  ? 3
-                                              : -1;
+    const int follow = byte < 0x80           ? 0
+                       : (byte >> 5) == 0x6  ? 1
+                       : (byte >> 4) == 0xE  ? 2
+                       : (byte >> 3) == 0x1E ? 3
+                                             : -1;
     if (follow < 0 || text.size() - k <= static_cast<std::size_t>(follow)) return line;
     for (int f = 1; f <= follow; ++f)
       if ((static_cast<unsigned char>(text[k + f]) >> 6) != 0x2) return line;

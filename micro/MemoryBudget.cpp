@@ -11,9 +11,9 @@ namespace csm::micro {
 
 MemoryLimit memory_limit() {
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  MemoryLimit limit{pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) *
-                                                static_cast<std::uint64_t>(page)
-                                          : std::numeric_limits<std::uint64_t>::max(),
+  MemoryLimit limit{pages > 0 && page > 0
+                        ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                        : std::numeric_limits<std::uint64_t>::max(),
                     false};
   rlimit address_space{};
   if (getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur != RLIM_INFINITY &&
@@ -39,7 +39,8 @@ std::optional<std::string> beyond_memory(std::uint64_t count, std::uint64_t byte
   if (bytes_each == 0 || count <= limit.bytes / bytes_each) return std::nullopt;
   const double needed = static_cast<double>(count) * static_cast<double>(bytes_each);
   return what + ": " + std::to_string(count) + " x " + std::to_string(bytes_each) +
-         " B = " + byte_text(needed) + ", more than the " + byte_text(static_cast<double>(limit.bytes)) +
+         " B = " + byte_text(needed) + ", more than the " +
+         byte_text(static_cast<double>(limit.bytes)) +
          (limit.from_ulimit ? " of this process's address-space limit (raise it with ulimit -v)"
                             : " of this machine's physical memory");
 }

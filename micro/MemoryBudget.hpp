@@ -28,7 +28,8 @@ struct MemoryLimit {
 /// Nothing when `count` items of `bytes_each` fit in `limit`; else the message
 /// "<what>: <count> x <bytes_each> B = <X>, more than the <Y> of <source>; <how to raise it>".
 /// Overflow-safe for any count (a count near 2⁶³ is refused, not wrapped).
-[[nodiscard]] std::optional<std::string> beyond_memory(std::uint64_t count, std::uint64_t bytes_each,
+[[nodiscard]] std::optional<std::string> beyond_memory(std::uint64_t count,
+                                                       std::uint64_t bytes_each,
                                                        const std::string& what,
                                                        const MemoryLimit& limit = memory_limit());
 

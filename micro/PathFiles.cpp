@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <cstdlib>
+#include <iterator>
 #include <sstream>
 
 namespace csm::micro {
@@ -25,6 +25,12 @@ std::vector<std::string> split(const std::string& line) {
   return fields;
 }
 
+/// A field as a message quotes it: at most 40 characters, and its length when longer.
+std::string shown(const std::string& field) {
+  if (field.size() <= 40) return field;
+  return field.substr(0, 40) + "... (" + std::to_string(field.size()) + " characters)";
+}
+
 /// Reads `count` finite numbers of one CSV line; `where` names source and line in errors.
 std::vector<double> numbers(const std::string& line, std::size_t count, const std::string& where) {
   // Counted before splitting: a line of 10⁷ commas must not become 10⁷ strings first.
@@ -37,8 +43,9 @@ std::vector<double> numbers(const std::string& line, std::size_t count, const st
   for (const auto& f : fields) {
     char* end = nullptr;
     const double v = std::strtod(f.c_str(), &end);
-    require(!f.empty() && end && *end == '\0' && std::isfinite(v),
-            where + ": '" + f + "' is not a finite number");
+    // The whole field must be the number: a NUL byte inside it would end c_str() early.
+    require(!f.empty() && end == f.c_str() + f.size() && std::isfinite(v),
+            where + ": '" + shown(f) + "' is not a finite number");
     values.push_back(v);
   }
   return values;
@@ -91,7 +98,8 @@ std::vector<PathRow> read_path(std::istream& in, const std::string& source) {
                                       std::end(row.stress_controlled), [](bool s) { return s; });
     // F11 F22 − F12 F21: a deformation gradient with det F <= 0 flattens or inverts the cell.
     require(!whole_f || v[0] * v[3] - v[1] * v[2] > 0.0,
-            source + ":" + std::to_string(number) + ": det F = " + std::to_string(v[0] * v[3] - v[1] * v[2]) +
+            source + ":" + std::to_string(number) +
+                ": det F = " + std::to_string(v[0] * v[3] - v[1] * v[2]) +
                 " must be > 0 (the cell would be flattened or inverted)");
     rows.push_back(row);
   }

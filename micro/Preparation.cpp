@@ -32,8 +32,6 @@ constexpr double kGasPressure = 0.1;
 constexpr std::int64_t kCompactionBudget = 5000000;
 constexpr int kFrictionSearchRuns = 10;
 constexpr double kMaxFriction = 2.0;
-/// Accepted |p − σ0|/σ0 of the bonded VE after its relaxation at fixed cell.
-constexpr double kRelaxedPressureTolerance = 0.02;
 
 bool overlaps_placed(const VolumeElement& ve, std::size_t g) {
   const auto& s = ve.grains;

@@ -16,6 +16,10 @@
 
 namespace csm::micro {
 
+/// Accepted |p − σ0|/σ0 of the bonded VE after its relaxation at fixed cell: a prepared VE
+/// stands at its preparation pressure within it.
+inline constexpr double kRelaxedPressureTolerance = 0.02;
+
 /// What the preparation reached, for reports and tests.
 struct PreparationReport {
   double compaction_friction = 0.0;  ///< friction of the compaction finally used

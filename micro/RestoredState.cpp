@@ -16,7 +16,8 @@ void require_finite(double value, const std::string& what) {
 
 void check_numbers(const VolumeElement& ve) {
   for (int k = 0; k < 4; ++k) {
-    require_finite(ve.cell(k / 2, k % 2), "the cell matrix H" + std::to_string(11 + 10 * (k / 2) + k % 2));
+    require_finite(ve.cell(k / 2, k % 2),
+                   "the cell matrix H" + std::to_string(11 + 10 * (k / 2) + k % 2));
     require_finite(ve.reference_cell(k / 2, k % 2), "the reference cell matrix");
   }
   require(ve.reference_cell.determinant() > 0.0,
@@ -55,18 +56,18 @@ void check_penetrations(const VolumeElement& ve) {
   for (const auto& [i, j] : list.pairs()) {
     const double distance = ve.branch(i, j).norm();
     const double larger = std::max(ve.grains.radius[i], ve.grains.radius[j]);
-    require(distance > larger, "unflatten: grains " + std::to_string(i) + " and " +
-                                   std::to_string(j) + " overlap: the centre of one lies " +
-                                   std::to_string(distance) + " m from the other's, inside its radius " +
-                                   std::to_string(larger) + " m");
+    require(distance > larger,
+            "unflatten: grains " + std::to_string(i) + " and " + std::to_string(j) +
+                " overlap: the centre of one lies " + std::to_string(distance) +
+                " m from the other's, inside its radius " + std::to_string(larger) + " m");
   }
 }
 
 }  // namespace
 
 void check_restored_state(const VolumeElement& ve) {
-  require(ve.grain_count() >= 2, "unflatten: a VE needs at least two grains, got " +
-                                     std::to_string(ve.grain_count()));
+  require(ve.grain_count() >= 2,
+          "unflatten: a VE needs at least two grains, got " + std::to_string(ve.grain_count()));
   check_numbers(ve);
   check_penetrations(ve);
 }

@@ -74,7 +74,8 @@ std::string run_input_problem(RunOptions& options, const config::Scene& scene) {
   if (options.out_dir.empty()) options.out_dir = (fs::path("out") / scene.name).string();
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  if (const auto why = scene_beyond_memory(scene, ranks)) return options.scene.scene_file + ": " + *why;
+  if (const auto why = scene_beyond_memory(scene, ranks))
+    return options.scene.scene_file + ": " + *why;
   std::string problem = options.restart.empty() ? "" : unreadable(options.restart, "checkpoint");
   if (problem.empty()) problem = cache_unreadable(scene);
   if (problem.empty()) problem = unusable_folder(options.out_dir);

@@ -21,8 +21,8 @@ void require_finite(const std::vector<double>& values, const std::string& name) 
 
 /// The contact law's values, by name, for the comparison with the scene's.
 std::vector<std::pair<const char*, double>> law(const micro::ContactParameters& c) {
-  return {{"kn", c.kn},   {"kt", c.kt},   {"kr", c.kr}, {"mu", c.mu}, {"fnc", c.fnc},
-          {"ftc", c.ftc}, {"Mc", c.Mc},   {"lr", c.lr}, {"nf", c.nf}};
+  return {{"kn", c.kn},   {"kt", c.kt}, {"kr", c.kr}, {"mu", c.mu}, {"fnc", c.fnc},
+          {"ftc", c.ftc}, {"Mc", c.Mc}, {"lr", c.lr}, {"nf", c.nf}};
 }
 
 }  // namespace
@@ -53,7 +53,8 @@ void check_macro_state(const macro::MacroState& state, std::size_t dofs) {
                                 std::to_string(state.increment) + "; it must be > 0");
   if (state.step < 0) throw comm::CheckpointError("the step count is negative");
   if (state.step > 0 && state.curve.empty())
-    throw comm::CheckpointError("the curve is empty after " + std::to_string(state.step) + " steps");
+    throw comm::CheckpointError("the curve is empty after " + std::to_string(state.step) +
+                                " steps");
   if (!state.curve.empty() && state.curve.back().axial_strain != state.axial_strain)
     throw comm::CheckpointError("the last curve row is at axial strain " +
                                 std::to_string(state.curve.back().axial_strain) +

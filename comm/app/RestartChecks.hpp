@@ -27,8 +27,7 @@ void check_platen(const macro::MacroState& state, const config::Scene& scene);
 /// The committed VE of `gp` in `reader`, with this scene's DEM and tangent settings. Throws
 /// comm::CheckpointError naming the file and the gp when the state is absurd (micro's
 /// unflatten checks) or its contact law is not the scene's for that gp.
-[[nodiscard]] VePoint restored_point(const comm::CheckpointReader& reader,
-                                     const std::string& path, std::size_t gp,
-                                     const config::Scene& scene);
+[[nodiscard]] VePoint restored_point(const comm::CheckpointReader& reader, const std::string& path,
+                                     std::size_t gp, const config::Scene& scene);
 
 }  // namespace csm::app

@@ -54,7 +54,8 @@ void check_restart_scene(const std::string& path, const config::Scene& written,
                     written.solver.scheme == scene.solver.scheme;
   if (!same)
     throw comm::CheckpointError(
-        "checkpoint " + path + " was written for another specimen, loading, material or "
+        "checkpoint " + path +
+        " was written for another specimen, loading, material or "
         "solver.scheme than this scene's (compare its /scene with the scene)");
 }
 

@@ -19,7 +19,8 @@ std::optional<std::string> scene_beyond_memory(const config::Scene& scene, int r
   return "specimen.nx x specimen.ny = " + std::to_string(s.nx) + " x " + std::to_string(s.ny) +
          " elements of grains.count = " + std::to_string(scene.grains.count) + " grains a VE on " +
          std::to_string(ranks) + (ranks == 1 ? " rank" : " ranks") + " need at least " +
-         micro::byte_text(needed) + " on rank 0 (" + std::to_string(static_cast<int>(kBytesPerGrain)) +
+         micro::byte_text(needed) + " on rank 0 (" +
+         std::to_string(static_cast<int>(kBytesPerGrain)) +
          " B a grain, 1 kB a Gauss point and an element), more than the " +
          micro::byte_text(static_cast<double>(limit.bytes)) +
          (limit.from_ulimit ? " of the address-space limit (raise it with ulimit -v)"

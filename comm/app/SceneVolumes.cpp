@@ -6,6 +6,9 @@
 #include "config/SceneFile.hpp"
 #include "micro/Consolidation.hpp"
 #include "micro/Preparation.hpp"
+#include "micro/QuasiStaticDriver.hpp"
+
+#include <cmath>
 
 namespace csm::app {
 namespace {
@@ -59,6 +62,28 @@ std::size_t SceneVolumes::packing_of_gp(std::size_t gp) const {
   return distinct_seeds(scene_) ? element_of_gp(gp) : 0;
 }
 
+micro::VolumeElement SceneVolumes::cached_packing(std::size_t k) const {
+  const std::string where =
+      "preparation.cache '" + scene_.preparation.cache + "': packing " + std::to_string(k);
+  micro::VolumeElement ve;
+  try {
+    ve = micro::VolumePoint::unflatten(cache_->state(k)).committed();
+  } catch (const std::invalid_argument& e) {  // an absurd state: bad input, as a damaged file
+    throw comm::CheckpointError(where + ": " + e.what());
+  }
+  // A prepared VE stands at σ0 (prepare_volume_element); one that does not was damaged.
+  micro::VolumeElement copy = ve;
+  const double pressure =
+      -0.5 * micro::measure(copy, contact_parameters(scene_), true).cauchy.trace();
+  const double sigma0 = scene_.preparation.pressure;
+  if (!(std::abs(pressure - sigma0) <= micro::kRelaxedPressureTolerance * sigma0))
+    throw comm::CheckpointError(where + " stands at a mean stress of " + std::to_string(pressure) +
+                                " Pa, not at the scene's preparation.pressure " +
+                                std::to_string(sigma0) +
+                                " Pa (within 2 %): damaged, or not prepared");
+  return ve;
+}
+
 const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
   if (auto found = packings_.find(k); found != packings_.end()) return found->second;
   if (cache_) {
@@ -66,8 +91,8 @@ const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
       return packings_.emplace(k, micro::VolumePoint::unflatten(cache_->state(k)).committed())
           .first->second;
     } catch (const std::invalid_argument& e) {  // an absurd state: bad input, as a damaged file
-      throw comm::CheckpointError("preparation.cache '" + scene_.preparation.cache +
-                                  "': packing " + std::to_string(k) + ": " + e.what());
+      throw comm::CheckpointError("preparation.cache '" + scene_.preparation.cache + "': packing " +
+                                  std::to_string(k) + ": " + e.what());
     }
   }
   micro::PackingSettings grains = packing_settings(scene_);
@@ -91,7 +116,8 @@ const micro::VolumeElement& SceneVolumes::confined(std::size_t k) {
 
 double bond_strength_factor_of_gp(const config::Scene& scene, std::size_t gp) {
   const auto element = static_cast<int>(element_of_gp(gp));
-  const bool weak = scene.localisation.weakens(element % scene.specimen.nx, element / scene.specimen.nx);
+  const bool weak =
+      scene.localisation.weakens(element % scene.specimen.nx, element / scene.specimen.nx);
   return weak ? scene.localisation.bond_strength_factor : 1.0;
 }
 

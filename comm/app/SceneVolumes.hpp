@@ -47,6 +47,9 @@ class SceneVolumes {
   VePoint point(std::size_t gp);
 
  private:
+  /// Packing k read from the cache, refused (comm::CheckpointError) when absurd or not at σ0.
+  [[nodiscard]] micro::VolumeElement cached_packing(std::size_t k) const;
+
   config::Scene scene_;
   std::unique_ptr<comm::CheckpointReader> cache_;
   std::map<std::size_t, micro::VolumeElement> packings_;

@@ -368,8 +368,11 @@ TEST_F(CheckpointFile, DeclaredSizesBeyondMemoryAreRefusedBeforeReading) {
   // 10¹² doubles = 8 TB, more than any machine this runs on: refused with the numbers, not
   // allocated (std::bad_alloc) or read.
   write(states());
-  tamper([](hid_t file) { declare_long(file, "macro/real/displacement", H5T_IEEE_F64LE, 1000000000000ULL); });
-  expect_refused("macro/real/displacement declares more values than memory holds: 1000000000000 x 8 B = 8 TB");
+  tamper([](hid_t file) {
+    declare_long(file, "macro/real/displacement", H5T_IEEE_F64LE, 1000000000000ULL);
+  });
+  expect_refused(
+      "macro/real/displacement declares more values than memory holds: 1000000000000 x 8 B = 8 TB");
 }
 
 TEST_F(CheckpointFile, RowCountsThatOverflowAreRefused) {
@@ -380,8 +383,10 @@ TEST_F(CheckpointFile, RowCountsThatOverflowAreRefused) {
       const hid_t dataset = H5Dopen2(file, name, H5P_DEFAULT);
       std::int64_t values[5] = {};
       H5Dread(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
-      if (std::string(name).ends_with("count")) values[3] = values[4] = std::int64_t{1} << 62;
-      else values[4] = values[3] + (std::int64_t{1} << 62);
+      if (std::string(name).ends_with("count"))
+        values[3] = values[4] = std::int64_t{1} << 62;
+      else
+        values[4] = values[3] + (std::int64_t{1} << 62);
       H5Dwrite(dataset, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
       H5Dclose(dataset);
     }

@@ -9,7 +9,8 @@ namespace csm::app {
 namespace {
 
 config::Scene paper_scene() {
-  return config::load_scene_file(std::string(CSM_SOURCE_DIR) + "/config/scenes/fbs02-compression.yaml");
+  return config::load_scene_file(std::string(CSM_SOURCE_DIR) +
+                                 "/config/scenes/fbs02-compression.yaml");
 }
 
 TEST(SceneMemory, ThePaperSceneNeedsTwentyThreeMegabytesOnOneRank) {

@@ -96,7 +96,8 @@ def variants_of(kind, a, bases, work):
     """Yields each Variant of `kind` after writing its file (sampled by --sample)."""
     if kind in ("checkpoint", "cache", "fields"):
         plans = [(label, ("h5", m), refuse) for label, m, refuse in hdf5_mutations(kind, bases[kind])]
-        plans += [(label, ("file", w), True) for label, w in file_level(kind, bases[kind])]
+        plans += [(label, ("file", w), "appended" not in label)  # HDF5 ignores trailing bytes
+                  for label, w in file_level(kind, bases[kind])]
     elif kind == "scene":
         plans = [(label, ("text", t), refuse) for label, t, refuse in
                  text.scene_variants(open(TINY, encoding="utf-8").read())]

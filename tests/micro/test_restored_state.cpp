@@ -59,16 +59,14 @@ TEST(RestoredState, GrainsFarOutsideTheCellAreRefused) {
   ve.grains.sx[0] += 5.0;  // a periodic image five cells away: the same packing
   EXPECT_EQ(refusal(ve), "");
   ve.grains.sx[0] = kMaxReducedPosition + 1.0;
-  EXPECT_NE(refusal(ve).find("grain 0 lies more than 10000 cells from its cell"),
-            std::string::npos)
+  EXPECT_NE(refusal(ve).find("grain 0 lies more than 10000 cells from its cell"), std::string::npos)
       << refusal(ve);
 }
 
 TEST(RestoredState, DegenerateReferenceCellAndSingleGrainAreRefused) {
   VolumeElement ve = two_disks(2.0 * kRadius);
   ve.reference_cell(0, 0) = 0.0;
-  EXPECT_NE(refusal(ve).find("reference cell must have a positive determinant"),
-            std::string::npos);
+  EXPECT_NE(refusal(ve).find("reference cell must have a positive determinant"), std::string::npos);
   ve = two_disks(2.0 * kRadius);
   ve.grains.resize(1);
   ve.grains.radius[0] = kRadius;
