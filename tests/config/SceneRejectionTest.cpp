@@ -109,6 +109,10 @@ const Malformed kCases[] = {
     appended("EmptyName", "name: \"\"\n", "name", 10),
     appended("MapForName", "name: {a: 1}\n", "name", 10),
     appended("NameWithSlash", "name: ../elsewhere\n", "name", 10),
+    appended("NameLongerThanAFolderName", "name: " + std::string(256, 'a') + "\n", "name", 10),
+    appended("NotUtf8", "name: caf\xe9\n", "", 10),
+    appended("NestedDeeperThanYamlCppAllows",
+             "parallel: " + std::string(3000, '[') + std::string(3000, ']') + "\n", "", 10),
     appended("ZeroTimeStepFactor", "dem:\n  time_step_factor: 0\n", "dem.time_step_factor", 11),
     appended("BondFactorAboveOne", "localisation:\n  bond_strength_factor: 1.5\n",
              "localisation.bond_strength_factor", 11),
@@ -164,6 +168,13 @@ TEST(SceneRejectionHint, SuggestsTheKeyOfAnotherSection) {
 TEST(SceneRejectionHint, NoHintForAStrangeKey) {
   EXPECT_EQ(message_of(kMinimalScene + "contact:\n  zzzzzz: 0.5\n"),
             "<text>:11: contact.zzzzzz: unknown key");
+}
+
+TEST(SceneRejectionHint, ALongValueIsQuotedByItsStartAndLength) {
+  // A value of 10⁵ characters makes a message of one short line.
+  EXPECT_EQ(message_of(kMinimalScene + "contact:\n  friction: " + std::string(100000, 'x') + "\n"),
+            "<text>:11: contact.friction: expected a number, got '" + std::string(60, 'x') +
+                "... (100000 characters)'");
 }
 
 TEST(SceneRejectionFile, UnreadableFileIsNamed) {
