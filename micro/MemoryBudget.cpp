@@ -23,7 +23,7 @@ MemoryLimit memory_limit() {
 }
 
 std::string byte_text(double bytes) {
-  static const char* const kUnits[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB", "ZB", "YB"};
+  constexpr const char* kUnits[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB", "ZB", "YB"};
   int unit = 0;
   while (bytes >= 1000.0 && unit < 8) {
     bytes /= 1000.0;
