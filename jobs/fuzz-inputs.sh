@@ -4,7 +4,8 @@
 # scenes, path files), each read by its reader on one rank under a 1 GiB address-space limit and
 # a 10 s time limit. Prints the verdicts per kind (the table of docs/RELIABILITY.md "Hostile
 # files") into OUT_DIR/campaign.txt and OUT_DIR/verdicts.json; every failed variant keeps its
-# folder under OUT_DIR. About half an hour on two shared cores.
+# folder under OUT_DIR. All 3889 variants take about an hour and a half on two shared cores;
+# SAMPLE=250 (spread over each kind's list) about 25 minutes.
 #   usage: jobs/fuzz-inputs.sh [OUT_DIR]    SAMPLE=N (variants per kind, default all)
 source "$(dirname "$0")/common.sh"
 out=${1:-$CSM_TOP/out/fuzz-inputs}

@@ -80,7 +80,8 @@ def group_variants(f, groups):
                      (f"group {name} duplicated as {name}_copy",
                       lambda g, n=name: g.copy(n, n + "_copy"), False),
                      (f"group {name} replaced by a dataset",
-                      lambda g, n=name: (g.__delitem__(n), g.create_dataset(n, data=[1.0])), True)]
+                      lambda g, n=name: (g.__delitem__(n), g.create_dataset(n, data=[1.0])),
+                      False)]  # refused by a reader that reads the group, not by the others
     return variants
 
 

@@ -66,7 +66,7 @@ class FieldsFile:
 
     def loading(self):
         """The /loading attributes: test, platen, confining_pressure (Pa)."""
-        if "loading" not in self._file:
+        if not isinstance(self._file.get("loading"), h5py.Group):
             raise FieldsError(f"{self.path}: no /loading group (written before csm stored the "
                               f"boundary conditions)")
         attrs = self._file["loading"].attrs
