@@ -135,9 +135,11 @@ def campaign(a):
     for kind in a.kinds:
         shutil.rmtree(os.path.join(a.work, kind), ignore_errors=True)
         counts = dict.fromkeys(OUTCOMES, 0)
+        slowest, largest = 0.0, 0.0
         for variant in variants_of(kind, a, bases, a.work):
             result = judge(variant, a.seconds, a.memory, os.path.dirname(variant.path))
             counts[result.outcome] += 1
+            slowest, largest = max(slowest, result.seconds), max(largest, result.peak_mb)
             if a.show:
                 print(f"{result.outcome}: {variant.label[:70]}: {result.message[:300]}")
             if result.outcome in ("refused", "valid"):
@@ -148,7 +150,8 @@ def campaign(a):
                       f"{result.seconds:.1f} s, {result.peak_mb:.0f} MB): {result.detail}", flush=True)
         table[kind] = counts
         print(f"{kind}: {sum(counts.values())} variants: " +
-              ", ".join(f"{counts[o]} {o}" for o in OUTCOMES), flush=True)
+              ", ".join(f"{counts[o]} {o}" for o in OUTCOMES) +
+              f"; slowest {slowest:.1f} s, largest resident peak {largest:.0f} MB", flush=True)
     return table, failures
 
 
