@@ -18,9 +18,10 @@ packages=(g++ cmake make pkg-config git openmpi-bin libopenmpi-dev libpetsc-real
   libcli11-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev python3-numpy
   python3-matplotlib python3-h5py python3-yaml clang-format clang-tidy pybind11-dev
   python3-pybind11 python3-dev)
-# The tests' extras: an HTML5 parser, pytest (the Python module's tests), and the headless
+# The tests' extras: an HTML5 parser, pytest (the Python module's tests), GNU time (the peak
+# memory of each hostile input, tests/faults/hostile_run.py), and the headless
 # browser that opens a report (its test skips, saying so, where chromium cannot be installed).
-test_packages=(python3-html5lib python3-pytest)
+test_packages=(python3-html5lib python3-pytest time)
 browser_packages=(chromium chromium-driver)
 
 updated=no

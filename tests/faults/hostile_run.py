@@ -16,7 +16,6 @@ hang is killed with all it started. Its resident peak comes from wait4. The verd
 """
 import os
 import signal
-import subprocess
 import time
 from dataclasses import dataclass, field
 
@@ -49,27 +48,40 @@ class Result:
 
 
 def run_limited(command, stdout, stderr, seconds, memory_bytes):
-    """(status, wall seconds, peak resident MB, hung): negative status for a signal."""
-    limited = ["prlimit", f"--as={memory_bytes}", "--"] + command
+    """(status, wall seconds, peak resident MB, hung): negative status for a signal (GNU time
+    reports a signalled child as exit 128 + signal). In a session of its own, so that a hang is
+    killed with all it started."""
+    # GNU time measures its child from a fresh fork of its own small image: wait4 here would
+    # report this runner's resident size, which a spawned child starts from.
+    peak_file = stdout + ".peak"
+    limited = ["/usr/bin/time", "-f", "%M", "-o", peak_file, "prlimit", f"--as={memory_bytes}",
+               "--"] + command
+    actions = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
+               (os.POSIX_SPAWN_OPEN, 1, stdout, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644),
+               (os.POSIX_SPAWN_OPEN, 2, stderr, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)]
     start = time.monotonic()
-    with open(stdout, "wb") as out, open(stderr, "wb") as err:
-        process = subprocess.Popen(limited, stdout=out, stderr=err, stdin=subprocess.DEVNULL,
-                                   start_new_session=True)
+    pid = os.posix_spawnp(limited[0], limited, os.environ, file_actions=actions, setsid=True)
     hung = False
     while True:
-        pid, status, usage = os.wait4(process.pid, os.WNOHANG)
-        if pid:
+        done, status, _ = os.wait4(pid, os.WNOHANG)
+        if done:
             break
         if time.monotonic() - start > seconds:
             hung = True
-            os.killpg(process.pid, signal.SIGKILL)
-            pid, status, usage = os.wait4(process.pid, 0)
+            os.killpg(pid, signal.SIGKILL)
+            done, status, _ = os.wait4(pid, 0)
             break
         time.sleep(0.02)
-    process.returncode = 0  # reaped here; keeps Popen from waiting again
     elapsed = time.monotonic() - start
     code = -os.WTERMSIG(status) if os.WIFSIGNALED(status) else os.WEXITSTATUS(status)
-    return code, elapsed, usage.ru_maxrss / 1024.0, hung
+    peak = 0.0
+    if os.path.isfile(peak_file):
+        lines = open(peak_file, encoding="utf-8").read().split()
+        if lines and lines[-1].isdigit():
+            peak = int(lines[-1]) / 1024.0
+        if any("signal" in word for word in lines) or (code > 128 and "terminated" in lines):
+            code = -(code - 128)
+    return code, elapsed, peak, hung
 
 
 def folder_left(path):
