@@ -92,8 +92,9 @@ def _state_values(f, has_macro):
                              ("load", (NAN, INF, 0.0, -1.0e-3, 1.0e300)), ("path", (NAN, -1.0))):
             for value in values:
                 index = 1 if name == "load" and value in (0.0, -1.0e-3, 1.0e300) else 0
-                # A path increment <= 0 means "not known yet" (BiaxialStep derives it): valid.
-                refuse = not (name == "path" and value == -1.0)
+                # A path increment <= 0 means "not known yet" (BiaxialStep derives it), a next
+                # increment beyond solver.max_increment is cut to it: both valid.
+                refuse = not ((name == "path" and value == -1.0) or value == 1.0e300)
                 rows.append((f"macro {name}[{index}] = {value}", f"macro/real/{name}", value, index,
                              refuse))
         rows += [("macro step -1", "macro/int/step", -1, 0, True),
