@@ -71,7 +71,12 @@ micro::VolumeElement SceneVolumes::cached_packing(std::size_t k) const {
   } catch (const std::invalid_argument& e) {  // an absurd state: bad input, as a damaged file
     throw comm::CheckpointError(where + ": " + e.what());
   }
-  // A prepared VE stands at σ0 (prepare_volume_element); one that does not was damaged.
+  // A prepared VE stands at F = I (its reference is its cell) and at σ0
+  // (prepare_volume_element); one that does not was damaged.
+  if (ve.reference_cell != ve.cell)
+    throw comm::CheckpointError(where +
+                                ": its reference cell is not its cell (a prepared VE "
+                                "stands at F = I): damaged, or not prepared");
   micro::VolumeElement copy = ve;
   const double pressure =
       -0.5 * micro::measure(copy, contact_parameters(scene_), true).cauchy.trace();
@@ -86,15 +91,7 @@ micro::VolumeElement SceneVolumes::cached_packing(std::size_t k) const {
 
 const micro::VolumeElement& SceneVolumes::packing(std::size_t k) {
   if (auto found = packings_.find(k); found != packings_.end()) return found->second;
-  if (cache_) {
-    try {
-      return packings_.emplace(k, micro::VolumePoint::unflatten(cache_->state(k)).committed())
-          .first->second;
-    } catch (const std::invalid_argument& e) {  // an absurd state: bad input, as a damaged file
-      throw comm::CheckpointError("preparation.cache '" + scene_.preparation.cache + "': packing " +
-                                  std::to_string(k) + ": " + e.what());
-    }
-  }
+  if (cache_) return packings_.emplace(k, cached_packing(k)).first->second;
   micro::PackingSettings grains = packing_settings(scene_);
   grains.seed += k;
   return packings_
