@@ -124,12 +124,6 @@ csm_cli_test(mpi2_check_malformed STATUS 2
              COMMAND ${CSM_MPIEXEC} -np 2 ${csm_bin} check ${here}/malformed/unknown-key.yaml
              STDERR "contact.fricton" STDERR_FORBID "fricton.*fricton")
 
-# Open MPI leaks at MPI_Init by design; under the sanitizers only csm's own errors should count.
-if(CSM_SANITIZE)
-  get_property(cli_tests DIRECTORY PROPERTY TESTS)
-  set_tests_properties(${cli_tests} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-endif()
-
 # The explicit scheme's keys (docs/explicit.md): a negative rate, a missing or doubled rate, a key
 # the scheme cannot use, a key of the other scheme, a time step over the mesh's limit.
 set(explicit_run --set solver.scheme=explicit --set loading.inertial_number=1e-3)
