@@ -28,9 +28,13 @@ if(CSM_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   add_compile_options(-fno-semantic-interposition)
 endif()
+# The sanitized build (tools/sanitizers/options.sh: its run-time options and configuration).
+# GCC's "undefined" leaves out float-cast-overflow (a NaN or huge double converted to an
+# integer, as a count read from a hostile file can be); no report is recovered from.
 if(CSM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  set(sanitizers address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${sanitizers})
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
