@@ -31,10 +31,15 @@ endif()
 # The sanitized build (tools/sanitizers/options.sh: its run-time options and configuration).
 # GCC's "undefined" leaves out float-cast-overflow (a NaN or huge double converted to an
 # integer, as a count read from a hostile file can be); no report is recovered from.
+# CSM_SANITIZE_SKIP: checks left out (-fno-sanitize=), CI's quicker build.
+set(CSM_SANITIZE_SKIP "" CACHE STRING "Sanitizer checks CSM_SANITIZE leaves out, e.g. alignment,null")
 if(CSM_SANITIZE)
   set(sanitizers address,undefined,float-cast-overflow)
   add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${sanitizers})
+  if(CSM_SANITIZE_SKIP)
+    add_compile_options(-fno-sanitize=${CSM_SANITIZE_SKIP})
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
