@@ -3,7 +3,7 @@ add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitio
                                LocalFarmTest.cpp MpiFarmSelfTest.cpp MacroCheckpointTest.cpp)
 target_link_libraries(comm_unit_tests PRIVATE csm_comm csm_app GTest::gtest)
 target_compile_definitions(comm_unit_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)
+gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm DISCOVERY_TIMEOUT 60)
 
 add_executable(comm_farm_driver FarmDriver.cpp)
 target_link_libraries(comm_farm_driver PRIVATE csm_comm CLI11::CLI11)

@@ -9,7 +9,7 @@ target_link_libraries(csm_synthetic_band PUBLIC csm_output)
 
 add_executable(csm_output_tests StrainMeasuresTest.cpp FieldsWriterTest.cpp VtuWriterTest.cpp)
 target_link_libraries(csm_output_tests PRIVATE csm_synthetic_band GTest::gtest_main)
-gtest_discover_tests(csm_output_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+gtest_discover_tests(csm_output_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 
 add_executable(csm_synthetic_run SyntheticRunMain.cpp)
 target_link_libraries(csm_synthetic_run PRIVATE csm_synthetic_band CLI11::CLI11)
