@@ -22,14 +22,19 @@ add_test(NAME python.install_path
                  bash -c "rm -rf '${home}' && mkdir '${home}' && bash '${PROJECT_SOURCE_DIR}/tools/install-python-path' '${PROJECT_BINARY_DIR}' && cd / && /usr/bin/python3 -c 'import csm, csmtools; print(csm.__file__)' | grep -qx '${CSM_PYTHON_DIR}/csm/__init__.py'")
 
 # Under the sanitizers Debian's python3, which is not instrumented, can load the instrumented
-# module only with the ASan runtime preloaded (it must come first). LeakSanitizer is off there:
+# module only with the ASan runtime preloaded (it must come first), and libstdc++ with it: ASan
+# finds the __cxa_throw it wraps when it starts, and without libstdc++ loaded by then the first
+# C++ exception (a SceneError) aborts in ASan's own CHECK. LeakSanitizer is off there:
 # the interpreter leaves its objects to the exit, and every allocation the module makes has the
 # interpreter's frames on its stack, so no suppression could tell the two apart.
 if(CSM_SANITIZE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  foreach(runtime asan stdc++)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${runtime}.so
+                    OUTPUT_VARIABLE ${runtime}_path OUTPUT_STRIP_TRAILING_WHITESPACE)
+  endforeach()
   get_property(python_tests DIRECTORY PROPERTY TESTS)
-  set_property(TEST ${python_tests} APPEND PROPERTY ENVIRONMENT "LD_PRELOAD=${asan_runtime}")
+  set_property(TEST ${python_tests} APPEND PROPERTY ENVIRONMENT
+               "LD_PRELOAD=${asan_path}:${stdc++_path}")
   set_property(TEST ${python_tests} PROPERTY ENVIRONMENT_MODIFICATION
                "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
