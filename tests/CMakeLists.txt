@@ -1,6 +1,23 @@
 # Unit tests (GoogleTest) and MPI integration tests, one folder per layer, all under ctest.
 include(GoogleTest)
 set(CSM_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+# Under the sanitizers a test runs several times slower, more so on a loaded machine: each test
+# folder ends with csm_scale_time_limits(), which multiplies its tests' TIMEOUT by
+# CSM_SANITIZE_TIME_SCALE there (CMake 3.25 sets test properties only in the test's folder).
+set(CSM_SANITIZE_TIME_SCALE 10 CACHE STRING "Factor on every test's TIMEOUT under CSM_SANITIZE")
+function(csm_scale_time_limits)
+  if(NOT CSM_SANITIZE)
+    return()
+  endif()
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(test ${tests})
+    get_test_property(${test} TIMEOUT limit)
+    if(limit)
+      math(EXPR limit "${limit} * ${CSM_SANITIZE_TIME_SCALE}")
+      set_tests_properties(${test} PROPERTIES TIMEOUT ${limit})
+    endif()
+  endforeach()
+endfunction()
 foreach(layer config micro macro comm cli tools run band extremes faults tutorial python docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

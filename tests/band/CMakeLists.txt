@@ -39,3 +39,5 @@ add_test(NAME band.in_equilibrium
          COMMAND ${CSM_PYTHON} ${tools}/check_equilibrium ${out}/np2 --rtol 1e-3 --atol 400
                  --out ${out}/np2_check)
 set_tests_properties(band.in_equilibrium PROPERTIES FIXTURES_REQUIRED band_run TIMEOUT 120)
+
+csm_scale_time_limits()

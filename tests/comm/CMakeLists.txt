@@ -93,3 +93,5 @@ farm_run(tiny_restart_np2 2 --gps 2 --restart ${run_dir}/tiny_step2.h5)
 set_tests_properties(comm_tiny_restart_np2 PROPERTIES FIXTURES_REQUIRED "comm_clean;tiny_ckpt_np3")
 farm_same(tiny_np1 tiny_ckpt_np3)
 farm_same(tiny_np1 tiny_restart_np2)
+
+csm_scale_time_limits()

@@ -12,3 +12,5 @@ set_tests_properties(docs.check_links_finds_broken_links PROPERTIES
                      "^broken-links.md:3: no-such-page.md\nbroken-links.md:4: figures/none.png\n$")
 set_tests_properties(docs.relative_links docs.check_links_finds_broken_links PROPERTIES
                      LABELS docs TIMEOUT 30)
+
+csm_scale_time_limits()

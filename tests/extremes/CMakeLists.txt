@@ -22,3 +22,5 @@ foreach(case pressure_0.5MPa pressure_50MPa kappa_1e2 kappa_1e5 time_step_beyond
                    ${case})
   set_tests_properties(extremes.run.${case} PROPERTIES LABELS extremes TIMEOUT 120 PROCESSORS 2)
 endforeach()
+
+csm_scale_time_limits()

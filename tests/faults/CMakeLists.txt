@@ -42,3 +42,5 @@ foreach(np 1 2)
                    ${out}/disk_full_np${np} ${reference})
   set_tests_properties(faults.disk_full_np${np} PROPERTIES FIXTURES_REQUIRED smoke_np1 TIMEOUT 120 PROCESSORS 2)
 endforeach()
+
+csm_scale_time_limits()

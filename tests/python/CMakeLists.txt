@@ -38,3 +38,5 @@ if(CSM_SANITIZE)
   set_property(TEST ${python_tests} PROPERTY ENVIRONMENT_MODIFICATION
                "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
+
+csm_scale_time_limits()

@@ -136,3 +136,5 @@ set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_RE
 # 1.5e-3, after the rate's smooth start. Rank-count independence and restarts as above.
 rank_variant(explicit checkpoint_0003.h5 --set solver.scheme=explicit
              --set loading.inertial_number=1e-3 --set checkpoint.every=3)
+
+csm_scale_time_limits()

@@ -48,3 +48,5 @@ set_tests_properties(tools.test_jobs tools.test_report PROPERTIES TIMEOUT 600)
 # Without chromium (tools/setup.sh test installs it) the browser test says so and is skipped.
 set_tests_properties(tools.test_report_browser PROPERTIES
                      SKIP_REGULAR_EXPRESSION "chromium is not installed")
+
+csm_scale_time_limits()

@@ -5,3 +5,5 @@ add_test(NAME tutorial.commands
                  ${PROJECT_SOURCE_DIR}/docs/tutorial.md ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(tutorial.commands PROPERTIES TIMEOUT 900 PROCESSORS 2)
+
+csm_scale_time_limits()
