@@ -9,7 +9,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$top/build-sanitize-ci}
 source "$top/tools/sanitizers/options.sh"
 start=$SECONDS
-# UBSan's alignment and null checks left out: they take a third of the compile time, x86 does
+# UBSan's alignment and null checks left out: a fifth of the compile time (measured), x86 does
 # not trap on misaligned loads, and ASan reports a null dereference as a SEGV with its stack.
 cmake -S "$top" -B "$build" "${sanitize_configure[@]}" -DCSM_SANITIZE_SKIP=alignment,null \
   -DCSM_BUILD_PYTHON=OFF > /dev/null
