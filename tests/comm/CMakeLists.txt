@@ -4,7 +4,7 @@ add_executable(comm_unit_tests MpiTestMain.cpp ResponseRecordTest.cpp GpPartitio
                                SceneMemoryTest.cpp)
 target_link_libraries(comm_unit_tests PRIVATE csm_comm csm_app GTest::gtest)
 target_compile_definitions(comm_unit_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm)
+gtest_discover_tests(comm_unit_tests PROPERTIES TIMEOUT 60 LABELS comm DISCOVERY_TIMEOUT 60)
 
 add_executable(comm_farm_driver FarmDriver.cpp)
 target_link_libraries(comm_farm_driver PRIVATE csm_comm CLI11::CLI11)
@@ -94,3 +94,5 @@ farm_run(tiny_restart_np2 2 --gps 2 --restart ${run_dir}/tiny_step2.h5)
 set_tests_properties(comm_tiny_restart_np2 PROPERTIES FIXTURES_REQUIRED "comm_clean;tiny_ckpt_np3")
 farm_same(tiny_np1 tiny_ckpt_np3)
 farm_same(tiny_np1 tiny_restart_np2)
+
+csm_scale_time_limits()

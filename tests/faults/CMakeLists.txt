@@ -51,3 +51,4 @@ add_test(NAME faults.hostile_inputs
          COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py ${csm} ${PROJECT_SOURCE_DIR}/tools/fields
                  ${out}/hostile --sample 3)
 set_tests_properties(faults.hostile_inputs PROPERTIES TIMEOUT 180)
+csm_scale_time_limits()
