@@ -9,9 +9,22 @@
 #include <Eigen/Core>
 
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace csm::micro::testing {
+
+/// The message of the std::invalid_argument that `call` throws, or "" when it returns.
+template <class Call>
+std::string invalid_argument_message(Call&& call) {
+  try {
+    call();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
 
 constexpr double kRadius = 1.0e-4;   // m
 constexpr double kDensity = 2650.0;  // kg/m³

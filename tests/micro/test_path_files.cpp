@@ -1,4 +1,5 @@
 // Readers of PATH.csv and of packing files: accepted forms and named errors.
+#include "MicroTestSupport.hpp"
 #include "micro/PathFiles.hpp"
 
 #include <gtest/gtest.h>
@@ -14,12 +15,7 @@ std::vector<PathRow> path(const std::string& text) {
 }
 
 std::string path_error(const std::string& text) {
-  try {
-    path(text);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::invalid_argument_message([&] { path(text); });
 }
 
 TEST(PathFiles, MixedControlHeaderAndRows) {

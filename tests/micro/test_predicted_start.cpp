@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 namespace csm::micro {
 namespace {
@@ -90,7 +89,7 @@ TEST(PredictedStart, ALinearTrialHoldsSoonerAtTheSameStress) {
 }
 
 // The prediction is a function of the committed state: the same F answered after a rollback,
-// and by a copy rebuilt from the committed state's columns, gives the same bits.
+// and by a copy rebuilt from the committed state's columns, gives the same stress exactly.
 TEST(PredictedStart, ATrialIsAFunctionOfTheCommittedStateAndF) {
   VolumePoint point = relaxed_point(TrialStart::predicted);
   const Eigen::Matrix2d F = small_increment(point.committed().deformation_gradient(), 3.0e-4);
@@ -100,8 +99,8 @@ TEST(PredictedStart, ATrialIsAFunctionOfTheCommittedStateAndF) {
   VolumePoint copy = VolumePoint::unflatten(point.flatten());
   const VeResponse rebuilt = copy.evaluate(F, false);
   ASSERT_TRUE(first.converged) << first.failure;
-  EXPECT_EQ(std::memcmp(first.cauchy.data(), again.cauchy.data(), 4 * sizeof(double)), 0);
-  EXPECT_EQ(std::memcmp(first.cauchy.data(), rebuilt.cauchy.data(), 4 * sizeof(double)), 0);
+  EXPECT_TRUE(first.cauchy == again.cauchy);  // exact, component by component
+  EXPECT_TRUE(first.cauchy == rebuilt.cauchy);
   EXPECT_EQ(first.dem_steps, again.dem_steps);
   EXPECT_EQ(first.dem_steps, rebuilt.dem_steps);
 }

@@ -15,12 +15,7 @@ using testing::kRadius;
 using testing::two_disks;
 
 std::string refusal(const VolumeElement& ve) {
-  try {
-    check_restored_state(ve);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::invalid_argument_message([&] { check_restored_state(ve); });
 }
 
 TEST(RestoredState, PreparedStateAndTouchingDisksPass) {
