@@ -1,8 +1,8 @@
 #!/bin/bash
-# CI's sanitized subset, run by tools/setup.sh test after the suite: the micro unit tests and one
-# MPI smoke run (the smoke scene through csm on 2 ranks) under AddressSanitizer, LeakSanitizer
-# and UBSan, halting on the first report. A build folder of its own with only the two targets
-# they need (csm_micro_tests, csm), so that it fits CI's budget; jobs/sanitize.sh runs the rest.
+# The sanitized subset sized for CI (not yet a step of tools/setup.sh test: docs/contributing.md):
+# the micro unit tests and one MPI smoke run (the smoke scene through csm on 2 ranks) under
+# AddressSanitizer, LeakSanitizer and UBSan, halting on the first report. A build folder of its
+# own with only the two targets they need (csm_micro_tests, csm); jobs/sanitize.sh runs the rest.
 #   usage: tools/sanitizers/ci-subset.sh [BUILD_DIR]   (default <repo>/build-sanitize-ci)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
