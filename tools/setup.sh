@@ -2,9 +2,11 @@
 # csm set-up: install what is missing from Debian's packages, configure, build, then
 #   demo  the paper's FBS02 compression on two ranks and its report (jobs/demo.sh): the last
 #         line printed is the path of report.html; exit 1 when the run stopped early
-#   test  check the style of the changed lines (tools/check-style), then run the whole test
-#         suite under ctest, failing if either fails (CI runs this; it also installs chromium,
-#         for the test that opens a report in a headless browser, which skips without it)
+#   test  check the style of the changed lines (tools/check-style), run the whole test suite
+#         under ctest, then the sanitized subset (tools/sanitizers/ci-subset.sh, in its own
+#         folder BUILD-sanitize-ci or CSM_SANITIZE_CI_DIR), failing if any fails (CI runs
+#         this; it also installs chromium, for the test that opens a report in a headless
+#         browser, which skips without it)
 #   build only build
 # Every mode also makes `import csm` work for Debian's python3 (tools/install-python-path).
 # Idempotent; nothing is downloaded except by the package manager.
@@ -58,6 +60,7 @@ case "$mode" in
     style=0
     CSM_BUILD_DIR=$build bash "$top/tools/check-style" || style=$?
     ctest --test-dir "$build" --output-on-failure -j "$(nproc)"
+    bash "$top/tools/sanitizers/ci-subset.sh" "${CSM_SANITIZE_CI_DIR:-$build-sanitize-ci}"
     if ((style)); then echo "csm setup: tools/check-style failed (above)" >&2; exit "$style"; fi ;;
   *) echo "usage: tools/setup.sh [build|demo|test]" >&2; exit 2 ;;
 esac
