@@ -262,6 +262,9 @@ struct SolverParams {
   /// > 0, refused above the limit.
   double time_step_safety = 0.5;
   double time_step = 0.0;
+  /// Explicit scheme: Cundall's local damping α of the mesh's dofs, in [0, 1) (0: none); a
+  /// fraction α of each dof's unbalanced force opposes its motion (docs/explicit.md).
+  double local_damping = 0.0;
   bool operator==(const SolverParams&) const = default;
 };
 

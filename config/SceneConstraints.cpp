@@ -70,6 +70,7 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
           std::pair{"solver.time_step_safety",
                     s.solver.time_step_safety != d.solver.time_step_safety},
           std::pair{"solver.time_step", s.solver.time_step != 0.0},
+          std::pair{"solver.local_damping", s.solver.local_damping != 0.0},
           std::pair{"output.strain_interval",
                     s.output.strain_interval != d.output.strain_interval}})
       if (differs) refuse(key, "it is the explicit scheme's");

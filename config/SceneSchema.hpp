@@ -152,6 +152,7 @@ void declare(Keys& k, SolverParams& p) {
   k("scheme", p.scheme, any(), kOptional);
   k("time_step_safety", p.time_step_safety, open_closed(0.0, 1.0), kOptional);
   k("time_step", p.time_step, at_least(0.0), kOptional);
+  k("local_damping", p.local_damping, closed_open(0.0, 1.0), kOptional);
 }
 
 template <class Keys>

@@ -5,6 +5,7 @@ add_library(csm_macro
   BiaxialStep.cpp
   BiaxialTest.cpp
   ExplicitDynamics.cpp
+  LocalDamping.cpp
   LumpedMass.cpp
   ControlMeasure.cpp
   CurveCsvWriter.cpp

@@ -33,9 +33,10 @@ std::string CurveCsvWriter::format(const CurveRow& r, bool dynamics) {
       static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks),
       static_cast<long long>(r.avalanches));
   if (!dynamics) return line;
-  char energies[128];
-  std::snprintf(energies, sizeof energies, ",%.17g,%.17g,%.17g,%.17g,%.17g", r.time,
-                r.kinetic_energy, r.ve_kinetic_energy, r.external_work, r.internal_work);
+  char energies[192];
+  std::snprintf(energies, sizeof energies, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r.time,
+                r.kinetic_energy, r.ve_kinetic_energy, r.external_work, r.internal_work,
+                r.damping_work);
   return std::string(line) + energies;
 }
 

@@ -2,6 +2,7 @@
 // stable step) and its curve rows.
 #include "macro/ExplicitDynamics.hpp"
 
+#include "macro/LocalDamping.hpp"
 #include "macro/LumpedMass.hpp"
 #include "macro/OutOfBalance.hpp"
 #include "macro/PlatenRamp.hpp"
@@ -27,12 +28,15 @@ void ExplicitSettings::validate() const {
   require(output_interval > 0.0, "output_interval must be > 0");
   require(solid_density > 0.0, "solid_density must be > 0");
   require(equilibrium_ratio > 0.0, "equilibrium_ratio must be > 0");
+  require(local_damping >= 0.0 && local_damping < 1.0, "local_damping must lie in [0, 1)");
 }
 
 /// The working vectors of a run: the state of the last macro step and the sums since the last
 /// row.
 struct ExplicitDynamics::Step {
   Eigen::VectorXd u, v, a, f_int, f_ext, f_boundary, mass;
+  Eigen::VectorXd damping;                    ///< the mesh's damping force (zero: undamped)
+  Eigen::VectorXd reference;                  ///< the nodes' reference positions, per dof
   std::vector<PetscInt> fixed;                ///< the Dirichlet dofs
   Eigen::VectorXd fixed_at_zero, fixed_rate;  ///< their values at strain 0 and per unit strain
   std::vector<Tensor2> F;
@@ -49,6 +53,21 @@ Eigen::VectorXd to_vector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 std::vector<double> to_std(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+/// The specimen's mean velocity gradient over a step: the gps' L weighted by their areas in the
+/// mid-step configuration, w·det(½(F₀ + F₁)).
+Tensor2 mean_velocity_gradient(const EquilibriumProblem& problem, const std::vector<Tensor2>& F0,
+                               const std::vector<Tensor2>& F1, const std::vector<Tensor2>& L) {
+  Tensor2 sum = Tensor2::Zero();
+  double area = 0.0;
+  for (std::size_t gp = 0; gp < L.size(); ++gp) {
+    const double a =
+        problem.geometry(int(gp / 4))[gp % 4].weight * (0.5 * (F0[gp] + F1[gp])).determinant();
+    sum += a * L[gp];
+    area += a;
+  }
+  return sum / area;
+}
 
 }  // namespace
 
@@ -78,16 +97,19 @@ ExplicitDynamics::StartMeasures ExplicitDynamics::measure_start(MaterialPoints& 
 void ExplicitDynamics::begin(MaterialPoints& points, MacroState& state) const {
   const StartMeasures m = measure_start(points);
   DynamicState& d = state.dynamics;
-  if (settings_.time_step > m.stable_step)
+  const double limit = damped_stable_step(m.stable_step, settings_.local_damping);
+  if (settings_.time_step > limit)
     throw TimeStepError("solver.time_step = " + std::to_string(settings_.time_step) +
-                        " s is above the stable limit " + std::to_string(m.stable_step) +
-                        " s of the mesh (2/omega_max with the lumped mass)");
-  d.time_step = settings_.time_step > 0.0 ? settings_.time_step : settings_.safety * m.stable_step;
+                        " s is above the stable limit " + std::to_string(limit) +
+                        " s of the mesh (2/omega_max with the lumped mass, over sqrt(1 + " +
+                        "solver.local_damping))");
+  d.time_step = settings_.time_step > 0.0 ? settings_.time_step : settings_.safety * limit;
   d.density = m.density;
   d.next_output = settings_.output_interval;
   const auto n = state.displacements.size();
   d.velocities.assign(n, 0.0);
   d.accelerations.assign(n, 0.0);
+  if (settings_.local_damping > 0.0) d.damping_force.assign(n, 0.0);
   // At rest in equilibrium: the start's internal force is the confining pressure's.
   const EquilibriumProblem& problem = test_.problem();
   const Eigen::VectorXd f_ext = problem.external_force(to_vector(state.displacements));
@@ -108,6 +130,7 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   std::vector<Tensor2> L(F.size());
   for (std::size_t gp = 0; gp < F.size(); ++gp)
     L[gp] = (F[gp] - s.F[gp]) * (0.5 * (F[gp] + s.F[gp])).inverse() / dt;
+  const Tensor2 mean_gradient = mean_velocity_gradient(problem, s.F, F, L);
   points.advance(L, dt, s.responses);
   for (std::size_t gp = 0; gp < s.responses.size(); ++gp) {
     const PointResponse& r = s.responses[gp];
@@ -122,7 +145,20 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   s.F = F;
   s.f_int = problem.internal_force(s.responses);
   s.f_ext = problem.external_force(s.u);
-  s.a = (s.f_ext - s.f_int).cwiseQuotient(s.mass);
+  const Eigen::VectorXd unbalanced = s.f_ext - s.f_int;
+  const Eigen::VectorXd damping0 = s.damping;
+  if (settings_.local_damping > 0.0) {
+    // The swing of each dof: its velocity over the step less the homogeneous motion's, at the
+    // mid-step positions.
+    const Eigen::VectorXd positions = s.reference + 0.5 * (u0 + s.u);
+    const Eigen::VectorXd swing =
+        v_half - homogeneous_velocity(positions, v_half, s.mass, mean_gradient);
+    s.damping = local_damping_force(unbalanced, swing, settings_.local_damping);
+    for (const PetscInt dof : s.fixed) s.damping(dof) = 0.0;
+    s.a = (unbalanced + s.damping).cwiseQuotient(s.mass);
+  } else {
+    s.a = unbalanced.cwiseQuotient(s.mass);
+  }
   s.v = v_half + 0.5 * dt * s.a;
   for (std::size_t k = 0; k < s.fixed.size(); ++k) {
     s.a(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * s.ramp.acceleration(t);
@@ -134,6 +170,7 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   const Eigen::VectorXd du = s.u - u0;
   d.external_work += 0.5 * du.dot(f_boundary0 + s.f_boundary);
   d.internal_work += 0.5 * du.dot(f_int0 + s.f_int);
+  d.damping_work -= 0.5 * du.dot(damping0 + s.damping);
   d.time = t;
   ++d.macro_steps;
   ++s.macro_steps;
@@ -163,6 +200,7 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
                              problem.geometry(int(gp / 4))[gp % 4].weight;
   row.external_work = d.external_work;
   row.internal_work = d.internal_work;
+  row.damping_work = d.damping_work;
   state.axial_strain = row.axial_strain;
   state.displacements = to_std(s.u);
   state.curve.push_back(row);
@@ -170,6 +208,7 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
   d.accelerations = to_std(s.a);
   d.internal_force = to_std(s.f_int);
   d.boundary_force = to_std(s.f_boundary);
+  if (settings_.local_damping > 0.0) d.damping_force = to_std(s.damping);
   while (d.next_output <= level) d.next_output += settings_.output_interval;
   s.macro_steps = s.dem_steps = s.advances = 0;
   s.largest_ratio = 0.0;
@@ -196,8 +235,15 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
   s.a = to_vector(d.accelerations);
   s.f_int = to_vector(d.internal_force);
   s.f_boundary = to_vector(d.boundary_force);
+  // A state written without damping (or before it) restarts with none acting yet.
+  s.damping = d.damping_force.size() == state.displacements.size()
+                  ? to_vector(d.damping_force)
+                  : Eigen::VectorXd::Zero(s.u.size());
   s.f_ext = test_.problem().external_force(s.u);
   s.mass = lumped_mass(mesh, d.density);
+  s.reference.resize(mesh.dof_count());
+  for (int node = 0; node < mesh.node_count(); ++node)
+    s.reference.segment<2>(2 * node) = mesh.node(node);
   const DirichletConditions at_zero = test_.boundary_conditions(0.0);
   const DirichletConditions at_one = test_.boundary_conditions(1.0);
   s.fixed = at_zero.dofs;

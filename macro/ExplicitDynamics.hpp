@@ -10,16 +10,19 @@
 /// the central-difference scheme):
 ///   v½ = v + ½dt·a,  u₊ = u + dt·v½ (the platen's dofs prescribed),
 ///   L = (F₊ − F)·(½(F₊ + F))⁻¹/dt at each gp,  P₊ = advance(L, dt),
-///   a₊ = M⁻¹(f_ext(u₊) − f_int(P₊)) on the free dofs,  v₊ = v½ + ½dt·a₊.
+///   a₊ = M⁻¹(f₊ + d₊) on the free dofs, f₊ = f_ext(u₊) − f_int(P₊),  v₊ = v½ + ½dt·a₊,
+/// with d₊ = −α|f₊|·sgn(v½) the mesh's local damping (LocalDamping.hpp; α = 0: none).
 /// M is lumped (LumpedMass.hpp, HRZ) at the specimen's density, ρ_s/(1 + ē) with ē the gps'
 /// mean void ratio at the start (ρ_s for a material that reports none); dt is the safety
 /// factor times the mesh's stable limit 2/ω_max from the gps' tangents at the start (for VEs,
-/// the contact tangent: the stiffness of a fast, affine deformation), or a given step, refused
-/// above the limit. Both are fixed for the run and kept in its checkpoints.
+/// the contact tangent: the stiffness of a fast, affine deformation), divided by √(1 + α) for
+/// the damping, or a given step, refused above that limit. Both are fixed for the run and kept
+/// in its checkpoints.
 ///
 /// A curve row every output_interval of axial strain: the measures of the implicit rows, with
 /// the platen reaction f_int − f_ext + M·a, the out-of-balance ratio ‖R_free‖/‖f_boundary‖ of
-/// its state (here the inertia force M·a), the energies, and the macro steps (newton_iterations
+/// its state (f_int − f_ext on the free dofs: the inertia and the damping force), the energies
+/// (the damping's work among them), and the macro steps (newton_iterations
 /// column), DEM steps and gp advances since the last row. A row is in equilibrium when that
 /// ratio is at most equilibrium_ratio at every macro step since the last row.
 #include "macro/BiaxialObserver.hpp"
@@ -49,6 +52,7 @@ struct ExplicitSettings {
   double output_interval = 5.0e-4;    ///< axial strain between curve rows, > 0
   double solid_density = 2650.0;      ///< ρ_s, kg/m³
   double equilibrium_ratio = 1.0e-2;  ///< largest inertia ratio of a row in equilibrium
+  double local_damping = 0.0;         ///< α of the mesh's local damping, in [0, 1)
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -51,26 +51,29 @@ struct CurveRow {
   /// Explicit scheme (0 under the implicit one): the time reached (s); the kinetic energy of the
   /// mesh, ½vᵀMv, and of the VEs' grain fluctuations, Σ_gp k_gp J_gp w_gp; the work of the
   /// external forces (confining pressure and supports) and of the internal ones since the start,
-  /// all per unit thickness (J/m). Energy balance: external_work = internal_work +
-  /// kinetic_energy.
+  /// all per unit thickness (J/m), and the work the mesh's damping (solver.local_damping)
+  /// took out. Energy balance: external_work = internal_work + kinetic_energy + damping_work.
   double time = 0.0;
   double kinetic_energy = 0.0;
   double ve_kinetic_energy = 0.0;
   double external_work = 0.0;
   double internal_work = 0.0;
+  double damping_work = 0.0;
 };
 
 /// What the explicit scheme needs beyond the displacements to continue bit for bit: the nodal
 /// velocities, accelerations and forces of the last macro step, its time step and the sums it
 /// carries (empty vectors and zeros under the implicit scheme).
 struct DynamicState {
-  std::vector<double> velocities, accelerations;    ///< per dof, at the last macro step
-  std::vector<double> internal_force;               ///< f_int per dof, at the last macro step
-  std::vector<double> boundary_force;               ///< f_ext + support reactions, per dof
-  double time = 0.0;                                ///< s
-  double time_step = 0.0;                           ///< s, fixed at the start of the run
-  double density = 0.0;                             ///< kg/m³ of the specimen, fixed at the start
+  std::vector<double> velocities, accelerations;  ///< per dof, at the last macro step
+  std::vector<double> internal_force;             ///< f_int per dof, at the last macro step
+  std::vector<double> boundary_force;             ///< f_ext + support reactions, per dof
+  std::vector<double> damping_force;              ///< the mesh's damping per dof (empty: undamped)
+  double time = 0.0;                              ///< s
+  double time_step = 0.0;                         ///< s, fixed at the start of the run
+  double density = 0.0;                           ///< kg/m³ of the specimen, fixed at the start
   double external_work = 0.0, internal_work = 0.0;  ///< J/m since the start
+  double damping_work = 0.0;                        ///< J/m the damping took out
   double next_output = 0.0;                         ///< axial strain of the next curve row
   std::int64_t macro_steps = 0;
   [[nodiscard]] bool started() const { return time_step > 0.0; }

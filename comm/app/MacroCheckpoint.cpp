@@ -58,7 +58,14 @@ constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 5> kDyna
     {"curve_internal_work", &macro::CurveRow::internal_work},
 }};
 
-/// The explicit scheme's state (macro::DynamicState): its vectors and scalars.
+/// The mesh damping's work, which explicit checkpoints written before csm had it lack (read as
+/// 0, as it was).
+constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 1> kDampingColumn{{
+    {"curve_damping_work", &macro::CurveRow::damping_work},
+}};
+
+/// The explicit scheme's state (macro::DynamicState): its vectors and scalars; the damping's
+/// force only where the run is damped.
 void store_dynamics(comm::MacroSection& s, const macro::DynamicState& d) {
   s.reals["dynamics_velocities"] = d.velocities;
   s.reals["dynamics_accelerations"] = d.accelerations;
@@ -67,6 +74,8 @@ void store_dynamics(comm::MacroSection& s, const macro::DynamicState& d) {
   s.reals["dynamics_scalars"] = {d.time,          d.time_step,     d.density,
                                  d.external_work, d.internal_work, d.next_output};
   s.ints["dynamics_macro_steps"] = {d.macro_steps};
+  s.reals["dynamics_damping_work"] = {d.damping_work};
+  if (!d.damping_force.empty()) s.reals["dynamics_damping_force"] = d.damping_force;
 }
 
 /// The avalanches, which checkpoints written before csm had them lack (read as 0).
@@ -129,6 +138,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   store_columns(s.ints, kAvalancheColumn, state.curve);
   if (state.dynamics.started()) {
     store_columns(s.reals, kDynamicsColumns, state.curve);
+    store_columns(s.reals, kDampingColumn, state.curve);
     store_dynamics(s, state.dynamics);
   }
   return s;
@@ -185,6 +195,12 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
     d.internal_work = scalars[4];
     d.next_output = scalars[5];
     d.macro_steps = require(section.ints, "dynamics_macro_steps", 1)[0];
+    if (section.reals.count(kDampingColumn[0].first) != 0) {
+      load_columns(section.reals, kDampingColumn, state.curve);
+      d.damping_work = require(section.reals, "dynamics_damping_work", 1)[0];
+    }
+    if (section.reals.count("dynamics_damping_force") != 0)
+      d.damping_force = require(section.reals, "dynamics_damping_force", n);
   }
   if (rows != static_cast<std::size_t>(state.step))
     throw comm::CheckpointError("checkpoint: " + std::to_string(rows) + " curve rows for " +

@@ -144,6 +144,7 @@ macro::ExplicitSettings explicit_settings(const config::Scene& scene) {
   s.ramp_strain = l.rate_ramp_strain;
   s.safety = scene.solver.time_step_safety;
   s.time_step = scene.solver.time_step;
+  s.local_damping = scene.solver.local_damping;
   s.output_interval = scene.output.strain_interval;
   s.solid_density = scene.grains.density;
   s.equilibrium_ratio = scene.solver.residual_rtol;

@@ -125,7 +125,8 @@ csm_cli_test(mpi2_check_malformed STATUS 2
              STDERR "contact.fricton" STDERR_FORBID "fricton.*fricton")
 
 # The explicit scheme's keys (docs/explicit.md): a negative rate, a missing or doubled rate, a key
-# the scheme cannot use, a key of the other scheme, a time step over the mesh's limit.
+# the scheme cannot use, keys of the other scheme, a damping out of range, a time step over the
+# mesh's limit.
 set(explicit_run --set solver.scheme=explicit --set loading.inertial_number=1e-3)
 csm_cli_test(explicit_negative_rate STATUS 2
              COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.scheme=explicit
@@ -153,6 +154,13 @@ csm_cli_test(explicit_safety_over_one STATUS 2
              COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
                      --set solver.time_step_safety=1.5
              STDERR "solver.time_step_safety: must be in")
+csm_cli_test(explicit_damping_below_one STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.local_damping=1
+             STDERR "solver.local_damping: must be in")
+csm_cli_test(implicit_no_mesh_damping STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.local_damping=0.5
+             STDERR "solver.local_damping: cannot be used with solver.scheme implicit")
 csm_cli_test(explicit_time_step_over_the_limit STATUS 2
              COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${work}/explicit_dt ${explicit_run}
                      --set solver.time_step=1e-3

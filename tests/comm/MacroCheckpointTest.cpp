@@ -1,5 +1,6 @@
 // The macro state in a checkpoint: the curve's equilibrium columns go through it, and a
-// checkpoint written before they existed still loads, with the rows marked unknown.
+// checkpoint written before they existed still loads, with the rows marked unknown; the explicit
+// scheme's damping state goes through it, and an explicit checkpoint without it loads undamped.
 #include "comm/app/MacroCheckpoint.hpp"
 
 #include <gtest/gtest.h>
@@ -46,6 +47,48 @@ TEST(MacroCheckpoint, AnOlderCheckpointLoadsWithTheRowsMarkedUnknown) {
   EXPECT_EQ(back.curve[1].q, 2e6);
   EXPECT_NE(warning.find("2 curve rows predate the equilibrium test"), std::string::npos)
       << warning;
+}
+
+/// two_steps() as the explicit scheme's state, damped.
+macro::MacroState damped_dynamics() {
+  macro::MacroState state = two_steps();
+  macro::DynamicState& d = state.dynamics;
+  d.velocities = {0.0, -0.3};
+  d.accelerations = {0.0, 12.0};
+  d.internal_force = {1.0, 2.0};
+  d.boundary_force = {3.0, 4.0};
+  d.damping_force = {0.0, -0.25};
+  d.time = 2e-5;
+  d.time_step = 1e-8;
+  d.density = 2200.0;
+  d.external_work = 5.0;
+  d.internal_work = 4.5;
+  d.damping_work = 0.125;
+  d.macro_steps = 2000;
+  state.curve[0].damping_work = 0.0625;
+  state.curve[1].damping_work = 0.125;
+  return state;
+}
+
+TEST(MacroCheckpoint, CarriesTheMeshDampingsForceAndWork) {
+  const macro::MacroState back = from_macro_section(to_macro_section(damped_dynamics()));
+  EXPECT_EQ(back.dynamics.damping_force, (std::vector<double>{0.0, -0.25}));
+  EXPECT_EQ(back.dynamics.damping_work, 0.125);
+  EXPECT_EQ(back.curve[0].damping_work, 0.0625);
+  EXPECT_EQ(back.curve[1].damping_work, 0.125);
+  EXPECT_EQ(back.dynamics.macro_steps, 2000);
+}
+
+TEST(MacroCheckpoint, AnExplicitCheckpointWithoutTheDampingLoadsUndamped) {
+  comm::MacroSection section = to_macro_section(damped_dynamics());
+  section.reals.erase("dynamics_damping_force");
+  section.reals.erase("dynamics_damping_work");
+  section.reals.erase("curve_damping_work");
+  const macro::MacroState back = from_macro_section(section);
+  EXPECT_TRUE(back.dynamics.damping_force.empty());
+  EXPECT_EQ(back.dynamics.damping_work, 0.0);
+  EXPECT_EQ(back.curve[1].damping_work, 0.0);
+  EXPECT_EQ(back.dynamics.internal_work, 4.5);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
-// The explicit scheme (macro/ExplicitDynamics.hpp, macro/LumpedMass.hpp) on linear-elastic
-// specimens: the HRZ lumping, the stable step against the assembled mesh's, the wave of a
-// velocity step against its closed form, and the energy balance.
+// The explicit scheme (macro/ExplicitDynamics.hpp, macro/LumpedMass.hpp, macro/LocalDamping.hpp)
+// on linear-elastic specimens: the HRZ lumping, the stable step against the assembled mesh's,
+// the wave of a velocity step against its closed form, the energy balance, and the mesh's local
+// damping against its closed form and against the quasi-static solve.
 #include "macro/AnalyticalPoints.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/ExplicitDynamics.hpp"
 #include "macro/LinearElasticPoints.hpp"
+#include "macro/LocalDamping.hpp"
 #include "macro/LumpedMass.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -82,6 +84,55 @@ TEST(StableStep, TheElementBoundIsBelowTheAssembledMeshLimitAndAStepAboveItIsRef
   x.time_step = 1.01 * limit;
   RowProbe none([](const StepSnapshot&) {});
   EXPECT_THROW(ExplicitDynamics(test, x).run(points, none), TimeStepError);
+  // Damped, the limit is √(1 + α) lower: a step just under the undamped one is refused too.
+  x.time_step = 0.99 * limit;
+  x.local_damping = 0.5;
+  EXPECT_THROW(ExplicitDynamics(test, x).run(points, none), TimeStepError);
+  EXPECT_DOUBLE_EQ(damped_stable_step(limit, 0.5), limit / std::sqrt(1.5));
+}
+
+/// The extrema of a unit oscillator (m = k = 1, released from x = 1 at rest) under local
+/// damping α, stepped by velocity Verlet as ExplicitDynamics steps a dof (the damping's sign
+/// from the half-step velocity): |x| at each turn of the motion.
+std::vector<double> damped_turns(double alpha, double dt, int turns) {
+  Eigen::VectorXd x(1), v(1), a(1);
+  x << 1.0;
+  v << 0.0;
+  a << -1.0;
+  std::vector<double> extrema;
+  while (static_cast<int>(extrema.size()) < turns) {
+    const Eigen::VectorXd v_half = v + 0.5 * dt * a;
+    x += dt * v_half;
+    const Eigen::VectorXd f = -x;
+    a = f + local_damping_force(f, v_half, alpha);
+    const double before = v(0);
+    v = v_half + 0.5 * dt * a;
+    if (v(0) * before < 0.0) extrema.push_back(std::abs(x(0)));
+  }
+  return extrema;
+}
+
+TEST(LocalDamping, AnOscillatorLosesTheClosedFormAmplitudeEveryHalfPeriod) {
+  // Driving with (1 − α)|f| and braking with (1 + α)|f|: each half period scales the amplitude
+  // by √((1 − α)/(1 + α)), 1/√3 at α = 0.5, and by 1 undamped. The turns are found to a step.
+  const double dt = 1e-4;
+  for (const double alpha : {0.0, 0.5}) {
+    const std::vector<double> turns = damped_turns(alpha, dt, 6);
+    double previous = 1.0;
+    for (const double amplitude : turns) {
+      EXPECT_NEAR(amplitude / previous, std::sqrt((1.0 - alpha) / (1.0 + alpha)), 1e-3)
+          << "alpha " << alpha;
+      previous = amplitude;
+    }
+  }
+  // The force opposes the motion with α of the unbalanced force, and none at rest.
+  Eigen::VectorXd f(3), v(3);
+  f << 2.0, -4.0, 1.0;
+  v << -1.0, -3.0, 0.0;
+  const Eigen::VectorXd d = local_damping_force(f, v, 0.25);
+  EXPECT_DOUBLE_EQ(d(0), 0.5);
+  EXPECT_DOUBLE_EQ(d(1), 1.0);
+  EXPECT_DOUBLE_EQ(d(2), 0.0);
 }
 
 TEST(ExplicitDynamics, AVelocityStepSendsTheClosedFormWaveDownABar) {
@@ -155,6 +206,67 @@ TEST(ExplicitDynamics, ExternalWorkIsInternalPlusKineticEnergy) {
   EXPECT_LT(worst, 1e-3);
   EXPECT_LT(worst_closed_form, 1e-3);
   EXPECT_GT(kinetic, 0.0);
+}
+
+TEST(ExplicitDynamics, LocalDampingStillsTheRingingWithoutBiasingTheQuasiStaticPath) {
+  // The energy test's confined specimen, loaded ten times slower (its fundamental period is
+  // 1.4e-4 of strain), whose start rings the mesh: without and with α = 0.7, against the
+  // implicit solve of the same specimen at 2e-3.
+  const double sigma3 = 7e6, E = 3e9, nu = 0.25, final_strain = 2e-3;
+  BiaxialSettings s = bar(4, sigma3);
+  s.width = 0.01;
+  s.nx = 2;
+  s.final_axial_strain = final_strain;
+  const IsotropicElasticity elastic = IsotropicElasticity::from_young_poisson(E, nu);
+  const auto points = [&] {
+    return LinearElasticPoints(32, elastic, -sigma3 * Tensor2::Identity());
+  };
+  LoadStepping stepping;
+  stepping.initial_increment = stepping.max_increment = 1e-3;
+  stepping.residual_rtol = 1e-12;
+  stepping.residual_atol = 1e-7;
+  BiaxialTest implicit_test(s, stepping);
+  double implicit_q = 0.0;
+  RowProbe last([&](const StepSnapshot& snap) { implicit_q = snap.row.q; });
+  LinearElasticPoints implicit_points = points();
+  ASSERT_EQ(implicit_test.run(implicit_points, last).outcome, RunOutcome::completed);
+
+  const BiaxialTest test(s, LoadStepping{});
+  struct Outcome {
+    double ringing = 0.0, secant = 0.0, balance = 0.0, damping_work = 0.0;
+  };
+  const auto run = [&](double alpha) {
+    ExplicitSettings x;
+    x.strain_rate = 2.0;
+    x.ramp_strain = 5e-4;
+    x.solid_density = 2200.0;
+    x.output_interval = 1e-4;
+    x.local_damping = alpha;
+    Outcome o;
+    RowProbe probe([&](const StepSnapshot& snap) {
+      const CurveRow& r = snap.row;
+      if (r.axial_strain > 1e-3) o.ringing = std::max(o.ringing, r.residual_ratio);
+      o.secant = r.q / r.axial_strain;
+      o.balance = std::max(o.balance, std::abs(r.external_work - r.internal_work -
+                                               r.kinetic_energy - r.damping_work) /
+                                          r.external_work);
+      o.damping_work = r.damping_work;
+    });
+    LinearElasticPoints explicit_points = points();
+    ExplicitDynamics(test, x).run(explicit_points, probe);
+    return o;
+  };
+  const Outcome undamped = run(0.0), damped = run(0.7);
+  const double implicit_secant = implicit_q / final_strain;
+  EXPECT_EQ(undamped.damping_work, 0.0);
+  EXPECT_GT(damped.damping_work, 0.0);
+  EXPECT_LT(damped.balance, 1e-6);  // external = internal + kinetic + damping work (4.7e-10)
+  // The damping takes the ringing out: the inertia of the rows after 1e-3 falls a hundredfold
+  // (measured: a thousandfold), and the secant modulus stays the quasi-static solve's, within
+  // 1e-5 as undamped (measured: 1.3e-7 and 2.1e-7).
+  EXPECT_LT(damped.ringing, 0.01 * undamped.ringing);
+  EXPECT_NEAR(damped.secant / implicit_secant, 1.0, 1e-5);
+  EXPECT_NEAR(undamped.secant / implicit_secant, 1.0, 1e-5);
 }
 
 }  // namespace

@@ -136,5 +136,9 @@ set_tests_properties(run.restart_from_an_older_checkpoint PROPERTIES FIXTURES_RE
 # 1.5e-3, after the rate's smooth start. Rank-count independence and restarts as above.
 rank_variant(explicit checkpoint_0003.h5 --set solver.scheme=explicit
              --set loading.inertial_number=1e-3 --set checkpoint.every=3)
+# With the mesh's local damping, whose force is part of the state a restart continues from.
+rank_variant(explicit_damped checkpoint_0003.h5 --set solver.scheme=explicit
+             --set loading.inertial_number=1e-3 --set checkpoint.every=3
+             --set solver.local_damping=0.7)
 
 csm_scale_time_limits()
