@@ -13,6 +13,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <string>
 
 namespace csm::python {
 namespace {
@@ -51,17 +52,28 @@ VolumeHandle load(const std::filesystem::path& path, std::size_t gp, const Loade
   return v;
 }
 
-Eigen::Matrix2d deformation_gradient(
-    const py::array_t<double, py::array::c_style | py::array::forcecast>& F) {
-  if (F.ndim() != 2 || F.shape(0) != 2 || F.shape(1) != 2)
-    throw py::value_error("F: expected a 2 x 2 array (F[i, j] = F_ij)");
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// A finite 2 x 2 tensor from an array; `name` and `unit` go into the error.
+Eigen::Matrix2d tensor2(const Array& a, const char* name, const char* unit) {
+  if (a.ndim() != 2 || a.shape(0) != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(name) + ": expected a 2 x 2 array (" + name +
+                          "[i, j] = " + name + "_ij" + unit + ")");
   Eigen::Matrix2d out;
   for (int i = 0; i < 2; ++i)
-    for (int j = 0; j < 2; ++j) out(i, j) = F.at(i, j);
-  if (!out.allFinite()) throw py::value_error("F: every component must be finite");
+    for (int j = 0; j < 2; ++j) out(i, j) = a.at(i, j);
+  if (!out.allFinite())
+    throw py::value_error(std::string(name) + ": every component must be finite");
+  return out;
+}
+
+Eigen::Matrix2d deformation_gradient(const Array& F) {
+  const Eigen::Matrix2d out = tensor2(F, "F", "");
   if (out.determinant() <= 0.0) throw py::value_error("F: det F must be positive");
   return out;
 }
+
+Eigen::Matrix2d velocity_gradient(const Array& L) { return tensor2(L, "L", ", 1/s"); }
 
 micro::VeResponse evaluate(VolumeHandle& v, const Eigen::Matrix2d& F, bool tangent) {
   const py::gil_scoped_release release;
@@ -69,6 +81,15 @@ micro::VeResponse evaluate(VolumeHandle& v, const Eigen::Matrix2d& F, bool tange
   micro::VeResponse r = v.point.evaluate(F, tangent);
   v.has_trial = true;
   v.trial_converged = r.converged;
+  return r;
+}
+
+micro::VeResponse advance(VolumeHandle& v, const Eigen::Matrix2d& L, double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw py::value_error("dt: must be a finite time > 0");
+  const py::gil_scoped_release release;
+  const std::lock_guard lock(*v.busy);
+  micro::VeResponse r = v.point.advance(L, dt);
+  v.has_trial = false;
   return r;
 }
 
@@ -174,11 +195,19 @@ void bind_volume(py::module_& m) {
                   "its dem and tangent settings (as a restart), else with those stored")
       .def(
           "evaluate",
-          [](VolumeHandle& v,
-             const py::array_t<double, py::array::c_style | py::array::forcecast>& F,
-             bool tangent) { return evaluate(v, deformation_gradient(F), tangent); },
+          [](VolumeHandle& v, const Array& F, bool tangent) {
+            return evaluate(v, deformation_gradient(F), tangent);
+          },
           "F"_a, "tangent"_a = true,
           "The trial response at F (total, from the reference cell), from the committed state")
+      .def(
+          "advance",
+          [](VolumeHandle& v, const Array& L, double dt) {
+            return advance(v, velocity_gradient(L), dt);
+          },
+          "L"_a, "dt"_a,
+          "The explicit scheme's step: the committed VE itself moves under the velocity "
+          "gradient L for dt seconds, in equal DEM steps within its stable step (no trial)")
       .def("commit", &commit, "Adopt the last (converged) trial")
       .def("rollback", &rollback, "Forget the trial (and the step's ruptures)")
       .def(

@@ -46,9 +46,16 @@ endforeach()
 # Hostile files (issue 37): 3 variants of each kind of file csm reads (a checkpoint, a
 # prepared-VE cache, fields.h5, a scene, a path file), spread over the full list of
 # jobs/fuzz-inputs.sh, each refused with one message naming the file or run to completion, under
-# a 1 GiB address-space and a 10 s limit. About 20 s.
+# a 1 GiB address-space and a 10 s limit. About 20 s. Under the sanitizers without the
+# address-space limit (AddressSanitizer reserves terabytes of shadow address space at start,
+# which the limit refuses) and with the time limit scaled as the tests' TIMEOUTs.
+set(hostile_limits)
+if(CSM_SANITIZE)
+  math(EXPR hostile_seconds "10 * ${CSM_SANITIZE_TIME_SCALE}")
+  set(hostile_limits --memory 0 --seconds ${hostile_seconds})
+endif()
 add_test(NAME faults.hostile_inputs
          COMMAND ${CSM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py ${csm} ${PROJECT_SOURCE_DIR}/tools/fields
-                 ${out}/hostile --sample 3)
+                 ${out}/hostile --sample 3 ${hostile_limits})
 set_tests_properties(faults.hostile_inputs PROPERTIES TIMEOUT 180)
 csm_scale_time_limits()

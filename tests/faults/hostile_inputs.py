@@ -163,7 +163,8 @@ def main():
     parser.add_argument("--kinds", nargs="+", choices=KINDS, default=list(KINDS))
     parser.add_argument("--sample", type=int, default=0, help="variants per kind, spread over all")
     parser.add_argument("--seconds", type=float, default=10.0)
-    parser.add_argument("--memory", type=int, default=1 << 30, help="address-space limit, bytes")
+    parser.add_argument("--memory", type=int, default=1 << 30,
+                        help="address-space limit, bytes (0: none, as under AddressSanitizer)")
     parser.add_argument("--json", help="write the table of verdicts here")
     parser.add_argument("--match", help="only the variants whose label holds this text")
     parser.add_argument("--show", action="store_true", help="print every verdict and message")

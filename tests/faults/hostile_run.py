@@ -1,7 +1,7 @@
 """One hostile variant's run and its verdict, for hostile_inputs.py.
 
 A variant runs as one process under an address-space limit (prlimit --as, so an allocation
-beyond it fails instead of swapping) and a wall-clock limit, in its own session so that a
+beyond it fails instead of swapping; none when the limit is 0) and a wall-clock limit, in its own session so that a
 hang is killed with all it started. Its resident peak comes from wait4. The verdict:
   refused   exit 2 and one message (one line, warnings aside) naming the file
   valid     exit 0, the variant being in fact valid, and the run's output complete
@@ -54,8 +54,8 @@ def run_limited(command, stdout, stderr, seconds, memory_bytes):
     # GNU time measures its child from a fresh fork of its own small image: wait4 here would
     # report this runner's resident size, which a spawned child starts from.
     peak_file = stdout + ".peak"
-    limited = ["/usr/bin/time", "-f", "%M", "-o", peak_file, "prlimit", f"--as={memory_bytes}",
-               "--"] + command
+    limit = ["prlimit", f"--as={memory_bytes}", "--"] if memory_bytes > 0 else []
+    limited = ["/usr/bin/time", "-f", "%M", "-o", peak_file] + limit + command
     actions = [(os.POSIX_SPAWN_OPEN, 0, os.devnull, os.O_RDONLY, 0),
                (os.POSIX_SPAWN_OPEN, 1, stdout, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644),
                (os.POSIX_SPAWN_OPEN, 2, stderr, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)]

@@ -57,6 +57,28 @@ def test_evaluate_stresses_and_shapes(prepared):
     assert 0 < r.void_ratio < 1 and r.coordination >= r.cohesive_coordination > 0
 
 
+def test_advance_moves_the_committed_cell_by_the_cayley_map(prepared):
+    # The explicit scheme's step: n equal DEM steps h = dt/n, each H <- (I - hL/2)^-1 (I + hL/2) H,
+    # so a platen's rate of 5 /s takes F22 by ((1 - 2.5 h)/(1 + 2.5 h))^n; the VE is committed.
+    ve, twin = prepared[0].copy(), prepared[0].copy()
+    L, dt = np.diag([0.0, -5.0]), 1e-6
+    r = ve.advance(L, dt)
+    assert r.converged and r.dem_steps >= 1
+    h = dt / r.dem_steps
+    # To the rounding of n products (8e-15 measured over 76) and of F = H H0^-1.
+    expected = ((1 - 2.5 * h) / (1 + 2.5 * h)) ** r.dem_steps
+    assert np.isclose(ve.F[1, 1], expected, rtol=1e-13, atol=0)
+    assert np.allclose(ve.F, np.diag([1.0, expected]), rtol=0, atol=1e-13)
+    assert abs(1 - ve.F[1, 1]) > 4e-6  # moved: 5e-6 of strain
+    assert np.array_equal(twin.advance(L, dt).sigma, r.sigma)  # deterministic
+    with pytest.raises(ValueError, match="no evaluation"):
+        ve.commit()  # an advance leaves no trial
+    with pytest.raises(ValueError, match="dt: must be"):
+        ve.advance(L, 0.0)
+    with pytest.raises(ValueError, match="L: expected a 2 x 2"):
+        ve.advance(np.zeros(3), dt)
+
+
 def test_commit_and_rollback_follow_the_run_contract(prepared):
     ve = prepared[0].copy()
     F1, F2 = np.diag([1.0, 0.999]), np.diag([1.0, 0.998])
