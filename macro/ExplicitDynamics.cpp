@@ -130,7 +130,9 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   std::vector<Tensor2> L(F.size());
   for (std::size_t gp = 0; gp < F.size(); ++gp)
     L[gp] = (F[gp] - s.F[gp]) * (0.5 * (F[gp] + s.F[gp])).inverse() / dt;
-  const Tensor2 mean_gradient = mean_velocity_gradient(problem, s.F, F, L);
+  const bool damped = settings_.local_damping > 0.0;
+  const Tensor2 mean_gradient =
+      damped ? mean_velocity_gradient(problem, s.F, F, L) : Tensor2::Zero().eval();
   points.advance(L, dt, s.responses);
   for (std::size_t gp = 0; gp < s.responses.size(); ++gp) {
     const PointResponse& r = s.responses[gp];
@@ -147,7 +149,7 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   s.f_ext = problem.external_force(s.u);
   const Eigen::VectorXd unbalanced = s.f_ext - s.f_int;
   const Eigen::VectorXd damping0 = s.damping;
-  if (settings_.local_damping > 0.0) {
+  if (damped) {
     // The swing of each dof: its velocity over the step less the homogeneous motion's, at the
     // mid-step positions.
     const Eigen::VectorXd positions = s.reference + 0.5 * (u0 + s.u);
@@ -229,16 +231,25 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
         "the mesh");
   if (!state.dynamics.started()) begin(points, state);
   const DynamicState& d = state.dynamics;
+  // The time step was chosen for the run's damping (its limit falls by √(1 + α)), and a damped
+  // run's state carries the damping force: a restart keeps the damping on, or off.
+  const bool damped = settings_.local_damping > 0.0;
+  if (damped == d.damping_force.empty())
+    throw std::invalid_argument(std::string("solver.local_damping: the start state's run was ") +
+                                (damped ? "undamped" : "damped") +
+                                ", and a restart cannot turn the mesh's damping " +
+                                (damped ? "on" : "off") + " (its time step was chosen for it)");
   Step s;
   s.u = to_vector(state.displacements);
   s.v = to_vector(d.velocities);
   s.a = to_vector(d.accelerations);
   s.f_int = to_vector(d.internal_force);
   s.f_boundary = to_vector(d.boundary_force);
-  // A state written without damping (or before it) restarts with none acting yet.
-  s.damping = d.damping_force.size() == state.displacements.size()
-                  ? to_vector(d.damping_force)
-                  : Eigen::VectorXd::Zero(s.u.size());
+  s.damping = damped ? to_vector(d.damping_force) : Eigen::VectorXd::Zero(s.u.size());
+  if (s.damping.size() != s.u.size())
+    throw std::invalid_argument(
+        "ExplicitDynamics: the start state's damping force does not fit "
+        "the mesh");
   s.f_ext = test_.problem().external_force(s.u);
   s.mass = lumped_mass(mesh, d.density);
   s.reference.resize(mesh.dof_count());

@@ -65,7 +65,8 @@ class ExplicitDynamics {
 
   /// Loads to the test's final_axial_strain from `start` (default: the unloaded state at
   /// rest). The points' committed states must match `start`. Throws std::invalid_argument on
-  /// a time step above the limit or mismatched sizes, std::runtime_error when a gp fails.
+  /// a time step above the limit, mismatched sizes or a start state whose run was damped where
+  /// this one is not (or the reverse), std::runtime_error when a gp fails.
   RunStatus run(MaterialPoints& points, BiaxialObserver& observer,
                 const std::optional<MacroState>& start = std::nullopt) const;
 

@@ -257,6 +257,21 @@ TEST(ExplicitDynamics, LocalDampingStillsTheRingingWithoutBiasingTheQuasiStaticP
     return o;
   };
   const Outcome undamped = run(0.0), damped = run(0.7);
+  // A restart keeps the damping as the run had it: on or off, never switched.
+  for (const double alpha : {0.0, 0.7}) {
+    ExplicitSettings x;
+    x.strain_rate = 2.0;
+    x.solid_density = 2200.0;
+    x.local_damping = alpha;
+    RowProbe none([](const StepSnapshot&) {});
+    LinearElasticPoints first = points(), again = points();
+    BiaxialSettings short_run = s;
+    short_run.final_axial_strain = 2e-4;
+    const BiaxialTest short_test(short_run, LoadStepping{});
+    const MacroState state = ExplicitDynamics(short_test, x).run(first, none).state;
+    x.local_damping = alpha > 0.0 ? 0.0 : 0.7;
+    EXPECT_THROW(ExplicitDynamics(test, x).run(again, none, state), std::invalid_argument);
+  }
   const double implicit_secant = implicit_q / final_strain;
   EXPECT_EQ(undamped.damping_work, 0.0);
   EXPECT_GT(damped.damping_work, 0.0);
