@@ -73,6 +73,10 @@ def test_advance_moves_the_committed_cell_by_the_cayley_map(prepared):
     assert np.array_equal(twin.advance(L, dt).sigma, r.sigma)  # deterministic
     with pytest.raises(ValueError, match="no evaluation"):
         ve.commit()  # an advance leaves no trial
+    F_before = ve.F
+    too_long = ve.advance(L, 1.0)  # millions of DEM steps, beyond dem.max_steps: nothing moves
+    assert not too_long.converged and "max_steps" in too_long.failure
+    assert np.array_equal(ve.F, F_before)
     with pytest.raises(ValueError, match="dt: must be"):
         ve.advance(L, 0.0)
     with pytest.raises(ValueError, match="L: expected a 2 x 2"):
