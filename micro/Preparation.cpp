@@ -92,8 +92,9 @@ VolumeElement compacted(const VolumeElement& gas, ContactParameters contact, dou
 
 /// The compaction runs Gear whatever the integrator: a step at or beyond its stability limit
 /// would spend the whole compaction budget (or blow up) before any other check sees it.
-void require_stable_compaction(const ContactParameters& contact, const DynamicsSettings& dynamics) {
-  const double limit = max_time_step_factor(contact);
+void require_stable_compaction(const ContactParameters& contact, const DynamicsSettings& dynamics,
+                               const VolumeElement& gas) {
+  const double limit = max_time_step_factor(contact, gas);
   require(dynamics.time_step_factor < limit, "prepare_volume_element: time_step_factor " +
                                                  std::to_string(dynamics.time_step_factor) +
                                                  " is at or beyond the Gear stability limit " +
@@ -187,10 +188,10 @@ VolumeElement prepare_volume_element(const PackingSettings& packing,
   preparation.validate();
   contact.validate();
   dynamics.validate();
-  require_stable_compaction(contact, dynamics);
+  const VolumeElement gas = random_gas(packing, preparation.initial_solid_fraction);
+  require_stable_compaction(contact, dynamics, gas);
   PreparationReport local;
   PreparationReport& rep = report ? *report : local;
-  const VolumeElement gas = random_gas(packing, preparation.initial_solid_fraction);
   VolumeElement ve = preparation.adjust_friction
                          ? search_friction(gas, preparation, contact, dynamics, rep)
                          : compacted(gas, contact, preparation.compaction_friction, dynamics,

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -127,11 +128,17 @@ bool stress_settled(const Eigen::Matrix2d& previous, const Eigen::Matrix2d& curr
   return (current - previous).norm() / std::max(current.norm(), floor) < tolerance;
 }
 
-double max_time_step_factor(const ContactParameters& contact) {
+double max_time_step_factor(const ContactParameters& contact, const VolumeElement& ve) {
   // Gershgorin bound of the mass-normalised stiffness per contact: translations 2(kn + kt)/m,
-  // rotations (2 + 2 + 2√2)·kt/m (I = m r²/2, lever r); at most 6 contacts per grain.
+  // rotations (2 + 2 + 2√2)·kt/m (I = m r²/2, lever r) and the rolling spring's kr/I_i +
+  // kr/√(I_i I_j) ≤ 4kr/(m r_min²), r_min the smallest grain's radius (whose mass is m_min, the
+  // mass of dt = α√(m_min/kn)); at most 6 contacts per grain.
+  const auto& radius = ve.grains.radius;
+  const double r_min = radius.empty() ? std::numeric_limits<double>::infinity()
+                                      : *std::min_element(radius.begin(), radius.end());
   const double per_contact =
-      std::max(2.0 * (contact.kn + contact.kt), (4.0 + 2.0 * std::sqrt(2.0)) * contact.kt);
+      std::max(2.0 * (contact.kn + contact.kt),
+               (4.0 + 2.0 * std::sqrt(2.0)) * contact.kt + 4.0 * contact.kr / (r_min * r_min));
   return GearPredictorCorrector::kOmegaDtLimit / std::sqrt(6.0 * per_contact / contact.kn);
 }
 
@@ -171,10 +178,10 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     return out;
   };
   if (const auto why = inadmissible_trial(ve, F, control)) return finish(failed(r, *why));
-  if (s.integrator == Integrator::gear && s.time_step_factor >= max_time_step_factor(contact))
+  if (s.integrator == Integrator::gear && s.time_step_factor >= max_time_step_factor(contact, ve))
     return finish(failed(r, "time_step_factor " + std::to_string(s.time_step_factor) +
                                 " is at or beyond the Gear stability limit " +
-                                std::to_string(max_time_step_factor(contact))));
+                                std::to_string(max_time_step_factor(contact, ve))));
   ContactForces forces = list ? ContactForces(ve, contact, s.viscous_damping, std::move(*list))
                               : ContactForces(ve, contact, s.viscous_damping);
   forces.hold_bonds(s.hold_ruptures);

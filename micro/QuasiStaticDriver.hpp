@@ -36,9 +36,10 @@ struct StressControl {
   double gain = 0.1;  ///< fraction of the error corrected per step
 };
 
-/// Largest time_step_factor α accepted for Gear: ω_max·dt < √2 with a Gershgorin bound of the
-/// stiffest mode of a packing with at most 6 contacts per grain (docs/micro.md).
-double max_time_step_factor(const ContactParameters& contact);
+/// Largest time_step_factor α accepted for Gear on `ve`: ω_max·dt < √2 with a Gershgorin bound
+/// of the stiffest mode of a packing with at most 6 contacts per grain, its rolling springs on
+/// its smallest grain included (docs/micro.md).
+double max_time_step_factor(const ContactParameters& contact, const VolumeElement& ve);
 
 /// The stress scale of a VE that has lost its load-bearing skeleton (no contacts, or a few
 /// rattling clusters): 1e-4·kn, the stress of a 1e-4 overlap. Below it, a relative stress test

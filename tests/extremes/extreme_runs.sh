@@ -81,15 +81,17 @@ case $case in
       --set dem.max_steps=20000 --set dem.inertial_number=1e-2
     expect_completed 2e-5 && expect_finite ;;
   time_step_beyond_limit)
+    # Just at the bound without the rolling springs (0.2209424): their short lever (0.1 μ⟨a⟩)
+    # on the smallest of the 20 grains lowers it to 0.220695.
     run 1 --set dem.time_step_factor=0.2209424
-    expect_message "time_step_factor 0.220942 is at or beyond the Gear stability limit 0.220942"
+    expect_message "time_step_factor 0.220942 is at or beyond the Gear stability limit 0.220695"
     expect_nothing_written ;;
   time_step_beyond_limit_cached)
     # VEs from a cache prepared at the default step: every evaluation refuses, the first load
     # step is cut down to min_increment and the run stops before any output of a step.
     "$csm" prepare "$scene" --out "$root/$case.h5" --set grains.count=20 || fail "csm prepare"
     run 1 --set preparation.cache="$root/$case.h5" --set dem.time_step_factor=0.3
-    expect_message "VE did not reach equilibrium: time_step_factor 0.300000 is at or beyond the Gear stability limit 0.220942"
+    expect_message "VE did not reach equilibrium: time_step_factor 0.300000 is at or beyond the Gear stability limit 0.220695"
     expect_message "stopped at axial strain 0 after 0 steps"
     expect_finite ;;
   increment_1e-6)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -24,15 +25,53 @@ const VolumeElement& bonded_ve() {
   return ve;
 }
 
+/// The smallest grain radius of `ve`.
+double smallest_radius(const VolumeElement& ve) {
+  return *std::min_element(ve.grains.radius.begin(), ve.grains.radius.end());
+}
+
 TEST(TimeStepLimit, GearLimitIsTheGershgorinBound) {
-  // α_max = √2/√(6·max(2(1 + kt/kn), (4 + 2√2)kt/kn)) with kt = kn (docs/micro.md).
-  EXPECT_NEAR(max_time_step_factor(Material{}.contact()),
-              std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0))), 1e-15);
+  // α_max = √2/√(6·max(2(1 + kt/kn), (4 + 2√2)kt/kn + 4kr/(kn r_min²))) with kt = kn
+  // (docs/micro.md); this material's rolling lever is short (0.1 μ⟨a⟩).
+  const ContactParameters c = Material{}.contact();
+  const double r_min = smallest_radius(bonded_ve());
+  const double rolling = 4.0 * c.kr / (c.kn * r_min * r_min);
+  EXPECT_GT(rolling, 0.0);
+  EXPECT_NEAR(max_time_step_factor(c, bonded_ve()),
+              std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0) + rolling)), 1e-15);
+}
+
+TEST(TimeStepLimit, ThePapersRollingSpringsRefuseTwoTenths) {
+  // The paper's rolling lever ℓr = 2μ⟨a⟩ = ⟨a⟩ (μ = 0.5) makes kr = kn⟨a⟩², and on the smallest
+  // grains 4kr/(kn r_min²) is about as large as the tangential springs' 4 + 2√2: the limit
+  // falls from 0.221 to about 0.16. Before the bound had the rolling springs, an FBS02 VE
+  // relaxed at 0.2 went non-finite within 144 DEM steps; now 0.2 is refused up front.
+  const Material m;
+  const ContactParameters paper = ContactParameters::from_dimensionless(
+      m.kappa, 1.0, 0.5, m.strength, m.strength, 2.0, 2.0, m.sigma0, kRadius);
+  const double limit = max_time_step_factor(paper, bonded_ve());
+  EXPECT_LT(limit, 0.2);
+  EXPECT_GT(limit, 0.12);
+  Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
+  F(1, 1) = 1.0 - 1e-3;
+  for (const double alpha : {0.2, 0.98 * limit}) {
+    VolumeElement ve = bonded_ve();
+    DynamicsSettings s;
+    s.time_step_factor = alpha;
+    const VeResponse r = drive_to(ve, F, paper, s);
+    if (alpha >= limit) {
+      EXPECT_TRUE(mentions(r.failure, "is at or beyond the Gear stability limit")) << r.failure;
+      EXPECT_EQ(r.dem_steps, 0);
+    } else {
+      EXPECT_TRUE(r.converged) << r.failure;  // stable just under the bound
+      EXPECT_TRUE(r.cauchy.allFinite());
+    }
+  }
 }
 
 TEST(TimeStepLimit, GearDriveRefusesAtAndBeyondTheLimitAndLeavesTheVeUntouched) {
   const ContactParameters c = Material{}.contact();
-  const double limit = max_time_step_factor(c);
+  const double limit = max_time_step_factor(c, bonded_ve());
   Eigen::Matrix2d F = Eigen::Matrix2d::Identity();
   F(1, 1) = 1.0 - 1e-3;
   for (const double alpha : {limit, 0.3, 1.0}) {
@@ -64,7 +103,7 @@ TEST(TimeStepLimit, PreparationRefusesBeforeCompacting) {
   } catch (const std::invalid_argument& e) {
     EXPECT_TRUE(mentions(e.what(),
                          "time_step_factor 0.300000 is at or beyond the Gear stability "
-                         "limit 0.220942"))
+                         "limit 0.220695"))
         << e.what();
   }
   // Refused up front: the unstable compaction used to run its 5e6-step budget (30 s) first.

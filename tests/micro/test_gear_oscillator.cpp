@@ -87,13 +87,15 @@ TEST(GearPredictorCorrector, TimeStepAtTheStabilityLimitIsRefused) {
   const ContactParameters p = testing::table1();
   VolumeElement ve = testing::two_disks(2.0 * kRadius);
   DynamicsSettings s = testing::quasi_static();
-  s.time_step_factor = max_time_step_factor(p);
+  s.time_step_factor = max_time_step_factor(p, ve);
   const VeResponse r = drive_to(ve, Eigen::Matrix2d::Identity(), p, s);
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.failure.find("stability limit"), std::string::npos) << r.failure;
-  // kt = kn: the rotational Gershgorin bound rules, √2/√(6·(4 + 2√2)).
-  EXPECT_NEAR(max_time_step_factor(p),
-              std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0))), 1e-12);
+  // kt = kn: the rotational Gershgorin bound rules, √2/√(6·(4 + 2√2 + 4kr/(kn r²))) with the
+  // rolling springs on disks of radius r.
+  const double rolling = 4.0 * p.kr / (p.kn * kRadius * kRadius);
+  EXPECT_NEAR(max_time_step_factor(p, ve),
+              std::sqrt(2.0) / std::sqrt(6.0 * (4.0 + 2.0 * std::sqrt(2.0) + rolling)), 1e-12);
 }
 
 }  // namespace
