@@ -148,8 +148,9 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   s.f_int = problem.internal_force(s.responses);
   s.f_ext = problem.external_force(s.u);
   const Eigen::VectorXd unbalanced = s.f_ext - s.f_int;
-  const Eigen::VectorXd damping0 = s.damping;
+  Eigen::VectorXd damping0;
   if (damped) {
+    damping0 = s.damping;
     // The swing of each dof: its velocity over the step less the homogeneous motion's, at the
     // mid-step positions.
     const Eigen::VectorXd positions = s.reference + 0.5 * (u0 + s.u);
@@ -172,7 +173,7 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   const Eigen::VectorXd du = s.u - u0;
   d.external_work += 0.5 * du.dot(f_boundary0 + s.f_boundary);
   d.internal_work += 0.5 * du.dot(f_int0 + s.f_int);
-  d.damping_work -= 0.5 * du.dot(damping0 + s.damping);
+  if (damped) d.damping_work -= 0.5 * du.dot(damping0 + s.damping);
   d.time = t;
   ++d.macro_steps;
   ++s.macro_steps;

@@ -11,7 +11,8 @@
 ///   v½ = v + ½dt·a,  u₊ = u + dt·v½ (the platen's dofs prescribed),
 ///   L = (F₊ − F)·(½(F₊ + F))⁻¹/dt at each gp,  P₊ = advance(L, dt),
 ///   a₊ = M⁻¹(f₊ + d₊) on the free dofs, f₊ = f_ext(u₊) − f_int(P₊),  v₊ = v½ + ½dt·a₊,
-/// with d₊ = −α|f₊|·sgn(v½) the mesh's local damping (LocalDamping.hpp; α = 0: none).
+/// with d₊ = −α|f₊|·sgn(w), w = v½ less the specimen's homogeneous motion, the mesh's local
+/// damping (LocalDamping.hpp; α = 0: none, and nothing of it computed).
 /// M is lumped (LumpedMass.hpp, HRZ) at the specimen's density, ρ_s/(1 + ē) with ē the gps'
 /// mean void ratio at the start (ρ_s for a material that reports none); dt is the safety
 /// factor times the mesh's stable limit 2/ω_max from the gps' tangents at the start (for VEs,

@@ -54,10 +54,8 @@ VeResponse advance_cell(VolumeElement& ve, const Eigen::Matrix2d& L, double dt,
     return failed(
         "advance: the explicit scheme needs dem.integrator gear (FIRE's time is "
         "fictitious)");
-  if (s.time_step_factor >= max_time_step_factor(contact, ve))
-    return failed("advance: time_step_factor " + std::to_string(s.time_step_factor) +
-                  " is at or beyond the Gear stability limit " +
-                  std::to_string(max_time_step_factor(contact, ve)));
+  if (const auto why = unstable_time_step(s.time_step_factor, contact, ve))
+    return failed("advance: " + *why);
   const double dt_unit = time_step(ve, contact, 1.0);
   const std::int64_t n = flow_steps(dt, s.time_step_factor * dt_unit);
   if (n > s.max_steps)

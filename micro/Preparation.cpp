@@ -94,11 +94,8 @@ VolumeElement compacted(const VolumeElement& gas, ContactParameters contact, dou
 /// would spend the whole compaction budget (or blow up) before any other check sees it.
 void require_stable_compaction(const ContactParameters& contact, const DynamicsSettings& dynamics,
                                const VolumeElement& gas) {
-  const double limit = max_time_step_factor(contact, gas);
-  require(dynamics.time_step_factor < limit, "prepare_volume_element: time_step_factor " +
-                                                 std::to_string(dynamics.time_step_factor) +
-                                                 " is at or beyond the Gear stability limit " +
-                                                 std::to_string(limit) + " of the compaction");
+  if (const auto why = unstable_time_step(dynamics.time_step_factor, contact, gas))
+    throw std::invalid_argument("prepare_volume_element: " + *why + " of the compaction");
 }
 
 /// Weak bonds cannot hold a packing compacted at a friction above the contact friction: at fixed

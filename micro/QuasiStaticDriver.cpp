@@ -142,6 +142,14 @@ double max_time_step_factor(const ContactParameters& contact, const VolumeElemen
   return GearPredictorCorrector::kOmegaDtLimit / std::sqrt(6.0 * per_contact / contact.kn);
 }
 
+std::optional<std::string> unstable_time_step(double alpha, const ContactParameters& contact,
+                                              const VolumeElement& ve) {
+  const double limit = max_time_step_factor(contact, ve);
+  if (alpha < limit) return std::nullopt;
+  return "time_step_factor " + std::to_string(alpha) +
+         " is at or beyond the Gear stability limit " + std::to_string(limit);
+}
+
 double time_step(const VolumeElement& ve, const ContactParameters& contact, double alpha) {
   return alpha * std::sqrt(ve.min_mass() / contact.kn);
 }
@@ -178,10 +186,9 @@ VeResponse drive_to(VolumeElement& ve, const Eigen::Matrix2d& F, const ContactPa
     return out;
   };
   if (const auto why = inadmissible_trial(ve, F, control)) return finish(failed(r, *why));
-  if (s.integrator == Integrator::gear && s.time_step_factor >= max_time_step_factor(contact, ve))
-    return finish(failed(r, "time_step_factor " + std::to_string(s.time_step_factor) +
-                                " is at or beyond the Gear stability limit " +
-                                std::to_string(max_time_step_factor(contact, ve))));
+  if (s.integrator == Integrator::gear)
+    if (const auto why = unstable_time_step(s.time_step_factor, contact, ve))
+      return finish(failed(r, *why));
   ContactForces forces = list ? ContactForces(ve, contact, s.viscous_damping, std::move(*list))
                               : ContactForces(ve, contact, s.viscous_damping);
   forces.hold_bonds(s.hold_ruptures);

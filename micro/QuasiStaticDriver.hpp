@@ -41,6 +41,12 @@ struct StressControl {
 /// its smallest grain included (docs/micro.md).
 double max_time_step_factor(const ContactParameters& contact, const VolumeElement& ve);
 
+/// "time_step_factor α is at or beyond the Gear stability limit α_max" when α ≥
+/// max_time_step_factor(contact, ve), else nothing: the one check of drive_to, the explicit
+/// advance and the preparation, each prefixing its own context.
+std::optional<std::string> unstable_time_step(double alpha, const ContactParameters& contact,
+                                              const VolumeElement& ve);
+
 /// The stress scale of a VE that has lost its load-bearing skeleton (no contacts, or a few
 /// rattling clusters): 1e-4·kn, the stress of a 1e-4 overlap. Below it, a relative stress test
 /// would ask a near-empty VE (a band VE at Z ≈ 1 carries kPa) for ever smaller fluctuations.
