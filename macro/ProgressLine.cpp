@@ -17,12 +17,15 @@ std::string progress_line(const CurveRow& row, const MacroState& state, double f
     std::snprintf(estimate, sizeof estimate,
                   "left ? until %d rows past the peak (~%.3g s at the cost so far)", kRowsAfterPeak,
                   left.at_cost_so_far);
+  // The explicit scheme counts its macro steps in the same column: no Newton solve was made.
+  const char* counter = state.dynamics.started() ? "macro steps" : "Newton";
   char line[320];
   std::snprintf(line, sizeof line,
-                "step %d  axial %.4e  q %.4e Pa  Newton %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "
+                "step %d  axial %.4e  q %.4e Pa  %s %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "
                 "%.4g s  %s",
-                row.step, row.axial_strain, row.q, row.newton_iterations, row.residual_ratio,
-                row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s, elapsed, estimate);
+                row.step, row.axial_strain, row.q, counter, row.newton_iterations,
+                row.residual_ratio, row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s,
+                elapsed, estimate);
   return line;
 }
 
@@ -42,7 +45,7 @@ std::string newton_table(const std::vector<NewtonIterate>& iterates) {
 }
 
 void ProgressReporter::on_step(const StepSnapshot& s) {
-  if (iteration_tables_) out_ << newton_table(s.newton.iterates);
+  if (iteration_tables_ && !s.newton.iterates.empty()) out_ << newton_table(s.newton.iterates);
   out_ << progress_line(s.row, s.state, final_axial_strain_) << std::endl;
 }
 

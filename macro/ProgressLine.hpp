@@ -11,7 +11,9 @@ namespace csm::macro {
 
 /// "step 12  axial 1.2000e-02  q 3.210e+07 Pa  Newton 4  |R|/|f| 3.1e-04  wall 1.23 s  elapsed
 /// 45.6 s  left ~80 s", "(not in equilibrium)" after the ratio of a row accepted on its
-/// correction alone.
+/// correction alone. Under the explicit scheme (a started `state.dynamics`) the count is the
+/// row's "macro steps", and "(not in equilibrium)" says that a macro step since the last row
+/// was out of balance, where the ratio printed is the row's own.
 /// Elapsed is the sum of the rows' wall times of `state`; the time left to final_axial_strain
 /// (a magnitude) is macro/TimeLeft.hpp's estimate, "left ? until 3 rows past the peak (~X s at
 /// the cost so far)" while it has none.
@@ -24,7 +26,8 @@ std::string newton_table(const std::vector<NewtonIterate>& iterates);
 
 /// An observer printing a progress line per step, a line per failed attempt and the stop
 /// message to a borrowed stream (the terminal or the log); with `iteration_tables`, each step
-/// and each failed attempt is preceded by its Newton convergence table.
+/// and each failed attempt is preceded by its Newton convergence table (none for a step
+/// without Newton iterates: the explicit scheme's).
 class ProgressReporter : public BiaxialObserver {
  public:
   ProgressReporter(std::ostream& out, double final_axial_strain, bool iteration_tables = false)

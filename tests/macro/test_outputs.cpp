@@ -77,6 +77,24 @@ TEST(ProgressLine, SaysTheTimeLeftIsNotKnownBeforeThePeak) {
       << line;
 }
 
+// An explicit row counts macro steps, not Newton iterations, and has no Newton table.
+TEST(ProgressReporter, AnExplicitRowCountsMacroStepsAndHasNoNewtonTable) {
+  std::ostringstream out;
+  ProgressReporter reporter(out, 0.04, true);
+  MacroState state;
+  state.dynamics.time_step = 1.0e-9;
+  state.curve = {CurveRow{1, 0.02, 1e6, 0, 0, 0, 0, 5407, 2.0, 0, 0, 2.73e-4, 0}};
+  const StructuredMesh mesh(1.0, 1.0, 1, 1);
+  const Eigen::VectorXd u;
+  reporter.on_step({state.curve[0], state, mesh, u, {}, {}, NewtonReport{}});
+  EXPECT_EQ(out.str().rfind("step 1  axial 2.0000e-02  q 1.0000e+06 Pa  macro steps 5407  |R|/|f| "
+                            "2.73e-04 (not in equilibrium)  wall 2 s",
+                            0),
+            0U)
+      << out.str();
+  EXPECT_EQ(out.str().find("Newton"), std::string::npos) << out.str();
+}
+
 TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
   std::ostringstream out;
   ProgressReporter reporter(out, 0.04);
