@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <string>
 #include <utility>
 
@@ -133,9 +132,7 @@ double max_time_step_factor(const ContactParameters& contact, const VolumeElemen
   // rotations (2 + 2 + 2√2)·kt/m (I = m r²/2, lever r) and the rolling spring's kr/I_i +
   // kr/√(I_i I_j) ≤ 4kr/(m r_min²), r_min the smallest grain's radius (whose mass is m_min, the
   // mass of dt = α√(m_min/kn)); at most 6 contacts per grain.
-  const auto& radius = ve.grains.radius;
-  const double r_min = radius.empty() ? std::numeric_limits<double>::infinity()
-                                      : *std::min_element(radius.begin(), radius.end());
+  const double r_min = ve.min_radius();
   const double per_contact =
       std::max(2.0 * (contact.kn + contact.kt),
                (4.0 + 2.0 * std::sqrt(2.0)) * contact.kt + 4.0 * contact.kr / (r_min * r_min));

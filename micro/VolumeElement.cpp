@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -49,8 +50,14 @@ double VolumeElement::mass(std::size_t g) const {
   return density * std::numbers::pi * grains.radius[g] * grains.radius[g];
 }
 
+double VolumeElement::min_radius() const {
+  const auto& radius = grains.radius;
+  return radius.empty() ? std::numeric_limits<double>::infinity()
+                        : *std::min_element(radius.begin(), radius.end());
+}
+
 double VolumeElement::min_mass() const {
-  const double r = *std::min_element(grains.radius.begin(), grains.radius.end());
+  const double r = min_radius();
   return density * std::numbers::pi * r * r;
 }
 

@@ -71,6 +71,8 @@ class VolumeElement {
   [[nodiscard]] std::size_t grain_count() const { return grains.size(); }
   [[nodiscard]] double area() const { return cell.determinant(); }
   [[nodiscard]] double mean_radius() const;
+  /// The smallest grain's radius (+∞ without grains).
+  [[nodiscard]] double min_radius() const;
   [[nodiscard]] double min_mass() const;
   [[nodiscard]] double mass(std::size_t g) const;
   [[nodiscard]] double solid_area() const;

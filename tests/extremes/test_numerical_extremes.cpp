@@ -8,7 +8,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -25,16 +24,11 @@ const VolumeElement& bonded_ve() {
   return ve;
 }
 
-/// The smallest grain radius of `ve`.
-double smallest_radius(const VolumeElement& ve) {
-  return *std::min_element(ve.grains.radius.begin(), ve.grains.radius.end());
-}
-
 TEST(TimeStepLimit, GearLimitIsTheGershgorinBound) {
   // α_max = √2/√(6·max(2(1 + kt/kn), (4 + 2√2)kt/kn + 4kr/(kn r_min²))) with kt = kn
   // (docs/micro.md); this material's rolling lever is short (0.1 μ⟨a⟩).
   const ContactParameters c = Material{}.contact();
-  const double r_min = smallest_radius(bonded_ve());
+  const double r_min = bonded_ve().min_radius();
   const double rolling = 4.0 * c.kr / (c.kn * r_min * r_min);
   EXPECT_GT(rolling, 0.0);
   EXPECT_NEAR(max_time_step_factor(c, bonded_ve()),
