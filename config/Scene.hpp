@@ -265,6 +265,14 @@ struct SolverParams {
   /// Explicit scheme: Cundall's local damping α of the mesh's dofs, in [0, 1) (0: none); a
   /// fraction α of each dof's unbalanced force opposes its motion (docs/explicit.md).
   double local_damping = 0.0;
+  /// Explicit scheme: settled rows. The platen stops at each curve row's strain and stays, the
+  /// mesh damped by settle_damping, until the inertia ratio has stayed at most residual_rtol
+  /// for settle_window macro steps in a row (at most settle_max_steps: the row is then out of
+  /// equilibrium); the row is that settled state (docs/explicit.md).
+  bool settle_rows = false;
+  double settle_damping = 0.7;
+  int settle_window = 500;
+  int settle_max_steps = 20000;
   bool operator==(const SolverParams&) const = default;
 };
 

@@ -5,6 +5,7 @@
 #include "config/ShortestNumber.hpp"
 
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace csm::config {
@@ -51,6 +52,32 @@ void check_gauge(const Scene& s, const ReadContext& ctx) {
   }
 }
 
+/// The settled rows' keys: their own only with solver.settle_rows, which ramps the rate within
+/// each row in place of loading.rate_ramp_strain.
+void check_settled_rows(const Scene& s, const ReadContext& ctx) {
+  const Scene d;
+  const SolverParams& solver = s.solver;
+  if (!solver.settle_rows) {
+    for (const auto& [key, differs] :
+         {std::pair{"solver.settle_damping", solver.settle_damping != d.solver.settle_damping},
+          std::pair{"solver.settle_window", solver.settle_window != d.solver.settle_window},
+          std::pair{"solver.settle_max_steps",
+                    solver.settle_max_steps != d.solver.settle_max_steps}})
+      if (differs) ctx.fail_given(key, "is read only with solver.settle_rows true");
+    return;
+  }
+  if (s.loading.rate_ramp_strain != d.loading.rate_ramp_strain)
+    ctx.fail_given("loading.rate_ramp_strain",
+                   "cannot be used with solver.settle_rows: the platen's rate rises and falls "
+                   "within each row, over its first and last quarter");
+  if (solver.settle_max_steps < solver.settle_window)
+    ctx.fail_given(
+        ctx.given("solver.settle_max_steps") ? "solver.settle_max_steps" : "solver.settle_window",
+        "solver.settle_max_steps (" + std::to_string(solver.settle_max_steps) +
+            ") must not be below solver.settle_window (" + std::to_string(solver.settle_window) +
+            ")");
+}
+
 /// The keys of one scheme refused under the other, and the explicit scheme's rate.
 void check_scheme(const Scene& s, const ReadContext& ctx) {
   const bool explicit_scheme = s.solver.scheme == MacroScheme::explicit_dynamics;
@@ -71,6 +98,11 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
                     s.solver.time_step_safety != d.solver.time_step_safety},
           std::pair{"solver.time_step", s.solver.time_step != 0.0},
           std::pair{"solver.local_damping", s.solver.local_damping != 0.0},
+          std::pair{"solver.settle_rows", s.solver.settle_rows},
+          std::pair{"solver.settle_damping", s.solver.settle_damping != d.solver.settle_damping},
+          std::pair{"solver.settle_window", s.solver.settle_window != d.solver.settle_window},
+          std::pair{"solver.settle_max_steps",
+                    s.solver.settle_max_steps != d.solver.settle_max_steps},
           std::pair{"output.strain_interval",
                     s.output.strain_interval != d.output.strain_interval}})
       if (differs) refuse(key, "it is the explicit scheme's");
@@ -94,6 +126,7 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
     refuse("path.control", "the platen moves at the loading's rate (set it to platen)");
   if (s.dem.integrator != Integrator::gear)
     refuse("dem.integrator", "FIRE's time is fictitious (set it to gear)");
+  check_settled_rows(s, ctx);
 }
 
 }  // namespace

@@ -33,10 +33,10 @@ std::string CurveCsvWriter::format(const CurveRow& r, bool dynamics) {
       static_cast<long long>(r.implicit_iterations), static_cast<long long>(r.fallbacks),
       static_cast<long long>(r.avalanches));
   if (!dynamics) return line;
-  char energies[192];
-  std::snprintf(energies, sizeof energies, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", r.time,
+  char energies[224];
+  std::snprintf(energies, sizeof energies, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%lld", r.time,
                 r.kinetic_energy, r.ve_kinetic_energy, r.external_work, r.internal_work,
-                r.damping_work);
+                r.damping_work, static_cast<long long>(r.settle_steps));
   return std::string(line) + energies;
 }
 

@@ -21,7 +21,8 @@ class CurveCsvWriter : public BiaxialObserver {
   /// The explicit scheme's further columns (CurveRow's energies; newton_iterations is then
   /// the row's macro steps).
   static constexpr const char* kDynamicsHeader =
-      ",time,kinetic_energy,ve_kinetic_energy,external_work,internal_work,damping_work";
+      ",time,kinetic_energy,ve_kinetic_energy,external_work,internal_work,damping_work,"
+      "settle_steps";
 
   /// Throws std::runtime_error naming the path if it exists or cannot be created. With
   /// `dynamics`, the rows carry the explicit scheme's columns as well.

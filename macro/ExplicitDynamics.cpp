@@ -6,6 +6,7 @@
 #include "macro/LumpedMass.hpp"
 #include "macro/OutOfBalance.hpp"
 #include "macro/PlatenRamp.hpp"
+#include "macro/SettledRowPlaten.hpp"
 
 #include <Eigen/LU>
 
@@ -29,6 +30,9 @@ void ExplicitSettings::validate() const {
   require(solid_density > 0.0, "solid_density must be > 0");
   require(equilibrium_ratio > 0.0, "equilibrium_ratio must be > 0");
   require(local_damping >= 0.0 && local_damping < 1.0, "local_damping must lie in [0, 1)");
+  require(settle_damping >= 0.0 && settle_damping < 1.0, "settle_damping must lie in [0, 1)");
+  require(settle_window >= 1, "settle_window must be >= 1");
+  require(settle_max_steps >= settle_window, "settle_max_steps must be >= settle_window");
 }
 
 /// The working vectors of a run: the state of the last macro step and the sums since the last
@@ -41,8 +45,9 @@ struct ExplicitDynamics::Step {
   Eigen::VectorXd fixed_at_zero, fixed_rate;  ///< their values at strain 0 and per unit strain
   std::vector<Tensor2> F;
   std::vector<PointResponse> responses;
-  PlatenRamp ramp{0.0, 0.0};
+  PlatenMotion platen;                                        ///< at the last macro step
   std::int64_t macro_steps = 0, dem_steps = 0, advances = 0;  ///< since the last row
+  std::int64_t settle_steps = 0;                              ///< of the row's hold
   double largest_ratio = 0.0;
   std::chrono::steady_clock::time_point row_start = std::chrono::steady_clock::now();
 };
@@ -97,19 +102,19 @@ ExplicitDynamics::StartMeasures ExplicitDynamics::measure_start(MaterialPoints& 
 void ExplicitDynamics::begin(MaterialPoints& points, MacroState& state) const {
   const StartMeasures m = measure_start(points);
   DynamicState& d = state.dynamics;
-  const double limit = damped_stable_step(m.stable_step, settings_.local_damping);
+  const double limit = damped_stable_step(m.stable_step, settings_.largest_damping());
   if (settings_.time_step > limit)
     throw TimeStepError("solver.time_step = " + std::to_string(settings_.time_step) +
                         " s is above the stable limit " + std::to_string(limit) +
                         " s of the mesh (2/omega_max with the lumped mass, over sqrt(1 + " +
-                        "solver.local_damping))");
+                        "the mesh's damping, solver.local_damping or solver.settle_damping))");
   d.time_step = settings_.time_step > 0.0 ? settings_.time_step : settings_.safety * limit;
   d.density = m.density;
   d.next_output = settings_.output_interval;
   const auto n = state.displacements.size();
   d.velocities.assign(n, 0.0);
   d.accelerations.assign(n, 0.0);
-  if (settings_.local_damping > 0.0) d.damping_force.assign(n, 0.0);
+  if (settings_.damped()) d.damping_force.assign(n, 0.0);
   // At rest in equilibrium: the start's internal force is the confining pressure's.
   const EquilibriumProblem& problem = test_.problem();
   const Eigen::VectorXd f_ext = problem.external_force(to_vector(state.displacements));
@@ -117,20 +122,21 @@ void ExplicitDynamics::begin(MaterialPoints& points, MacroState& state) const {
   d.boundary_force = d.internal_force;
 }
 
-void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d) const {
+double ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d,
+                                 const PlatenMotion& motion, double damping) const {
   const EquilibriumProblem& problem = test_.problem();
   const double dt = d.time_step, t = d.time + dt;
   const Eigen::VectorXd u0 = s.u;
   const Eigen::VectorXd v_half = s.v + 0.5 * dt * s.a;
   s.u = u0 + dt * v_half;
-  const double level = s.ramp.strain(t);
   for (std::size_t k = 0; k < s.fixed.size(); ++k)
-    s.u(s.fixed[k]) = s.fixed_at_zero(Eigen::Index(k)) + s.fixed_rate(Eigen::Index(k)) * level;
+    s.u(s.fixed[k]) =
+        s.fixed_at_zero(Eigen::Index(k)) + s.fixed_rate(Eigen::Index(k)) * motion.strain;
   const std::vector<Tensor2> F = problem.deformation_gradients(s.u);
   std::vector<Tensor2> L(F.size());
   for (std::size_t gp = 0; gp < F.size(); ++gp)
     L[gp] = (F[gp] - s.F[gp]) * (0.5 * (F[gp] + s.F[gp])).inverse() / dt;
-  const bool damped = settings_.local_damping > 0.0;
+  const bool damped = damping > 0.0;
   const Tensor2 mean_gradient =
       damped ? mean_velocity_gradient(problem, s.F, F, L) : Tensor2::Zero().eval();
   points.advance(L, dt, s.responses);
@@ -148,24 +154,23 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   s.f_int = problem.internal_force(s.responses);
   s.f_ext = problem.external_force(s.u);
   const Eigen::VectorXd unbalanced = s.f_ext - s.f_int;
-  Eigen::VectorXd damping0;
+  const Eigen::VectorXd damping0 = s.damping;
   if (damped) {
-    damping0 = s.damping;
     // The swing of each dof: its velocity over the step less the homogeneous motion's, at the
     // mid-step positions.
     const Eigen::VectorXd positions = s.reference + 0.5 * (u0 + s.u);
     const Eigen::VectorXd swing =
         v_half - homogeneous_velocity(positions, v_half, s.mass, mean_gradient);
-    s.damping = local_damping_force(unbalanced, swing, settings_.local_damping);
+    s.damping = local_damping_force(unbalanced, swing, damping);
     for (const PetscInt dof : s.fixed) s.damping(dof) = 0.0;
-    s.a = (unbalanced + s.damping).cwiseQuotient(s.mass);
   } else {
-    s.a = unbalanced.cwiseQuotient(s.mass);
+    s.damping.setZero();
   }
+  s.a = (unbalanced + s.damping).cwiseQuotient(s.mass);
   s.v = v_half + 0.5 * dt * s.a;
   for (std::size_t k = 0; k < s.fixed.size(); ++k) {
-    s.a(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * s.ramp.acceleration(t);
-    s.v(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * s.ramp.rate(t);
+    s.a(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * motion.acceleration;
+    s.v(s.fixed[k]) = s.fixed_rate(Eigen::Index(k)) * motion.rate;
   }
   // The boundary forces: the pressure on the free dofs, what the supports apply on the fixed.
   s.f_boundary = s.f_ext;
@@ -173,16 +178,49 @@ void ExplicitDynamics::advance(MaterialPoints& points, Step& s, DynamicState& d)
   const Eigen::VectorXd du = s.u - u0;
   d.external_work += 0.5 * du.dot(f_boundary0 + s.f_boundary);
   d.internal_work += 0.5 * du.dot(f_int0 + s.f_int);
-  if (damped) d.damping_work -= 0.5 * du.dot(damping0 + s.damping);
+  if (settings_.damped()) d.damping_work -= 0.5 * du.dot(damping0 + s.damping);
   d.time = t;
+  s.platen = motion;
   ++d.macro_steps;
   ++s.macro_steps;
-  s.largest_ratio = std::max(s.largest_ratio, out_of_balance(s.f_int, s.f_ext, s.fixed).ratio());
+  const double ratio = out_of_balance(s.f_int, s.f_ext, s.fixed).ratio();
+  s.largest_ratio = std::max(s.largest_ratio, ratio);
+  return ratio;
 }
 
-CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
+bool ExplicitDynamics::load_row(MaterialPoints& points, Step& s, DynamicState& d,
+                                double final_strain) const {
+  if (!settings_.settle_rows) {
+    const PlatenRamp ramp(settings_.strain_rate, settings_.ramp_strain);
+    do {
+      advance(points, s, d, ramp.at(d.time + d.time_step), settings_.local_damping);
+    } while (s.platen.strain < d.next_output && s.platen.strain < final_strain);
+    return s.largest_ratio <= settings_.equilibrium_ratio;
+  }
+  const SettledRowPlaten row(settings_.strain_rate, d.time, s.platen.strain,
+                             std::min(d.next_output, final_strain));
+  while (d.time < row.end_time())
+    advance(points, s, d, row.at(d.time + d.time_step), settings_.local_damping);
+  return settle(points, s, d, row.at(row.end_time()));
+}
+
+bool ExplicitDynamics::settle(MaterialPoints& points, Step& s, DynamicState& d,
+                              const PlatenMotion& rest) const {
+  int quiet = 0;
+  for (s.settle_steps = 0; s.settle_steps < settings_.settle_max_steps; ++s.settle_steps) {
+    const double ratio = advance(points, s, d, rest, settings_.settle_damping);
+    quiet = ratio <= settings_.equilibrium_ratio ? quiet + 1 : 0;
+    if (quiet == settings_.settle_window) {
+      ++s.settle_steps;
+      return true;
+    }
+  }
+  return false;
+}
+
+CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state, bool equilibrium) const {
   DynamicState& d = state.dynamics;
-  const double level = s.ramp.strain(d.time);
+  const double level = s.platen.strain;
   const Eigen::VectorXd reaction = s.f_int - s.f_ext + s.mass.cwiseProduct(s.a);
   CurveRow row = test_.measure_row(reaction, s.u, level);
   row.step = ++state.step;
@@ -192,9 +230,11 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
   row.dem_steps = s.dem_steps;
   row.dem_evaluations = s.advances;
   // The row's own state's ratio, as tools/check_equilibrium recomputes it from fields.h5; the
-  // row is in equilibrium only when every macro step since the last row was.
+  // row is in equilibrium only when every macro step since the last row was (settle_rows:
+  // every step of the window that ended its hold).
   row.residual_ratio = out_of_balance(s.f_int, s.f_ext, s.fixed).ratio();
-  row.equilibrium = s.largest_ratio <= settings_.equilibrium_ratio ? 1 : 0;
+  row.equilibrium = equilibrium ? 1 : 0;
+  row.settle_steps = s.settle_steps;
   row.time = d.time;
   row.kinetic_energy = 0.5 * s.v.dot(s.mass.cwiseProduct(s.v));
   const EquilibriumProblem& problem = test_.problem();
@@ -211,9 +251,9 @@ CurveRow ExplicitDynamics::record_row(Step& s, MacroState& state) const {
   d.accelerations = to_std(s.a);
   d.internal_force = to_std(s.f_int);
   d.boundary_force = to_std(s.f_boundary);
-  if (settings_.local_damping > 0.0) d.damping_force = to_std(s.damping);
+  if (settings_.damped()) d.damping_force = to_std(s.damping);
   while (d.next_output <= level) d.next_output += settings_.output_interval;
-  s.macro_steps = s.dem_steps = s.advances = 0;
+  s.macro_steps = s.dem_steps = s.advances = s.settle_steps = 0;
   s.largest_ratio = 0.0;
   s.row_start = std::chrono::steady_clock::now();
   return row;
@@ -234,12 +274,12 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
   const DynamicState& d = state.dynamics;
   // The time step was chosen for the run's damping (its limit falls by √(1 + α)), and a damped
   // run's state carries the damping force: a restart keeps the damping on, or off.
-  const bool damped = settings_.local_damping > 0.0;
+  const bool damped = settings_.damped();
   if (damped == d.damping_force.empty())
-    throw std::invalid_argument(std::string("solver.local_damping: the start state's run was ") +
-                                (damped ? "undamped" : "damped") +
-                                ", and a restart cannot turn the mesh's damping " +
-                                (damped ? "on" : "off") + " (its time step was chosen for it)");
+    throw std::invalid_argument(
+        std::string("solver.local_damping, solver.settle_rows: the start state's run was ") +
+        (damped ? "undamped" : "damped") + ", and a restart cannot turn the mesh's damping " +
+        (damped ? "on" : "off") + " (its time step was chosen for it)");
   Step s;
   s.u = to_vector(state.displacements);
   s.v = to_vector(d.velocities);
@@ -262,13 +302,15 @@ RunStatus ExplicitDynamics::run(MaterialPoints& points, BiaxialObserver& observe
   s.fixed_at_zero = to_vector(at_zero.values);
   s.fixed_rate = to_vector(at_one.values) - s.fixed_at_zero;
   s.F = test_.problem().deformation_gradients(s.u);
-  s.ramp = PlatenRamp(settings_.strain_rate, settings_.ramp_strain);
+  // A start or restart is at rest (the first row) or at a row (settle_rows: on the platen's
+  // stop, exactly at the row's strain).
+  s.platen = settings_.settle_rows
+                 ? PlatenMotion{std::abs(state.axial_strain), 0.0, 0.0}
+                 : PlatenRamp(settings_.strain_rate, settings_.ramp_strain).at(d.time);
   const double final_strain = test_.settings().final_axial_strain;
-  while (s.ramp.strain(d.time) < final_strain) {
-    advance(points, s, state.dynamics);
-    const double level = s.ramp.strain(d.time);
-    if (level < d.next_output && level < final_strain) continue;
-    const CurveRow row = record_row(s, state);
+  while (s.platen.strain < final_strain) {
+    const bool equilibrium = load_row(points, s, state.dynamics, final_strain);
+    const CurveRow row = record_row(s, state, equilibrium);
     observer.on_step({row, state, mesh, s.u, s.F, s.responses, NewtonReport{}});
   }
   const std::string steps = std::to_string(d.macro_steps) + " explicit steps";

@@ -25,14 +25,18 @@
 /// its state (f_int − f_ext on the free dofs: the inertia and the damping force), the energies
 /// (the damping's work among them), and the macro steps (newton_iterations
 /// column), DEM steps and gp advances since the last row. A row is in equilibrium when that
-/// ratio is at most equilibrium_ratio at every macro step since the last row.
+/// ratio is at most equilibrium_ratio at every macro step since the last row, or, with
+/// settle_rows, at every step of the settle_window that ended the row's hold.
 #include "macro/BiaxialObserver.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/MacroState.hpp"
 #include "macro/MaterialPoints.hpp"
+#include "macro/PlatenRamp.hpp"
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -54,9 +58,23 @@ struct ExplicitSettings {
   double solid_density = 2650.0;      ///< ρ_s, kg/m³
   double equilibrium_ratio = 1.0e-2;  ///< largest inertia ratio of a row in equilibrium
   double local_damping = 0.0;         ///< α of the mesh's local damping, in [0, 1)
+  /// Settled rows: the platen stops at each row's strain (SettledRowPlaten) and stays while the
+  /// mesh is damped by settle_damping, until the ratio has stayed at most equilibrium_ratio for
+  /// settle_window macro steps in a row, or for settle_max_steps (the row is then recorded out
+  /// of equilibrium). false: the platen moves on, and a row is its moment's state.
+  bool settle_rows = false;
+  double settle_damping = 0.7;            ///< α of the mesh's damping while it settles, [0, 1)
+  int settle_window = 500;                ///< macro steps, >= 1
+  std::int64_t settle_max_steps = 20000;  ///< macro steps of one hold, >= settle_window
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+  /// The largest α the mesh's damping takes in the run (the stable step is divided by √(1 + α)).
+  [[nodiscard]] double largest_damping() const {
+    return settle_rows ? std::max(local_damping, settle_damping) : local_damping;
+  }
+  /// Whether the run's state carries the mesh's damping force.
+  [[nodiscard]] bool damped() const { return largest_damping() > 0.0; }
 };
 
 class ExplicitDynamics {
@@ -82,8 +100,15 @@ class ExplicitDynamics {
  private:
   struct Step;  // the working vectors of one run (ExplicitDynamics.cpp)
   void begin(MaterialPoints& points, MacroState& state) const;
-  void advance(MaterialPoints& points, Step& s, DynamicState& d) const;
-  CurveRow record_row(Step& s, MacroState& state) const;
+  /// One macro step to the platen's `motion` at d.time + dt, the mesh damped by `damping`;
+  /// returns the new state's ratio ‖R_free‖/‖f_boundary‖.
+  double advance(MaterialPoints& points, Step& s, DynamicState& d, const PlatenMotion& motion,
+                 double damping) const;
+  /// Advances until the platen's row ends (settle_rows: and the specimen has settled); returns
+  /// whether the row is in equilibrium.
+  bool load_row(MaterialPoints& points, Step& s, DynamicState& d, double final_strain) const;
+  bool settle(MaterialPoints& points, Step& s, DynamicState& d, const PlatenMotion& rest) const;
+  CurveRow record_row(Step& s, MacroState& state, bool equilibrium) const;
 
   const BiaxialTest& test_;
   ExplicitSettings settings_;

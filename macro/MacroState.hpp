@@ -59,6 +59,9 @@ struct CurveRow {
   double external_work = 0.0;
   double internal_work = 0.0;
   double damping_work = 0.0;
+  /// Explicit scheme with solver.settle_rows: the macro steps of the row's hold, the platen at
+  /// rest at the row's strain while the specimen settled (among newton_iterations' macro steps).
+  std::int64_t settle_steps = 0;
 };
 
 /// What the explicit scheme needs beyond the displacements to continue bit for bit: the nodal

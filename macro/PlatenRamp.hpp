@@ -11,6 +11,11 @@
 
 namespace csm::macro {
 
+/// The platen's axial strain magnitude, its rate and acceleration at one time (value type).
+struct PlatenMotion {
+  double strain = 0.0, rate = 0.0, acceleration = 0.0;
+};
+
 class PlatenRamp {
  public:
   PlatenRamp(double rate, double ramp_strain)
@@ -35,6 +40,7 @@ class PlatenRamp {
            std::sin(std::numbers::pi * t / ramp_time_);
   }
   [[nodiscard]] double ramp_time() const { return ramp_time_; }
+  [[nodiscard]] PlatenMotion at(double t) const { return {strain(t), rate(t), acceleration(t)}; }
 
  private:
   double rate_, ramp_time_;

@@ -63,6 +63,11 @@ constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 5> kDyna
 constexpr std::array<std::pair<const char*, double macro::CurveRow::*>, 1> kDampingColumn{{
     {"curve_damping_work", &macro::CurveRow::damping_work},
 }};
+/// The holds of settled rows, which explicit checkpoints written before csm had them lack (read
+/// as 0, as they were).
+constexpr std::array<std::pair<const char*, std::int64_t macro::CurveRow::*>, 1> kSettleColumn{{
+    {"curve_settle_steps", &macro::CurveRow::settle_steps},
+}};
 
 /// The explicit scheme's state (macro::DynamicState): its vectors and scalars; the damping's
 /// force only where the run is damped.
@@ -139,6 +144,7 @@ comm::MacroSection to_macro_section(const macro::MacroState& state) {
   if (state.dynamics.started()) {
     store_columns(s.reals, kDynamicsColumns, state.curve);
     store_columns(s.reals, kDampingColumn, state.curve);
+    store_columns(s.ints, kSettleColumn, state.curve);
     store_dynamics(s, state.dynamics);
   }
   return s;
@@ -199,6 +205,8 @@ macro::MacroState from_macro_section(const comm::MacroSection& section, std::str
       load_columns(section.reals, kDampingColumn, state.curve);
       d.damping_work = require(section.reals, "dynamics_damping_work", 1)[0];
     }
+    if (section.ints.count(kSettleColumn[0].first) != 0)
+      load_columns(section.ints, kSettleColumn, state.curve);
     if (section.reals.count("dynamics_damping_force") != 0)
       d.damping_force = require(section.reals, "dynamics_damping_force", n);
   }

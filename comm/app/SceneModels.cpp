@@ -145,6 +145,10 @@ macro::ExplicitSettings explicit_settings(const config::Scene& scene) {
   s.safety = scene.solver.time_step_safety;
   s.time_step = scene.solver.time_step;
   s.local_damping = scene.solver.local_damping;
+  s.settle_rows = scene.solver.settle_rows;
+  s.settle_damping = scene.solver.settle_damping;
+  s.settle_window = scene.solver.settle_window;
+  s.settle_max_steps = scene.solver.settle_max_steps;
   s.output_interval = scene.output.strain_interval;
   s.solid_density = scene.grains.density;
   s.equilibrium_ratio = scene.solver.residual_rtol;

@@ -161,6 +161,21 @@ csm_cli_test(explicit_damping_below_one STATUS 2
 csm_cli_test(implicit_no_mesh_damping STATUS 2
              COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.local_damping=0.5
              STDERR "solver.local_damping: cannot be used with solver.scheme implicit")
+csm_cli_test(implicit_no_settled_rows STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.settle_rows=true
+             STDERR "solver.settle_rows: cannot be used with solver.scheme implicit")
+csm_cli_test(explicit_settle_window_needs_settled_rows STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.settle_window=100
+             STDERR "solver.settle_window: is read only with solver.settle_rows true")
+csm_cli_test(explicit_settled_rows_ramp_within_each_row STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.settle_rows=true --set loading.rate_ramp_strain=2e-4
+             STDERR "loading.rate_ramp_strain: cannot be used with solver.settle_rows")
+csm_cli_test(explicit_settle_cap_below_its_window STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.settle_rows=true --set solver.settle_max_steps=100
+             STDERR "solver.settle_max_steps: solver.settle_max_steps \\(100\\) must not be below")
 csm_cli_test(explicit_time_step_over_the_limit STATUS 2
              COMMAND ${csm_bin} run ${scenes}/smoke.yaml --out ${work}/explicit_dt ${explicit_run}
                      --set solver.time_step=1e-3

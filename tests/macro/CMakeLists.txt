@@ -16,6 +16,7 @@ add_executable(csm_macro_tests
   test_acceptance.cpp
   test_stagnation.cpp
   test_explicit_dynamics.cpp
+  test_settled_rows.cpp
 )
 target_link_libraries(csm_macro_tests PRIVATE csm_macro GTest::gtest)
 target_compile_definitions(csm_macro_tests PRIVATE CSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -141,4 +141,10 @@ rank_variant(explicit_damped checkpoint_0003.h5 --set solver.scheme=explicit
              --set loading.inertial_number=1e-3 --set checkpoint.every=3
              --set solver.local_damping=0.7)
 
+# With settled rows: the platen stops at every row and the damped mesh settles, so each
+# checkpoint is taken at rest on a row's strain.
+rank_variant(explicit_settled checkpoint_0003.h5 --set solver.scheme=explicit
+             --set loading.inertial_number=1e-3 --set checkpoint.every=3
+             --set solver.settle_rows=true)
+
 csm_scale_time_limits()
