@@ -18,12 +18,16 @@ std::string progress_line(const CurveRow& row, const MacroState& state, double f
                   "left ? until %d rows past the peak (~%.3g s at the cost so far)", kRowsAfterPeak,
                   left.at_cost_so_far);
   // The explicit scheme counts its macro steps in the same column: no Newton solve was made.
+  // Of those, a settled row's hold (solver.settle_rows).
   const char* counter = state.dynamics.started() ? "macro steps" : "Newton";
-  char line[320];
+  char hold[48] = "";
+  if (row.settle_steps > 0)
+    std::snprintf(hold, sizeof hold, " (hold %lld)", static_cast<long long>(row.settle_steps));
+  char line[360];
   std::snprintf(line, sizeof line,
-                "step %d  axial %.4e  q %.4e Pa  %s %d  |R|/|f| %.2e%s  wall %.3g s  elapsed "
+                "step %d  axial %.4e  q %.4e Pa  %s %d%s  |R|/|f| %.2e%s  wall %.3g s  elapsed "
                 "%.4g s  %s",
-                row.step, row.axial_strain, row.q, counter, row.newton_iterations,
+                row.step, row.axial_strain, row.q, counter, row.newton_iterations, hold,
                 row.residual_ratio, row.equilibrium == 1 ? "" : " (not in equilibrium)", row.wall_s,
                 elapsed, estimate);
   return line;

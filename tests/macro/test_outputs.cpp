@@ -93,6 +93,15 @@ TEST(ProgressReporter, AnExplicitRowCountsMacroStepsAndHasNoNewtonTable) {
             0U)
       << out.str();
   EXPECT_EQ(out.str().find("Newton"), std::string::npos) << out.str();
+  // A settled row (solver.settle_rows) says how many of them its hold took.
+  CurveRow settled{2, 0.0205, 2e6, 0, 0, 0, 0, 2170, 1.0, 0, 0, 1.53e-4, 1};
+  settled.settle_steps = 1271;
+  state.curve.push_back(settled);
+  reporter.on_step({settled, state, mesh, u, {}, {}, NewtonReport{}});
+  EXPECT_NE(out.str().find("step 2  axial 2.0500e-02  q 2.0000e+06 Pa  macro steps 2170 (hold "
+                           "1271)  |R|/|f| 1.53e-04  wall 1 s"),
+            std::string::npos)
+      << out.str();
 }
 
 TEST(ProgressReporter, PrintsStepsFailuresAndTheStop) {
