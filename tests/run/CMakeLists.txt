@@ -142,9 +142,11 @@ rank_variant(explicit_damped checkpoint_0003.h5 --set solver.scheme=explicit
              --set solver.local_damping=0.7)
 
 # With settled rows: the platen stops at every row and the damped mesh settles, so each
-# checkpoint is taken at rest on a row's strain.
+# checkpoint is taken at rest on a row's strain. The smoke's 60-grain VEs take 3500-5800 macro
+# steps to settle under 1e-3 (1500-2600 under 1e-2), so these runs settle to 1e-2, over 5 rows.
 rank_variant(explicit_settled checkpoint_0003.h5 --set solver.scheme=explicit
              --set loading.inertial_number=1e-3 --set checkpoint.every=3
-             --set solver.settle_rows=true)
+             --set solver.settle_rows=true --set solver.residual_rtol=1e-2
+             --set loading.final_axial_strain=0.0025)
 
 csm_scale_time_limits()
