@@ -42,8 +42,9 @@ struct RestartPoint {
   macro::MacroState state;
 };
 
-/// Refuses a checkpoint of another specimen, loading or material than the scene's (the
-/// numerical settings, final strain and outputs may change on restart).
+/// Refuses a checkpoint of another specimen, loading or material than the scene's, or of
+/// another scheme or platen programme (a settled run's checkpoint is at rest on a row, a moving
+/// run's on its ramp); the other numerical settings, final strain and outputs may change.
 void check_restart_scene(const std::string& path, const config::Scene& written,
                          const config::Scene& scene) {
   const bool same = written.specimen == scene.specimen &&
@@ -51,12 +52,13 @@ void check_restart_scene(const std::string& path, const config::Scene& written,
                     written.loading.platen == scene.loading.platen &&
                     written.loading.confining_pressure == scene.loading.confining_pressure &&
                     written.localisation == scene.localisation && same_packings(written, scene) &&
-                    written.solver.scheme == scene.solver.scheme;
+                    written.solver.scheme == scene.solver.scheme &&
+                    written.solver.settle_rows == scene.solver.settle_rows;
   if (!same)
     throw comm::CheckpointError(
         "checkpoint " + path +
-        " was written for another specimen, loading, material or "
-        "solver.scheme than this scene's (compare its /scene with the scene)");
+        " was written for another specimen, loading, material, solver.scheme or "
+        "solver.settle_rows than this scene's (compare its /scene with the scene)");
 }
 
 /// Collective on every rank; throws comm::CheckpointError alike on every rank.

@@ -148,5 +148,18 @@ rank_variant(explicit_settled checkpoint_0003.h5 --set solver.scheme=explicit
              --set loading.inertial_number=1e-3 --set checkpoint.every=3
              --set solver.settle_rows=true --set solver.residual_rtol=1e-2
              --set loading.final_axial_strain=0.0025)
+# A settled run's checkpoint is at rest on a row: a restart cannot go on moving from it.
+add_test(NAME run.explicit_settled_restart_cannot_stop_settling
+         COMMAND ${csm} run ${smoke} --out ${out}/settled_then_moving
+                 --restart ${out}/explicit_settled_np2/checkpoint_0003.h5
+                 --set solver.scheme=explicit --set loading.inertial_number=1e-3)
+add_test(NAME run.explicit_settled_restart_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/settled_then_moving)
+set_tests_properties(run.explicit_settled_restart_clean PROPERTIES
+                     FIXTURES_SETUP settled_then_moving)
+set_tests_properties(run.explicit_settled_restart_cannot_stop_settling PROPERTIES
+                     FIXTURES_REQUIRED "explicit_settled_np2;settled_then_moving"
+                     PASS_REGULAR_EXPRESSION
+                     "written for another specimen, loading, material, solver.scheme or solver.settle_rows")
 
 csm_scale_time_limits()
