@@ -67,7 +67,7 @@ TEST(SettledRowPlaten, RisesMovesAndStopsSmoothlyExactlyOnTheRowsStrain) {
 /// rows every 1e-4, loaded at 5 /s: a row then takes about one period of the mesh's slowest
 /// mode, and its start rings the mesh above the ratio of 1e-4 that the rows must meet.
 struct ConfinedElasticSpecimen {
-  static constexpr double sigma3 = 7e6, interval = 1e-4;
+  static constexpr double kSigma3 = 7e6, kInterval = 1e-4;
   BiaxialSettings settings(double final_strain) const {
     BiaxialSettings s = testing::small_specimen();  // 10 mm × 20 mm at 7 MPa, here 2 × 4
     s.nx = 2;
@@ -77,14 +77,14 @@ struct ConfinedElasticSpecimen {
   }
   LinearElasticPoints points() const {
     return LinearElasticPoints(32, IsotropicElasticity::from_young_poisson(3e9, 0.25),
-                               -sigma3 * Tensor2::Identity());
+                               -kSigma3 * Tensor2::Identity());
   }
   ExplicitSettings dynamics(bool settle) const {
     ExplicitSettings x;
     x.strain_rate = 5.0;
     x.ramp_strain = 5e-4;
     x.solid_density = 2200.0;
-    x.output_interval = interval;
+    x.output_interval = kInterval;
     x.equilibrium_ratio = 1e-4;
     x.settle_rows = settle;
     return x;
@@ -104,7 +104,7 @@ TEST(ExplicitDynamics, SettledRowsAreTheQuasiStaticSolveAtEachRowsStrain) {
   const ConfinedElasticSpecimen specimen;
   // The implicit solve at the rows' strains.
   LoadStepping stepping;
-  stepping.initial_increment = stepping.max_increment = specimen.interval;
+  stepping.initial_increment = stepping.max_increment = specimen.kInterval;
   stepping.residual_rtol = 1e-12;
   stepping.residual_atol = 1e-7;
   BiaxialTest implicit_test(specimen.settings(1e-3), stepping);
