@@ -4,6 +4,7 @@
 #include "config/SceneText.hpp"
 #include "config/ShortestNumber.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -52,17 +53,21 @@ void check_gauge(const Scene& s, const ReadContext& ctx) {
   }
 }
 
+/// The settled rows' own keys, each with whether the scene moved it from its default.
+std::array<std::pair<const char*, bool>, 3> settle_keys(const SolverParams& solver) {
+  const SolverParams d;
+  return {{{"solver.settle_damping", solver.settle_damping != d.settle_damping},
+           {"solver.settle_window", solver.settle_window != d.settle_window},
+           {"solver.settle_max_steps", solver.settle_max_steps != d.settle_max_steps}}};
+}
+
 /// The settled rows' keys: their own only with solver.settle_rows, which ramps the rate within
 /// each row in place of loading.rate_ramp_strain.
 void check_settled_rows(const Scene& s, const ReadContext& ctx) {
   const Scene d;
   const SolverParams& solver = s.solver;
   if (!solver.settle_rows) {
-    for (const auto& [key, differs] :
-         {std::pair{"solver.settle_damping", solver.settle_damping != d.solver.settle_damping},
-          std::pair{"solver.settle_window", solver.settle_window != d.solver.settle_window},
-          std::pair{"solver.settle_max_steps",
-                    solver.settle_max_steps != d.solver.settle_max_steps}})
+    for (const auto& [key, differs] : settle_keys(solver))
       if (differs) ctx.fail_given(key, "is read only with solver.settle_rows true");
     return;
   }
@@ -98,14 +103,12 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
                     s.solver.time_step_safety != d.solver.time_step_safety},
           std::pair{"solver.time_step", s.solver.time_step != 0.0},
           std::pair{"solver.local_damping", s.solver.local_damping != 0.0},
-          std::pair{"solver.settle_rows", s.solver.settle_rows},
-          std::pair{"solver.settle_damping", s.solver.settle_damping != d.solver.settle_damping},
-          std::pair{"solver.settle_window", s.solver.settle_window != d.solver.settle_window},
-          std::pair{"solver.settle_max_steps",
-                    s.solver.settle_max_steps != d.solver.settle_max_steps},
-          std::pair{"output.strain_interval",
-                    s.output.strain_interval != d.output.strain_interval}})
+          std::pair{"solver.settle_rows", s.solver.settle_rows}})
       if (differs) refuse(key, "it is the explicit scheme's");
+    for (const auto& [key, differs] : settle_keys(s.solver))
+      if (differs) refuse(key, "it is the explicit scheme's");
+    if (s.output.strain_interval != d.output.strain_interval)
+      refuse("output.strain_interval", "it is the explicit scheme's");
     return;
   }
   const bool by_number = s.loading.inertial_number > 0.0,
