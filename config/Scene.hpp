@@ -265,6 +265,10 @@ struct SolverParams {
   /// Explicit scheme: Cundall's local damping α of the mesh's dofs, in [0, 1) (0: none); a
   /// fraction α of each dof's unbalanced force opposes its motion (docs/explicit.md).
   double local_damping = 0.0;
+  /// Explicit scheme: the mesh's lumped mass is the specimen's density times this (> 0; 1: the
+  /// physical mass). Below 1 the mesh's waves run faster by 1/√scale and its stable step
+  /// shrinks by √scale, while the VEs keep their grains' mass (docs/explicit.md).
+  double mesh_mass_scale = 1.0;
   /// Explicit scheme: settled rows. The platen stops at each curve row's strain and stays, the
   /// mesh damped by settle_damping, until the inertia ratio has stayed at most residual_rtol
   /// for settle_window macro steps in a row (at most settle_max_steps: the row is then out of

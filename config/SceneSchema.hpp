@@ -153,6 +153,7 @@ void declare(Keys& k, SolverParams& p) {
   k("time_step_safety", p.time_step_safety, open_closed(0.0, 1.0), kOptional);
   k("time_step", p.time_step, at_least(0.0), kOptional);
   k("local_damping", p.local_damping, closed_open(0.0, 1.0), kOptional);
+  k("mesh_mass_scale", p.mesh_mass_scale, positive(), kOptional);
   k("settle_rows", p.settle_rows, any(), kOptional);
   k("settle_damping", p.settle_damping, closed_open(0.0, 1.0), kOptional);
   k("settle_window", p.settle_window, at_least(1), kOptional);

@@ -30,6 +30,7 @@ void ExplicitSettings::validate() const {
   require(solid_density > 0.0, "solid_density must be > 0");
   require(equilibrium_ratio > 0.0, "equilibrium_ratio must be > 0");
   require(local_damping >= 0.0 && local_damping < 1.0, "local_damping must lie in [0, 1)");
+  require(mesh_mass_scale > 0.0 && std::isfinite(mesh_mass_scale), "mesh_mass_scale must be > 0");
   require(settle_damping >= 0.0 && settle_damping < 1.0, "settle_damping must lie in [0, 1)");
   require(settle_window >= 1, "settle_window must be >= 1");
   require(settle_max_steps >= settle_window, "settle_max_steps must be >= settle_window");
@@ -94,7 +95,7 @@ ExplicitDynamics::StartMeasures ExplicitDynamics::measure_start(MaterialPoints& 
     void_ratio += responses[gp].stats.void_ratio / static_cast<double>(responses.size());
   }
   StartMeasures m;
-  m.density = settings_.solid_density / (1.0 + void_ratio);
+  m.density = settings_.mesh_mass_scale * settings_.solid_density / (1.0 + void_ratio);
   m.stable_step = stable_time_step(problem, m.density, responses);
   return m;
 }

@@ -14,7 +14,8 @@
 /// with d₊ = −α|f₊|·sgn(w), w = v½ less the specimen's homogeneous motion, the mesh's local
 /// damping (LocalDamping.hpp; α = 0: none, and nothing of it computed).
 /// M is lumped (LumpedMass.hpp, HRZ) at the specimen's density, ρ_s/(1 + ē) with ē the gps'
-/// mean void ratio at the start (ρ_s for a material that reports none); dt is the safety
+/// mean void ratio at the start (ρ_s for a material that reports none), times mesh_mass_scale;
+/// dt is the safety
 /// factor times the mesh's stable limit 2/ω_max from the gps' tangents at the start (for VEs,
 /// the contact tangent: the stiffness of a fast, affine deformation), divided by √(1 + α) for
 /// the damping, or a given step, refused above that limit. Both are fixed for the run and kept
@@ -58,6 +59,9 @@ struct ExplicitSettings {
   double solid_density = 2650.0;      ///< ρ_s, kg/m³
   double equilibrium_ratio = 1.0e-2;  ///< largest inertia ratio of a row in equilibrium
   double local_damping = 0.0;         ///< α of the mesh's local damping, in [0, 1)
+  /// The mesh's lumped mass over the specimen's, > 0. The mesh alone: the material points keep
+  /// their own inertia, so below 1 the mesh is nearer its quasi-static path at a given rate.
+  double mesh_mass_scale = 1.0;
   /// Settled rows: the platen stops at each row's strain (SettledRowPlaten) and stays while the
   /// mesh is damped by settle_damping, until the ratio has stayed at most equilibrium_ratio for
   /// settle_window macro steps in a row, or for settle_max_steps (the row is then recorded out
@@ -89,8 +93,8 @@ class ExplicitDynamics {
   RunStatus run(MaterialPoints& points, BiaxialObserver& observer,
                 const std::optional<MacroState>& start = std::nullopt) const;
 
-  /// The stable limit 2/ω_max (s) and the specimen's density for `points` at rest at F = I
-  /// (one evaluation with tangents, rolled back).
+  /// The stable limit 2/ω_max (s) and the mesh's density (the specimen's times mesh_mass_scale)
+  /// for `points` at rest at F = I (one evaluation with tangents, rolled back).
   struct StartMeasures {
     double stable_step = 0.0;
     double density = 0.0;

@@ -74,7 +74,7 @@ struct DynamicState {
   std::vector<double> damping_force;              ///< the mesh's damping per dof (empty: undamped)
   double time = 0.0;                              ///< s
   double time_step = 0.0;                         ///< s, fixed at the start of the run
-  double density = 0.0;                           ///< kg/m³ of the specimen, fixed at the start
+  double density = 0.0;                           ///< kg/m³ of the mesh, fixed at the start
   double external_work = 0.0, internal_work = 0.0;  ///< J/m since the start
   double damping_work = 0.0;                        ///< J/m the damping took out
   double next_output = 0.0;                         ///< axial strain of the next curve row

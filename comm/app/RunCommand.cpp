@@ -53,12 +53,14 @@ void check_restart_scene(const std::string& path, const config::Scene& written,
                     written.loading.confining_pressure == scene.loading.confining_pressure &&
                     written.localisation == scene.localisation && same_packings(written, scene) &&
                     written.solver.scheme == scene.solver.scheme &&
-                    written.solver.settle_rows == scene.solver.settle_rows;
+                    written.solver.settle_rows == scene.solver.settle_rows &&
+                    written.solver.mesh_mass_scale == scene.solver.mesh_mass_scale;
   if (!same)
     throw comm::CheckpointError(
         "checkpoint " + path +
-        " was written for another specimen, loading, material, solver.scheme or "
-        "solver.settle_rows than this scene's (compare its /scene with the scene)");
+        " was written for another specimen, loading, material, solver.scheme, "
+        "solver.settle_rows or solver.mesh_mass_scale than this scene's (compare its /scene with "
+        "the scene)");
 }
 
 /// Collective on every rank; throws comm::CheckpointError alike on every rank.

@@ -145,6 +145,7 @@ macro::ExplicitSettings explicit_settings(const config::Scene& scene) {
   s.safety = scene.solver.time_step_safety;
   s.time_step = scene.solver.time_step;
   s.local_damping = scene.solver.local_damping;
+  s.mesh_mass_scale = scene.solver.mesh_mass_scale;
   s.settle_rows = scene.solver.settle_rows;
   s.settle_damping = scene.solver.settle_damping;
   s.settle_window = scene.solver.settle_window;

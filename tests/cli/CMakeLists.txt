@@ -161,6 +161,13 @@ csm_cli_test(explicit_damping_below_one STATUS 2
 csm_cli_test(implicit_no_mesh_damping STATUS 2
              COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.local_damping=0.5
              STDERR "solver.local_damping: cannot be used with solver.scheme implicit")
+csm_cli_test(explicit_mesh_mass_positive STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml ${explicit_run}
+                     --set solver.mesh_mass_scale=0
+             STDERR "solver.mesh_mass_scale: must be > 0, got 0")
+csm_cli_test(implicit_no_mesh_mass_scale STATUS 2
+             COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.mesh_mass_scale=0.25
+             STDERR "solver.mesh_mass_scale: cannot be used with solver.scheme implicit")
 csm_cli_test(implicit_no_settled_rows STATUS 2
              COMMAND ${csm_bin} check ${scenes}/smoke.yaml --set solver.settle_rows=true
              STDERR "solver.settle_rows: cannot be used with solver.scheme implicit")

@@ -44,7 +44,7 @@ TEST(SceneRoundTripDoubles, EveryKeyIsWritten) {
     const std::string leaf = path.substr(path.rfind('.') + 1);
     EXPECT_NE(text.find(leaf + ":"), std::string::npos) << path;
   }
-  EXPECT_EQ(scene_key_paths().size(), 92u);  // name + 91 keys in 13 sections
+  EXPECT_EQ(scene_key_paths().size(), 93u);  // name + 92 keys in 13 sections
 }
 
 }  // namespace

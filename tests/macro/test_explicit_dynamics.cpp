@@ -1,7 +1,8 @@
 // The explicit scheme (macro/ExplicitDynamics.hpp, macro/LumpedMass.hpp, macro/LocalDamping.hpp)
 // on linear-elastic specimens: the HRZ lumping, the stable step against the assembled mesh's,
-// the wave of a velocity step against its closed form, the energy balance, and the mesh's local
-// damping against its closed form and against the quasi-static solve.
+// the wave of a velocity step against its closed form, the energy balance, the mesh's mass scale
+// against the time scaling it stands for, and the mesh's local damping against its closed form
+// and against the quasi-static solve.
 #include "macro/AnalyticalPoints.hpp"
 #include "macro/BiaxialTest.hpp"
 #include "macro/ExplicitDynamics.hpp"
@@ -12,8 +13,11 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <utility>
+#include <vector>
 
 namespace csm::macro {
 namespace {
@@ -206,6 +210,51 @@ TEST(ExplicitDynamics, ExternalWorkIsInternalPlusKineticEnergy) {
   EXPECT_LT(worst, 1e-3);
   EXPECT_LT(worst_closed_form, 1e-3);
   EXPECT_GT(kinetic, 0.0);
+}
+
+TEST(ExplicitDynamics, AQuarterOfTheMeshMassAtTwiceTheRateWalksTheSameRows) {
+  // M → sM with time t → √s t leaves M d²u/dt² = f(u) unchanged, and dt follows √M: a mesh of
+  // a quarter of the mass loaded twice as fast takes the same steps through the same strains,
+  // with the same energies, velocities doubled; a rate-independent material cannot tell them
+  // apart. The energy test's confined specimen, whose start rings.
+  const double sigma3 = 7e6;
+  BiaxialSettings s = bar(4, sigma3);
+  s.width = 0.01;
+  s.nx = 2;
+  s.final_axial_strain = 1e-3;
+  const BiaxialTest test(s, LoadStepping{});
+  const auto run = [&](double scale, double rate) {
+    LinearElasticPoints points(32, IsotropicElasticity::from_young_poisson(3e9, 0.25),
+                               -sigma3 * Tensor2::Identity());
+    ExplicitSettings x;
+    x.strain_rate = rate;
+    x.ramp_strain = 2e-4;
+    x.solid_density = 2200.0;
+    x.output_interval = 1e-4;
+    x.mesh_mass_scale = scale;
+    std::vector<CurveRow> rows;
+    RowProbe probe([&](const StepSnapshot& snap) { rows.push_back(snap.row); });
+    const RunStatus status = ExplicitDynamics(test, x).run(points, probe);
+    return std::pair{rows, status.state.dynamics};
+  };
+  const auto [full, full_end] = run(1.0, 10.0);
+  const auto [light, light_end] = run(0.25, 20.0);
+  EXPECT_NEAR(light_end.density, 0.25 * full_end.density, 1e-12 * full_end.density);
+  EXPECT_NEAR(light_end.time_step, 0.5 * full_end.time_step, 1e-12 * full_end.time_step);
+  ASSERT_EQ(light.size(), full.size());
+  ASSERT_EQ(full.size(), 10u);
+  double ringing = 0.0;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    EXPECT_EQ(light[i].newton_iterations, full[i].newton_iterations) << "row " << i;
+    EXPECT_NEAR(light[i].axial_strain, full[i].axial_strain, 1e-12 * full[i].axial_strain);
+    EXPECT_NEAR(light[i].q, full[i].q, 1e-9 * full[i].q) << "row " << i;
+    EXPECT_NEAR(light[i].residual_ratio, full[i].residual_ratio, 1e-7 * full[i].residual_ratio);
+    EXPECT_NEAR(light[i].kinetic_energy, full[i].kinetic_energy, 1e-9 * full[i].kinetic_energy);
+    EXPECT_NEAR(light[i].external_work, full[i].external_work, 1e-9 * full[i].external_work);
+    EXPECT_NEAR(light[i].time, 0.5 * full[i].time, 1e-12 * full[i].time);
+    ringing = std::max(ringing, full[i].residual_ratio);
+  }
+  EXPECT_GT(ringing, 1e-4);  // the rows carry inertia: the two runs are dynamic, not at rest
 }
 
 TEST(ExplicitDynamics, LocalDampingStillsTheRingingWithoutBiasingTheQuasiStaticPath) {

@@ -159,7 +159,15 @@ set_tests_properties(run.explicit_settled_restart_clean PROPERTIES
                      FIXTURES_SETUP settled_then_moving)
 set_tests_properties(run.explicit_settled_restart_cannot_stop_settling PROPERTIES
                      FIXTURES_REQUIRED "explicit_settled_np2;settled_then_moving"
-                     PASS_REGULAR_EXPRESSION
-                     "written for another specimen, loading, material, solver.scheme or solver.settle_rows")
+                     PASS_REGULAR_EXPRESSION "written for another specimen, .*solver.settle_rows")
+# Nor change the mesh's mass, which the checkpoint's dt and density were measured with.
+add_test(NAME run.explicit_restart_cannot_change_the_mesh_mass
+         COMMAND ${csm} run ${smoke} --out ${out}/rescaled_mesh
+                 --restart ${out}/explicit_np2/checkpoint_0003.h5
+                 --set solver.scheme=explicit --set loading.inertial_number=1e-3
+                 --set checkpoint.every=3 --set solver.mesh_mass_scale=0.25)
+set_tests_properties(run.explicit_restart_cannot_change_the_mesh_mass PROPERTIES
+                     FIXTURES_REQUIRED explicit_np2
+                     PASS_REGULAR_EXPRESSION "written for another specimen, .*solver.mesh_mass_scale")
 
 csm_scale_time_limits()
