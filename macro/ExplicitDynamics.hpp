@@ -17,8 +17,8 @@
 /// mean void ratio at the start (ρ_s for a material that reports none), times mesh_mass_scale;
 /// dt is the safety factor times the mesh's stable limit 2/ω_max from the gps' tangents at the
 /// start (for VEs, the contact tangent: the stiffness of a fast, affine deformation), divided by
-/// √(1 + α) for the damping, or a given step, refused above that limit. Both are fixed for the run and kept
-/// in its checkpoints.
+/// √(1 + α) for the damping, or a given step, refused above that limit. Both are fixed for the
+/// run and kept in its checkpoints.
 ///
 /// A curve row every output_interval of axial strain: the measures of the implicit rows, with
 /// the platen reaction f_int − f_ext + M·a, the out-of-balance ratio ‖R_free‖/‖f_boundary‖ of
