@@ -103,7 +103,7 @@ void check_scheme(const Scene& s, const ReadContext& ctx) {
                     s.solver.time_step_safety != d.solver.time_step_safety},
           std::pair{"solver.time_step", s.solver.time_step != 0.0},
           std::pair{"solver.local_damping", s.solver.local_damping != 0.0},
-          std::pair{"solver.mesh_mass_scale", s.solver.mesh_mass_scale != 1.0},
+          std::pair{"solver.mesh_mass_scale", s.solver.mesh_mass_scale != d.solver.mesh_mass_scale},
           std::pair{"solver.settle_rows", s.solver.settle_rows}})
       if (differs) refuse(key, "it is the explicit scheme's");
     for (const auto& [key, differs] : settle_keys(s.solver))

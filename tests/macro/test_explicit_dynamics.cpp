@@ -42,6 +42,15 @@ BiaxialSettings bar(int ny, double confining) {
   return s;
 }
 
+/// The confined specimen of the energy, mass and damping tests: 10 mm × 20 mm in 2 × 4 elements.
+BiaxialSettings confined_specimen(double confining, double final_strain) {
+  BiaxialSettings s = bar(4, confining);
+  s.width = 0.01;
+  s.nx = 2;
+  s.final_axial_strain = final_strain;
+  return s;
+}
+
 TEST(LumpedMass, HrzGivesARectangleThreeAndSixteenSeventySixths) {
   NodalCoordinates X;
   X << 0, 0, 2, 0, 2, 1, 0, 1, 1, 0, 2, 0.5, 1, 1, 0, 0.5;
@@ -175,10 +184,7 @@ TEST(ExplicitDynamics, AVelocityStepSendsTheClosedFormWaveDownABar) {
 
 TEST(ExplicitDynamics, ExternalWorkIsInternalPlusKineticEnergy) {
   const double sigma3 = 7e6, E = 3e9, nu = 0.25;
-  BiaxialSettings s = bar(4, sigma3);
-  s.width = 0.01;
-  s.nx = 2;
-  s.final_axial_strain = 2e-3;
+  BiaxialSettings s = confined_specimen(sigma3, 2e-3);
   const BiaxialTest test(s, LoadStepping{});
   const IsotropicElasticity elastic = IsotropicElasticity::from_young_poisson(E, nu);
   LinearElasticPoints points(32, elastic, -sigma3 * Tensor2::Identity());
@@ -218,10 +224,7 @@ TEST(ExplicitDynamics, AQuarterOfTheMeshMassAtTwiceTheRateWalksTheSameRows) {
   // with the same energies, velocities doubled; a rate-independent material cannot tell them
   // apart. The energy test's confined specimen, whose start rings.
   const double sigma3 = 7e6;
-  BiaxialSettings s = bar(4, sigma3);
-  s.width = 0.01;
-  s.nx = 2;
-  s.final_axial_strain = 1e-3;
+  BiaxialSettings s = confined_specimen(sigma3, 1e-3);
   const BiaxialTest test(s, LoadStepping{});
   const auto run = [&](double scale, double rate) {
     LinearElasticPoints points(32, IsotropicElasticity::from_young_poisson(3e9, 0.25),
@@ -262,10 +265,7 @@ TEST(ExplicitDynamics, LocalDampingStillsTheRingingWithoutBiasingTheQuasiStaticP
   // 1.4e-4 of strain), whose start rings the mesh: without and with α = 0.7, against the
   // implicit solve of the same specimen at 2e-3.
   const double sigma3 = 7e6, E = 3e9, nu = 0.25, final_strain = 2e-3;
-  BiaxialSettings s = bar(4, sigma3);
-  s.width = 0.01;
-  s.nx = 2;
-  s.final_axial_strain = final_strain;
+  BiaxialSettings s = confined_specimen(sigma3, final_strain);
   const IsotropicElasticity elastic = IsotropicElasticity::from_young_poisson(E, nu);
   const auto points = [&] {
     return LinearElasticPoints(32, elastic, -sigma3 * Tensor2::Identity());
